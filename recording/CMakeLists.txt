@@ -7,6 +7,7 @@ sistr_add_library(recording SOURCES
     src/csv_fields.cpp
     src/scene.cpp
     src/scans_csv.cpp
+    src/recording.cpp
     src/gz_line_reader.cpp
     src/carmen_log.cpp
     src/carmen_import.cpp)

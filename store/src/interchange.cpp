@@ -7,6 +7,7 @@
 
 #include "sistr/core/error.hpp"
 #include "sistr/recording/gantry_csv.hpp"
+#include "sistr/recording/recording.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scans_csv.hpp"
 #include "sistr/recording/scene.hpp"
@@ -31,18 +32,7 @@ void WriteText(const fs::path& file, const std::string& text) {
 
 // A file named by recording.json must stay inside the recording directory.
 fs::path Inside(const fs::path& dir, const std::string& relative, const char* field) {
-    const fs::path path(relative);
-    for (const auto& part : path) {
-        if (part == "..") {
-            throw Error((dir / "recording.json").string() + ": field '" + field + "': '" +
-                        relative + "' leaves the recording directory");
-        }
-    }
-    if (path.is_absolute()) {
-        throw Error((dir / "recording.json").string() + ": field '" + field + "': '" + relative +
-                    "' must be relative to the recording directory");
-    }
-    return dir / path;
+    return recording::PathInsideRecording(dir, relative, field);
 }
 
 // recording.json's run.<key> as a string, when the project wrote one.
