@@ -66,8 +66,8 @@ Experiment ReadExperiment(const YamlFields& y, const YAML::Node& root) {
         e.sweep = ReadSweep(y, y.Required(root, "", "path"));
     } else {
         if (root["path"]) y.Fail(y.KeyOf(root, "path"), "path", "not used by kind flight (give flight)");
-        ReadFlight(y, y.Required(root, "", "flight"), e);
-        if (root["mapping"]) ReadMapping(y, root["mapping"], e.mapping);
+        ReadFlight(y, y.Required(root, "", "flight"), "flight", e);
+        if (root["mapping"]) ReadMapping(y, root["mapping"], "mapping", e.mapping);
     }
     return e;
 }

@@ -14,8 +14,10 @@ recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node);
 SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node);
 ObscurantConfig ReadObscurant(const YamlFields& y, const YAML::Node& node);
 SweepPath ReadSweep(const YamlFields& y, const YAML::Node& node);
-// Fills e.flight, e.flight_options and e.geodetic_origin.
-void ReadFlight(const YamlFields& y, const YAML::Node& node, Experiment& e);
-void ReadMapping(const YamlFields& y, const YAML::Node& node, rig::WorkspaceMapping& mapping);
+// Fills e.flight, e.flight_options and e.geodetic_origin; `at` is the key path in messages
+// ("flight", or "path.waypoints[2].fly" for a flight step of a sweep).
+void ReadFlight(const YamlFields& y, const YAML::Node& node, const std::string& at, Experiment& e);
+void ReadMapping(const YamlFields& y, const YAML::Node& node, const std::string& at,
+                 rig::WorkspaceMapping& mapping);
 
 }  // namespace sistr::experiments

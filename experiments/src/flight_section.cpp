@@ -35,47 +35,47 @@ Eigen::Vector3d ReadPosition(const YamlFields& y, const YAML::Node& w, const std
 
 }  // namespace
 
-void ReadFlight(const YamlFields& y, const YAML::Node& node, Experiment& e) {
-    y.ExpectMap(node, "flight",
+void ReadFlight(const YamlFields& y, const YAML::Node& node, const std::string& at, Experiment& e) {
+    y.ExpectMap(node, at,
                 {"mode", "start", "geodetic_origin", "waypoints", "sticks", "velocities",
                  "duration_s", "integration_step_s", "output_period_s"});
     aircraft::FlightPlan& plan = e.flight;
     const std::string mode =
-        y.Choice(y.Required(node, "flight", "mode"), "flight.mode", {"waypoints", "sticks", "velocities"});
+        y.Choice(y.Required(node, at, "mode"), at + ".mode", {"waypoints", "sticks", "velocities"});
     plan.mode = mode == "waypoints" ? aircraft::FlightMode::kWaypoints
                 : mode == "sticks"  ? aircraft::FlightMode::kSticks
                                     : aircraft::FlightMode::kVelocities;
     if (node["geodetic_origin"]) {
-        e.geodetic_origin = ReadGeodetic(y, node["geodetic_origin"], "flight.geodetic_origin");
+        e.geodetic_origin = ReadGeodetic(y, node["geodetic_origin"], at + ".geodetic_origin");
     }
     if (node["start"]) {
         const YAML::Node s = node["start"];
-        y.ExpectMap(s, "flight.start", {"xyz", "lla", "yaw_deg"});
-        plan.start_position_m = ReadPosition(y, s, "flight.start", e.geodetic_origin);
-        plan.start_yaw_rad = y.NumberOr(s, "flight.start", "yaw_deg", 0.0) * kDegToRad;
+        y.ExpectMap(s, at + ".start", {"xyz", "lla", "yaw_deg"});
+        plan.start_position_m = ReadPosition(y, s, at + ".start", e.geodetic_origin);
+        plan.start_yaw_rad = y.NumberOr(s, at + ".start", "yaw_deg", 0.0) * kDegToRad;
     }
-    if (node["duration_s"]) plan.duration_s = y.PositiveNumber(node["duration_s"], "flight.duration_s");
+    if (node["duration_s"]) plan.duration_s = y.PositiveNumber(node["duration_s"], at + ".duration_s");
     if (node["integration_step_s"]) {
-        e.flight_options.integration_step_s = y.PositiveNumber(node["integration_step_s"], "flight.integration_step_s");
+        e.flight_options.integration_step_s = y.PositiveNumber(node["integration_step_s"], at + ".integration_step_s");
     }
     if (node["output_period_s"]) {
-        e.flight_options.output_period_s = y.PositiveNumber(node["output_period_s"], "flight.output_period_s");
+        e.flight_options.output_period_s = y.PositiveNumber(node["output_period_s"], at + ".output_period_s");
     }
     const char* list_key = mode == "waypoints" ? "waypoints" : mode == "sticks" ? "sticks" : "velocities";
     for (const char* other : {"waypoints", "sticks", "velocities"}) {
         if (std::string(other) != list_key && node[other]) {
-            y.Fail(y.KeyOf(node, other), std::string("flight.") + other,
-                   "not used in mode " + mode + " (give flight." + list_key + ")");
+            y.Fail(y.KeyOf(node, other), (at + ".") + other,
+                   "not used in mode " + mode + " (give " + at + "." + list_key + ")");
         }
     }
-    const YAML::Node list = y.Required(node, "flight", list_key);
-    y.ExpectSequence(list, std::string("flight.") + list_key);
-    if (list.size() == 0) y.Fail(list, std::string("flight.") + list_key, "expected at least one entry");
+    const YAML::Node list = y.Required(node, at, list_key);
+    y.ExpectSequence(list, (at + ".") + list_key);
+    if (list.size() == 0) y.Fail(list, (at + ".") + list_key, "expected at least one entry");
     if (mode != "waypoints" && !node["duration_s"]) {
-        y.Fail(node, "flight.duration_s", "missing (required in mode " + mode + ")");
+        y.Fail(node, at + ".duration_s", "missing (required in mode " + mode + ")");
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string where = std::string("flight.") + list_key + "[" + std::to_string(i) + "]";
+        const std::string where = (at + ".") + list_key + "[" + std::to_string(i) + "]";
         const YAML::Node w = list[i];
         if (mode == "waypoints") {
             y.ExpectMap(w, where, {"xyz", "lla", "yaw_deg", "speed", "hold_s"});
@@ -120,10 +120,10 @@ void ReadFlight(const YamlFields& y, const YAML::Node& node, Experiment& e) {
     }
 }
 
-void ReadMapping(const YamlFields& y, const YAML::Node& node, rig::WorkspaceMapping& mapping) {
-    y.ExpectMap(node, "mapping", {"scale", "offset"});
-    if (node["scale"]) mapping.scale = y.PositiveNumber(node["scale"], "mapping.scale");
-    if (node["offset"]) mapping.offset = y.PoseOf(node["offset"], "mapping.offset");
+void ReadMapping(const YamlFields& y, const YAML::Node& node, const std::string& at, rig::WorkspaceMapping& mapping) {
+    y.ExpectMap(node, at, {"scale", "offset"});
+    if (node["scale"]) mapping.scale = y.PositiveNumber(node["scale"], at + ".scale");
+    if (node["offset"]) mapping.offset = y.PoseOf(node["offset"], at + ".offset");
 }
 
 }  // namespace sistr::experiments

@@ -19,6 +19,22 @@ void AppendHold(Trajectory& out, double hold_s) {
     if (hold_s > 0.0) out.push_back({out.back().t + hold_s, out.back().pose});
 }
 
+// The approach to the flight's first pose, then the flight itself from the time it is reached.
+// Limits are checked on the whole path afterwards, so the mapping here only scales and offsets.
+void AppendFlight(Trajectory& out, const FlightLeg& leg, double period_s, double acceleration_mps2) {
+    rig::WorkspaceMapping transform = leg.mapping;
+    transform.clip = false;
+    const Trajectory flown =
+        rig::MapToWorkspace(aircraft::Fly(leg.plan, leg.options), transform, rig::RigLimits::Sistr()).setpoints;
+    if (flown.empty()) return;
+    AppendAfter(out, rig::PlanLinearMove(out.back().pose, flown.front().pose, leg.approach_speed_mps,
+                                         acceleration_mps2, out.back().t, period_s));
+    const double t0 = out.back().t - flown.front().t;
+    for (const TimedPose& p : flown) {
+        if (p.t + t0 > out.back().t + 1e-12) out.push_back({p.t + t0, p.pose});
+    }
+}
+
 }  // namespace
 
 bool PlannedRun::Flyable() const {
@@ -43,6 +59,9 @@ Trajectory BuildSweepTrajectory(const SweepPath& path, double period_s, double s
             case SweepStep::Kind::kRecordScans:
                 // One scan more than asked: the first may complete just before the hold began.
                 AppendHold(out, (step.scans + 1) * scan_period_s);
+                break;
+            case SweepStep::Kind::kFly:
+                AppendFlight(out, step.flight, period_s, path.acceleration_mps2);
                 break;
             case SweepStep::Kind::kObscurant:
                 if (obscurants != nullptr) {

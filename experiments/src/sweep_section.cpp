@@ -1,5 +1,6 @@
 // The `path` section of a rig_sweep: the start, then a list of steps: straight moves, holds,
-// obscurant changes, scan counts to record, and repeats of nested steps.
+// obscurant changes, scan counts to record, flights of the aircraft model, and repeats of nested
+// steps.
 #include "experiment_sections.hpp"
 
 namespace sistr::experiments {
@@ -13,7 +14,7 @@ void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& w
     for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string at = where + "[" + std::to_string(i) + "]";
         const YAML::Node w = list[i];
-        if (!w.IsMap()) y.Fail(w, at, "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans} or {repeat, steps}");
+        if (!w.IsMap()) y.Fail(w, at, "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans}, {fly[, mapping, speed]} or {repeat, steps}");
         SweepStep step;
         if (w["xyz"]) {
             step.kind = SweepStep::Kind::kMove;
@@ -34,6 +35,15 @@ void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& w
                 if (out.size() > kMaxSteps) y.Fail(w, at, "expands into more than 100000 steps");
             }
             continue;
+        } else if (w["fly"]) {
+            y.ExpectMap(w, at, {"fly", "mapping", "speed"});
+            step.kind = SweepStep::Kind::kFly;
+            Experiment flight;  // ReadFlight fills the flight fields of an experiment
+            ReadFlight(y, w["fly"], at + ".fly", flight);
+            step.flight.plan = flight.flight;
+            step.flight.options = flight.flight_options;
+            if (w["mapping"]) ReadMapping(y, w["mapping"], at + ".mapping", step.flight.mapping);
+            if (w["speed"]) step.flight.approach_speed_mps = y.PositiveNumber(w["speed"], at + ".speed");
         } else if (w["obscurant"]) {
             y.ExpectMap(w, at, {"obscurant"});
             step.kind = SweepStep::Kind::kObscurant;
@@ -50,8 +60,8 @@ void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& w
             step.hold_s = y.Number(w["hold_s"], at + ".hold_s");
             if (!(step.hold_s > 0)) y.Fail(w["hold_s"], at + ".hold_s", "expected > 0");
         } else {
-            y.ExpectMap(w, at, {"xyz", "rpy", "rpy_deg", "speed", "hold_s", "obscurant", "scans", "repeat", "steps"});
-            y.Fail(w, at, "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans} or {repeat, steps}");
+            y.ExpectMap(w, at, {"xyz", "rpy", "rpy_deg", "speed", "hold_s", "obscurant", "scans", "fly", "mapping", "repeat", "steps"});
+            y.Fail(w, at, "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans}, {fly[, mapping, speed]} or {repeat, steps}");
         }
         out.push_back(step);
     }

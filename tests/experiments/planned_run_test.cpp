@@ -130,3 +130,62 @@ TEST(SweepSteps, AStepOfNoKnownKindSaysWhatIsExpected) {
 
 }  // namespace
 }  // namespace sistr::experiments
+
+namespace sistr::experiments {
+namespace {
+
+constexpr const char* kFlyStep = R"(name: fly-step
+kind: rig_sweep
+clip: true
+path:
+  start: {xyz: [1.0, 1.0, 2.0]}
+  waypoints:
+    - {scans: 5}
+    - fly:
+        mode: waypoints
+        start: {xyz: [0, 0, 15]}
+        waypoints:
+          - {xyz: [10, 0, 15], speed: 2.0, hold_s: 1.0}
+      mapping: {scale: 0.1, offset: {xyz: [2.0, 2.5, 0.6]}}
+      speed: 0.3
+    - {xyz: [1.0, 1.0, 2.0], speed: 0.3}
+)";
+
+TEST(SweepSteps, AFlyStepApproachesTheMappedFlightThenFliesIt) {
+    const sistr::testing::TempDir dir("fly-step");
+    const Experiment e = LoadExperiment(dir.Write("e.yaml", kFlyStep));
+    ASSERT_EQ(e.sweep.steps.size(), 3u);
+    EXPECT_EQ(e.sweep.steps[1].kind, SweepStep::Kind::kFly);
+    const PlannedRun run = PlanRun(e);
+    EXPECT_TRUE(run.Flyable());
+    // The flight's mapped start is (2.0, 2.5, 2.1); its end 1 m further in x, held there; the
+    // path comes back to where it began.
+    double closest_to_start = 1e9;
+    bool reached_end = false;
+    for (const TimedPose& p : run.setpoints) {
+        const Eigen::Vector3d at = p.pose.Translation();
+        closest_to_start = std::min(closest_to_start, (at - Eigen::Vector3d(2.0, 2.5, 2.1)).norm());
+        reached_end |= (at - Eigen::Vector3d(3.0, 2.5, 2.1)).norm() < 0.01;
+    }
+    EXPECT_LT(closest_to_start, 1e-3);
+    EXPECT_TRUE(reached_end);
+    EXPECT_NEAR(run.setpoints.back().pose[Axis::kX], 1.0, 1e-9);
+    for (std::size_t i = 1; i < run.setpoints.size(); ++i) ASSERT_GT(run.setpoints[i].t, run.setpoints[i - 1].t);
+}
+
+TEST(SweepSteps, AFlyStepsErrorsNameTheStepsKeyPath) {
+    const sistr::testing::TempDir dir("fly-step-bad");
+    std::string text = kFlyStep;
+    text.replace(text.find("speed: 2.0"), 10, "speed: -2.0");
+    try {
+        LoadExperiment(dir.Write("e.yaml", text));
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("path.waypoints[1].fly.waypoints[0].speed"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(":12:"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace sistr::experiments

@@ -52,6 +52,15 @@ struct SweepWaypoint {
     double hold_s = 0.0;
 };
 
+// A flight of the aircraft model flown as one step of a direct gantry path: the carriage moves
+// straight to the mapped flight's first pose at approach_speed_mps, then plays the flight back.
+struct FlightLeg {
+    aircraft::FlightPlan plan;
+    aircraft::FlightOptions options;
+    rig::WorkspaceMapping mapping;  // scale and offset; clipping is the experiment's `clip`
+    double approach_speed_mps = 0.2;
+};
+
 // One step of a direct gantry path, in the order they happen (repeats are expanded on reading).
 struct SweepStep {
     enum class Kind {
@@ -59,12 +68,14 @@ struct SweepStep {
         kHold,         // stay put for hold_s
         kObscurant,    // from this step's time on, this obscurant (a candle lights then)
         kRecordScans,  // stay put while the LMS200 takes `scans` scans
+        kFly,          // fly the aircraft model's plan (flight), mapped into the workspace
     };
     Kind kind = Kind::kMove;
     SweepWaypoint move;
     double hold_s = 0.0;
     ObscurantConfig obscurant;
     int scans = 0;
+    FlightLeg flight;
 };
 
 struct SweepPath {
