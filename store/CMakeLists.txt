@@ -5,6 +5,7 @@ sistr_add_library(store SOURCES
     src/sqlite_handle.cpp
     src/run_store.cpp
     src/run_writer.cpp
-    src/interchange.cpp)
+    src/interchange.cpp
+    src/merge_store.cpp)
 target_link_libraries(sistr_store PUBLIC sistr::core sistr::recording
     PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)

@@ -55,8 +55,11 @@ TEST(CliCampaign, TwoShardsRunDisjointHalves) {
     const TempDir dir("campaign-shard");
     dir.Write("base.yaml", kBase);
     const auto file = dir.Write("units.yaml", kCampaign);
-    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "a").string(), "--shard", "1/2"}).status, 0);
-    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "b").string(), "--shard", "2/2"}).status, 0);
+    // Each shard records into its own store, as on two machines of a batch system.
+    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "a").string(), "--shard", "1/2", "--store",
+                        (dir / "a.sqlite").string()}).status, 0);
+    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "b").string(), "--shard", "2/2", "--store",
+                        (dir / "b.sqlite").string()}).status, 0);
     std::set<std::string> a, b;
     const auto index_a = Index(dir / "a"), index_b = Index(dir / "b");
     for (const auto& r : index_a["runs"]) a.insert(r["name"].get<std::string>());
@@ -66,6 +69,22 @@ TEST(CliCampaign, TwoShardsRunDisjointHalves) {
     const CommandResult bad = RunSistr({"run", file.string(), "--out", (dir / "c").string(), "--shard", "3/2"});
     EXPECT_EQ(bad.status, 1);
     EXPECT_NE(bad.err.find("--shard"), std::string::npos) << bad.err;
+
+    // sistr merge joins the shards' stores; merging a shard again adds nothing.
+    const std::string all = (dir / "all.sqlite").string();
+    const CommandResult merged =
+        RunSistr({"merge", (dir / "a.sqlite").string(), (dir / "b.sqlite").string(), "--store", all});
+    ASSERT_EQ(merged.status, 0) << merged.err;
+    EXPECT_NE(merged.out.find("'units-004' merged as 4"), std::string::npos) << merged.out;
+    const CommandResult again = RunSistr({"merge", (dir / "b.sqlite").string(), "--store", all});
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_NE(again.out.find("'units-002' already present as 3"), std::string::npos) << again.out;
+    const CommandResult runs = RunSistr({"runs", "--store", all});
+    for (const char* name : {"units-001", "units-002", "units-003", "units-004"}) {
+        EXPECT_NE(runs.out.find(name), std::string::npos) << runs.out;
+    }
+    const CommandResult report = RunSistr({"report", "units-003", "--store", all, "--out", (dir / "report").string()});
+    EXPECT_EQ(report.status, 0) << report.err;
 }
 
 }  // namespace

@@ -64,5 +64,31 @@ TEST(StoreCli, ExportOfAnUnknownRunFailsNamingIt) {
     EXPECT_NE(failed.err.find("no run 'nope'"), std::string::npos) << failed.err;
 }
 
+TEST(StoreCli, MergeCopiesRunsBitForBitAndRefusesACorruptShardLeavingTheStoreAsItWas) {
+    TempDir tmp("store-cli-merge");
+    const fs::path original = WriteProjectRecording(tmp / "r", 7, 120, 30);
+    const std::string shard = (tmp / "shard.sqlite").string();
+    ASSERT_EQ(RunSistr({"import", original.string(), "--store", shard}).status, 0);
+    const std::string target = (tmp / "all.sqlite").string();
+    ASSERT_EQ(RunSistr({"import", CopyIndependentRecording("null-boxes-x", tmp.Path()).string(), "--store", target})
+                  .status,
+              0);
+    const auto merged = RunSistr({"merge", shard, "--store", target});
+    ASSERT_EQ(merged.status, 0) << merged.err;
+    EXPECT_NE(merged.out.find("merged as 2"), std::string::npos) << merged.out;
+    ASSERT_EQ(RunSistr({"export", "2", "--out", (tmp / "out").string(), "--store", target}).status, 0);
+    for (const char* file : {"gantry.csv", "scans.csv", "recording.json", "scene.json"}) {
+        EXPECT_EQ(FileBytes(original / file), FileBytes(tmp / "out" / file)) << file;
+    }
+
+    const fs::path corrupt = tmp.Write("corrupt.sqlite", FileBytes(shard).substr(0, 3000));
+    const auto refused = RunSistr({"merge", corrupt.string(), "--store", target});
+    EXPECT_EQ(refused.status, 1);
+    EXPECT_NE(refused.err.find(corrupt.string()), std::string::npos) << refused.err;
+    EXPECT_EQ(store::RunStore(target).ListRuns().size(), 2u);
+    const auto self = RunSistr({"merge", target, "--store", target});
+    EXPECT_EQ(self.status, 1);
+}
+
 }  // namespace
 }  // namespace sistr::testing

@@ -52,6 +52,14 @@ struct StoredScans {
 
 enum class OpenMode { kCreateIfMissing, kExistingOnly };
 
+// One run of another store as `MergeFrom` found it.
+struct MergedRun {
+    std::int64_t source_id = 0;
+    std::int64_t id = 0;          // its id here (the existing one when it was already here)
+    std::string name;
+    bool already_present = false;  // same name, start time and recording.json: not copied again
+};
+
 class RunWriter;
 
 class RunStore {
@@ -83,6 +91,13 @@ class RunStore {
     void BeginTransaction();
     void CommitTransaction();
     void RollbackTransaction();
+
+    // Copies every run of the store `other` (a shard's store) into this one, in one transaction:
+    // runs, conditions, gantry samples, scans with their telegrams, events, bit for bit, with new
+    // ids. A run already here (same name, start time and recording.json) is not copied twice, so
+    // merging a shard again changes nothing. `other` is checked first (readable, not corrupt, not
+    // of a newer schema); on any failure this store is left as it was.
+    std::vector<MergedRun> MergeFrom(const std::filesystem::path& other);
 
   private:
     friend class RunWriter;
