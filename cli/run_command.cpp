@@ -94,8 +94,18 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
                   << " gantry samples, " << result.sensor.scans_recorded << " scans, "
                   << rig::RunStatusName(result.outcome.status) << ")\n";
     }
-    if (!result.Complete()) std::cerr << "sistr: " << result.outcome.message << '\n';
-    if (result.outcome.cycles >= 2) {
+    if (result.outcome.status != rig::RunStatus::kCompleted) std::cerr << "sistr: " << result.outcome.message << '\n';
+    if (!result.recording_problem.empty()) {
+        std::cerr << "sistr: " << result.recording_problem << '\n';
+        return kExitIncomplete;
+    }
+    if (!result.store_problem.empty()) {
+        // The directory may be whole, but the run's copy in the store is not.
+        std::cerr << "sistr: store: " << result.store_problem << '\n';
+        return kExitIncomplete;
+    }
+    // After a failed write the disk is likely full: no report, the recorded data stays as it is.
+    if (result.outcome.cycles >= 2 && result.outcome.status != rig::RunStatus::kRecordingFailed) {
         const auto report_dir = result.recording_dir / "report";
         const reports::TrackingReport report = reports::ComputeTrackingReport(result.recording_dir);
         reports::WriteTrackingReport(report, report_dir);

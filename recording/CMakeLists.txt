@@ -3,6 +3,7 @@
 sistr_add_library(recording SOURCES
     src/sensor_info.cpp
     src/recording_metadata.cpp
+    src/line_file.cpp
     src/gantry_csv.cpp
     src/csv_fields.cpp
     src/scene.cpp

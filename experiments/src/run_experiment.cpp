@@ -105,6 +105,12 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
     const SensorLink& link = experiment.sensor_link;
     const bool emulated_sensor = link.type == SensorLinkType::kEmulatedTcp || link.type == SensorLinkType::kEmulatedPty;
     std::optional<SensorSession> sensor;
+    // However the run leaves (an exception included), the emulated sensor must stop waiting for
+    // poses before the session is torn down, or its thread would wait for ever.
+    struct CloseOnExit {
+        TruePoseHistory& history;
+        ~CloseOnExit() { history.Close(); }
+    } close_history{true_poses};
     if (!emulator && emulated_sensor && !link.link_given) {
         log("sensor: none for a real rig (name one as sensor.device or sensor.host/port): gantry only");
     } else {
@@ -138,16 +144,30 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
     result.outcome = controller.Run(
         result.plan.setpoints,
         [&](const GantrySample& sample) {
+            // Whatever keeps the data failing (disk full, file-size limit) stops the run: the
+            // controller then stops the rig and reports where.
+            if (sensor) {
+                if (const auto failure = sensor->LoggingFailure()) throw Error("scans: " + *failure);
+            }
             recording.Append(sample);
-            if (store) store->AppendGantry(sample);
+            if (store) {
+                store->AppendGantry(sample);
+                if (const std::string problem = store->Problem(); !problem.empty()) throw Error("store: " + problem);
+            }
             if (options.progress) options.progress(sample.t, total_s);
         },
         options.stop_requested);
     true_poses.Close();
     if (sensor) result.sensor = sensor->Finish();
     if (!result.sensor.problem.empty()) log("sensor: " + result.sensor.problem);
-    recording.Finish(rig::RunStatusName(result.outcome.status), result.outcome.message,
-                     result.outcome.cycles, result.sensor, result.plan);
+    try {
+        recording.Finish(rig::RunStatusName(result.outcome.status), result.outcome.message,
+                         result.outcome.cycles, result.sensor, result.plan);
+    } catch (const Error& e) {
+        // The disk may be full: the store still gets its final status below.
+        result.recording_problem = e.what();
+        log("recording: " + result.recording_problem);
+    }
     if (store) {
         store->Finish(result.plan, std::string(rig::RunStatusName(result.outcome.status)));
         result.store_problem = store->Problem();

@@ -55,6 +55,7 @@ struct SensorSession::Impl {
     std::thread thread;
     std::atomic<std::uint64_t> received{0};
     std::atomic<bool> logger_ended{false};
+    std::atomic<bool> logging_failed{false};
     bool LoggerEnded() const { return logger_ended.load(); }
     std::mutex problem_mutex;
     std::string problem;
@@ -122,6 +123,7 @@ struct SensorSession::Impl {
             writer->Flush();
         } catch (const std::exception& e) {
             SetProblem(std::string("LMS200 logging stopped: ") + e.what());
+            logging_failed = true;
         }
         logger_ended = true;
     }
@@ -171,6 +173,12 @@ void SensorSession::StartLogging(const std::filesystem::path& scans_csv, ScanSin
 
 const std::string& SensorSession::Unit() const { return impl_->summary.unit; }
 
+std::optional<std::string> SensorSession::LoggingFailure() const {
+    if (!impl_->logging_failed.load()) return std::nullopt;
+    const std::lock_guard lock(impl_->problem_mutex);
+    return impl_->problem;
+}
+
 SensorSummary SensorSession::Finish() {
     Impl& s = *impl_;
     if (s.emulator) {
@@ -194,7 +202,8 @@ SensorSummary SensorSession::Finish() {
     if (s.thread.joinable()) s.thread.join();
     if (s.emulator) s.emulator->Stop();
     const sensor::LmsLoggerCounters counters = s.logger->Counters();
-    s.summary.scans_recorded = s.received.load();
+    // After a failed write scans.csv keeps whole rows only: count what it kept.
+    s.summary.scans_recorded = s.writer ? s.writer->Rows() : s.received.load();
     s.summary.crc_failures = counters.stream.crc_failures;
     s.summary.garbage_bytes = counters.stream.garbage_bytes;
     s.summary.dropped_scans = counters.dropped_scans;

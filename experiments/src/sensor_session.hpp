@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <thread>
@@ -37,6 +38,9 @@ public:
     // From now on scans go to `scans_csv` (and to `also`, if set), on a thread of the session's own.
     void StartLogging(const std::filesystem::path& scans_csv, ScanSink also = {});
     const std::string& Unit() const;
+    // Set once logging stopped on an error (scans.csv could not be written, the unit went away):
+    // what happened. The run then stops, for a rig must not move unrecorded.
+    std::optional<std::string> LoggingFailure() const;
     // After the gantry run: takes every scan still in flight, stops, and says what happened.
     // `poses` must be closed first (the emulated unit stops measuring then).
     SensorSummary Finish();

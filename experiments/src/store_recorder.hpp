@@ -1,8 +1,8 @@
 #pragma once
 // A run's copy in the native store, written beside its recording directory: gantry samples from
 // the control loop's thread, scans (ranges and the raw telegram) from the logger's, events and
-// the final recording.json at the end. A store that fails (disk full, locked) does not stop the
-// run: the directory is still written, and the problem is reported.
+// the final recording.json at the end. A store that fails (disk full, locked) records nothing
+// more; the run loop sees Problem() and brings the rig to a controlled stop.
 #include <cstdint>
 #include <filesystem>
 #include <memory>

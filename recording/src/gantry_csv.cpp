@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "line_file.hpp"
 #include "sistr/recording/csv_fields.hpp"
 #include "sistr/core/error.hpp"
 
@@ -14,17 +15,12 @@ namespace {
 constexpr std::size_t kGantryColumns = 13;
 }  // namespace
 
-GantryCsvWriter::GantryCsvWriter(const std::filesystem::path& file) : path_(file) {
-    file_ = std::fopen(file.c_str(), "w");
-    if (file_ == nullptr) {
-        throw Error(file.string() + ": cannot create: " + std::strerror(errno));
-    }
-    std::fprintf(file_, "%.*s\n", static_cast<int>(kGantryHeader.size()), kGantryHeader.data());
+GantryCsvWriter::GantryCsvWriter(const std::filesystem::path& file)
+    : path_(file), file_(std::make_unique<LineFile>(file)) {
+    file_->Write(std::string(kGantryHeader) + "\n");
 }
 
-GantryCsvWriter::~GantryCsvWriter() {
-    if (file_ != nullptr) std::fclose(file_);
-}
+GantryCsvWriter::~GantryCsvWriter() = default;
 
 void GantryCsvWriter::Append(const GantrySample& sample) {
     if (rows_ > 0 && !(sample.t > last_t_)) {
@@ -39,18 +35,14 @@ void GantryCsvWriter::Append(const GantrySample& sample) {
         }
     }
     row += '\n';
-    if (std::fwrite(row.data(), 1, row.size(), file_) != row.size()) {
-        throw Error(path_.string() + ": write failed: " + std::strerror(errno));
-    }
+    file_->Write(row);
     last_t_ = sample.t;
     ++rows_;
 }
 
-void GantryCsvWriter::Flush() {
-    if (std::fflush(file_) != 0) {
-        throw Error(path_.string() + ": write failed: " + std::strerror(errno));
-    }
-}
+void GantryCsvWriter::Flush() { file_->Flush(); }
+
+std::size_t GantryCsvWriter::Rows() const { return file_->Writes() - 1; }  // less the header
 
 std::vector<GantrySample> ReadGantryCsv(const std::filesystem::path& file) {
     std::ifstream in;

@@ -8,6 +8,7 @@
 
 #include "sistr/core/error.hpp"
 #include "sistr/recording/csv_fields.hpp"
+#include "line_file.hpp"
 
 namespace sistr::recording {
 namespace {
@@ -34,25 +35,18 @@ std::string Row(double t, std::span<const T> ranges) {
 }  // namespace
 
 ScansCsvWriter::ScansCsvWriter(const std::filesystem::path& file, int beams)
-    : path_(file), beams_(beams) {
-    file_ = std::fopen(file.c_str(), "w");
-    if (file_ == nullptr) throw Error(file.string() + ": cannot create: " + std::strerror(errno));
-    const std::string header = Header(beams) + "\n";
-    std::fwrite(header.data(), 1, header.size(), file_);
+    : path_(file), file_(std::make_unique<LineFile>(file)), beams_(beams) {
+    file_->Write(Header(beams) + "\n");
 }
 
-ScansCsvWriter::~ScansCsvWriter() {
-    if (file_ != nullptr) std::fclose(file_);
-}
+ScansCsvWriter::~ScansCsvWriter() = default;
 
 void ScansCsvWriter::WriteRow(double t, const std::string& row) {
     if (rows_ > 0 && !(t > last_t_)) {
         throw Error(path_.string() + ": scan time " + FormatNumber(t) + " does not increase after " +
                     FormatNumber(last_t_));
     }
-    if (std::fwrite(row.data(), 1, row.size(), file_) != row.size()) {
-        throw Error(path_.string() + ": write failed: " + std::strerror(errno));
-    }
+    file_->Write(row);
     last_t_ = t;
     ++rows_;
 }
@@ -73,11 +67,9 @@ void ScansCsvWriter::Append(double t, std::span<const std::uint16_t> ranges) {
     WriteRow(t, Row(t, ranges));
 }
 
-void ScansCsvWriter::Flush() {
-    if (std::fflush(file_) != 0) {
-        throw Error(path_.string() + ": write failed: " + std::strerror(errno));
-    }
-}
+void ScansCsvWriter::Flush() { file_->Flush(); }
+
+std::size_t ScansCsvWriter::Rows() const { return file_->Writes() - 1; }  // less the header
 
 ScanTable ReadScansCsv(const std::filesystem::path& file, int beams) {
     std::ifstream in;

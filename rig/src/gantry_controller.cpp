@@ -175,7 +175,18 @@ RunOutcome GantryController::Run(const Trajectory& setpoints,
             return outcome;
         }
         sample.encoder = EncoderPose(status, layout);
-        on_sample(sample);
+        try {
+            on_sample(sample);
+        } catch (const Error& e) {
+            // Whatever keeps the samples failed (disk full, file-size limit): a rig must not
+            // move unrecorded, so stop it as for an interruption and say why.
+            Disable(link, layout);
+            outcome.status = RunStatus::kRecordingFailed;
+            outcome.message = "recording failed at " + WhereInRun(k, t) + ": " + e.what() +
+                              "; the drives were brought to a controlled stop; " +
+                              std::to_string(outcome.cycles) + " samples were recorded before it";
+            return outcome;
+        }
         ++outcome.cycles;
 
         const std::uint16_t word = StatusAt(status, regs::kStatusWord);
@@ -237,6 +248,8 @@ std::string_view RunStatusName(RunStatus status) {
             return "drive_fault";
         case RunStatus::kInterrupted:
             return "interrupted";
+        case RunStatus::kRecordingFailed:
+            return "recording_failed";
     }
     return "unknown";
 }

@@ -42,8 +42,9 @@ struct RunResult {
     SensorSummary sensor;
     std::int64_t store_run_id = 0;   // the run's id in the native store (0: not stored)
     std::string store_problem;       // "" unless the store failed during the run
+    std::string recording_problem;   // "" unless recording.json could not be finished
 
-    bool Complete() const { return outcome.status == rig::RunStatus::kCompleted; }
+    bool Complete() const { return outcome.status == rig::RunStatus::kCompleted && recording_problem.empty(); }
 };
 
 // Throws sistr::Error before any motion when the plan cannot be flown (listing every place),

@@ -2,12 +2,15 @@
 // gantry.csv (spec section 3): a header line, then one row per rig sample with strictly
 // increasing times: t, the commanded pose cmd_*, the encoder pose enc_*.
 #include <cstdio>
+#include <memory>
 #include <filesystem>
 #include <vector>
 
 #include "sistr/core/gantry_sample.hpp"
 
 namespace sistr::recording {
+
+class LineFile;  // whole lines, cut back to the last flush when the disk refuses
 
 inline constexpr std::string_view kGantryHeader =
     "t,cmd_x,cmd_y,cmd_z,cmd_roll,cmd_pitch,cmd_yaw,enc_x,enc_y,enc_z,enc_roll,enc_pitch,enc_yaw";
@@ -23,11 +26,12 @@ public:
 
     void Append(const GantrySample& sample);  // throws sistr::Error if t does not increase
     void Flush();                             // throws sistr::Error when the disk refuses
-    std::size_t Rows() const { return rows_; }
+    // Rows written; after a write failed, the rows the file kept (it is cut back to whole rows).
+    std::size_t Rows() const;
 
 private:
     std::filesystem::path path_;
-    std::FILE* file_ = nullptr;
+    std::unique_ptr<LineFile> file_;
     std::size_t rows_ = 0;
     double last_t_ = 0.0;
 };

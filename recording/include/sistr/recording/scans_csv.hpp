@@ -3,11 +3,14 @@
 // seconds (strictly increasing) and N integer ranges in the sensor's units, 0 = no return.
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <filesystem>
 #include <span>
 #include <vector>
 
 namespace sistr::recording {
+
+class LineFile;  // whole lines, cut back to the last flush when the disk refuses
 
 // All scans of a recording, row-major: range of scan s, beam b at ranges[s * beams + b].
 struct ScanTable {
@@ -33,12 +36,13 @@ public:
     void Append(double t, std::span<const std::int32_t> ranges);
     void Append(double t, std::span<const std::uint16_t> ranges);
     void Flush();
-    std::size_t Rows() const { return rows_; }
+    // Rows written; after a write failed, the rows the file kept (it is cut back to whole rows).
+    std::size_t Rows() const;
 
 private:
     void WriteRow(double t, const std::string& row);
     std::filesystem::path path_;
-    std::FILE* file_ = nullptr;
+    std::unique_ptr<LineFile> file_;
     int beams_ = 0;
     std::size_t rows_ = 0;
     double last_t_ = 0.0;

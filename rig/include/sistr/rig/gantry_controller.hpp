@@ -47,6 +47,7 @@ enum class RunStatus {
     kEmergencyStop,     // the rig reported its e-stop
     kDriveFault,        // the rig reported a fault (watchdog, following error, limit)
     kInterrupted,       // stop requested by the caller (e.g. SIGINT)
+    kRecordingFailed,   // the sample sink threw (disk full, ...): the drives were stopped
 };
 
 struct RunOutcome {
