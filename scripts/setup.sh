@@ -15,6 +15,8 @@ packages=(
     libplplot-dev plplot-driver-cairo
     # Stock Modbus clients the tests drive the gantry emulator with.
     mbpoll python3-pymodbus
+    # numpy for the independent truth generator of sistr diagnose (tests/diagnose).
+    python3-numpy
     # For the report test: headless Chromium renders report.html (tests/cli/cli_html_report_test.cpp).
     chromium
 )
