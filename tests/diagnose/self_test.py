@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""Self-test of check_diagnosis.py (sistr diagnose does not run here): hand-written answers and
+diagnoses that must pass or fail for a stated reason, then every answer of the catalogue
+against a diagnosis that states its truth (must pass) and one with each parameter moved past
+its tolerance, its effect left out, an extra effect, or its region moved (each must fail).
+
+Usage: self_test.py WORK_DIR   (exit 0 when every expectation holds)
+"""
+import copy
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import check_diagnosis  # noqa: E402
+
+NULL_ANSWER = {
+    "format": "sistr-truth-answer/1", "case": "hand-null", "recording": "hand-null",
+    "mismatch": False, "effects": [], "allowed_extra_effects": [],
+}
+
+SMOKE_ANSWER = {
+    "format": "sistr-truth-answer/1", "case": "hand-smoke", "recording": "hand-smoke",
+    "mismatch": True, "allowed_extra_effects": [],
+    "effects": [
+        {"name": "obscurant",
+         "params": {"visibility_m": 9.0, "t0": 5.0, "t1": 20.0, "beam0": 30, "beam1": 330},
+         "tolerance": {"visibility_m": {"ratio": 2.0}, "t0": {"abs": 0.75}, "t1": {"abs": 0.75},
+                       "beam0": {"abs": 6}, "beam1": {"abs": 6}},
+         "region": {"channel": "scans", "t0": 5.0, "t1": 20.0, "beam0": 30, "beam1": 330,
+                    "axis": None},
+         "region_required": True},
+        {"name": "downwash_clearing", "params": {"half_angle_deg": 25.0},
+         "tolerance": {"half_angle_deg": {"abs": 3.0}},
+         "region": {"channel": "scans", "t0": 5.0, "t1": 20.0, "beam0": 130, "beam1": 230,
+                    "axis": None},
+         "region_required": False},
+    ],
+}
+
+STICTION_ANSWER = {
+    "format": "sistr-truth-answer/1", "case": "hand-stiction", "recording": "hand-stiction",
+    "mismatch": True, "allowed_extra_effects": [],
+    "effects": [
+        {"name": "stiction", "params": {"axis": "z", "v_min": 0.09},
+         "tolerance": {"axis": {"equals": "z"}, "v_min": {"interval": [0.07, 0.11]}},
+         "region": {"channel": "gantry", "t0": 4.0, "t1": 27.0, "beam0": None, "beam1": None,
+                    "axis": "z"},
+         "region_required": True},
+    ],
+}
+
+
+def diagnosis(effects=(), regions=(), mismatch=True):
+    return {"format": "sistr-diagnosis/1", "mismatch": mismatch,
+            "baseline": {"scans": {"n": 1000, "rms_m": 0.5, "nll_per_sample": 9.0}},
+            "regions": list(regions), "effects": list(effects), "unexplained": []}
+
+
+SMOKE_REGIONS = [{"channel": "scans", "t0": 5.2, "t1": 19.8, "beam0": 33, "beam1": 328,
+                  "axis": None, "what": "short returns near 1 m"}]
+SMOKE_GOOD = [
+    {"name": "obscurant", "region": 0, "params": {"visibility_m": 12.5, "t0": 5.3, "t1": 19.6,
+                                                  "beam0": 34, "beam1": 327}},
+    {"name": "downwash_clearing", "region": None, "params": {"half_angle_deg": 23.5}},
+]
+STICTION_REGIONS = [{"channel": "gantry", "t0": 3.9, "t1": 27.0, "beam0": None, "beam1": None,
+                     "axis": "z", "what": "z encoder stays put under slow commands"}]
+STICTION_GOOD = [{"name": "stiction", "region": 0, "params": {"axis": "z", "v_min": 0.1}}]
+
+
+def _with(effects, index, **params):
+    changed = copy.deepcopy(list(effects))
+    changed[index]["params"].update(params)
+    return changed
+
+
+HAND_CASES = [
+    # (what, answer, diagnosis, expected to pass)
+    ("null answered mismatch false passes", NULL_ANSWER, diagnosis(mismatch=False), True),
+    ("null answered with an effect fails", NULL_ANSWER,
+     diagnosis([{"name": "range_bias", "params": {"bias_m": 0.004}, "region": None}]), False),
+    ("null answered mismatch true without effects fails", NULL_ANSWER, diagnosis(), False),
+    ("smoke with clearing found passes", SMOKE_ANSWER, diagnosis(SMOKE_GOOD, SMOKE_REGIONS), True),
+    ("visibility 4 m for 9 m (beyond factor 2) fails", SMOKE_ANSWER,
+     diagnosis(_with(SMOKE_GOOD, 0, visibility_m=4.0), SMOKE_REGIONS), False),
+    ("smoke start 1.5 s late fails", SMOKE_ANSWER,
+     diagnosis(_with(SMOKE_GOOD, 0, t0=6.5), SMOKE_REGIONS), False),
+    ("clearing left out fails", SMOKE_ANSWER, diagnosis(SMOKE_GOOD[:1], SMOKE_REGIONS), False),
+    ("smoke without a region fails (required)", SMOKE_ANSWER,
+     diagnosis([dict(SMOKE_GOOD[0], region=None), SMOKE_GOOD[1]], SMOKE_REGIONS), False),
+    ("smoke region on other beams fails", SMOKE_ANSWER,
+     diagnosis(SMOKE_GOOD, [dict(SMOKE_REGIONS[0], beam0=340, beam1=360)]), False),
+    ("extra range_bias beside the smoke fails", SMOKE_ANSWER,
+     diagnosis(SMOKE_GOOD + [{"name": "range_bias", "params": {"bias_m": 0.01}, "region": None}],
+               SMOKE_REGIONS), False),
+    ("the extra passes when the answer allows it",
+     dict(SMOKE_ANSWER, allowed_extra_effects=["range_bias"]),
+     diagnosis(SMOKE_GOOD + [{"name": "range_bias", "params": {"bias_m": 0.01}, "region": None}],
+               SMOKE_REGIONS), True),
+    ("stiction on z within the speed interval passes", STICTION_ANSWER,
+     diagnosis(STICTION_GOOD, STICTION_REGIONS), True),
+    ("stiction on the wrong axis fails", STICTION_ANSWER,
+     diagnosis(_with(STICTION_GOOD, 0, axis="x"), [dict(STICTION_REGIONS[0], axis="x")]), False),
+    ("stiction v_min above the slowest moving speed fails", STICTION_ANSWER,
+     diagnosis(_with(STICTION_GOOD, 0, v_min=0.13), STICTION_REGIONS), False),
+    ("stiction region in the scans channel fails", STICTION_ANSWER,
+     diagnosis(STICTION_GOOD, [dict(STICTION_REGIONS[0], channel="scans")]), False),
+    ("a parameter that is not a number fails", STICTION_ANSWER,
+     diagnosis(_with(STICTION_GOOD, 0, v_min="slow"), STICTION_REGIONS), False),
+    ("a region index out of range fails", STICTION_ANSWER,
+     diagnosis([dict(STICTION_GOOD[0], region=3)], STICTION_REGIONS), False),
+    ("the wrong format fails", STICTION_ANSWER,
+     dict(diagnosis(STICTION_GOOD, STICTION_REGIONS), format="sistr-diagnosis/0"), False),
+]
+
+
+def truthful(answer):
+    """A diagnosis stating the answer's own truth, with the expected regions."""
+    regions, effects = [], []
+    for hidden in answer["effects"]:
+        regions.append(dict(hidden["region"], what="expected"))
+        effects.append({"name": hidden["name"], "params": dict(hidden["params"]),
+                        "region": len(regions) - 1})
+    return diagnosis(effects, regions, mismatch=answer["mismatch"])
+
+
+def past_tolerance(tolerance, truth):
+    """A value just outside the tolerance."""
+    if "equals" in tolerance:
+        return {"x": "y", "y": "z", "z": "x"}.get(truth, "x")
+    if "abs" in tolerance:
+        return truth + 1.5 * tolerance["abs"]
+    if "rel" in tolerance:
+        return truth * (1.0 + 1.5 * tolerance["rel"])
+    if "ratio" in tolerance:
+        return truth * tolerance["ratio"] * 1.2
+    if "interval" in tolerance:
+        return tolerance["interval"][1] * 1.2
+    raise ValueError(tolerance)
+
+
+def catalogue_variants(answer):
+    """(what, diagnosis, expected to pass) built from one generated answer."""
+    good = truthful(answer)
+    yield "states the truth", good, True
+    if not answer["mismatch"]:
+        yield "claims a bias", diagnosis([{"name": "range_bias", "params": {"bias_m": 0.03},
+                                           "region": None}]), False
+        return
+    for i, hidden in enumerate(answer["effects"]):
+        for param, tolerance in hidden["tolerance"].items():
+            bad = copy.deepcopy(good)
+            bad["effects"][i]["params"][param] = past_tolerance(tolerance,
+                                                                hidden["params"][param])
+            yield f"{hidden['name']}.{param} past tolerance", bad, False
+        bad = copy.deepcopy(good)
+        del bad["effects"][i]
+        for e in bad["effects"]:
+            e["region"] = None if e["region"] is None else bad["regions"].index(
+                good["regions"][e["region"]])
+        yield f"{hidden['name']} left out", bad, False
+        bad = copy.deepcopy(good)
+        region = bad["regions"][i]
+        region["t0"], region["t1"] = region["t1"] + 5.0, region["t1"] + 9.0
+        if hidden["region_required"]:
+            yield f"{hidden['name']} region after the expected span", bad, False
+    extra = "noise_level" if all(e["name"] != "noise_level" for e in answer["effects"]) \
+        else "range_bias"
+    bad = copy.deepcopy(good)
+    bad["effects"].append({"name": extra, "params": {}, "region": None})
+    yield f"extra {extra}", bad, False
+
+
+def run_cli(work, answer, diag):
+    """The command-line form, to check its exit status too."""
+    a, d = os.path.join(work, "answer.json"), os.path.join(work, "diagnosis.json")
+    json.dump(answer, open(a, "w"))
+    json.dump(diag, open(d, "w"))
+    result = subprocess.run([sys.executable, os.path.join(HERE, "check_diagnosis.py"), a, d],
+                            capture_output=True, text=True)
+    return result.returncode == 0, result.stdout
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    work = sys.argv[1]
+    os.makedirs(work, exist_ok=True)
+    failures = 0
+    for what, answer, diag, expect in HAND_CASES:
+        passed, text = run_cli(work, answer, diag)
+        good = passed == expect
+        failures += not good
+        print(f"{'ok  ' if good else 'FAIL'} {what}")
+        if not good:
+            print(text)
+    subprocess.run([sys.executable, os.path.join(HERE, "truth_generator.py"), "--out", work,
+                    "--all", "--answers-only"], check=True, capture_output=True)
+    answers_dir = os.path.join(work, "answers")
+    n_checked = 0
+    for name in sorted(os.listdir(answers_dir)):
+        answer = json.load(open(os.path.join(answers_dir, name)))
+        for what, diag, expect in catalogue_variants(answer):
+            passed, rows = check_diagnosis.check(answer, diag)
+            n_checked += 1
+            if passed != expect:
+                failures += 1
+                print(f"FAIL {answer['case']}: a diagnosis that {what} "
+                      f"{'passed' if passed else 'failed'}")
+                check_diagnosis.print_table(answer["case"], rows, passed)
+    print(f"{len(HAND_CASES)} hand-written cases, {n_checked} catalogue variants: "
+          f"{failures} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
