@@ -5,7 +5,8 @@ twice with different values, at least 5 pairs, at least 4 null cases); and each 
 what its answer says, seen the way a diagnoser sees it (ranges against the nominal prediction
 from the encoder poses, encoders against setpoints):
 - null: residual median within 1.5 mm, robust sd the nominal 11.1 mm (with the unit's rounding)
-  within 1.5 mm, outliers (> 6 cm; encoder noise flips edge beams) under 0.5 %, encoders within 6 mm of the setpoints;
+  within 1.5 mm, outliers (> 6 cm; encoder noise flips edge beams) under 0.5 %, encoders within
+  6 mm of the setpoints;
 - range_bias: residual median = bias within 2 mm; range_scale: median of residual / range =
   scale within 0.002; noise_level: robust sd = sd_m within 12 %; warmup_drift: early residuals
   minus amplitude * exp(-t / tau) have median within 3 mm;

@@ -72,7 +72,8 @@ def check(directory):
           and abs(robust_sd - NOMINAL_SD_M) <= SD_SLACK_M and outliers <= MAX_OUTLIER_FRACTION)
     print(f"{'ok  ' if ok else 'FAIL'} {os.path.basename(directory)}: {near.sum()} returns "
           f"under {NEAR_M} m, residual median {median * 1000:+.2f} mm, robust sd "
-          f"{robust_sd * 1000:.2f} mm (nominal {NOMINAL_SD_M * 1000:.1f}), outliers {outliers:.5f}, "
+          f"{robust_sd * 1000:.2f} mm (nominal {NOMINAL_SD_M * 1000:.1f}), "
+          f"outliers {outliers:.5f}, "
           f"return pattern agreement {agreement:.4f}")
     return ok
 

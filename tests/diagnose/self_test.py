@@ -2,7 +2,8 @@
 """Self-test of check_diagnosis.py (sistr diagnose does not run here): hand-written answers and
 diagnoses that must pass or fail for a stated reason, then every answer of the catalogue
 against a diagnosis that states its truth (must pass) and one with each parameter moved past
-its tolerance, its effect left out, an extra effect, or its region moved (each must fail).
+its tolerance, its effect left out, an extra effect, or its region moved (each must fail);
+and run_all.py end to end with a stand-in for sistr that is truthful on some cases only.
 
 Usage: self_test.py WORK_DIR   (exit 0 when every expectation holds)
 """
@@ -184,6 +185,42 @@ def run_cli(work, answer, diag):
     return result.returncode == 0, result.stdout
 
 
+FAKE_SISTR = """#!{python}
+# A stand-in for `sistr diagnose` that reads the answer it should not know: truthful for
+# {truthful}, wrong (no effects) otherwise. It only exercises run_all.py's plumbing.
+import json, os, sys
+sys.path.insert(0, {here!r})
+import self_test
+recording, out = sys.argv[2], sys.argv[4]
+name = os.path.basename(recording.rstrip("/"))
+answer = json.load(open(os.path.join(os.path.dirname(recording), "answers", name + ".json")))
+diag = self_test.truthful(answer) if name in {truthful!r} else self_test.diagnosis(mismatch=False)
+json.dump(diag, open(out, "w"))
+"""
+
+
+def check_run_all(work):
+    """run_all.py against a stand-in sistr: the truthful cases pass, the wrong one fails the run."""
+    truthful_cases = ["c01-urban-xsweep", "c10-urban-xsweep"]
+    fake = os.path.join(work, "fake-sistr")
+    with open(fake, "w") as f:
+        f.write(FAKE_SISTR.format(python=sys.executable, here=HERE, truthful=truthful_cases))
+    os.chmod(fake, 0o755)
+    cases = truthful_cases + ["c23-urban-xsweep"]
+    result = subprocess.run([sys.executable, os.path.join(HERE, "run_all.py"), "--sistr", fake,
+                             "--work", os.path.join(work, "run_all"), "--quiet"]
+                            + sum((["--case", c] for c in cases), []),
+                            capture_output=True, text=True)
+    lines = {line.split()[0]: line.split()[-1] for line in result.stdout.splitlines() if line}
+    good = (result.returncode == 1 and lines.get("c01-urban-xsweep") == "pass"
+            and lines.get("c10-urban-xsweep") == "pass" and lines.get("c23-urban-xsweep") == "FAIL")
+    print(f"{'ok  ' if good else 'FAIL'} run_all.py: two truthful cases pass, a wrong one fails "
+          f"the run (exit {result.returncode})")
+    if not good:
+        print(result.stdout, result.stderr)
+    return good
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -211,7 +248,8 @@ def main():
                 print(f"FAIL {answer['case']}: a diagnosis that {what} "
                       f"{'passed' if passed else 'failed'}")
                 check_diagnosis.print_table(answer["case"], rows, passed)
-    print(f"{len(HAND_CASES)} hand-written cases, {n_checked} catalogue variants: "
+    failures += not check_run_all(work)
+    print(f"{len(HAND_CASES)} hand-written cases, {n_checked} catalogue variants, run_all.py: "
           f"{failures} failure(s)")
     return 1 if failures else 0
 

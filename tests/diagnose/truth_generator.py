@@ -14,7 +14,6 @@ import argparse
 import os
 import sys
 import time
-import zlib
 
 import numpy as np
 

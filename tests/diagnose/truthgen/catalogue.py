@@ -106,6 +106,22 @@ def _deg(d):
     return math.radians(d)
 
 
+SCENE_WHAT = {
+    "urban": "downward scanner over the urban mock-up (boxes, posts, a wire)",
+    "urban_b": "downward scanner over a second urban layout with foliage",
+    "posts": "downward scanner over posts, low boxes and a wire",
+    "board": "level scanner facing a white board 3 m ahead (the characterisation)",
+    "room": "level scanner among walls, a board, a pillar and crates",
+}
+MOTION_WHAT = {
+    "xsweep": "sweeps along x with a step in y", "ysweep": "sweeps along y with a step in x",
+    "yawturns": "yaw turns and a move in x", "hold": "holds still",
+    "heights": "height changes and moves in x", "yawsweep": "yaw sweeps and a move in y",
+    "zgraded": "z moves at graded speeds", "xgraded": "x moves at graded speeds",
+    "ygraded": "y moves at graded speeds", "xbackforth": "back and forth along x with holds",
+    "xfast": "fast moves along x", "yfast": "fast moves along y", "zfast": "fast moves along z",
+}
+
 MOUNT_A = [0.0, 0.0, -0.1]
 MOUNT_B = [0.05, 0.0, -0.12]
 MOUNT_C = [0.0, 0.03, -0.08]
@@ -119,8 +135,11 @@ def build():
         """duration None: the trajectory and one more second of hold."""
         if duration is None:
             duration = float(math.ceil(traj.end_s + 1.0))
+        motion = MOTION_WHAT[name.split("-")[2]]
+        what = (f"{SCENE_WHAT[scene]}; {motion}; {duration:g} s, scans at {rate:g} Hz in "
+                f"{kw.get('units', 'mm')}")
         c.append(Case(name, seed, scene, traj, duration, rate, first, list(xyz), list(rpy),
-                      list(effects), **kw))
+                      list(effects), what=what, **kw))
 
     # Nothing hidden.
     add("c01-urban-xsweep", 101, "urban", x_sweep(1.2), None, 37.5, 0.0137, MOUNT_A, DOWN_RPY)
@@ -188,8 +207,8 @@ def build():
     add("c26-posts-ysweep", 126, "posts", y_sweep(1.6), None, 37.5, 0.0137, MOUNT_C, DOWN_RPY,
         [_e("mixed_pixels", beam_divergence_rad=0.028)])
     # servo_lag.
-    add("c27-urban-xbackforth", 127, "urban", back_and_forth_x(2.2, reps=2), None, 10.0, 0.05, MOUNT_A,
-        DOWN_RPY, [_e("servo_lag", axis="x", time_constant_s=0.25)])
+    add("c27-urban-xbackforth", 127, "urban", back_and_forth_x(2.2, reps=2), None, 10.0, 0.05,
+        MOUNT_A, DOWN_RPY, [_e("servo_lag", axis="x", time_constant_s=0.25)])
     add("c28-posts-heights", 128, "posts", height_moves(1.5, 2.1), None, 10.0, 0.05, MOUNT_C,
         DOWN_RPY, [_e("servo_lag", axis="z", time_constant_s=0.4)])
     # velocity_limit.

@@ -6,8 +6,8 @@ sampled by SUBRAYS directions spread evenly over the disc (a Vogel spiral). A be
 and four rim points (the ends of the footprint's in-plane and out-of-plane diameters) hit one
 surface is not at an edge and reads the centre ray's range, as in the nominal model. Otherwise,
 where the sub-rays hit different surfaces (a depth edge), the return is the energy-weighted
-mean of the sub-ray ranges; sub-rays that hit nothing carry no echo, and with fewer than half of them
-hitting anything the beam reports no return.
+mean of the sub-ray ranges; sub-rays that hit nothing carry no echo, and with fewer than half
+of them hitting anything the beam reports no return.
 """
 import numpy as np
 

@@ -2,8 +2,6 @@
 import json
 import os
 
-import numpy as np
-
 from .gantry import AXES
 
 GANTRY_HEADER = ",".join(["t"] + ["cmd_" + a for a in AXES] + ["enc_" + a for a in AXES])

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Runs `sistr diagnose` on every recording of the truth catalogue and checks each result.
+
+Generates the catalogue into WORK (unless --no-generate), runs
+`SISTR diagnose WORK/NAME --json WORK/NAME.diagnosis.json` for each case, checks it against
+WORK/answers/NAME.json with check_diagnosis.py, prints each case's table and a summary
+(case, hidden, found, parameters, verdict), and exits 1 if any case fails.
+
+Usage: run_all.py --sistr PATH_TO_SISTR --work DIR [--case NAME ...] [--no-generate]
+                  [--timeout SECONDS] [--quiet]
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import check_diagnosis  # noqa: E402
+
+
+def run_case(sistr, work, name, timeout_s):
+    """(diagnosis or None, error text)."""
+    out = os.path.join(work, name + ".diagnosis.json")
+    if os.path.exists(out):
+        os.remove(out)
+    try:
+        result = subprocess.run([sistr, "diagnose", os.path.join(work, name), "--json", out],
+                                capture_output=True, text=True, timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        return None, f"timed out after {timeout_s} s"
+    if result.returncode != 0:
+        return None, f"exit {result.returncode}: {(result.stderr or result.stdout).strip()[-300:]}"
+    try:
+        return json.load(open(out)), ""
+    except (OSError, json.JSONDecodeError) as e:
+        return None, f"no readable {out}: {e}"
+
+
+def summary_row(answer, diagnosis, rows, ok, error):
+    hidden = " + ".join(e["name"] for e in answer["effects"]) or "-"
+    if diagnosis is None:
+        return answer["case"], hidden, error, "", "FAIL"
+    found = " + ".join(e.get("name", "?") for e in diagnosis.get("effects") or []) or "-"
+    n_params = sum(len(e["tolerance"]) for e in answer["effects"])
+    good = sum(r[5] == "ok" for r in rows
+               if r[1] not in ("format", "mismatch", "named", "region", "extra", "unexplained"))
+    return answer["case"], hidden, found, f"{good}/{n_params}", "pass" if ok else "FAIL"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sistr", required=True, help="the sistr executable")
+    parser.add_argument("--work", required=True, help="directory for recordings and results")
+    parser.add_argument("--case", action="append", default=[])
+    parser.add_argument("--no-generate", action="store_true")
+    parser.add_argument("--timeout", type=float, default=900.0, help="per case, seconds")
+    parser.add_argument("--quiet", action="store_true", help="summary only")
+    args = parser.parse_args()
+    if not args.no_generate:
+        select = sum((["--case", n] for n in args.case), []) or ["--all"]
+        subprocess.run([sys.executable, os.path.join(HERE, "truth_generator.py"), "--out",
+                        args.work, *select], check=True, stdout=subprocess.DEVNULL)
+    answers_dir = os.path.join(args.work, "answers")
+    names = args.case or sorted(f[:-5] for f in os.listdir(answers_dir) if f.endswith(".json"))
+    summary = []
+    for name in names:
+        answer = json.load(open(os.path.join(answers_dir, name + ".json")))
+        diagnosis, error = run_case(args.sistr, args.work, name, args.timeout)
+        ok, rows = (check_diagnosis.check(answer, diagnosis) if diagnosis is not None
+                    else (False, []))
+        if not args.quiet:
+            if diagnosis is None:
+                print(f"== {name}: FAIL ({error})")
+            else:
+                check_diagnosis.print_table(name, rows, ok)
+        summary.append(summary_row(answer, diagnosis, rows, ok, error))
+    header = ("case", "hidden", "found", "params", "verdict")
+    widths = [max(len(str(r[k])) for r in summary + [header]) for k in range(5)]
+    print()
+    for r in [header] + summary:
+        print("  ".join(str(v).ljust(w) for v, w in zip(r, widths)).rstrip())
+    failed = sum(r[4] != "pass" for r in summary)
+    print(f"{len(summary) - failed}/{len(summary)} cases pass")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
