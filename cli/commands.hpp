@@ -32,5 +32,7 @@ Command AddImportCarmenCommand(CLI::App& app);
 Command AddImportCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app);
 Command AddRunsCommand(CLI::App& app);
+Command AddMapCommand(CLI::App& app);
+Command AddMapEvalCommand(CLI::App& app);
 
 }  // namespace sistr::cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
         sistr::cli::AddImportCommand(app),
         sistr::cli::AddExportCommand(app),
         sistr::cli::AddRunsCommand(app),
+        sistr::cli::AddMapCommand(app),
+        sistr::cli::AddMapEvalCommand(app),
     };
     CLI11_PARSE(app, argc, argv);
     try {

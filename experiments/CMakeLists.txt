@@ -1,3 +1,5 @@
+# The mapper's elevation image (PNG, 32-bit TIFF).
+find_package(OpenCVComponents REQUIRED COMPONENTS core imgproc imgcodecs)
 sistr_add_library(experiments SOURCES
     src/yaml_fields.cpp
     src/experiment_loader.cpp
@@ -13,7 +15,15 @@ sistr_add_library(experiments SOURCES
     src/simulated_scan_source.cpp
     src/obscurant_factory.cpp
     src/sensor_session.cpp
-    src/store_recorder.cpp)
+    src/store_recorder.cpp
+    src/mapping/mapping_checks.cpp
+    src/mapping/mapping_evaluation.cpp
+    src/mapping/mapping_outputs.cpp
+    src/mapping/mapping_recording.cpp
+    src/mapping/mapping_run.cpp
+    src/mapping/scan_association.cpp
+    src/mapping/scan_aligner.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
-    PRIVATE sistr::store yaml-cpp nlohmann_json::nlohmann_json)
+    PRIVATE sistr::store yaml-cpp nlohmann_json::nlohmann_json
+    Ceres::ceres OpenCV::core OpenCV::imgcodecs)

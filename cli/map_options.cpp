@@ -1,0 +1,65 @@
+#include "map_options.hpp"
+
+#include <fstream>
+
+#include "sistr/core/error.hpp"
+
+namespace sistr::cli {
+
+experiments::MappingOverrides MapOptions::Overrides() const {
+    experiments::MappingOverrides o;
+    if (dof == "6dof") o.dof = experiments::MappingDof::kSixDof;
+    if (dof == "planar") o.dof = experiments::MappingDof::kPlanar;
+    if (no_prior) o.use_pose_prior = false;
+    if (prior_sd_m || prior_sd_rad) o.use_pose_prior = !no_prior;
+    o.prior_sd_m = prior_sd_m;
+    o.prior_sd_rad = prior_sd_rad;
+    o.differential_sd_m = differential_sd_m;
+    o.differential_sd_rad = differential_sd_rad;
+    o.point_sd_m = point_sd_m;
+    o.alpha = alpha;
+    o.nll_tolerance = tolerance;
+    o.point_stride = stride;
+    o.max_iterations = max_iterations;
+    return o;
+}
+
+void AddMapOptions(CLI::App& command, MapOptions& o) {
+    command.add_option("--dof", o.dof, "6dof, planar, or auto: planar when scan plane and carriage stay level")
+        ->check(CLI::IsMember({"auto", "6dof", "planar"}));
+    command.add_option("--add-pose-noise", o.noise_sigma_m,
+                       "Add Gaussian noise of this sd (m) to the encoder positions before mapping (Fig. 2)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--pose-noise-tau", o.noise_tau_s,
+                       "Correlation time of that noise, s (default 0: independent per sample, as the paper)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--noise-seed", o.noise_seed, "Seed of that noise (default 1)");
+    command.add_flag("--no-prior", o.no_prior, "Drop eq. 1 (no absolute pose measurement; odometry only)");
+    command.add_option("--prior-sd-m", o.prior_sd_m, "Eq. 1, A: position sd, m (6-DOF default 0.05)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--prior-sd-rad", o.prior_sd_rad, "Eq. 1, A: attitude sd, rad (default 0.01)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--diff-sd-m", o.differential_sd_m, "Eq. 2, D: motion sd per scan, m (6-DOF 0.005, planar 0.05)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--diff-sd-rad", o.differential_sd_rad,
+                       "Eq. 2, D: rotation sd per scan, rad (6-DOF 0.002, planar 0.03)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--point-sd-m", o.point_sd_m, "Eq. 3, B: point sd in the scan plane, m (6-DOF 0.02, planar 0.1)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--alpha", o.alpha, "Eq. 3 truncation of the squared Mahalanobis distance (default 9)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--stride", o.stride, "Use every Nth return of the current scan in eq. 3 (6-DOF 2, planar 1)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--max-iterations", o.max_iterations, "Association/minimisation rounds at most (default 30)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--tolerance", o.tolerance, "Stop when eq. 5 changes by less than this fraction (default 1e-4)")
+        ->check(CLI::PositiveNumber);
+}
+
+void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json) {
+    std::ofstream out(file);
+    out << json.dump(2) << "\n";
+    if (!out) throw Error(file.string() + ": write failed");
+}
+
+}  // namespace sistr::cli

@@ -1,0 +1,33 @@
+#pragma once
+// The mapper's command-line options, shared by `sistr map` and `sistr map-eval`.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "sistr/experiments/mapping_run.hpp"
+
+namespace sistr::cli {
+
+struct MapOptions {
+    std::string dof = "auto";
+    bool no_prior = false;
+    std::optional<double> prior_sd_m, prior_sd_rad, differential_sd_m, differential_sd_rad, point_sd_m, alpha,
+        tolerance;
+    std::optional<int> stride, max_iterations;
+    double noise_sigma_m = 0.0;
+    double noise_tau_s = 0.0;
+    std::uint64_t noise_seed = 1;
+
+    experiments::MappingOverrides Overrides() const;
+    experiments::PositionNoise Noise() const { return {noise_sigma_m, noise_tau_s, noise_seed}; }
+};
+
+void AddMapOptions(CLI::App& command, MapOptions& options);
+
+// The mapping block of map.json (config, iterations, timing, warnings).
+nlohmann::json MappingSummaryJson(const experiments::MappedRecording& mapped);
+void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json);
+
+}  // namespace sistr::cli

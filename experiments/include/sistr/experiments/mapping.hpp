@@ -1,0 +1,95 @@
+#pragma once
+// Scan alignment of the seed paper's section 2.1 (Thrun, Diel, Haehnel 2003): corrected carriage
+// poses x_t from pose measurements y_t (the encoders, a rotorcraft's GPS/INS, a robot's odometry)
+// and the scans z_t, by minimising the negative log likelihood of eq. 5:
+//   eq. 1  pose prior        (y_t - x_t)^T A^-1 (y_t - x_t)
+//   eq. 2  differential      (dy_t - dx_t)^T D^-1 (dy_t - dx_t)
+//   eq. 3  scan consistency  sum_i min[alpha, min_j (z_t^i - f(z_{t-1}^j))^T B^-1 (...)]
+// alternating nearest-neighbour association (k-d tree) and a Ceres solve over all poses until
+// eq. 5 changes by less than a threshold. Poses are carriage poses in the world frame W
+// (recording format, section 1), metres and radians; docs/mapping.md states the choices made.
+//
+// The mapper sees poses and scans only: never a scene (spec section 3).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sistr/core/pose.hpp"
+
+namespace sistr::experiments {
+
+enum class MappingDof {
+    kSixDof,  // x y z roll pitch yaw: the downward-looking 3-D case
+    kPlanar,  // x y yaw, z roll pitch held: horizontal scans of a ground robot (CARMEN logs)
+};
+
+struct MappingConfig {
+    MappingDof dof = MappingDof::kSixDof;
+    // Eq. 1, A = diag(sd^2): absolute pose measurement. Off for odometry (no absolute prior).
+    bool use_pose_prior = true;
+    double prior_sd_m = 0.05;
+    double prior_sd_rad = 0.01;
+    // Eq. 2, D = diag(sd^2): the measured motion between consecutive scans, expressed in the
+    // earlier pose's frame. Per scan step; smaller than A (the paper's premise).
+    double differential_sd_m = 0.005;
+    double differential_sd_rad = 0.002;
+    // Eq. 3, B = sd^2 I in the previous scan's plane (a scan does not sample the surface off its
+    // own plane, so the gap between consecutive scan planes is not a measurement error).
+    double point_sd_m = 0.02;
+    // Eq. 3's truncation of the squared Mahalanobis distance: points farther are outliers.
+    double alpha = 9.0;
+    // Every point_stride-th return of the current scan enters eq. 3 (all of the previous scan
+    // are searched).
+    int point_stride = 2;
+    // Alternation: stop when eq. 5 changes by less than nll_tolerance * |eq. 5|.
+    int max_iterations = 30;
+    double nll_tolerance = 1e-4;
+    int solver_iterations = 4;  // Ceres iterations per minimisation step
+    int min_points = 5;         // fewer returns: the scan gets no eq. 3 term (warned)
+    // A scan whose point directions are all within this ratio of one line (smallest over largest
+    // eigenvalue of its tangent tensor) is featureless along that line: warned.
+    double degenerate_ratio = 0.01;
+
+    // Defaults for a noisy rotorcraft pose source (GPS-class absolute, INS-class differential).
+    static MappingConfig Rotorcraft();
+    // Defaults for planar logs: odometry as eq. 2, no eq. 1.
+    static MappingConfig PlanarOdometry();
+};
+
+// The pose measurements and scans, one entry per scan, in time order.
+struct MappingInput {
+    std::vector<double> t;          // s, strictly increasing
+    std::vector<Pose> measured;     // y_t: carriage in W; yaw unwrapped (continuous)
+    // Returns of scan t as (x, y) in its sensor frame S (the scan plane, z = 0), metres.
+    std::vector<std::vector<Eigen::Vector2d>> points_s;
+    Pose mount;                     // sensor S in carriage C
+};
+
+struct MappingIteration {
+    double nll = 0.0;            // eq. 5 at the poses before this step's minimisation
+    double nll_prior = 0.0;      // its eq. 1 part
+    double nll_differential = 0.0;
+    double nll_scans = 0.0;
+    std::size_t inliers = 0;     // associations below alpha
+    std::size_t outliers = 0;
+    double association_s = 0.0;  // wall time of this step's association
+    double optimisation_s = 0.0; // and of its minimisation (0 for the last, converged one)
+};
+
+struct MappingResult {
+    std::vector<Pose> poses;  // x_t, one per input scan
+    std::vector<MappingIteration> iterations;
+    bool converged = false;
+    double association_s = 0.0;  // totals
+    double optimisation_s = 0.0;
+    std::vector<std::string> warnings;  // featureless stretches, scans without returns
+};
+
+// Throws sistr::Error for empty input, mismatched sizes, non-finite poses or times, times that do
+// not increase, no scan with enough returns, or a non-finite pose out of the optimiser.
+MappingResult AlignScans(const MappingInput& input, const MappingConfig& config);
+
+// The map: every return of every scan at its corrected pose, in W (p_W = T_WC T_CS p_S).
+std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input, const std::vector<Pose>& poses);
+
+}  // namespace sistr::experiments

@@ -1,0 +1,211 @@
+// The orchestrator of eq. 5: associate (eq. 3's inner minimum), minimise over the poses
+// (eqs. 1-3 with the association held), repeat until eq. 5 settles.
+#include <ceres/ceres.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "differential_cost.hpp"
+#include "mapping_checks.hpp"
+#include "pose_prior_cost.hpp"
+#include "scan_association.hpp"
+#include "scan_consistency_cost.hpp"
+#include "sistr/core/error.hpp"
+#include "sistr/experiments/mapping.hpp"
+
+namespace sistr::experiments {
+
+MappingConfig MappingConfig::Rotorcraft() { return MappingConfig{}; }
+
+MappingConfig MappingConfig::PlanarOdometry() {
+    MappingConfig config;
+    config.dof = MappingDof::kPlanar;
+    config.use_pose_prior = false;
+    // Wheel odometry between the logs' scans (GMapping keeps one per ~0.5 m or ~25 deg):
+    // a few centimetres and a degree or two per step.
+    config.differential_sd_m = 0.05;
+    config.differential_sd_rad = 0.03;
+    // Point-to-point between 1-deg beams some metres away: neighbours are ~10 cm apart.
+    config.point_sd_m = 0.1;
+    config.point_stride = 1;
+    return config;
+}
+
+namespace {
+
+using mapping::kPoseSize;
+using PoseBlock = std::array<double, kPoseSize>;
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+struct PreparedScans {
+    std::vector<std::vector<Eigen::Vector3d>> points_c;  // returns in their carriage frame
+    std::vector<std::unique_ptr<mapping::ScanTree>> trees;  // null: too few returns
+};
+
+PreparedScans Prepare(const MappingInput& input, const MappingConfig& config,
+                      const mapping::MountGeometry& mount) {
+    PreparedScans prepared;
+    const std::size_t n = input.t.size();
+    prepared.points_c.resize(n);
+    prepared.trees.resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        const auto& points = input.points_s[s];
+        if (static_cast<int>(points.size()) < config.min_points) continue;
+        prepared.points_c[s].reserve(points.size());
+        for (const Eigen::Vector2d& p : points) {
+            prepared.points_c[s].push_back(mount.R_carriage_sensor * Eigen::Vector3d(p.x(), p.y(), 0.0) +
+                                           mount.t_carriage_sensor);
+        }
+        prepared.trees[s] = std::make_unique<mapping::ScanTree>(points);
+    }
+    return prepared;
+}
+
+struct Terms {
+    double prior = 0.0;
+    double differential = 0.0;
+};
+
+// Eqs. 1 and 2 at the current poses (squared Mahalanobis sums, without the 1/2).
+Terms EvaluatePoseTerms(const std::vector<PoseBlock>& poses, const std::vector<PoseBlock>& measured,
+                        const MappingConfig& config) {
+    Terms terms;
+    double r[6];
+    for (std::size_t s = 0; s < poses.size(); ++s) {
+        if (config.use_pose_prior) {
+            mapping::PosePriorCost(measured[s].data(), config.prior_sd_m, config.prior_sd_rad)(
+                poses[s].data(), r);
+            for (double v : r) terms.prior += v * v;
+        }
+        if (s > 0) {
+            mapping::DifferentialCost(measured[s - 1].data(), measured[s].data(),
+                                      config.differential_sd_m, config.differential_sd_rad)(
+                poses[s - 1].data(), poses[s].data(), r);
+            for (double v : r) terms.differential += v * v;
+        }
+    }
+    return terms;
+}
+
+Pose ToPose(const PoseBlock& b) { return Pose{{b[0], b[1], b[2], b[3], b[4], b[5]}}; }
+
+}  // namespace
+
+MappingResult AlignScans(const MappingInput& input, const MappingConfig& config) {
+    mapping::CheckMappingInput(input, config);
+    const std::size_t n = input.t.size();
+    const mapping::MountGeometry mount{input.mount.Rotation(), input.mount.Translation()};
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_sc = mount.R_carriage_sensor.transpose();
+
+    MappingResult result;
+    result.warnings = mapping::ScanWarnings(input, config);
+    const PreparedScans prepared = Prepare(input, config, mount);
+
+    std::vector<PoseBlock> measured(n), poses(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        for (int k = 0; k < kPoseSize; ++k) measured[s][k] = input.measured[s].values[k];
+    }
+    poses = measured;
+
+    ceres::Solver::Options solver_options;
+    solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    solver_options.max_num_iterations = config.solver_iterations;
+    solver_options.num_threads = 1;
+    solver_options.logging_type = ceres::SILENT;
+    // Planar: z, roll and pitch stay as measured.
+    ceres::SubsetManifold planar_manifold(kPoseSize, {2, 3, 4});
+
+    double previous_nll = 0.0;
+    for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
+        // Association: eq. 3's min_j, and min[alpha, .] deciding the inliers.
+        const auto association_start = Clock::now();
+        std::vector<mapping::PairAssociation> associations(n);
+        MappingIteration stats;
+        for (std::size_t s = 1; s < n; ++s) {
+            if (!prepared.trees[s - 1] || !prepared.trees[s]) continue;
+            associations[s] = mapping::AssociatePair(
+                *prepared.trees[s - 1], input.points_s[s - 1], prepared.points_c[s],
+                ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.point_sd_m, config.alpha,
+                config.point_stride);
+            stats.nll_scans += 0.5 * associations[s].nll_scans;
+            stats.inliers += associations[s].inliers.size();
+            stats.outliers += associations[s].outliers;
+        }
+        const Terms terms = EvaluatePoseTerms(poses, measured, config);
+        stats.nll_prior = 0.5 * terms.prior;
+        stats.nll_differential = 0.5 * terms.differential;
+        stats.nll = stats.nll_prior + stats.nll_differential + stats.nll_scans;  // eq. 5
+        stats.association_s = Seconds(association_start);
+        result.association_s += stats.association_s;
+
+        const bool settled = iteration > 0 && std::abs(previous_nll - stats.nll) <=
+                                                  config.nll_tolerance * std::abs(stats.nll);
+        previous_nll = stats.nll;
+        if (settled) {
+            result.converged = true;
+            result.iterations.push_back(stats);
+            break;
+        }
+
+        // Minimisation over all poses with the association held (eq. 5).
+        const auto optimisation_start = Clock::now();
+        ceres::Problem::Options problem_options;
+        problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+        ceres::Problem problem(problem_options);
+        for (std::size_t s = 0; s < n; ++s) {
+            problem.AddParameterBlock(poses[s].data(), kPoseSize);
+            if (config.dof == MappingDof::kPlanar) problem.SetManifold(poses[s].data(), &planar_manifold);
+            if (config.use_pose_prior) {
+                problem.AddResidualBlock(mapping::PosePriorCost::Create(measured[s].data(), config.prior_sd_m,
+                                                                        config.prior_sd_rad),
+                                         nullptr, poses[s].data());
+            }
+            if (s == 0) continue;
+            problem.AddResidualBlock(
+                mapping::DifferentialCost::Create(measured[s - 1].data(), measured[s].data(),
+                                                  config.differential_sd_m, config.differential_sd_rad),
+                nullptr, poses[s - 1].data(), poses[s].data());
+            if (!associations[s].inliers.empty()) {
+                problem.AddResidualBlock(
+                    mapping::ScanConsistencyCost::Create(associations[s].inliers, R_sc.data(),
+                                                         mount.t_carriage_sensor, config.point_sd_m),
+                    nullptr, poses[s - 1].data(), poses[s].data());
+            }
+        }
+        // Without eq. 1 the likelihood does not see where the whole map is: hold the first pose.
+        if (!config.use_pose_prior) problem.SetParameterBlockConstant(poses[0].data());
+        ceres::Solver::Summary summary;
+        ceres::Solve(solver_options, &problem, &summary);
+        stats.optimisation_s = Seconds(optimisation_start);
+        result.optimisation_s += stats.optimisation_s;
+        result.iterations.push_back(stats);
+        mapping::CheckFinitePoses(poses.front().data(), n, input.t);
+    }
+
+    result.poses.reserve(n);
+    for (const PoseBlock& b : poses) result.poses.push_back(ToPose(b));
+    return result;
+}
+
+std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input, const std::vector<Pose>& poses) {
+    if (poses.size() != input.points_s.size()) {
+        throw Error("WorldPoints: " + std::to_string(poses.size()) + " poses for " +
+                    std::to_string(input.points_s.size()) + " scans");
+    }
+    const Eigen::Isometry3d T_cs = input.mount.Transform();
+    std::vector<Eigen::Vector3d> points;
+    for (std::size_t s = 0; s < poses.size(); ++s) {
+        const Eigen::Isometry3d T_ws = poses[s].Transform() * T_cs;
+        for (const Eigen::Vector2d& p : input.points_s[s]) points.push_back(T_ws * Eigen::Vector3d(p.x(), p.y(), 0.0));
+    }
+    return points;
+}
+
+}  // namespace sistr::experiments

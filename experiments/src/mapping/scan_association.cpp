@@ -1,0 +1,51 @@
+#include "scan_association.hpp"
+
+namespace sistr::experiments::mapping {
+
+ScanTree::ScanTree(const std::vector<Eigen::Vector2d>& points_s)
+    : points_(points_s),
+      index_(std::make_unique<Index>(2, *this, nanoflann::KDTreeSingleIndexAdaptorParams(10))) {
+    index_->buildIndex();
+}
+
+std::size_t ScanTree::Nearest(const Eigen::Vector2d& q_s, double& squared_distance) const {
+    std::size_t index = 0;
+    const double query[2] = {q_s.x(), q_s.y()};
+    index_->knnSearch(query, 1, &index, &squared_distance);
+    return index;
+}
+
+PairAssociation AssociatePair(const ScanTree& previous_tree,
+                              const std::vector<Eigen::Vector2d>& previous_points_s,
+                              const std::vector<Eigen::Vector3d>& points_current_c,
+                              const Pose& pose_previous, const Pose& pose_current,
+                              const MountGeometry& mount, double point_sd_m, double alpha,
+                              int point_stride) {
+    // Current carriage frame -> previous sensor frame.
+    const Eigen::Isometry3d T_previous_current =
+        pose_previous.Transform().inverse() * pose_current.Transform();
+    const Eigen::Matrix3d R_sc = mount.R_carriage_sensor.transpose();
+    const Eigen::Matrix3d R = R_sc * T_previous_current.linear();
+    const Eigen::Vector3d t =
+        R_sc * (T_previous_current.translation() - mount.t_carriage_sensor);
+    const double inv_variance = 1.0 / (point_sd_m * point_sd_m);
+
+    PairAssociation association;
+    association.inliers.reserve(points_current_c.size() / static_cast<std::size_t>(point_stride) + 1);
+    for (std::size_t i = 0; i < points_current_c.size(); i += static_cast<std::size_t>(point_stride)) {
+        const Eigen::Vector3d q = R * points_current_c[i] + t;
+        double squared_distance = 0.0;
+        const std::size_t j = previous_tree.Nearest(q.head<2>(), squared_distance);
+        const double mahalanobis = squared_distance * inv_variance;
+        if (mahalanobis < alpha) {
+            association.inliers.push_back({points_current_c[i], previous_points_s[j]});
+            association.nll_scans += mahalanobis;
+        } else {
+            ++association.outliers;
+            association.nll_scans += alpha;
+        }
+    }
+    return association;
+}
+
+}  // namespace sistr::experiments::mapping

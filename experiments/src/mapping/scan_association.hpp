@@ -1,0 +1,60 @@
+#pragma once
+// Eq. 3's inner minimisation: for every point of the current scan, its nearest point of the
+// previous scan, by a 2-D k-d tree (nanoflann) over the previous scan's returns in its own
+// sensor frame. The trees are built once per scan: the search maps the current point into the
+// previous frame rather than the previous scan into the current one.
+#include <nanoflann.hpp>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "scan_consistency_cost.hpp"
+#include "sistr/core/pose.hpp"
+
+namespace sistr::experiments::mapping {
+
+class ScanTree {
+  public:
+    explicit ScanTree(const std::vector<Eigen::Vector2d>& points_s);
+    ScanTree(const ScanTree&) = delete;
+    ScanTree& operator=(const ScanTree&) = delete;
+
+    // Index and squared distance (m^2) of the nearest point to q_s.
+    std::size_t Nearest(const Eigen::Vector2d& q_s, double& squared_distance) const;
+
+    // nanoflann's dataset interface.
+    std::size_t kdtree_get_point_count() const { return points_.size(); }
+    double kdtree_get_pt(std::size_t index, std::size_t dim) const { return points_[index][dim]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const { return false; }
+
+  private:
+    using Index = nanoflann::KDTreeSingleIndexAdaptor<
+        nanoflann::L2_Simple_Adaptor<double, ScanTree>, ScanTree, 2, std::size_t>;
+    const std::vector<Eigen::Vector2d>& points_;
+    std::unique_ptr<Index> index_;
+};
+
+struct PairAssociation {
+    std::vector<PointPair> inliers;  // squared Mahalanobis distance below alpha
+    std::size_t outliers = 0;
+    double nll_scans = 0.0;          // sum_i min[alpha, d_i^T B^-1 d_i] (eq. 3, without the 1/2)
+};
+
+// The mount as the association and eq. 3 use it.
+struct MountGeometry {
+    Eigen::Matrix3d R_carriage_sensor;
+    Eigen::Vector3d t_carriage_sensor;
+};
+
+// Associates every point_stride-th point of the current scan (points_current_c: carriage frame)
+// with the previous scan's tree, at the poses given.
+PairAssociation AssociatePair(const ScanTree& previous_tree,
+                              const std::vector<Eigen::Vector2d>& previous_points_s,
+                              const std::vector<Eigen::Vector3d>& points_current_c,
+                              const Pose& pose_previous, const Pose& pose_current,
+                              const MountGeometry& mount, double point_sd_m, double alpha,
+                              int point_stride);
+
+}  // namespace sistr::experiments::mapping
