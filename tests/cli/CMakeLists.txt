@@ -4,3 +4,6 @@ sistr_add_test(cli_tests SOURCES cli_run_test.cpp cli_check_test.cpp stock_modbu
     cli_support.cpp
     LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(cli_tests sistr)
+sistr_add_test(cli_map_tests SOURCES cli_map_test.cpp cli_support.cpp
+    LIBS sistr::experiments sistr_test_support nlohmann_json::nlohmann_json)
+add_dependencies(cli_map_tests sistr)

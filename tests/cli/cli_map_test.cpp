@@ -1,0 +1,186 @@
+// `sistr map` and `sistr map-eval` on real files: the seed paper's Fig. 2 (a gantry pass over the
+// mock urban scene, Gaussian noise added to the encoder positions), the public Intel LMS log
+// against the published scan-matching figure, and bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "sistr/experiments/mapping_evaluation.hpp"
+#include "sistr/experiments/mapping_run.hpp"
+#include "temp_dir.hpp"
+
+namespace sistr::testing {
+namespace {
+
+using nlohmann::json;
+
+json ReadJson(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    return json::parse(in);
+}
+
+// The Fig. 2 pass, recorded once for the suite.
+const std::filesystem::path& SweepRecording() {
+    static TempDir dir("cli-map-sweep");
+    static const bool made = [] {
+        const auto run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out", (dir / "rec").string(),
+                                   "--no-store"});
+        EXPECT_EQ(run.status, 0) << run.err;
+        return true;
+    }();
+    static const std::filesystem::path path = dir / "rec";
+    (void)made;
+    return path;
+}
+
+// The seed paper's Fig. 2 noise: independent Gaussian noise on the positions; its differences are
+// noisier than the positions, so eq. 2 is given the larger sd (docs/mapping.md).
+const std::vector<std::string> kFig2 = {"--add-pose-noise", "0.03", "--prior-sd-m", "0.03", "--diff-sd-m", "0.05"};
+
+TEST(CliMap, Fig2NoisyPassIsReconstructedWithSmallerPoseAndMapError) {
+    TempDir out("cli-map-fig2");
+    std::vector<std::string> args = {"map", SweepRecording().string(), "--out", (out / "map").string()};
+    args.insert(args.end(), kFig2.begin(), kFig2.end());
+    const auto result = RunSistr(args);
+    ASSERT_EQ(result.status, 0) << result.err;
+    const json map = ReadJson(out / "map" / "map.json");
+    const json& pose = map["evaluation"]["pose_error_vs_encoders"];
+    const json& cloud = map["evaluation"]["map_error_vs_scene"];
+    // 3 cm per axis before; the scan term fixes the cross-track and vertical axes (along-track x is
+    // not observable from one scan line to the next).
+    EXPECT_GT(pose["before"]["rms_z_m"].get<double>(), 0.02);
+    EXPECT_LT(pose["after"]["rms_z_m"].get<double>(), 0.01);
+    EXPECT_LT(pose["after"]["rms_y_m"].get<double>(), 0.012);
+    EXPECT_GT(cloud["before"]["p95_m"].get<double>(), 0.045);
+    EXPECT_LT(cloud["after"]["p95_m"].get<double>(), 0.03);
+    EXPECT_TRUE(map["converged"].get<bool>());
+
+    std::ifstream poses(out / "map" / "poses.csv");
+    std::string header;
+    std::getline(poses, header);
+    EXPECT_EQ(header, "t,x,y,z,roll,pitch,yaw");
+    const auto rows = std::count(std::istreambuf_iterator<char>(poses), {}, '\n');
+    EXPECT_EQ(static_cast<std::size_t>(rows), map["scans"].get<std::size_t>());
+    std::ifstream ply(out / "map" / "map.ply", std::ios::binary);
+    std::string line;
+    std::getline(ply, line);
+    EXPECT_EQ(line, "ply");
+    std::getline(ply, line);
+    EXPECT_EQ(line, "format binary_little_endian 1.0");
+    EXPECT_EQ(PngSize(out / "map" / "elevation.png").first, map["elevation"]["cols"].get<int>());
+    EXPECT_TRUE(std::filesystem::file_size(out / "map" / "elevation.tiff") >
+                4u * map["elevation"]["cols"].get<std::size_t>() * map["elevation"]["rows"].get<std::size_t>());
+}
+
+// RMS over 2 cm cells of the mat ridge (x 1.25-1.45, y 0.35-1.45, top 24 mm) of the cell's mean z
+// minus the true 24 mm.
+double RidgeHeightRms(const std::vector<Eigen::Vector3d>& points) {
+    std::map<std::pair<int, int>, std::pair<double, int>> cells;
+    for (const auto& p : points) {
+        if (p.x() > 1.25 && p.x() < 1.45 && p.y() > 0.35 && p.y() < 1.45 && p.z() < 0.1) {
+            auto& cell = cells[{static_cast<int>(p.x() / 0.02), static_cast<int>(p.y() / 0.02)}];
+            cell.first += p.z();
+            ++cell.second;
+        }
+    }
+    double sq = 0.0;
+    for (const auto& [key, cell] : cells) sq += std::pow(cell.first / cell.second - 0.024, 2);
+    return std::sqrt(sq / static_cast<double>(cells.size()));
+}
+
+// 95th percentile distance to the true surfaces of the map points inside a box.
+double P95Inside(const std::vector<Eigen::Vector3d>& points, const recording::Scene& scene,
+                 const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    std::vector<Eigen::Vector3d> inside;
+    for (const auto& p : points) {
+        if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) inside.push_back(p);
+    }
+    EXPECT_GT(inside.size(), 500u);
+    return experiments::CompareToScene(inside, scene).p95_m;
+}
+
+TEST(CliMap, Fig2KeepsTheLedgeTruckCinderBlocksAndMatRidge) {
+    experiments::MappingOverrides overrides;
+    overrides.prior_sd_m = 0.03;
+    overrides.differential_sd_m = 0.05;
+    const auto mapped = experiments::MapRecording(SweepRecording(), overrides, {0.03, 0.0, 1});
+    const auto before = experiments::WorldPoints(mapped.source.input, mapped.source.input.measured);
+    const auto after = experiments::WorldPoints(mapped.source.input, mapped.result.poses);
+    const recording::Scene scene = recording::ReadScene(SweepRecording() / "scene.json");
+
+    // The ridge of the overlapping mats: height error under 1 cm.
+    EXPECT_GT(RidgeHeightRms(before), 0.015);
+    EXPECT_LT(RidgeHeightRms(after), 0.01);
+    // The ledge (the 0.5 m step at y = 1.9 between the roof and the brick ledge): not smeared.
+    const double ledge_before = P95Inside(before, scene, {3.3, 1.7, 0.3}, {4.3, 2.1, 1.2});
+    const double ledge_after = P95Inside(after, scene, {3.3, 1.7, 0.3}, {4.3, 2.1, 1.2});
+    EXPECT_LT(ledge_after, 0.03);
+    EXPECT_LT(ledge_after, 0.7 * ledge_before);
+    // The truck and the row of cinder blocks.
+    EXPECT_LT(P95Inside(after, scene, {2.2, 3.55, 0.02}, {3.1, 4.05, 0.6}), 0.035);
+    EXPECT_LT(P95Inside(after, scene, {2.0, 2.55, 0.02}, {3.2, 2.85, 0.6}), 0.035);
+}
+
+TEST(CliMap, IntelLogBeatsPublishedScanMatching) {
+    TempDir dir("cli-map-intel");
+    const auto log = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public/intel-lab/intel-corrected.log.gz";
+    ASSERT_EQ(RunSistr({"import-carmen", log.string(), "--out", (dir / "rec").string()}).status, 0);
+    const auto result = RunSistr({"map-eval", (dir / "rec").string(), "--reference",
+                                  (dir / "rec" / "carmen_poses.csv").string(), "--json", (dir / "eval.json").string()});
+    ASSERT_EQ(result.status, 0) << result.err;
+    const json eval = ReadJson(dir / "eval.json");
+    for (const char* set : {"one_step", "within_max_dt"}) {
+        const json& r = eval["results"][set];
+        const double mapped = r["estimate"]["abs_trans_m"][0].get<double>();
+        // Kuemmerle et al. 2009, scan matching on Intel: 0.220 +- 0.296 m (REFERENCE_ACCURACY.md,
+        // table B; their relations, not ours).
+        EXPECT_LT(mapped, 0.220) << set;
+        EXPECT_LT(mapped, 0.7 * r["odometry"]["abs_trans_m"][0].get<double>()) << set;
+        EXPECT_LT(r["estimate"]["abs_rot_deg"][0].get<double>(), r["odometry"]["abs_rot_deg"][0].get<double>()) << set;
+    }
+    EXPECT_EQ(eval["results"]["one_step"]["estimate"]["relations"].get<int>(), 909);
+}
+
+TEST(CliMap, RefusesARecordingWhoseScansAreAllNoReturn) {
+    TempDir dir("cli-map-empty");
+    std::filesystem::copy(SweepRecording(), dir / "rec", std::filesystem::copy_options::recursive);
+    std::ifstream in(SweepRecording() / "scans.csv");
+    std::ofstream out(dir / "rec" / "scans.csv");
+    std::string line;
+    std::getline(in, line);
+    out << line << "\n";
+    const auto beams = std::count(line.begin(), line.end(), ',');
+    while (std::getline(in, line)) {
+        out << line.substr(0, line.find(','));
+        for (long b = 0; b < beams; ++b) out << ",0";
+        out << "\n";
+    }
+    out.close();
+    const auto result = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "map").string()});
+    EXPECT_EQ(result.status, 1);
+    EXPECT_NE(result.err.find("or more returns (all beams no-return?)"), std::string::npos) << result.err;
+}
+
+TEST(CliMap, RefusesANaNEncoderPoseNamingTheLine) {
+    TempDir dir("cli-map-nan");
+    std::filesystem::copy(SweepRecording(), dir / "rec", std::filesystem::copy_options::recursive);
+    std::ifstream in(SweepRecording() / "gantry.csv");
+    std::ofstream out(dir / "rec" / "gantry.csv");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (number == 5) line = line.substr(0, line.rfind(',')) + ",nan";
+        out << line << "\n";
+    }
+    out.close();
+    const auto result = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "map").string()});
+    EXPECT_EQ(result.status, 1);
+    EXPECT_NE(result.err.find("gantry.csv"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("line 5"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace sistr::testing
