@@ -27,3 +27,9 @@ sistr_set_warnings(sistr_bench_report)
 add_executable(sistr_bench_store store_bench.cpp)
 target_link_libraries(sistr_bench_store PRIVATE sistr::store)
 sistr_set_warnings(sistr_bench_store)
+
+# sistr_bench_mapping RECORDING...: scans aligned per second by `sistr map`'s mapper, single core,
+# against the 1000 scans/s goal, with association and optimisation time per scan.
+add_executable(sistr_bench_mapping mapping_bench.cpp)
+target_link_libraries(sistr_bench_mapping PRIVATE sistr::experiments benchmark::benchmark)
+sistr_set_warnings(sistr_bench_mapping)
