@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
         sistr::cli::AddExportCommand(app),
         sistr::cli::AddRunsCommand(app),
         sistr::cli::AddMergeCommand(app),
+        sistr::cli::AddMapCommand(app),
+        sistr::cli::AddMapEvalCommand(app),
     };
     CLI11_PARSE(app, argc, argv);
     try {
