@@ -16,7 +16,8 @@ add_executable(sistr
     store_commands.cpp
     map_options.cpp
     map_command.cpp
-    map_eval_command.cpp)
+    map_eval_command.cpp
+    diagnose_command.cpp)
 target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::reports sistr::rig sistr::sensor
     sistr::store CLI11::CLI11 nlohmann_json::nlohmann_json)
 sistr_set_warnings(sistr)

@@ -33,6 +33,7 @@ Command AddImportCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app);
 Command AddRunsCommand(CLI::App& app);
 Command AddMergeCommand(CLI::App& app);
+Command AddDiagnoseCommand(CLI::App& app);
 Command AddMapCommand(CLI::App& app);
 Command AddMapEvalCommand(CLI::App& app);
 

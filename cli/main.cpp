@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
         sistr::cli::AddExportCommand(app),
         sistr::cli::AddRunsCommand(app),
         sistr::cli::AddMergeCommand(app),
+        sistr::cli::AddDiagnoseCommand(app),
         sistr::cli::AddMapCommand(app),
         sistr::cli::AddMapEvalCommand(app),
     };

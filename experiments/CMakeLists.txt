@@ -22,7 +22,19 @@ sistr_add_library(experiments SOURCES
     src/mapping/mapping_recording.cpp
     src/mapping/mapping_run.cpp
     src/mapping/scan_association.cpp
-    src/mapping/scan_aligner.cpp)
+    src/mapping/scan_aligner.cpp
+    src/diagnose/nominal_model.cpp
+    src/diagnose/scan_geometry.cpp
+    src/diagnose/smoke_table.cpp
+    src/diagnose/scan_likelihood.cpp
+    src/diagnose/gantry_model.cpp
+    src/diagnose/continuous_fit.cpp
+    src/diagnose/locate.cpp
+    src/diagnose/diagnose_state.cpp
+    src/diagnose/effect_fits.cpp
+    src/diagnose/explain.cpp
+    src/diagnose/diagnose.cpp
+    src/diagnose/diagnosis_json.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
     PRIVATE sistr::store yaml-cpp nlohmann_json::nlohmann_json

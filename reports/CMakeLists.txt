@@ -10,6 +10,7 @@ sistr_add_library(reports SOURCES
     src/html_report.cpp
     src/report.cpp
     src/plplot_canvas.cpp
-    src/regression.cpp)
-target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording
+    src/regression.cpp
+    src/diagnosis_report.cpp)
+target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::experiments
     PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLplot)

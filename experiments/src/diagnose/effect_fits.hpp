@@ -1,0 +1,30 @@
+#pragma once
+// The effects of spec section 6, each fitted on top of the current model: continuous parameters
+// with Ceres (continuous_fit.hpp) from a coarse start, discrete or non-smooth ones by search.
+// A candidate carries the model with the effect in it, its parameters and standard errors, and
+// the change in negative log likelihood it brings (estimated on the fit subset).
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "diagnose_state.hpp"
+#include "locate.hpp"
+
+namespace sistr::experiments::diagnose {
+
+struct Candidate {
+    std::string name;
+    std::optional<int> axis;
+    FullModel model;
+    std::map<std::string, double> params, stderr_;
+    int parameters = 1;
+    double delta_nll = 0.0;  // estimated for the whole recording; negative = better
+};
+
+// Every effect not yet in the model (`taken` holds names, "servo_lag:x" for axis effects).
+std::vector<Candidate> FitCandidates(DiagnoseState& state, const FullModel& current, const std::set<std::string>& taken,
+                                     const std::vector<ScanRegionStats>& regions);
+
+}  // namespace sistr::experiments::diagnose

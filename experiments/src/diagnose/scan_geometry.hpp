@@ -1,0 +1,61 @@
+#pragma once
+// Where each beam of each scan would hit the recording's scene (spec sections 1, 2, 4): the
+// carriage pose is the encoder pose interpolated at the scan time less any pose latency, the
+// sensor sits on the declared mount (times any misalignment), and the first solid surface is
+// cast with sensor/'s SceneCaster. Foliage is not cast (it is random) but crossed: the segments
+// of each beam inside foliage volumes come back for the likelihood's Poisson mixture.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sistr/recording/recording.hpp"
+#include "sistr/sensor/scene_caster.hpp"
+
+namespace sistr::experiments::diagnose {
+
+struct GeometryParams {
+    double latency_s = 0.0;                      // pose_latency
+    double roll = 0.0, pitch = 0.0, yaw = 0.0;   // mount_misalignment (rad)
+    double divergence_rad = 0.0;                 // mixed_pixels: footprint averaged when > 0
+};
+
+struct FoliageCrossing {
+    std::uint32_t sample = 0;  // index into the prediction (scan slot * beams + beam)
+    float a = 0.0f, b = 0.0f;  // entry and exit along the beam, m
+    float rate = 0.0f;         // hits per m
+};
+
+class ScanGeometry {
+public:
+    explicit ScanGeometry(const recording::Recording& recording);  // the recording must have a scene
+
+    int Beams() const { return beams_; }
+    std::size_t Scans() const { return scan_t_.size(); }
+    // The carriage pose at the scan (encoder, interpolated at t - latency).
+    Pose CarriageAt(std::size_t scan, double latency_s) const;
+    // True range of every beam of `scans`, scan slot j, beam b at out[j * beams + b]; +inf when no
+    // solid surface lies within reach. Foliage crossings before that surface go to `foliage`.
+    void Predict(const GeometryParams& params, std::span<const std::uint32_t> scans, std::vector<float>& out,
+                 std::vector<FoliageCrossing>* foliage = nullptr) const;
+    // How much each predicted range moves with the encoders' noise (the scans are taken from the
+    // true pose; the prediction uses the noisy encoders): the root sum of squares of the range
+    // changes for one sd of each pose component, each capped at 5 cm (an edge is not a slope).
+    // A beam within one sd of a depth edge may land on the other side: that range goes to
+    // `edge_alt_m` (NaN when none) with its share of the perturbations in `edge_share`.
+    void PoseSensitivity(const GeometryParams& params, std::span<const std::uint32_t> scans, double sd_m,
+                         double sd_rad, std::vector<float>& out, std::vector<float>& edge_alt_m,
+                         std::vector<float>& edge_share) const;
+    bool HasFoliage() const { return !foliage_.empty(); }
+
+private:
+    std::vector<double> scan_t_;
+    std::vector<double> gantry_t_;
+    std::vector<Pose> encoder_;
+    recording::SensorInfo sensor_;
+    int beams_ = 0;
+    double reach_m_ = 0.0;
+    sensor::SceneCaster caster_;
+    std::vector<recording::SceneFoliage> foliage_;
+};
+
+}  // namespace sistr::experiments::diagnose

@@ -1,0 +1,29 @@
+#pragma once
+// What uniform smoke of visibility V does to a beam whose target is r away, tabulated once from
+// sensor/'s physical smoke model (SmokeObscurant over a UniformObscurant, the calibration of
+// docs/obscurants.md) by Monte Carlo: the probability that the target's return is detected, and
+// that nothing is (a no-return); the rest are volume (backscatter) returns.
+#include <vector>
+
+namespace sistr::experiments::diagnose {
+
+struct SmokeOutcome {
+    double target = 1.0;
+    double lost = 0.0;
+    double smoke = 0.0;
+};
+
+class SmokeTable {
+public:
+    static const SmokeTable& Get();  // built on first use (about 0.3 s)
+    // Interpolated in log V and r; r = +inf: no target within reach.
+    SmokeOutcome At(double visibility_m, double target_range_m) const;
+    static constexpr double kMinVisibility = 1.0, kMaxVisibility = 400.0;
+
+private:
+    SmokeTable();
+    std::vector<double> log_v_, r_;
+    std::vector<SmokeOutcome> cells_;  // [v][r], r_.size() + 1 columns: the last is "no target"
+};
+
+}  // namespace sistr::experiments::diagnose
