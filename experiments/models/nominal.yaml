@@ -21,7 +21,7 @@ diagnose:
     scale: 0.001
     drift_amplitude_m: 0.005
     noise_ratio: 0.1          # |sd / nominal sd - 1|
-    latency_s: 0.005
+    latency_s: 0.012          # more than one 100 Hz rig sample: below it the data do not resolve it
     misalignment_rad: 0.0035  # 0.2 deg, largest of roll, pitch, yaw
     divergence_rad: 0.002
     lag_time_constant_s: 0.02

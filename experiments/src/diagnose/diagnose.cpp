@@ -82,7 +82,11 @@ bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel&
     const auto& e = n.min_effect;
     if (c.name == "range_bias") return std::abs(p.at("bias_m") - n.range_bias_m) >= e.bias_m;
     if (c.name == "range_scale") return std::abs(p.at("scale")) >= e.scale;
-    if (c.name == "warmup_drift") return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m;
+    if (c.name == "warmup_drift") {
+        // A time constant of half the recording or more is a constant offset: range_bias's.
+        const double duration = s.HasScans() ? s.Observations().t.back() - s.Observations().t.front() : 0.0;
+        return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m && p.at("time_constant_s") < 0.5 * duration;
+    }
     if (c.name == "noise_level") return std::abs(p.at("sd_m") / n.range_sd_m - 1.0) >= e.noise_ratio;
     if (c.name == "pose_latency") return std::abs(p.at("latency_s")) >= e.latency_s;
     if (c.name == "mount_misalignment") {
@@ -241,6 +245,12 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             e.delta_bic = delta_bic;
             e.after = after.fit;
             e.explanation = Explain(e, current.fit, e.region ? &d.regions[static_cast<std::size_t>(*e.region)] : nullptr);
+            if (c.name == "downwash_clearing") {
+                // The obscurant's visibility was refitted with the sector cleared.
+                for (DiagnosedEffect& o : d.effects) {
+                    if (o.name == "obscurant") o.params["visibility_m"] = c.model.range.visibility_m;
+                }
+            }
             d.effects.push_back(e);
             taken.insert(Taken(c));
             model = c.model;

@@ -269,9 +269,76 @@ const ScanRegionStats* SmokeRegion(const std::vector<ScanRegionStats>& regions) 
     return best;
 }
 
+// The visibility by maximum likelihood from how the target's echo survives (Beer-Lambert), or,
+// where the smoke leaves no echo to measure that by, from where this physics puts the volume return.
+void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& r, double* stderr_v) {
+    auto nll_v = [&](double log_v) {
+        RangeModel q = r;
+        q.visibility_m = std::exp(log_v);
+        return ScanNll(s, p, q);
+    };
+    double best = std::log(15.0), best_nll = std::numeric_limits<double>::infinity();
+    for (double lv = std::log(SmokeTable::kMinVisibility); lv <= std::log(SmokeTable::kMaxVisibility); lv += 0.25) {
+        const double v = nll_v(lv);
+        if (v < best_nll) {
+            best_nll = v;
+            best = lv;
+        }
+    }
+    const double lv = MinimiseOnInterval(nll_v, best - 0.25, best + 0.25, 25);
+    r.visibility_m = std::exp(lv);
+    const double h = 0.05, v0 = nll_v(lv);
+    const double curvature = (nll_v(lv - h) - 2 * v0 + nll_v(lv + h)) / (h * h);
+    if (stderr_v) *stderr_v = curvature > 0 ? r.visibility_m / std::sqrt(curvature) : NAN;
+    if (r.visibility_m < 1.5 * SmokeTable::kMinVisibility) {  // saturated: no echo survives
+        r.visibility_m = SmokeTable::Get().VisibilityForSmokeReturn(r.smoke_mean_m);
+        if (stderr_v) *stderr_v = NAN;
+    }
+}
+
+// Of the beams in the smoke that lose their target: the share that return from the volume.
+void FitSmokeReturns(const DiagnoseState& s, const ScanPrediction& p, RangeModel& r) {
+    const ScanObservations& obs = s.Observations();
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    std::vector<double> shorts;
+    std::size_t lost = 0;
+    for (std::size_t j = 0; j < p.scans.size(); ++j) {
+        const double t = obs.t[p.scans[j]];
+        for (std::size_t b = 0; b < beams; ++b) {
+            if (!r.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b])) continue;
+            const float m = obs.measured_m[p.scans[j] * beams + b];
+            const float tr = p.true_m[j * beams + b];
+            if (m == 0.0f) {
+                if (std::isfinite(tr) && tr < obs.max_range_m) ++lost;
+            } else if (!std::isfinite(tr) || m < tr - 5 * r.sd_m) {
+                shorts.push_back(m);
+            }
+        }
+    }
+    if (shorts.size() > 10) {
+        r.smoke_mean_m = Median(shorts);
+        for (double& v : shorts) v = std::abs(v - r.smoke_mean_m);
+        r.smoke_sd_m = std::clamp(1.4826 * Median(shorts), 0.005, 1.0);
+    }
+    const double total = static_cast<double>(shorts.size() + lost);
+    if (total > 0) r.smoke_return_share = std::clamp(static_cast<double>(shorts.size()) / total, 0.001, 0.999);
+}
+
 std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, const std::vector<ScanRegionStats>& regions) {
-    const ScanRegionStats* region = SmokeRegion(regions);
-    if (region == nullptr) return std::nullopt;
+    const ScanRegionStats* found = SmokeRegion(regions);
+    if (found == nullptr) return std::nullopt;
+    // Smoke cleared in the middle (downwash) splits into regions side by side: join those that
+    // share its time.
+    ScanRegionStats joined = *found;
+    ScanRegionStats* region = &joined;
+    for (const ScanRegionStats& other : regions) {
+        if (other.short_fraction + other.lost_fraction < 0.15) continue;
+        if (std::min(other.region.t1, joined.region.t1) - std::max(other.region.t0, joined.region.t0) <= 0) continue;
+        joined.region.t0 = std::min(joined.region.t0, other.region.t0);
+        joined.region.t1 = std::max(joined.region.t1, other.region.t1);
+        joined.region.beam0 = std::min(*joined.region.beam0, *other.region.beam0);
+        joined.region.beam1 = std::max(*joined.region.beam1, *other.region.beam1);
+    }
     const double margin = 3.0;
     const ScanPrediction p = s.Predict(cur.geometry, s.ScansBetween(region->region.t0 - margin, region->region.t1 + margin));
     if (p.scans.empty()) return std::nullopt;
@@ -284,23 +351,8 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, co
     r.beam1 = *region->region.beam1;
     r.smoke_mean_m = region->median_short_m > 0 ? region->median_short_m : 1.0;
     r.smoke_sd_m = std::clamp(region->mad_short_m, 0.01, 1.0);
-    auto nll_v = [&](double log_v) {
-        RangeModel q = r;
-        q.visibility_m = std::exp(log_v);
-        return ScanNll(s, p, q);
-    };
-    auto fit_visibility = [&]() {
-        double best = std::log(15.0), best_nll = std::numeric_limits<double>::infinity();
-        for (double lv = std::log(SmokeTable::kMinVisibility); lv <= std::log(SmokeTable::kMaxVisibility); lv += 0.25) {
-            const double v = nll_v(lv);
-            if (v < best_nll) {
-                best_nll = v;
-                best = lv;
-            }
-        }
-        r.visibility_m = std::exp(MinimiseOnInterval(nll_v, best - 0.25, best + 0.25, 25));
-    };
-    fit_visibility();
+    FitSmokeReturns(s, p, r);
+    FitVisibility(s, p, r, nullptr);
     // Where the smoke starts and ends, in time and beams: move each edge while it helps.
     const ScanObservations& obs = s.Observations();
     const double scan_dt = (obs.t.back() - obs.t.front()) / static_cast<double>(std::max<std::size_t>(1, obs.t.size() - 1));
@@ -326,35 +378,17 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, co
                 }
             }
         }
-        // Where the volume returns sit: the short readings inside the span.
-        std::vector<double> shorts;
-        const auto beams = static_cast<std::size_t>(obs.beams);
-        for (std::size_t j = 0; j < p.scans.size(); ++j) {
-            const double t = obs.t[p.scans[j]];
-            for (std::size_t b = 0; b < beams; ++b) {
-                const float m = obs.measured_m[p.scans[j] * beams + b];
-                const float tr = p.true_m[j * beams + b];
-                if (m > 0 && r.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b]) &&
-                    (!std::isfinite(tr) || m < tr - 5 * r.sd_m)) {
-                    shorts.push_back(m);
-                }
-            }
-        }
-        if (shorts.size() > 10) {
-            r.smoke_mean_m = Median(shorts);
-            for (double& v : shorts) v = std::abs(v - r.smoke_mean_m);
-            r.smoke_sd_m = std::clamp(1.4826 * Median(shorts), 0.005, 1.0);
-        }
-        fit_visibility();
+        FitSmokeReturns(s, p, r);
+        FitVisibility(s, p, r, nullptr);
     }
-    const double lv = std::log(r.visibility_m);
-    const double v0 = nll_v(lv), h = 0.05;
-    const double curvature = (nll_v(lv - h) - 2 * v0 + nll_v(lv + h)) / (h * h);
+    double stderr_v = NAN;
+    FitVisibility(s, p, r, &stderr_v);
+    const double v0 = ScanNll(s, p, r);
     FullModel m = cur;
     m.range = r;
     Candidate c = Make("obscurant", m, v0 - base, 5);
     c.params = {{"visibility_m", r.visibility_m}, {"t0", r.t0}, {"t1", r.t1}, {"beam0", r.beam0}, {"beam1", r.beam1}};
-    c.stderr_["visibility_m"] = curvature > 0 ? r.visibility_m / std::sqrt(curvature) : NAN;
+    c.stderr_["visibility_m"] = stderr_v;
     return c;
 }
 
@@ -378,6 +412,11 @@ std::optional<Candidate> FitDownwash(DiagnoseState& s, const FullModel& cur) {
     if (best < 0) return std::nullopt;
     FullModel m = cur;
     m.range.clear_half_angle_deg = best;
+    // The cleared sector no longer counts as smoke that let the echo through: the visibility again.
+    const ScanPrediction region = s.Predict(cur.geometry, s.ScansBetween(cur.range.t0 - 3.0, cur.range.t1 + 3.0));
+    FitSmokeReturns(s, region, m.range);
+    FitVisibility(s, region, m.range, nullptr);
+    best_nll = ScanNll(s, p, m.range);
     Candidate c = Make("downwash_clearing", m, best_nll - base, 1);
     c.params["half_angle_deg"] = best;
     c.stderr_["half_angle_deg"] = res / std::sqrt(12.0);  // a discrete search: the grid's resolution

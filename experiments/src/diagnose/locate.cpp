@@ -14,6 +14,7 @@ constexpr int kMinScansPerBlock = 8;
 constexpr double kImprobableNll = 6.5;     // -log density beyond ~4.5 sigma of the noise
 constexpr double kNominalImprobable = 3e-4;  // the rate of such readings the model allows
 constexpr double kSigmas = 6.0;
+constexpr double kSpreadRatio = 2.5;
 
 struct Block {
     std::size_t n = 0, improbable = 0, n_z = 0;
@@ -78,8 +79,9 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             // The spread test uses the truncated normal's variance (|z| < 4.5: 0.9997).
             const double var = k.sum_z2 / k.n_z - mean * mean;
             shifted = std::abs(k.sum_z) > kSigmas * std::sqrt(k.var_sum_z);
-            // Only a wider spread: the pose part of the model's spread is an upper estimate.
-            spread = var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
+            // Only a clearly wider spread: the pose part of the model's spread is approximate (a
+            // linearisation), so up to 2.5 times the variance is model detail, not noise.
+            spread = var > kSpreadRatio && var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
         }
         k.flagged = many_improbable || shifted || spread;
         if (k.flagged && std::getenv("SISTR_DIAGNOSE_DEBUG")) {

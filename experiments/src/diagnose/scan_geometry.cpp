@@ -89,27 +89,25 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
             if (std::isfinite(hits[b].range_m)) row[b] = static_cast<float>(hits[b].range_m);
         }
         if (params.divergence_rad > 0.0) {
-            // A footprint straddling a depth edge returns the mean of what it covers: 3 x 3 rays
-            // across the divergence, in and out of the scan plane.
-            const double h = params.divergence_rad / 2.0;
+            // A footprint straddling a depth edge returns the mean of what it covers. The footprint
+            // is a uniform disc of the divergence (full angle): seven rays, the centre and six at
+            // 0.74 of the radius (the centroids of seven equal-area cells).
+            const double ring = 0.74 * params.divergence_rad / 2.0;
             for (std::size_t b = 0; b < beams; ++b) {
                 const double phi = first + static_cast<double>(b) * step;
-                double sum = 0.0;
-                int n = 0;
-                for (int u = -1; u <= 1; ++u) {
-                    for (int v = -1; v <= 1; ++v) {
-                        const double a = phi + u * h, e = v * h;
-                        const Eigen::Vector3d d_s(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
-                        const double r = (u == 0 && v == 0) ? hits[b].range_m
-                                                            : caster_.Cast(o, R * d_s, reach_m_, unused).range_m;
-                        if (std::isfinite(r)) {
-                            sum += r;
-                            ++n;
-                        }
+                double sum = std::isfinite(hits[b].range_m) ? hits[b].range_m : 0.0;
+                int n = std::isfinite(hits[b].range_m) ? 1 : 0;
+                for (int k = 0; k < 6; ++k) {
+                    const double a = phi + ring * std::cos(k * M_PI / 3), e = ring * std::sin(k * M_PI / 3);
+                    const Eigen::Vector3d d_s(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
+                    const double r = caster_.Cast(o, R * d_s, reach_m_, unused).range_m;
+                    if (std::isfinite(r)) {
+                        sum += r;
+                        ++n;
                     }
                 }
                 // Most of the footprint on a surface: a return at the mean; else none.
-                row[b] = n >= 5 ? static_cast<float>(sum / n) : std::numeric_limits<float>::infinity();
+                row[b] = n >= 4 ? static_cast<float>(sum / n) : std::numeric_limits<float>::infinity();
             }
         }
         if (foliage != nullptr && !foliage_.empty()) {

@@ -6,6 +6,7 @@
 
 #include "smoke_table.hpp"
 
+
 namespace sistr::experiments::diagnose {
 namespace {
 
@@ -57,7 +58,15 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
             }
             SmokeOutcome smoke;
             const bool in_smoke = m.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b]);
-            if (in_smoke) smoke = SmokeTable::Get().At(m.visibility_m, target ? truth[b] : INFINITY);
+            if (in_smoke) {
+                // The target's echo crosses the smoke twice (Beer-Lambert, Koschmieder's
+                // extinction 3.912 / V); a beam that loses it returns from the volume or not at all.
+                const double transmission =
+                    target ? std::exp(-2.0 * 3.912 / m.visibility_m * truth[b]) : 0.0;
+                smoke.target = transmission;
+                smoke.smoke = (1.0 - transmission) * m.smoke_return_share;
+                smoke.lost = (1.0 - transmission) * (1.0 - m.smoke_return_share);
+            }
             const double p_target = through * smoke.target;
             // The target's reading beyond max_range is reported as no return.
             double likelihood;

@@ -35,6 +35,7 @@ struct RangeModel {
     double t0 = 0.0, t1 = 0.0;
     int beam0 = 0, beam1 = 0;
     double smoke_mean_m = 1.0, smoke_sd_m = 0.05;  // where volume returns come from
+    double smoke_return_share = 0.5;               // of the beams that lose the target: a volume return
     double clear_half_angle_deg = -1.0;            // downwash_clearing: < 0 none
     double outlier_fraction = 1e-4;
 

@@ -37,13 +37,19 @@ SmokeTable::SmokeTable() {
         for (int j = 0; j <= kRanges; ++j) {
             const double r = j < kRanges ? r_[j] : std::numeric_limits<double>::infinity();
             SmokeOutcome o{0.0, 0.0, 0.0};
+            std::vector<double> ranges;
             for (int s = 0; s < kSamples; ++s) {
                 const sensor::BeamOutcome out = smoke.Apply(ray, r, kReflectivity, rng);
+                if (out.kind == sensor::BeamOutcomeKind::kSmoke) ranges.push_back(out.range_m);
                 (out.kind == sensor::BeamOutcomeKind::kTarget ? o.target
                  : out.kind == sensor::BeamOutcomeKind::kLost ? o.lost
                                                               : o.smoke) += 1.0 / kSamples;
             }
             cells_.push_back(o);
+            if (j == kRanges) {
+                std::sort(ranges.begin(), ranges.end());
+                smoke_range_.push_back(ranges.empty() ? NAN : ranges[ranges.size() / 2]);
+            }
         }
     }
 }
@@ -65,6 +71,25 @@ SmokeOutcome SmokeTable::At(double visibility_m, double target_range_m) const {
     };
     const SmokeOutcome a = column(i0), b = column(i0 + 1);
     return {a.target * (1 - wv) + b.target * wv, a.lost * (1 - wv) + b.lost * wv, a.smoke * (1 - wv) + b.smoke * wv};
+}
+
+double SmokeTable::SmokeReturnRange(double visibility_m) const {
+    const double lv = std::clamp(std::log(visibility_m), log_v_.front(), log_v_.back());
+    const double f = (lv - log_v_.front()) / (log_v_[1] - log_v_[0]);
+    const int i = std::min(static_cast<int>(f), kVisibilities - 2);
+    return smoke_range_[i] * (1 - (f - i)) + smoke_range_[i + 1] * (f - i);
+}
+
+double SmokeTable::VisibilityForSmokeReturn(double range_m) const {
+    double best = 15.0, best_error = INFINITY;
+    for (double lv = log_v_.front(); lv <= log_v_.back(); lv += 0.01) {
+        const double r = SmokeReturnRange(std::exp(lv));
+        if (std::isfinite(r) && std::abs(r - range_m) < best_error) {
+            best_error = std::abs(r - range_m);
+            best = std::exp(lv);
+        }
+    }
+    return best;
 }
 
 }  // namespace sistr::experiments::diagnose

@@ -19,11 +19,17 @@ public:
     // Interpolated in log V and r; r = +inf: no target within reach.
     SmokeOutcome At(double visibility_m, double target_range_m) const;
     static constexpr double kMinVisibility = 1.0, kMaxVisibility = 400.0;
+    // Where this physics puts the volume return (median range, m) for a beam with no target.
+    double SmokeReturnRange(double visibility_m) const;
+    // The visibility whose volume return sits at `range_m` (the saturated case, where no target
+    // return is left to measure the attenuation by).
+    double VisibilityForSmokeReturn(double range_m) const;
 
 private:
     SmokeTable();
     std::vector<double> log_v_, r_;
-    std::vector<SmokeOutcome> cells_;  // [v][r], r_.size() + 1 columns: the last is "no target"
+    std::vector<SmokeOutcome> cells_;
+    std::vector<double> smoke_range_;  // per visibility  // [v][r], r_.size() + 1 columns: the last is "no target"
 };
 
 }  // namespace sistr::experiments::diagnose
