@@ -27,3 +27,9 @@ sistr_set_warnings(sistr_bench_report)
 add_executable(sistr_bench_store store_bench.cpp)
 target_link_libraries(sistr_bench_store PRIVATE sistr::store)
 sistr_set_warnings(sistr_bench_store)
+
+# sistr_bench_landing: the full-resolution landing-zone cost map of a 1024 x 1024 grid (2 m rotor
+# at 1 cm cells) against the 100 ms goal, and the naive per-window fit's ratio (goal >= 100x).
+add_executable(sistr_bench_landing landing_bench.cpp)
+target_link_libraries(sistr_bench_landing PRIVATE sistr::experiments)
+sistr_set_warnings(sistr_bench_landing)

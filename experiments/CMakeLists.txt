@@ -13,7 +13,15 @@ sistr_add_library(experiments SOURCES
     src/simulated_scan_source.cpp
     src/obscurant_factory.cpp
     src/sensor_session.cpp
-    src/store_recorder.cpp)
+    src/store_recorder.cpp
+    src/landing/landing_grid.cpp
+    src/landing/landing_plane_fit.cpp
+    src/landing/landing_costs.cpp
+    src/landing/landing_site_selection.cpp
+    src/landing/landing_zone.cpp
+    src/landing/ply_points.cpp
+    src/landing/recording_point_cloud.cpp
+    src/landing/landing_scan_flatness.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
     PRIVATE sistr::store yaml-cpp nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@ sistr_add_library(reports SOURCES
     src/html_report.cpp
     src/report.cpp
     src/plplot_canvas.cpp
-    src/regression.cpp)
+    src/regression.cpp
+    src/landing_figures.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording
     PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLplot)

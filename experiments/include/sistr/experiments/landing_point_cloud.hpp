@@ -1,0 +1,50 @@
+#pragma once
+// Where the landing-zone analysis gets its world point cloud (W, m): a PLY map (the mapper's
+// map.ply, or any standard PLY with float or double x y z vertex properties, ASCII or binary),
+// or a recording whose scans are projected into W (spec sections 1-2).
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace sistr::experiments {
+
+// Reads the vertices' x, y, z of a PLY file (format ascii 1.0, binary_little_endian 1.0 or
+// binary_big_endian 1.0; other elements and properties are skipped). Throws sistr::Error naming
+// the file, the header line or the vertex, and what was expected.
+std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply);
+
+// Writes points as a binary little-endian PLY with double x, y, z (tests, and maps made here).
+void WritePlyPoints(const std::filesystem::path& ply, const std::vector<Eigen::Vector3d>& points_w,
+                    bool ascii = false);
+
+// One scan of a recording projected into W.
+struct ProjectedScan {
+    double t = 0.0;
+    Eigen::Vector3d sensor_w = Eigen::Vector3d::Zero();  // the sensor's origin
+    Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();  // sensor frame into W
+    std::vector<Eigen::Vector3d> points_w;                 // returns only
+    std::vector<int> beams;                                // the beam of each point
+};
+
+struct RecordingPointCloud {
+    std::vector<ProjectedScan> scans;
+    double angular_resolution_rad = 0.0;  // the sensor's, for eq. (6)
+    double mean_range_m = 0.0;            // over all returns, for eq. (6)
+    std::size_t Points() const;
+    std::vector<Eigen::Vector3d> AllPoints() const;
+};
+
+struct RecordingWindow {
+    std::optional<double> t_from_s;  // scans with t >= this
+    std::optional<double> t_to_s;    // scans with t < this
+};
+
+// The recording -> point cloud step: every scan projected from the encoder pose interpolated
+// at its time, p_W = t_WC + R_WC (t_CS + R_CS r d_i); no-return beams skipped, scans outside
+// the gantry's time span skipped. Reads the recording with the scene left unread. The mapper's
+// corrected poses replace the encoder poses here once it is merged.
+RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recording_dir,
+                                            const RecordingWindow& window = {});
+
+}  // namespace sistr::experiments

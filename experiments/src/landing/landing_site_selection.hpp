@@ -1,0 +1,23 @@
+#pragma once
+// Choosing the site: the lowest-cost window whose whole rotor disc is safe.
+#include "sistr/experiments/landing_zone.hpp"
+
+namespace sistr::experiments::landing {
+
+// Candidates are the lattice windows that are whole (no unknown cell, inside the grid), no
+// steeper than the platform allows and with an RMS residual within its roughness limit; in
+// order of site cost, the first whose largest residual over the rotor disc (every cell within
+// D / 2 of the centre, against the window's own plane) is within the limit is the site.
+LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& planes,
+                              const LandingPlatform& platform);
+
+// Largest |z - plane| over the cells within radius_m of (r, c), against the plane of the window
+// centred there; +infinity if one of them is unknown or off the grid.
+double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m);
+
+// From the rim of the disc of radius_m around (r, c) to the nearest hazard: a cell that is
+// unknown, or off the site's plane by more than max_residual_m, or the grid's edge.
+double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m,
+                    double max_residual_m);
+
+}  // namespace sistr::experiments::landing
