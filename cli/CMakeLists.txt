@@ -13,7 +13,8 @@ add_executable(sistr
     lms_emulator_command.cpp
     lms_log_command.cpp
     carmen_command.cpp
-    store_commands.cpp)
+    store_commands.cpp
+    lz_command.cpp)
 target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::reports sistr::rig sistr::sensor
     sistr::store CLI11::CLI11 nlohmann_json::nlohmann_json)
 sistr_set_warnings(sistr)

@@ -32,5 +32,6 @@ Command AddImportCarmenCommand(CLI::App& app);
 Command AddImportCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app);
 Command AddRunsCommand(CLI::App& app);
+Command AddLzCommand(CLI::App& app);
 
 }  // namespace sistr::cli

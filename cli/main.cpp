@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
         sistr::cli::AddImportCommand(app),
         sistr::cli::AddExportCommand(app),
         sistr::cli::AddRunsCommand(app),
+        sistr::cli::AddLzCommand(app),
     };
     CLI11_PARSE(app, argc, argv);
     try {

@@ -11,6 +11,7 @@ sistr_add_library(reports SOURCES
     src/report.cpp
     src/plplot_canvas.cpp
     src/regression.cpp
-    src/landing_figures.cpp)
+    src/landing_figures.cpp
+    src/landing_report.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording
     PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLplot)

@@ -130,7 +130,9 @@ void WriteRaster(const LandingRaster& raster, const std::string& title, const st
     pls.col0(kGrey);
     std::array<PLFLT, 4> bx = {e.x0, e.x1, e.x1, e.x0}, by = {e.y0, e.y0, e.y1, e.y1};
     pls.fill(4, bx.data(), by.data());
-    pls.image(columns.data(), raster.cols, raster.rows, e.x0, e.x1, e.y0, e.y1, lo, hi, e.x0, e.x1, e.y0, e.y1);
+    // imagefr maps [lo, hi] onto the colour map whatever the data's own range (plimage would
+    // stretch it over the unknown cells' stand-in value too).
+    pls.imagefr(columns.data(), raster.cols, raster.rows, e.x0, e.x1, e.y0, e.y1, lo, hi, lo, hi, nullptr, nullptr);
     if (site) MarkSite(pls, *site);
     canvas.Foreground();
     pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -141,7 +143,10 @@ void WriteRaster(const LandingRaster& raster, const std::string& title, const st
 void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png) {
     const Extent e = RasterExtent(panels.elevation_m);
     const auto [zlo, zhi] = ColourRange(panels.elevation_m.values);
-    const double z0 = zlo - 0.05, z1 = std::max(zhi, zlo + 0.1) + 0.05;
+    // The box reaches the highest point (a plume or a pole matters here), colours stop at zhi.
+    double ztop = zhi;
+    for (const Eigen::Vector3d& p : panels.points_w) ztop = std::max(ztop, p.z());
+    const double z0 = zlo - 0.05, z1 = std::min(ztop, zlo + 5.0) + 0.05;
     PlplotCanvas canvas(png, kWidthPx, kHeightPx);
     plstream& pls = canvas.Stream();
     SetViridis(pls);
@@ -149,16 +154,17 @@ void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png)
     pls.vpor(0.0, 1.0, 0.0, 0.92);
     pls.wind(-1.0, 1.0, -0.9, 1.1);
     const double span = std::max(e.x1 - e.x0, e.y1 - e.y0);
-    pls.w3d(1.0 * (e.x1 - e.x0) / span, 1.0 * (e.y1 - e.y0) / span, 0.5, e.x0, e.x1, e.y0, e.y1, z0, z1, 35.0, -60.0);
+    const double base_x = std::max(0.5, 1.2 * (e.x1 - e.x0) / span), base_y = std::max(0.5, 1.2 * (e.y1 - e.y0) / span);
+    pls.w3d(base_x, base_y, 0.6, e.x0, e.x1, e.y0, e.y1, z0, z1, 35.0, -50.0);
     canvas.Foreground();
-    pls.box3("bnstu", "x (m)", 0.0, 0, "bnstu", "y (m)", 0.0, 0, "bcdmnstuv", "z (m)", 0.0, 0);
+    pls.box3("bnstu", "x (m)", 0.0, 0, "bnstu", "y (m)", 0.0, 0, "bnstuv", "z (m)", 0.0, 0);
     // Points in 16 height bands, each in its colour of the map.
     constexpr int kBands = 16;
     const std::size_t step = std::max<std::size_t>(1, panels.points_w.size() / 60000);
     std::array<std::vector<PLFLT>, kBands> xs, ys, zs;
     for (std::size_t i = 0; i < panels.points_w.size(); i += step) {
         const Eigen::Vector3d& p = panels.points_w[i];
-        const double f = std::clamp((p.z() - zlo) / (z1 - 0.05 - zlo), 0.0, 1.0);
+        const double f = std::clamp((p.z() - zlo) / (zhi - zlo), 0.0, 1.0);
         const int band = std::min(kBands - 1, static_cast<int>(f * kBands));
         xs[band].push_back(p.x()), ys[band].push_back(p.y()), zs[band].push_back(std::clamp(p.z(), z0, z1));
     }

@@ -4,3 +4,6 @@ sistr_add_test(cli_tests SOURCES cli_run_test.cpp cli_check_test.cpp stock_modbu
     cli_support.cpp
     LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(cli_tests sistr)
+sistr_add_test(cli_lz_tests SOURCES cli_lz_test.cpp cli_support.cpp
+    LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)
+add_dependencies(cli_lz_tests sistr)

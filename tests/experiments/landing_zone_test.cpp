@@ -108,6 +108,19 @@ TEST(LandingZone, NeverChoosesUnknownGround) {
     EXPECT_FALSE(none.site.found);
 }
 
+TEST(LandingZone, PrefersTheMiddleOfAPadWiderThanTheRotor) {
+    // A 4 m pad: safe everywhere within 1 m of its centre; clearance decides, and the centre
+    // is the one place at least 2 m from every block.
+    TerrainSampling s;
+    s.x1 = s.y1 = 8.5;
+    s.noise_sd_m = 0.005;
+    const LandingZone zone = FindLandingZone(SampleTerrain(test::ClutterWithPad(4.0, 4.5, 4.0), s), Sr100());
+    ASSERT_TRUE(zone.site.found) << zone.site.reason;
+    EXPECT_NEAR(zone.site.x_m, 4.0, 0.1);
+    EXPECT_NEAR(zone.site.y_m, 4.5, 0.1);
+    EXPECT_NEAR(zone.site.margin_m, 1.0, 0.15);
+}
+
 TEST(LandingZone, PapersStrideFindsThePadOnItsLattice) {
     TerrainSampling s;
     s.x1 = s.y1 = 8.5;

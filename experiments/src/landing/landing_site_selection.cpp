@@ -8,6 +8,7 @@
 #include <numeric>
 #include <string>
 
+#include "hazard_clearance.hpp"
 #include "landing_costs.hpp"
 
 namespace sistr::experiments::landing {
@@ -82,6 +83,7 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         double cost;
         int lattice;
     };
+    const std::vector<double> clearance_m = HazardClearanceM(grid, planes, platform);
     std::vector<Candidate> candidates;
     std::size_t whole = 0, level = 0;
     double least_slope = kInf, least_rms = kInf;
@@ -95,7 +97,12 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         ++level;
         least_rms = std::min(least_rms, plane.rms_m);
         if (plane.rms_m > platform.max_roughness_m) continue;
-        candidates.push_back({SiteCost(plane, platform), static_cast<int>(i)});
+        const int r = static_cast<int>(i) / planes.lattice_cols * planes.stride_cells;
+        const int c = static_cast<int>(i) % planes.lattice_cols * planes.stride_cells;
+        const double clearance = clearance_m[grid.Index(r, c)];
+        candidates.push_back({SiteCost(plane, platform) +
+                                  platform.clearance_weight * std::max(0.0, 1.0 - (clearance - radius_m) / radius_m),
+                              static_cast<int>(i)});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         return a.cost < b.cost || (a.cost == b.cost && a.lattice < b.lattice);
@@ -143,6 +150,7 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         site.roughness_m = worst;
         site.rms_roughness_m = plane.rms_m;
         site.margin_m = HazardMargin(grid, plane, r, c, radius_m, platform.max_roughness_m);
+        site.clearance_m = clearance_m[grid.Index(r, c)];
         return site;
     }
 

@@ -21,8 +21,8 @@ void CheckPlatform(const LandingPlatform& p) {
     if (!(p.max_roughness_m > 0.0) || !std::isfinite(p.max_roughness_m)) {
         throw Error("landing zone: max roughness must be > 0 m, got " + std::to_string(p.max_roughness_m));
     }
-    if (!(p.slope_weight >= 0.0) || !(p.roughness_weight >= 0.0) || !std::isfinite(p.slope_weight) ||
-        !std::isfinite(p.roughness_weight)) {
+    if (!(p.slope_weight >= 0.0) || !(p.roughness_weight >= 0.0) || !(p.clearance_weight >= 0.0) ||
+        !std::isfinite(p.slope_weight) || !std::isfinite(p.roughness_weight) || !std::isfinite(p.clearance_weight)) {
         throw Error("landing zone: cost weights must be finite and >= 0");
     }
 }

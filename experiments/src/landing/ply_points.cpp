@@ -1,5 +1,6 @@
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -139,12 +140,17 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
                 std::istringstream words(line);
                 for (std::size_t k = 0; k < e.properties.size(); ++k) {
                     const PlyProperty& p = e.properties[k];
-                    double v = 0.0;
-                    if (!(words >> v)) Fail(ply, "line " + std::to_string(line_no) + " (" + which + "): expected a number for " + p.name);
+                    // strtod, not >>: a map may hold "nan" or "inf", which the analysis then names.
+                    std::string word;
+                    char* end = nullptr;
+                    const double v = (words >> word) ? std::strtod(word.c_str(), &end) : 0.0;
+                    if (word.empty() || *end != '\0') {
+                        Fail(ply, "line " + std::to_string(line_no) + " (" + which + "): expected a number for " + p.name +
+                                      (word.empty() ? "" : ", got \"" + word + "\""));
+                    }
                     if (!p.list_count_type.empty()) {
                         for (long long item = 0; item < static_cast<long long>(v); ++item) {
-                            double ignored;
-                            if (!(words >> ignored)) Fail(ply, "line " + std::to_string(line_no) + ": list " + p.name + " too short");
+                            if (!(words >> word)) Fail(ply, "line " + std::to_string(line_no) + ": list " + p.name + " too short");
                         }
                     }
                     values[k] = v;

@@ -22,6 +22,10 @@ struct LandingPlatform {
     double max_roughness_m = 0.10;  // assumed: what the skids and tail clear
     double slope_weight = 1.0;
     double roughness_weight = 10.0;
+    // Of sites that are safe alike, prefer the one farther from hazards: adds
+    // clearance_weight * max(0, 1 - (d - D / 2) / (D / 2)), d the distance from the centre to
+    // the nearest hazard cell (unknown, or beyond a limit), D the rotor diameter.
+    double clearance_weight = 1.0;
 
     static LandingPlatform Sr100() { return {}; }
 };
@@ -47,11 +51,13 @@ struct LandingSite {
     std::string reason;  // why no site fits, when !found
     int row = -1, col = -1;
     double x_m = 0.0, y_m = 0.0, z_m = 0.0;  // the rotor disc's centre on the fitted plane, W
-    double cost = 0.0;           // the site's cost (LandingCosts::site)
+    double cost = 0.0;           // LandingCosts::site plus the clearance term
     double slope_deg = 0.0;      // incidence angle of the site's plane, eq. (11)
     double roughness_m = 0.0;    // largest |z - plane| over the rotor disc (the max residual)
     double rms_roughness_m = 0.0;  // the window's RMS residual (eq. 13's mean)
-    double margin_m = 0.0;       // from the disc's rim to the nearest hazard cell
+    double margin_m = 0.0;       // from the disc's rim to the nearest cell off the site's plane
+                                 // by more than max_roughness_m, or unknown, or the grid's edge
+    double clearance_m = 0.0;    // from the centre to the nearest hazard cell of the cost maps
 };
 
 // Per-cell cost maps (rows x cols, NaN where unknown), the panels d-f of Fig. 3.

@@ -1,0 +1,163 @@
+// Where the landing-zone analysis gets its points: PLY maps (ASCII, binary, either byte order,
+// with other properties and elements), recordings projected per spec sections 1-2 without their
+// scene, and the per-scan flatness check of the field test.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+
+#include "landing_terrain.hpp"
+#include "sistr/core/error.hpp"
+#include "sistr/experiments/landing_point_cloud.hpp"
+#include "sistr/experiments/landing_scan_flatness.hpp"
+#include "temp_dir.hpp"
+
+namespace sistr::experiments {
+namespace {
+
+using sistr::testing::TempDir;
+using test::Contains;
+
+std::string ErrorOf(const std::filesystem::path& ply) {
+    try {
+        ReadPlyPoints(ply);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(LandingPly, BinaryAndAsciiRoundTripsAreExact) {
+    TempDir dir("lz-ply");
+    const std::vector<Eigen::Vector3d> points = {{1.5, -2.25, 0.125}, {1e-3, 123.456789012345, -7.0}};
+    for (bool ascii : {false, true}) {
+        const auto file = dir / (ascii ? "a.ply" : "b.ply");
+        WritePlyPoints(file, points, ascii);
+        const auto back = ReadPlyPoints(file);
+        ASSERT_EQ(back.size(), points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) EXPECT_EQ(back[i], points[i]) << ascii;
+    }
+}
+
+// A big-endian file as another tool writes it: float x y z among other properties, then faces.
+TEST(LandingPly, ReadsBigEndianFloatsAmongOtherPropertiesAndElements) {
+    TempDir dir("lz-ply");
+    std::ofstream out(dir / "be.ply", std::ios::binary);
+    out << "ply\r\nformat binary_big_endian 1.0\r\ncomment from elsewhere\r\nelement vertex 2\r\n"
+           "property uchar red\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\n"
+           "property double confidence\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n";
+    auto put = [&out](auto value) {
+        unsigned char bytes[sizeof value];
+        std::memcpy(bytes, &value, sizeof value);
+        if (std::endian::native == std::endian::little) std::reverse(bytes, bytes + sizeof value);
+        out.write(reinterpret_cast<const char*>(bytes), sizeof value);
+    };
+    const float xyz[2][3] = {{0.5f, 1.25f, -3.0f}, {2.0f, 4.0f, 8.5f}};
+    for (const auto& p : xyz) {
+        put(std::uint8_t{200}), put(p[0]), put(p[1]), put(p[2]), put(0.75);
+    }
+    put(std::uint8_t{3}), put(std::int32_t{0}), put(std::int32_t{1}), put(std::int32_t{0});
+    out.close();
+    const auto points = ReadPlyPoints(dir / "be.ply");
+    ASSERT_EQ(points.size(), 2u);
+    EXPECT_EQ(points[0], Eigen::Vector3d(0.5, 1.25, -3.0));
+    EXPECT_EQ(points[1], Eigen::Vector3d(2.0, 4.0, 8.5));
+}
+
+TEST(LandingPly, ErrorsNameTheFileTheLineAndWhatWasExpected) {
+    TempDir dir("lz-ply");
+    EXPECT_TRUE(Contains(ErrorOf(dir / "missing.ply"), "cannot open"));
+    EXPECT_TRUE(Contains(ErrorOf(dir.Write("n.ply", "PLY\n")), "line 1: expected \"ply\""));
+    EXPECT_TRUE(Contains(ErrorOf(dir.Write("f.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n")),
+                         "line 2: format \"binary_middle_endian\""));
+    EXPECT_TRUE(Contains(ErrorOf(dir.Write("z.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                                    "property float y\nend_header\n1 2\n")),
+                         "element vertex has no scalar x, y and z"));
+    EXPECT_TRUE(Contains(ErrorOf(dir.Write("t.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                                                    "property float y\nproperty float z\nend_header\n1 2 3\n4 5\n")),
+                         "line 9 (vertex 1): expected a number for z"));
+    EXPECT_TRUE(Contains(ErrorOf(dir.Write("b.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                                                    "property double x\nproperty double y\nproperty double z\n"
+                                                    "end_header\n0123456789")),
+                         "vertex 0: the file ends inside the element's data"));
+}
+
+// A recording by hand: two gantry samples, two scans; its scene.json is not JSON at all, so
+// reading it would fail: the projection must never look at it.
+void WriteRecording(const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "recording.json")
+        << R"({"format": "sistr-recording/1", "name": "by-hand", "sensor": {"model": "LMS200", "fov_deg": 180.0,)"
+           R"( "res_deg": 1.0, "units": "mm", "max_range_m": 8.0, "mount": {"xyz": [0.0, 0.0, 0.1],)"
+           R"( "rpy": [0.0, 1.5707963267948966, 0.0]}}, "scene": "scene.json"})";
+    std::ofstream(dir / "scene.json") << "this is not a scene";
+    std::ofstream g(dir / "gantry.csv");
+    g << "t,cmd_x,cmd_y,cmd_z,cmd_roll,cmd_pitch,cmd_yaw,enc_x,enc_y,enc_z,enc_roll,enc_pitch,enc_yaw\n";
+    g << "0.0,1,2,3,0,0,0,1,2,3,0,0,0\n";
+    g << "1.0,2,2,3,0,0,0.2,2,2,3,0,0,0.2\n";
+    g.close();
+    std::ofstream s(dir / "scans.csv");
+    s << "t";
+    for (int i = 0; i < 181; ++i) s << ",r" << i;
+    s << "\n";
+    for (double t : {0.25, 0.5, 1.5}) {
+        s << t;
+        for (int i = 0; i < 181; ++i) s << ',' << (i == 90 ? 2900 : i == 0 ? 1000 : 0);
+        s << "\n";
+    }
+}
+
+TEST(LandingRecordingPointCloud, ProjectsEachReturnFromTheInterpolatedEncoderPoseAndNeverReadsTheScene) {
+    TempDir dir("lz-rec");
+    WriteRecording(dir.Path());
+    const RecordingPointCloud cloud = ReadRecordingPointCloud(dir.Path());
+    // The scan at 1.5 s lies after the last gantry sample: not placed.
+    ASSERT_EQ(cloud.scans.size(), 2u);
+    ASSERT_EQ(cloud.Points(), 4u);  // beams 0 and 90 of each scan; the rest are no-returns
+    EXPECT_NEAR(cloud.angular_resolution_rad, M_PI / 180.0, 1e-15);
+    EXPECT_NEAR(cloud.mean_range_m, (2.9 + 1.0) / 2.0, 1e-12);
+    // Scan at 0.25 s: carriage at x 1.25, yaw 0.05; mount 0.1 m up in C; the middle beam points
+    // straight down: p = t_WC + R_WC t_CS + 2.9 m down.
+    const ProjectedScan& s0 = cloud.scans[0];
+    EXPECT_NEAR((s0.sensor_w - Eigen::Vector3d(1.25, 2.0, 3.1)).norm(), 0.0, 1e-12);
+    ASSERT_EQ(s0.beams[1], 90);
+    EXPECT_NEAR((s0.points_w[1] - Eigen::Vector3d(1.25, 2.0, 0.2)).norm(), 0.0, 1e-12);
+    // Beam 0 looks right (-y of S); with the sensor's y along W's yaw-rotated y, 1 m out.
+    const double yaw = 0.05;
+    EXPECT_NEAR((s0.points_w[0] - Eigen::Vector3d(1.25 + std::sin(yaw), 2.0 - std::cos(yaw), 3.1)).norm(), 0.0, 1e-12);
+    // The window keeps scans with t in [from, to).
+    EXPECT_EQ(ReadRecordingPointCloud(dir.Path(), {0.3, std::nullopt}).scans.size(), 1u);
+}
+
+ProjectedScan FlatScan(double height_m, const std::function<double(double)>& ground) {
+    ProjectedScan scan;
+    scan.sensor_w = {0.0, 0.0, height_m};
+    scan.R_WS << 0, 0, 1, 0, 1, 0, -1, 0, 0;  // Ry(pi/2): S's x down, y along W's y
+    for (int i = 0; i <= 360; ++i) {
+        const double s = height_m * std::tan((i - 180) * 0.25 * M_PI / 180.0);
+        scan.points_w.emplace_back(0.0, s, ground(s));
+    }
+    return scan;
+}
+
+TEST(LandingScanFlatness, FlatGroundBeneathIsFlatAndAnObstacleBesideIsMarkedOnItsSide) {
+    // Ground 0 everywhere, a 1.2 m "plume" on the right (s < -1.3), beyond the rotor's radius.
+    const ScanFlatness f = CheckScanFlatness(FlatScan(2.5, [](double s) { return s < -1.3 && s > -1.7 ? 1.2 : 0.0; }));
+    EXPECT_TRUE(f.flat) << f.why;
+    EXPECT_NEAR(f.slope_deg, 0.0, 1e-9);
+    for (std::size_t i = 0; i < f.s_m.size(); ++i) EXPECT_EQ(f.above_ground[i] != 0, f.s_m[i] < -1.3 && f.s_m[i] > -1.7);
+}
+
+TEST(LandingScanFlatness, ABoxOrASlopeBeneathIsNotFlat) {
+    const ScanFlatness box = CheckScanFlatness(FlatScan(2.5, [](double s) { return std::abs(s - 0.5) < 0.2 ? 0.3 : 0.0; }));
+    EXPECT_FALSE(box.flat);
+    EXPECT_TRUE(Contains(box.why, "off the ground line")) << box.why;
+    const ScanFlatness slope = CheckScanFlatness(FlatScan(2.5, [](double s) { return 0.25 * s; }));
+    EXPECT_FALSE(slope.flat);
+    EXPECT_NEAR(slope.slope_deg, std::atan(0.25) * 180.0 / M_PI, 1e-9);
+    EXPECT_TRUE(Contains(slope.why, "slopes")) << slope.why;
+}
+
+}  // namespace
+}  // namespace sistr::experiments
