@@ -40,7 +40,8 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
     Json j{{"format", "sistr-landing-zone/1"}, {"found", s.found}};
     if (s.found) {
         j.update({{"x", s.x_m}, {"y", s.y_m}, {"z", s.z_m}, {"cost", s.cost}, {"slope_deg", s.slope_deg},
-                  {"roughness_m", s.roughness_m}, {"rms_roughness_m", s.rms_roughness_m}, {"margin_m", s.margin_m}});
+                  {"roughness_m", s.roughness_m}, {"rms_roughness_m", s.rms_roughness_m}, {"margin_m", s.margin_m}, {"margin_to", s.margin_to},
+                  {"clearance_m", s.clearance_m}});
     } else {
         j["reason"] = s.reason;
     }
@@ -48,7 +49,7 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
     const auto measured = std::count(zone.grid.measured.begin(), zone.grid.measured.end(), 1);
     j["platform"] = {{"name", p.name}, {"rotor_diameter_m", p.rotor_diameter_m}, {"max_slope_deg", p.max_slope_deg},
                      {"max_roughness_m", p.max_roughness_m}, {"slope_weight", p.slope_weight},
-                     {"roughness_weight", p.roughness_weight}};
+                     {"roughness_weight", p.roughness_weight}, {"clearance_weight", p.clearance_weight}};
     j["grid"] = {{"rows", zone.grid.rows}, {"cols", zone.grid.cols}, {"cell_m", zone.grid.cell_m},
                  {"cell_rule", cell_rule}, {"x_mid_m", zone.grid.x_mid_m}, {"y_mid_m", zone.grid.y_mid_m},
                  {"measured_cells", measured}, {"known_cells", known},
@@ -88,7 +89,7 @@ reports::LandingReportSection WriteZone(const LandingZone& zone, const std::vect
         section.facts.push_back({"site (x, y)", Fixed(s.x_m, 3) + ", " + Fixed(s.y_m, 3) + " m"});
         section.facts.push_back({"slope, roughness", Fixed(s.slope_deg, 2) + " deg, " + Fixed(s.roughness_m * 100, 1) +
                                                          " cm largest off the plane (" + Fixed(s.rms_roughness_m * 100, 2) + " cm RMS)"});
-        section.facts.push_back({"margin to the nearest hazard", Fixed(s.margin_m, 2) + " m"});
+        section.facts.push_back({"margin to the nearest hazard", Fixed(s.margin_m, 2) + " m (" + s.margin_to + ")"});
         section.facts.push_back({"cost", Fixed(s.cost, 3)});
     } else {
         section.facts.push_back({"site", s.reason});
@@ -175,6 +176,8 @@ Command AddLzCommand(CLI::App& app) {
                         "Largest height off the landing plane under the rotor disc (m)")->capture_default_str();
     command->add_option("--slope-weight", args->config.platform.slope_weight, "Cost weight of slope")->capture_default_str();
     command->add_option("--roughness-weight", args->config.platform.roughness_weight, "Cost weight of roughness")->capture_default_str();
+    command->add_option("--clearance-weight", args->config.platform.clearance_weight,
+                        "Cost weight of being near a hazard (0: lowest cost alone)")->capture_default_str();
     command->add_option("--fill-radius", args->config.fill_radius_m, "Interpolation reach from a measured cell (m)")->capture_default_str();
     command->add_flag("--paper-stride", args->config.paper_stride, "Fit planes every 1/8 rotor diameter, not every cell");
     command->add_option("--split-at", args->split_at, "A recording: start a new pass at this time (s); repeatable");

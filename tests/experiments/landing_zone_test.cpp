@@ -44,6 +44,7 @@ TEST_P(TiltedPlane, SlopeIsThePlanesTiltAtEveryWholeWindowAndDecidesTheSite) {
         EXPECT_NEAR(zone.site.slope_deg, tilt_deg, 1e-9);
         EXPECT_NEAR(zone.site.roughness_m, 0.0, 1e-9);
         EXPECT_NEAR(zone.site.z_m, gx * zone.site.x_m + gy * zone.site.y_m, 1e-9);
+        EXPECT_EQ(zone.site.margin_to, "map edge");  // the terrain is its plane everywhere
     } else {
         EXPECT_TRUE(Contains(zone.site.reason, "steeper than 10.0 deg")) << zone.site.reason;
     }
@@ -66,6 +67,7 @@ TEST(LandingZone, FindsTheOnlyPadAmongBlocksAtItsCentre) {
     // The margin is what is left between the disc and the pad's edge (cells of 5 cm).
     const double edge = 0.5 * pad - std::max(std::abs(zone.site.x_m - cx), std::abs(zone.site.y_m - cy));
     EXPECT_NEAR(zone.site.margin_m, edge - 1.0, 0.05 + 1e-9);
+    EXPECT_EQ(zone.site.margin_to, "cell off the plane");
 }
 
 TEST(LandingZone, RejectsAPadFivePercentNarrowerThanTheRotorAndAcceptsOneFivePercentWider) {

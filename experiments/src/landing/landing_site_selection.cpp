@@ -57,9 +57,10 @@ double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int 
 }
 
 double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m,
-                    double max_residual_m) {
+                    double max_residual_m, std::string& what) {
     // The grid's edge: the first cell beyond it is unknown.
     double nearest_cells = std::min({r + 1.0, c + 1.0, double(grid.rows - r), double(grid.cols - c)});
+    what = "map edge";
     for (int rr = 0; rr < grid.rows; ++rr) {
         const double dr = rr - r;
         if (std::abs(dr) >= nearest_cells) continue;
@@ -67,8 +68,10 @@ double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, 
             const double dc = cc - c;
             const double d2 = dr * dr + dc * dc;
             if (d2 >= nearest_cells * nearest_cells) continue;
-            if (!grid.Known(rr, cc) || Residual(grid, plane, r, c, rr, cc) > max_residual_m) {
-                nearest_cells = std::sqrt(d2);
+            if (!grid.Known(rr, cc)) {
+                nearest_cells = std::sqrt(d2), what = "unknown cell";
+            } else if (Residual(grid, plane, r, c, rr, cc) > max_residual_m) {
+                nearest_cells = std::sqrt(d2), what = "cell off the plane";
             }
         }
     }
@@ -149,7 +152,7 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         site.slope_deg = plane.IncidenceRad() * kDegPerRad;
         site.roughness_m = worst;
         site.rms_roughness_m = plane.rms_m;
-        site.margin_m = HazardMargin(grid, plane, r, c, radius_m, platform.max_roughness_m);
+        site.margin_m = HazardMargin(grid, plane, r, c, radius_m, platform.max_roughness_m, site.margin_to);
         site.clearance_m = clearance_m[grid.Index(r, c)];
         return site;
     }

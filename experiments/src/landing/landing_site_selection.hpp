@@ -1,5 +1,7 @@
 #pragma once
 // Choosing the site: the lowest-cost window whose whole rotor disc is safe.
+#include <string>
+
 #include "sistr/experiments/landing_zone.hpp"
 
 namespace sistr::experiments::landing {
@@ -17,7 +19,8 @@ double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int 
 
 // From the rim of the disc of radius_m around (r, c) to the nearest hazard: a cell that is
 // unknown, or off the site's plane by more than max_residual_m, or the grid's edge.
+// `what` names the nearest hazard ("map edge", "unknown cell", "cell off the plane").
 double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m,
-                    double max_residual_m);
+                    double max_residual_m, std::string& what);
 
 }  // namespace sistr::experiments::landing

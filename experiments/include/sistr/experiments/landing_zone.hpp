@@ -57,6 +57,8 @@ struct LandingSite {
     double rms_roughness_m = 0.0;  // the window's RMS residual (eq. 13's mean)
     double margin_m = 0.0;       // from the disc's rim to the nearest cell off the site's plane
                                  // by more than max_roughness_m, or unknown, or the grid's edge
+    std::string margin_to;       // what that nearest hazard is: "map edge", "unknown cell",
+                                 // "cell off the plane"
     double clearance_m = 0.0;    // from the centre to the nearest hazard cell of the cost maps
 };
 
