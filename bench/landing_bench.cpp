@@ -34,7 +34,8 @@ sistr::experiments::ElevationGrid Terrain() {
         for (int c = 0; c < kCells; ++c) {
             double h = 0.2 * std::sin(c * 0.004) + 0.1 * std::cos(r * 0.006) + noise(rng);
             if ((r / 128 + c / 128) % 5 == 0 && (r % 128) < 40 && (c % 128) < 50) h += 0.4;
-            const bool unseen = (r % 300 - 150) * (r % 300 - 150) + (c % 400 - 200) * (c % 400 - 200) < 30 * 30;
+            const bool unseen =
+                (r % 300 - 150) * (r % 300 - 150) + (c % 400 - 200) * (c % 400 - 200) < 30 * 30;
             z[static_cast<std::size_t>(r) * kCells + c] = unseen ? NAN : h;
         }
     }
@@ -64,8 +65,9 @@ int main() {
         UpdateLandingCostMap(grid, config, zone);
         best_s = std::min(best_s, Since(start));
     }
-    const std::size_t whole = static_cast<std::size_t>(std::count_if(
-        zone.planes.planes.begin(), zone.planes.planes.end(), [](const WindowPlane& p) { return p.full; }));
+    const std::size_t whole =
+        static_cast<std::size_t>(std::count_if(zone.planes.planes.begin(), zone.planes.planes.end(),
+                                               [](const WindowPlane& p) { return p.full; }));
 
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> cell(0, kCells - 1);
@@ -78,12 +80,18 @@ int main() {
     const double windows = double(kCells) * kCells;
     const double naive_s = naive_per_window_s * windows;
 
-    std::printf("landing cost map: %d x %d cells of %.0f cm, %.0f m rotor (%d x %d-cell window), a window at every "
-                "cell (%zu whole): %.1f ms (best of %d warm runs; goal < 100 ms), first call %.1f ms with allocation\n",
-                kCells, kCells, kCellM * 100, kRotorM, 2 * h + 1, 2 * h + 1, whole, best_s * 1e3, kRepeats, cold_s * 1e3);
-    std::printf("naive per-window fit: %.1f us per window over %d random windows, extrapolated to %.0f windows: "
-                "%.1f s (checksum %.3g)\n",
-                naive_per_window_s * 1e6, kNaiveWindows, windows, naive_s, checksum);
+    std::printf(
+        "landing cost map: %d x %d cells of %.0f cm, %.0f m rotor (%d x %d-cell window), a window "
+        "at every "
+        "cell (%zu whole): %.1f ms (best of %d warm runs; goal < 100 ms), first call %.1f ms with "
+        "allocation\n",
+        kCells, kCells, kCellM * 100, kRotorM, 2 * h + 1, 2 * h + 1, whole, best_s * 1e3, kRepeats,
+        cold_s * 1e3);
+    std::printf(
+        "naive per-window fit: %.1f us per window over %d random windows, extrapolated to %.0f "
+        "windows: "
+        "%.1f s (checksum %.3g)\n",
+        naive_per_window_s * 1e6, kNaiveWindows, windows, naive_s, checksum);
     std::printf("ratio naive / summed-area: %.0fx (goal >= 100x)\n", naive_s / best_s);
     return best_s < 0.1 && naive_s / best_s >= 100.0 ? 0 : 1;
 }

@@ -35,8 +35,10 @@ struct Extent {
 };
 
 Extent RasterExtent(const LandingRaster& raster) {
-    return {raster.x_mid_m - 0.5 * raster.cols * raster.cell_m, raster.x_mid_m + 0.5 * raster.cols * raster.cell_m,
-            raster.y_mid_m - 0.5 * raster.rows * raster.cell_m, raster.y_mid_m + 0.5 * raster.rows * raster.cell_m};
+    return {raster.x_mid_m - 0.5 * raster.cols * raster.cell_m,
+            raster.x_mid_m + 0.5 * raster.cols * raster.cell_m,
+            raster.y_mid_m - 0.5 * raster.rows * raster.cell_m,
+            raster.y_mid_m + 0.5 * raster.rows * raster.cell_m};
 }
 
 // The colour scale: from the least known value to the 98th percentile (outliers such as the
@@ -47,7 +49,8 @@ std::pair<double, double> ColourRange(const std::vector<double>& values) {
     for (double v : values)
         if (std::isfinite(v)) known.push_back(v);
     if (known.empty()) return {0.0, 1.0};
-    const auto top = known.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(known.size() - 1));
+    const auto top =
+        known.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(known.size() - 1));
     std::nth_element(known.begin(), top, known.end());
     const double hi = *top;
     const double lo = *std::min_element(known.begin(), known.end());
@@ -62,7 +65,8 @@ void MapViewport(plstream& pls, const Extent& e) {
     double w = box_w_px, h = box_w_px * aspect;
     if (h > box_h_px) h = box_h_px, w = h / aspect;
     const double cx = 0.5 * (box_x0 + box_x1), cy = 0.5 * (box_y0 + box_y1);
-    pls.vpor(cx - 0.5 * w / kWidthPx, cx + 0.5 * w / kWidthPx, cy - 0.5 * h / kHeightPx, cy + 0.5 * h / kHeightPx);
+    pls.vpor(cx - 0.5 * w / kWidthPx, cx + 0.5 * w / kWidthPx, cy - 0.5 * h / kHeightPx,
+             cy + 0.5 * h / kHeightPx);
     pls.wind(e.x0, e.x1, e.y0, e.y1);
 }
 
@@ -106,7 +110,8 @@ void MarkSite(plstream& pls, const LandingSiteMark& site) {
 void WriteRaster(const LandingRaster& raster, const std::string& title, const std::string& label,
                  const std::optional<LandingSiteMark>& site, const std::filesystem::path& png) {
     if (raster.rows <= 0 || raster.cols <= 0 ||
-        raster.values.size() != static_cast<std::size_t>(raster.rows) * static_cast<std::size_t>(raster.cols)) {
+        raster.values.size() !=
+            static_cast<std::size_t>(raster.rows) * static_cast<std::size_t>(raster.cols)) {
         throw Error(png.string() + ": an empty or inconsistent raster to draw");
     }
     const auto [lo, hi] = ColourRange(raster.values);
@@ -132,7 +137,8 @@ void WriteRaster(const LandingRaster& raster, const std::string& title, const st
     pls.fill(4, bx.data(), by.data());
     // imagefr maps [lo, hi] onto the colour map whatever the data's own range (plimage would
     // stretch it over the unknown cells' stand-in value too).
-    pls.imagefr(columns.data(), raster.cols, raster.rows, e.x0, e.x1, e.y0, e.y1, lo, hi, lo, hi, nullptr, nullptr);
+    pls.imagefr(columns.data(), raster.cols, raster.rows, e.x0, e.x1, e.y0, e.y1, lo, hi, lo, hi,
+                nullptr, nullptr);
     if (site) MarkSite(pls, *site);
     canvas.Foreground();
     pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -154,7 +160,8 @@ void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png)
     pls.vpor(0.0, 1.0, 0.0, 0.92);
     pls.wind(-1.0, 1.0, -0.9, 1.1);
     const double span = std::max(e.x1 - e.x0, e.y1 - e.y0);
-    const double base_x = std::max(0.5, 1.2 * (e.x1 - e.x0) / span), base_y = std::max(0.5, 1.2 * (e.y1 - e.y0) / span);
+    const double base_x = std::max(0.5, 1.2 * (e.x1 - e.x0) / span),
+                 base_y = std::max(0.5, 1.2 * (e.y1 - e.y0) / span);
     pls.w3d(base_x, base_y, 0.6, e.x0, e.x1, e.y0, e.y1, z0, z1, 35.0, -50.0);
     canvas.Foreground();
     pls.box3("bnstu", "x (m)", 0.0, 0, "bnstu", "y (m)", 0.0, 0, "bnstuv", "z (m)", 0.0, 0);
@@ -166,7 +173,8 @@ void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png)
         const Eigen::Vector3d& p = panels.points_w[i];
         const double f = std::clamp((p.z() - zlo) / (zhi - zlo), 0.0, 1.0);
         const int band = std::min(kBands - 1, static_cast<int>(f * kBands));
-        xs[band].push_back(p.x()), ys[band].push_back(p.y()), zs[band].push_back(std::clamp(p.z(), z0, z1));
+        xs[band].push_back(p.x()), ys[band].push_back(p.y()),
+            zs[band].push_back(std::clamp(p.z(), z0, z1));
     }
     for (int b = 0; b < kBands; ++b) {
         if (xs[b].empty()) continue;
@@ -179,17 +187,23 @@ void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png)
 
 }  // namespace
 
-LandingPanelFiles WriteLandingPanels(const LandingPanels& panels, const std::filesystem::path& out_dir) {
+LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,
+                                     const std::filesystem::path& out_dir) {
     LandingPanelFiles files;
     const std::string& t = panels.title;
     WriteInput3d(panels, out_dir / files.input_3d);
-    WriteRaster(panels.elevation_m, t + ": b. input map overhead", "elevation (m)", std::nullopt, out_dir / files.overhead);
-    WriteRaster(panels.elevation_m, t + (panels.site ? ": c. output map, landing site" : ": c. output map, no site fits"),
-                "elevation (m)", panels.site, out_dir / files.output);
-    WriteRaster(panels.slope_cost, t + ": d. slope cost", "slope cost (1 = limit)", panels.site, out_dir / files.slope_cost);
-    WriteRaster(panels.roughness_cost, t + ": e. roughness cost", "roughness cost (1 = limit)", panels.site,
-                out_dir / files.roughness_cost);
-    WriteRaster(panels.total_cost, t + ": f. total cost", "total cost", panels.site, out_dir / files.total_cost);
+    WriteRaster(panels.elevation_m, t + ": b. input map overhead", "elevation (m)", std::nullopt,
+                out_dir / files.overhead);
+    WriteRaster(
+        panels.elevation_m,
+        t + (panels.site ? ": c. output map, landing site" : ": c. output map, no site fits"),
+        "elevation (m)", panels.site, out_dir / files.output);
+    WriteRaster(panels.slope_cost, t + ": d. slope cost", "slope cost (1 = limit)", panels.site,
+                out_dir / files.slope_cost);
+    WriteRaster(panels.roughness_cost, t + ": e. roughness cost", "roughness cost (1 = limit)",
+                panels.site, out_dir / files.roughness_cost);
+    WriteRaster(panels.total_cost, t + ": f. total cost", "total cost", panels.site,
+                out_dir / files.total_cost);
     return files;
 }
 
@@ -202,7 +216,9 @@ void WriteScanProfileFigure(const ScanProfile& profile, const std::filesystem::p
     double s1 = *std::max_element(profile.s_m.begin(), profile.s_m.end());
     s0 = std::min(s0, -profile.half_width_m) - 0.2, s1 = std::max(s1, profile.half_width_m) + 0.2;
     double z0 = *std::min_element(profile.z_m.begin(), profile.z_m.end()) - 0.2;
-    double z1 = std::max(*std::max_element(profile.z_m.begin(), profile.z_m.end()), profile.sensor_z_m) + 0.2;
+    double z1 =
+        std::max(*std::max_element(profile.z_m.begin(), profile.z_m.end()), profile.sensor_z_m) +
+        0.2;
     PlplotCanvas canvas(png, kWidthPx, 560);
     plstream& pls = canvas.Stream();
     SetColours(pls);
@@ -210,7 +226,8 @@ void WriteScanProfileFigure(const ScanProfile& profile, const std::filesystem::p
     pls.vpor(0.1, 0.95, 0.12, 0.88);
     pls.wind(s1, s0, z0, z1);  // looking along the track: the sensor's left (+s) on the left
     pls.col0(kLightGreen);
-    std::array<PLFLT, 4> bx = {-profile.half_width_m, profile.half_width_m, profile.half_width_m, -profile.half_width_m};
+    std::array<PLFLT, 4> bx = {-profile.half_width_m, profile.half_width_m, profile.half_width_m,
+                               -profile.half_width_m};
     std::array<PLFLT, 4> by = {z0, z0, z1, z1};
     if (profile.flat) pls.fill(4, bx.data(), by.data());
     std::vector<PLFLT> gs, gz, os, oz;
@@ -224,14 +241,16 @@ void WriteScanProfileFigure(const ScanProfile& profile, const std::filesystem::p
     if (!os.empty()) pls.poin(static_cast<PLINT>(os.size()), os.data(), oz.data(), 17);
     canvas.Foreground();
     pls.lsty(2);
-    std::array<PLFLT, 2> lx = {s0, s1}, lz = {profile.line_a * s0 + profile.line_b, profile.line_a * s1 + profile.line_b};
+    std::array<PLFLT, 2> lx = {s0, s1}, lz = {profile.line_a * s0 + profile.line_b,
+                                              profile.line_a * s1 + profile.line_b};
     pls.line(2, lx.data(), lz.data());
     pls.lsty(1);
     std::array<PLFLT, 1> ax = {0.0}, az = {profile.sensor_z_m};
     pls.poin(1, ax.data(), az.data(), 7);
     pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-    pls.lab("across the scan, + = sensor's left (m)", "height (m)",
-            (profile.title + (profile.flat ? ": flat beneath (green)" : ": not flat beneath")).c_str());
+    pls.lab(
+        "across the scan, + = sensor's left (m)", "height (m)",
+        (profile.title + (profile.flat ? ": flat beneath (green)" : ": not flat beneath")).c_str());
 }
 
 void WriteFlatnessStripFigure(const FlatnessStrip& strip, const std::filesystem::path& png) {
@@ -249,12 +268,14 @@ void WriteFlatnessStripFigure(const FlatnessStrip& strip, const std::filesystem:
     pls.wind(a0, a1, 0.0, static_cast<double>(strip.along_m.size()));
     for (std::size_t i = 0; i < strip.along_m.size(); ++i) {
         pls.col0(strip.flat[i] ? kGreen : kRed);
-        std::array<PLFLT, 2> x = {strip.along_m[i], strip.along_m[i]}, y = {double(i), double(i + 1)};
+        std::array<PLFLT, 2> x = {strip.along_m[i], strip.along_m[i]},
+                             y = {double(i), double(i + 1)};
         pls.line(2, x.data(), y.data());
     }
     canvas.Foreground();
     pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-    pls.lab("carriage x (m)", "scan", (strip.title + ": green = flat beneath the aircraft").c_str());
+    pls.lab("carriage x (m)", "scan",
+            (strip.title + ": green = flat beneath the aircraft").c_str());
 }
 
 }  // namespace sistr::reports

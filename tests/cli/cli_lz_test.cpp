@@ -34,10 +34,11 @@ fs::path WritePadMap(const fs::path& file) {
             ++n;
         }
     }
-    std::ofstream(file) << "ply\nformat ascii 1.0\nelement vertex " << n
-                        << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar intensity\n"
-                           "end_header\n"
-                        << vertices.str();
+    std::ofstream(file)
+        << "ply\nformat ascii 1.0\nelement vertex " << n
+        << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar intensity\n"
+           "end_header\n"
+        << vertices.str();
     return file;
 }
 
@@ -48,8 +49,9 @@ Json ReadJson(const fs::path& file) {
 }
 
 void ExpectSixPanels(const fs::path& dir) {
-    for (const char* png : {"lz_a_input_3d.png", "lz_b_overhead_elevation.png", "lz_c_output_site.png",
-                            "lz_d_slope_cost.png", "lz_e_roughness_cost.png", "lz_f_total_cost.png"}) {
+    for (const char* png :
+         {"lz_a_input_3d.png", "lz_b_overhead_elevation.png", "lz_c_output_site.png",
+          "lz_d_slope_cost.png", "lz_e_roughness_cost.png", "lz_f_total_cost.png"}) {
         EXPECT_GT(PngSize(dir / png).first, 0) << png;
     }
 }
@@ -60,7 +62,8 @@ TEST(CliLz, FindsThePadOfAPlyMapAndWritesTheSixPanelsAndTheJson) {
     WritePadMap(dir / "mapped" / "map.ply");
     for (const fs::path& input : {dir / "mapped" / "map.ply", dir / "mapped"}) {
         const fs::path out = dir / ("out-" + input.filename().string());
-        const CommandResult r = RunSistr({"lz", input.string(), "--rotor-diameter", "2.0", "--out", out.string()});
+        const CommandResult r =
+            RunSistr({"lz", input.string(), "--rotor-diameter", "2.0", "--out", out.string()});
         ASSERT_EQ(r.status, 0) << r.err;
         const Json j = ReadJson(out / "landing_zone.json");
         ASSERT_TRUE(j["found"].get<bool>()) << j.dump();
@@ -81,11 +84,14 @@ TEST(CliLz, FindsThePadOfAPlyMapAndWritesTheSixPanelsAndTheJson) {
 TEST(CliLz, ARotorWiderThanThePadFindsNothingAndSaysWhy) {
     TempDir dir("cli-lz-wide");
     const fs::path map = WritePadMap(dir / "map.ply");
-    const CommandResult r = RunSistr({"lz", map.string(), "--rotor-diameter", "2.6", "--out", (dir / "out").string()});
+    const CommandResult r =
+        RunSistr({"lz", map.string(), "--rotor-diameter", "2.6", "--out", (dir / "out").string()});
     ASSERT_EQ(r.status, 0) << r.err;
     const Json j = ReadJson(dir / "out" / "landing_zone.json");
     EXPECT_FALSE(j["found"].get<bool>());
-    EXPECT_NE(j["reason"].get<std::string>().find("no site fits the 2.60 m rotor"), std::string::npos) << j.dump();
+    EXPECT_NE(j["reason"].get<std::string>().find("no site fits the 2.60 m rotor"),
+              std::string::npos)
+        << j.dump();
     ExpectSixPanels(dir / "out");
 }
 
@@ -96,18 +102,26 @@ TEST(CliLz, BadInputIsAClearError) {
         std::vector<std::string> args;
         std::string message;
     };
-    const fs::path empty = dir.Write("empty.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
-                                                  "property float y\nproperty float z\nend_header\n");
-    const fs::path small = dir.Write("small.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                                  "property float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n");
-    const fs::path nan = dir.Write("nan.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                              "property float y\nproperty float z\nend_header\n0 0 0\n5 0 nan\n0 5 0\n");
+    const fs::path empty = dir.Write("empty.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+                                     "property float y\nproperty float z\nend_header\n");
+    const fs::path small =
+        dir.Write("small.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                  "property float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n");
+    const fs::path nan =
+        dir.Write("nan.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                  "property float y\nproperty float z\nend_header\n0 0 0\n5 0 nan\n0 5 0\n");
     const std::vector<Case> cases = {
-        {{"lz", map.string(), "--rotor-diameter", "0", "--out", (dir / "o1").string()}, "--rotor-diameter: must be > 0 m"},
-        {{"lz", map.string(), "--rotor-diameter", "-1", "--out", (dir / "o2").string()}, "--rotor-diameter: must be > 0 m"},
+        {{"lz", map.string(), "--rotor-diameter", "0", "--out", (dir / "o1").string()},
+         "--rotor-diameter: must be > 0 m"},
+        {{"lz", map.string(), "--rotor-diameter", "-1", "--out", (dir / "o2").string()},
+         "--rotor-diameter: must be > 0 m"},
         {{"lz", empty.string(), "--out", (dir / "o3").string()}, "the map has no points"},
         {{"lz", small.string(), "--out", (dir / "o4").string()}, "smaller than the rotor diameter"},
-        {{"lz", nan.string(), "--out", (dir / "o5").string()}, "point 1 has a non-finite coordinate"},
+        {{"lz", nan.string(), "--out", (dir / "o5").string()},
+         "point 1 has a non-finite coordinate"},
         {{"lz", (dir / "nowhere").string(), "--out", (dir / "o6").string()}, "nowhere"},
     };
     for (const Case& c : cases) {
@@ -122,11 +136,13 @@ TEST(CliLz, BadInputIsAClearError) {
 TEST(CliLz, FieldTestFindsTheFlatRegionInBothPassesAndTheSmokesFalseObstacleOnTheRight) {
     TempDir dir("cli-lz-field");
     const fs::path rec = dir / "rec";
-    const CommandResult run = RunSistr({"run", ExamplePath("field_smoke.yaml").string(), "--out", rec.string()});
+    const CommandResult run =
+        RunSistr({"run", ExamplePath("field_smoke.yaml").string(), "--out", rec.string()});
     ASSERT_EQ(run.status, 0) << run.err;
     // The analysis reads no scene: remove it, as a field recording has none.
     fs::remove(rec / "scene.json");
-    const CommandResult lz = RunSistr({"lz", rec.string(), "--out", (dir / "lz").string(), "--split-at-events"});
+    const CommandResult lz =
+        RunSistr({"lz", rec.string(), "--out", (dir / "lz").string(), "--split-at-events"});
     ASSERT_EQ(lz.status, 0) << lz.err;
     ExpectSixPanels(dir / "lz" / "pass-2");
     const Json clear = ReadJson(dir / "lz" / "pass-1" / "landing_zone.json");

@@ -24,8 +24,10 @@ TEST(LandingHazardClearance, SquaredDistancesEqualBruteForceOnRandomMasks) {
                 for (int rr = 0; rr < rows; ++rr)
                     for (int cc = 0; cc < cols; ++cc)
                         if (hazard[static_cast<std::size_t>(rr * cols + cc)])
-                            best = std::min(best, double((rr - r) * (rr - r) + (cc - c) * (cc - c)));
-                ASSERT_EQ(d2[static_cast<std::size_t>(r * cols + c)], best) << trial << ": " << r << ", " << c;
+                            best =
+                                std::min(best, double((rr - r) * (rr - r) + (cc - c) * (cc - c)));
+                ASSERT_EQ(d2[static_cast<std::size_t>(r * cols + c)], best)
+                    << trial << ": " << r << ", " << c;
             }
         }
     }

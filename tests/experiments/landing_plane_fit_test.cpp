@@ -1,5 +1,7 @@
 // The summed-area plane fits against an independent per-window least squares (Eigen's QR on the
 // design matrix [x y 1]), and eqs. (10)-(13) against their closed forms.
+#include "sistr/experiments/landing_plane_fit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
@@ -7,7 +9,6 @@
 #include <random>
 
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/landing_plane_fit.hpp"
 
 namespace sistr::experiments {
 namespace {
@@ -22,7 +23,8 @@ ElevationGrid RandomGrid(int rows, int cols, unsigned seed) {
     std::vector<double> z(static_cast<std::size_t>(rows * cols));
     for (int r = 0; r < rows; ++r) {
         for (int c = 0; c < cols; ++c) {
-            double h = 3.0 + 0.3 * std::sin(0.2 * c) + 0.1 * std::cos(0.13 * r) + 0.01 * c + noise(rng);
+            double h =
+                3.0 + 0.3 * std::sin(0.2 * c) + 0.1 * std::cos(0.13 * r) + 0.01 * c + noise(rng);
             if (r > 20 && r < 30 && c > 10 && c < 25) h += 0.5;
             z[static_cast<std::size_t>(r * cols + c)] = u(rng) < 0.15 ? NAN : h;
         }
@@ -50,7 +52,9 @@ ReferenceFit QrFit(const ElevationGrid& grid, int r, int c, int h, double min_fr
     if (fit.n < 3 || fit.n < min_fraction * (2 * h + 1) * (2 * h + 1)) return fit;
     Eigen::MatrixXd A(fit.n, 3);
     Eigen::VectorXd b(fit.n);
-    for (int i = 0; i < fit.n; ++i) A.row(i) = rows[static_cast<std::size_t>(i)].transpose(), b(i) = zs[static_cast<std::size_t>(i)];
+    for (int i = 0; i < fit.n; ++i)
+        A.row(i) = rows[static_cast<std::size_t>(i)].transpose(),
+        b(i) = zs[static_cast<std::size_t>(i)];
     const Eigen::Vector3d p = A.colPivHouseholderQr().solve(b);
     fit.valid = true;
     fit.slope_x = p(0), fit.slope_y = p(1), fit.z_centre = p(2);
@@ -58,13 +62,16 @@ ReferenceFit QrFit(const ElevationGrid& grid, int r, int c, int h, double min_fr
     return fit;
 }
 
-void ExpectMatchesQr(const ElevationGrid& grid, const PlaneFitMaps& maps, const PlaneFitConfig& config) {
+void ExpectMatchesQr(const ElevationGrid& grid, const PlaneFitMaps& maps,
+                     const PlaneFitConfig& config) {
     int compared = 0;
     for (int lr = 0; lr < maps.lattice_rows; ++lr) {
         for (int lc = 0; lc < maps.lattice_cols; ++lc) {
             const int r = lr * config.stride_cells, c = lc * config.stride_cells;
-            const WindowPlane& plane = maps.planes[static_cast<std::size_t>(lr * maps.lattice_cols + lc)];
-            const ReferenceFit ref = QrFit(grid, r, c, config.half_window_cells, config.min_known_fraction);
+            const WindowPlane& plane =
+                maps.planes[static_cast<std::size_t>(lr * maps.lattice_cols + lc)];
+            const ReferenceFit ref =
+                QrFit(grid, r, c, config.half_window_cells, config.min_known_fraction);
             ASSERT_EQ(plane.valid, ref.valid) << "window at " << r << ", " << c;
             ASSERT_EQ(plane.known_cells, ref.n);
             if (!ref.valid) continue;
@@ -113,12 +120,14 @@ TEST(LandingPlaneFit, IncidenceSmoothedHeightAndRoughnessFollowEquationsElevenTo
     const int n = 21;
     std::vector<double> z(n * n);
     for (int r = 0; r < n; ++r)
-        for (int c = 0; c < n; ++c) z[static_cast<std::size_t>(r * n + c)] = 1.0 + 0.2 * (c * 0.1) - 0.1 * (r * 0.1);
+        for (int c = 0; c < n; ++c)
+            z[static_cast<std::size_t>(r * n + c)] = 1.0 + 0.2 * (c * 0.1) - 0.1 * (r * 0.1);
     const ElevationGrid plane_grid = GridFromHeights(n, n, 0.1, z);
     PlaneFitConfig config;
     config.half_window_cells = 4;
     const PlaneFitMaps maps = FitPlanes(plane_grid, config);
-    const double alpha = std::acos(1.0 / std::sqrt(1.0 + 0.04 + 0.01));  // n = (-0.2, 0.1, 1) / norm
+    const double alpha =
+        std::acos(1.0 / std::sqrt(1.0 + 0.04 + 0.01));  // n = (-0.2, 0.1, 1) / norm
     const std::size_t centre = plane_grid.Index(10, 10);
     EXPECT_NEAR(maps.incidence_rad[centre], alpha, 1e-12);
     EXPECT_NEAR(maps.smoothed_z_m[centre], 1.0 + 0.2 - 0.1, 1e-12);

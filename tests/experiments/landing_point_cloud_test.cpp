@@ -1,6 +1,8 @@
 // Where the landing-zone analysis gets its points: PLY maps (ASCII, binary, either byte order,
 // with other properties and elements), recordings projected per spec sections 1-2 without their
 // scene, and the per-scan flatness check of the field test.
+#include "sistr/experiments/landing_point_cloud.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -9,7 +11,6 @@
 
 #include "landing_terrain.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/landing_point_cloud.hpp"
 #include "sistr/experiments/landing_scan_flatness.hpp"
 #include "temp_dir.hpp"
 
@@ -30,7 +31,8 @@ std::string ErrorOf(const std::filesystem::path& ply) {
 
 TEST(LandingPly, BinaryAndAsciiRoundTripsAreExact) {
     TempDir dir("lz-ply");
-    const std::vector<Eigen::Vector3d> points = {{1.5, -2.25, 0.125}, {1e-3, 123.456789012345, -7.0}};
+    const std::vector<Eigen::Vector3d> points = {{1.5, -2.25, 0.125},
+                                                 {1e-3, 123.456789012345, -7.0}};
     for (bool ascii : {false, true}) {
         const auto file = dir / (ascii ? "a.ply" : "b.ply");
         WritePlyPoints(file, points, ascii);
@@ -46,7 +48,8 @@ TEST(LandingPly, ReadsBigEndianFloatsAmongOtherPropertiesAndElements) {
     std::ofstream out(dir / "be.ply", std::ios::binary);
     out << "ply\r\nformat binary_big_endian 1.0\r\ncomment from elsewhere\r\nelement vertex 2\r\n"
            "property uchar red\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\n"
-           "property double confidence\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n";
+           "property double confidence\r\nelement face 1\r\nproperty list uchar int "
+           "vertex_indices\r\nend_header\r\n";
     auto put = [&out](auto value) {
         unsigned char bytes[sizeof value];
         std::memcpy(bytes, &value, sizeof value);
@@ -69,18 +72,25 @@ TEST(LandingPly, ErrorsNameTheFileTheLineAndWhatWasExpected) {
     TempDir dir("lz-ply");
     EXPECT_TRUE(Contains(ErrorOf(dir / "missing.ply"), "cannot open"));
     EXPECT_TRUE(Contains(ErrorOf(dir.Write("n.ply", "PLY\n")), "line 1: expected \"ply\""));
-    EXPECT_TRUE(Contains(ErrorOf(dir.Write("f.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n")),
-                         "line 2: format \"binary_middle_endian\""));
-    EXPECT_TRUE(Contains(ErrorOf(dir.Write("z.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                                    "property float y\nend_header\n1 2\n")),
-                         "element vertex has no scalar x, y and z"));
-    EXPECT_TRUE(Contains(ErrorOf(dir.Write("t.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
-                                                    "property float y\nproperty float z\nend_header\n1 2 3\n4 5\n")),
-                         "line 9 (vertex 1): expected a number for z"));
-    EXPECT_TRUE(Contains(ErrorOf(dir.Write("b.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
-                                                    "property double x\nproperty double y\nproperty double z\n"
-                                                    "end_header\n0123456789")),
-                         "vertex 0: the file ends inside the element's data"));
+    EXPECT_TRUE(
+        Contains(ErrorOf(dir.Write("f.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n")),
+                 "line 2: format \"binary_middle_endian\""));
+    EXPECT_TRUE(
+        Contains(ErrorOf(dir.Write("z.ply",
+                                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                   "property float y\nend_header\n1 2\n")),
+                 "element vertex has no scalar x, y and z"));
+    EXPECT_TRUE(
+        Contains(ErrorOf(dir.Write("t.ply",
+                                   "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                                   "property float y\nproperty float z\nend_header\n1 2 3\n4 5\n")),
+                 "line 9 (vertex 1): expected a number for z"));
+    EXPECT_TRUE(
+        Contains(ErrorOf(dir.Write("b.ply",
+                                   "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                                   "property double x\nproperty double y\nproperty double z\n"
+                                   "end_header\n0123456789")),
+                 "vertex 0: the file ends inside the element's data"));
 }
 
 // A recording by hand: two gantry samples, two scans; its scene.json is not JSON at all, so
@@ -93,7 +103,8 @@ void WriteRecording(const std::filesystem::path& dir) {
            R"( "rpy": [0.0, 1.5707963267948966, 0.0]}}, "scene": "scene.json"})";
     std::ofstream(dir / "scene.json") << "this is not a scene";
     std::ofstream g(dir / "gantry.csv");
-    g << "t,cmd_x,cmd_y,cmd_z,cmd_roll,cmd_pitch,cmd_yaw,enc_x,enc_y,enc_z,enc_roll,enc_pitch,enc_yaw\n";
+    g << "t,cmd_x,cmd_y,cmd_z,cmd_roll,cmd_pitch,cmd_yaw,enc_x,enc_y,enc_z,enc_roll,enc_pitch,enc_"
+         "yaw\n";
     g << "0.0,1,2,3,0,0,0,1,2,3,0,0,0\n";
     g << "1.0,2,2,3,0,0,0.2,2,2,3,0,0,0.2\n";
     g.close();
@@ -108,7 +119,8 @@ void WriteRecording(const std::filesystem::path& dir) {
     }
 }
 
-TEST(LandingRecordingPointCloud, ProjectsEachReturnFromTheInterpolatedEncoderPoseAndNeverReadsTheScene) {
+TEST(LandingRecordingPointCloud,
+     ProjectsEachReturnFromTheInterpolatedEncoderPoseAndNeverReadsTheScene) {
     TempDir dir("lz-rec");
     WriteRecording(dir.Path());
     const RecordingPointCloud cloud = ReadRecordingPointCloud(dir.Path());
@@ -125,7 +137,9 @@ TEST(LandingRecordingPointCloud, ProjectsEachReturnFromTheInterpolatedEncoderPos
     EXPECT_NEAR((s0.points_w[1] - Eigen::Vector3d(1.25, 2.0, 0.2)).norm(), 0.0, 1e-12);
     // Beam 0 looks right (-y of S); with the sensor's y along W's yaw-rotated y, 1 m out.
     const double yaw = 0.05;
-    EXPECT_NEAR((s0.points_w[0] - Eigen::Vector3d(1.25 + std::sin(yaw), 2.0 - std::cos(yaw), 3.1)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(
+        (s0.points_w[0] - Eigen::Vector3d(1.25 + std::sin(yaw), 2.0 - std::cos(yaw), 3.1)).norm(),
+        0.0, 1e-12);
     // The window keeps scans with t in [from, to).
     EXPECT_EQ(ReadRecordingPointCloud(dir.Path(), {0.3, std::nullopt}).scans.size(), 1u);
 }
@@ -143,14 +157,17 @@ ProjectedScan FlatScan(double height_m, const std::function<double(double)>& gro
 
 TEST(LandingScanFlatness, FlatGroundBeneathIsFlatAndAnObstacleBesideIsMarkedOnItsSide) {
     // Ground 0 everywhere, a 1.2 m "plume" on the right (s < -1.3), beyond the rotor's radius.
-    const ScanFlatness f = CheckScanFlatness(FlatScan(2.5, [](double s) { return s < -1.3 && s > -1.7 ? 1.2 : 0.0; }));
+    const ScanFlatness f =
+        CheckScanFlatness(FlatScan(2.5, [](double s) { return s < -1.3 && s > -1.7 ? 1.2 : 0.0; }));
     EXPECT_TRUE(f.flat) << f.why;
     EXPECT_NEAR(f.slope_deg, 0.0, 1e-9);
-    for (std::size_t i = 0; i < f.s_m.size(); ++i) EXPECT_EQ(f.above_ground[i] != 0, f.s_m[i] < -1.3 && f.s_m[i] > -1.7);
+    for (std::size_t i = 0; i < f.s_m.size(); ++i)
+        EXPECT_EQ(f.above_ground[i] != 0, f.s_m[i] < -1.3 && f.s_m[i] > -1.7);
 }
 
 TEST(LandingScanFlatness, ABoxOrASlopeBeneathIsNotFlat) {
-    const ScanFlatness box = CheckScanFlatness(FlatScan(2.5, [](double s) { return std::abs(s - 0.5) < 0.2 ? 0.3 : 0.0; }));
+    const ScanFlatness box = CheckScanFlatness(
+        FlatScan(2.5, [](double s) { return std::abs(s - 0.5) < 0.2 ? 0.3 : 0.0; }));
     EXPECT_FALSE(box.flat);
     EXPECT_TRUE(Contains(box.why, "off the ground line")) << box.why;
     const ScanFlatness slope = CheckScanFlatness(FlatScan(2.5, [](double s) { return 0.25 * s; }));

@@ -36,7 +36,8 @@ inline std::vector<Eigen::Vector3d> SampleTerrain(const std::function<double(dou
 
 // Blocks 0.2-0.6 m high on 0.5 m tiles everywhere except a clear square pad of side pad_m
 // centred at (cx, cy): the pad is the only place a rotor might fit.
-inline std::function<double(double, double)> ClutterWithPad(double cx, double cy, double pad_m, unsigned seed = 7) {
+inline std::function<double(double, double)> ClutterWithPad(double cx, double cy, double pad_m,
+                                                            unsigned seed = 7) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> height(0.2, 0.6);
     std::vector<double> tiles(64 * 64);
@@ -49,6 +50,8 @@ inline std::function<double(double, double)> ClutterWithPad(double cx, double cy
     };
 }
 
-inline bool Contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+inline bool Contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 }  // namespace sistr::experiments::test

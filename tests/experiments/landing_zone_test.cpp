@@ -1,12 +1,13 @@
 // Landing zones on terrains whose answer is known: tilted planes, a pad among blocks, pads just
 // wider and narrower than the rotor, unknown ground, and bad input.
+#include "sistr/experiments/landing_zone.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "landing_terrain.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/landing_zone.hpp"
 
 namespace sistr::experiments {
 namespace {
@@ -30,7 +31,8 @@ TEST_P(TiltedPlane, SlopeIsThePlanesTiltAtEveryWholeWindowAndDecidesTheSite) {
     const double gx = g * std::cos(0.6), gy = g * std::sin(0.6);
     TerrainSampling s;
     s.x1 = s.y1 = 4.0;
-    const LandingZone zone = FindLandingZone(SampleTerrain([&](double x, double y) { return gx * x + gy * y; }, s), Sr100());
+    const LandingZone zone = FindLandingZone(
+        SampleTerrain([&](double x, double y) { return gx * x + gy * y; }, s), Sr100());
     int whole = 0;
     for (const WindowPlane& p : zone.planes.planes) {
         if (!p.full) continue;
@@ -57,7 +59,8 @@ TEST(LandingZone, FindsTheOnlyPadAmongBlocksAtItsCentre) {
     TerrainSampling s;
     s.x1 = s.y1 = 8.5;
     s.noise_sd_m = 0.005;
-    const LandingZone zone = FindLandingZone(SampleTerrain(test::ClutterWithPad(cx, cy, pad), s), Sr100());
+    const LandingZone zone =
+        FindLandingZone(SampleTerrain(test::ClutterWithPad(cx, cy, pad), s), Sr100());
     ASSERT_TRUE(zone.site.found) << zone.site.reason;
     // Only centres within (pad - rotor) / 2 = 0.15 m of the pad's centre keep the disc on it.
     EXPECT_LE(std::abs(zone.site.x_m - cx), 0.15 + 1e-9);
@@ -65,7 +68,8 @@ TEST(LandingZone, FindsTheOnlyPadAmongBlocksAtItsCentre) {
     EXPECT_LT(zone.site.slope_deg, 1.0);
     EXPECT_LT(zone.site.roughness_m, 0.03);
     // The margin is what is left between the disc and the pad's edge (cells of 5 cm).
-    const double edge = 0.5 * pad - std::max(std::abs(zone.site.x_m - cx), std::abs(zone.site.y_m - cy));
+    const double edge =
+        0.5 * pad - std::max(std::abs(zone.site.x_m - cx), std::abs(zone.site.y_m - cy));
     EXPECT_NEAR(zone.site.margin_m, edge - 1.0, 0.05 + 1e-9);
     EXPECT_EQ(zone.site.margin_to, "cell off the plane");
 }
@@ -73,10 +77,13 @@ TEST(LandingZone, FindsTheOnlyPadAmongBlocksAtItsCentre) {
 TEST(LandingZone, RejectsAPadFivePercentNarrowerThanTheRotorAndAcceptsOneFivePercentWider) {
     TerrainSampling s;
     s.x1 = s.y1 = 8.5;
-    const LandingZone narrow = FindLandingZone(SampleTerrain(test::ClutterWithPad(4.25, 4.25, 1.9), s), Sr100());
+    const LandingZone narrow =
+        FindLandingZone(SampleTerrain(test::ClutterWithPad(4.25, 4.25, 1.9), s), Sr100());
     EXPECT_FALSE(narrow.site.found);
-    EXPECT_TRUE(Contains(narrow.site.reason, "no site fits the 2.00 m rotor")) << narrow.site.reason;
-    const LandingZone wide = FindLandingZone(SampleTerrain(test::ClutterWithPad(4.25, 4.25, 2.1), s), Sr100());
+    EXPECT_TRUE(Contains(narrow.site.reason, "no site fits the 2.00 m rotor"))
+        << narrow.site.reason;
+    const LandingZone wide =
+        FindLandingZone(SampleTerrain(test::ClutterWithPad(4.25, 4.25, 2.1), s), Sr100());
     ASSERT_TRUE(wide.site.found) << wide.site.reason;
     EXPECT_NEAR(wide.site.x_m, 4.25, 0.05 + 1e-9);
     EXPECT_NEAR(wide.site.y_m, 4.25, 0.05 + 1e-9);
@@ -106,7 +113,8 @@ TEST(LandingZone, NeverChoosesUnknownGround) {
     // Without the pad nothing is left: the unseen flat area is not offered instead.
     const auto blocks = test::ClutterWithPad(2.0, 6.0, 0.0);
     const LandingZone none = FindLandingZone(
-        SampleTerrain([&](double x, double y) { return unseen(x, y) ? 0.0 : blocks(x, y); }, s), Sr100());
+        SampleTerrain([&](double x, double y) { return unseen(x, y) ? 0.0 : blocks(x, y); }, s),
+        Sr100());
     EXPECT_FALSE(none.site.found);
 }
 
@@ -116,7 +124,8 @@ TEST(LandingZone, PrefersTheMiddleOfAPadWiderThanTheRotor) {
     TerrainSampling s;
     s.x1 = s.y1 = 8.5;
     s.noise_sd_m = 0.005;
-    const LandingZone zone = FindLandingZone(SampleTerrain(test::ClutterWithPad(4.0, 4.5, 4.0), s), Sr100());
+    const LandingZone zone =
+        FindLandingZone(SampleTerrain(test::ClutterWithPad(4.0, 4.5, 4.0), s), Sr100());
     ASSERT_TRUE(zone.site.found) << zone.site.reason;
     EXPECT_NEAR(zone.site.x_m, 4.0, 0.1);
     EXPECT_NEAR(zone.site.y_m, 4.5, 0.1);
@@ -128,7 +137,8 @@ TEST(LandingZone, PapersStrideFindsThePadOnItsLattice) {
     s.x1 = s.y1 = 8.5;
     LandingZoneConfig config = Sr100();
     config.paper_stride = true;
-    const LandingZone zone = FindLandingZone(SampleTerrain(test::ClutterWithPad(5.25, 3.25, 2.3), s), config);
+    const LandingZone zone =
+        FindLandingZone(SampleTerrain(test::ClutterWithPad(5.25, 3.25, 2.3), s), config);
     EXPECT_EQ(zone.planes.stride_cells, 5);  // 2 m / 8 = 0.25 m = 5 cells
     ASSERT_TRUE(zone.site.found) << zone.site.reason;
     EXPECT_EQ(zone.site.row % 5, 0);
@@ -143,7 +153,8 @@ TEST(LandingZone, SizesCellsFromTheScannerByEquationSix) {
     EXPECT_NEAR(LandingCellSize(config), 5.0 * std::tan(0.25 * M_PI / 180.0), 1e-15);
     EXPECT_NEAR(CellWidthFromScanner(1.0 * M_PI / 180.0, 10.0), 0.174537, 1e-6);
     EXPECT_TRUE(std::isinf(GridWidthFromScanner(M_PI, 2.0)));
-    EXPECT_NEAR(GridWidthFromScanner(100.0 * M_PI / 180.0, 2.0), 4.0 * std::tan(50.0 * M_PI / 180.0), 1e-12);
+    EXPECT_NEAR(GridWidthFromScanner(100.0 * M_PI / 180.0, 2.0),
+                4.0 * std::tan(50.0 * M_PI / 180.0), 1e-12);
     EXPECT_NEAR(CellsAcrossSwath(4.0, 0.02), 200.0, 1e-12);
     EXPECT_THROW(LandingCellSize(LandingZoneConfig{}), Error);
 }
@@ -184,7 +195,9 @@ TEST(LandingZoneInput, ARotorDiameterOfZeroOrLessIsAnError) {
     for (double d : {0.0, -2.0, std::nan("")}) {
         LandingZoneConfig config = Sr100();
         config.platform.rotor_diameter_m = d;
-        EXPECT_TRUE(Contains(ErrorOf(points, config), "rotor diameter must be a finite number > 0 m")) << d;
+        EXPECT_TRUE(
+            Contains(ErrorOf(points, config), "rotor diameter must be a finite number > 0 m"))
+            << d;
     }
 }
 

@@ -10,7 +10,8 @@ namespace {
 constexpr double kFar = 1e20;
 
 // d[q] = min_p (q - p)^2 + f[p] over one line (the paper's DT(f), section 2.1).
-void LowerEnvelope(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+void LowerEnvelope(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
+                   std::vector<double>& z) {
     const int n = static_cast<int>(f.size());
     int k = 0;
     v[0] = 0;
@@ -36,11 +37,13 @@ void LowerEnvelope(const std::vector<double>& f, std::vector<double>& d, std::ve
 
 }  // namespace
 
-std::vector<double> SquaredDistanceToHazard(int rows, int cols, const std::vector<unsigned char>& hazard) {
+std::vector<double> SquaredDistanceToHazard(int rows, int cols,
+                                            const std::vector<unsigned char>& hazard) {
     std::vector<double> out(hazard.size());
     for (std::size_t i = 0; i < hazard.size(); ++i) out[i] = hazard[i] ? 0.0 : kFar;
     const int n = std::max(rows, cols);
-    std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)), z(static_cast<std::size_t>(n) + 1);
+    std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)),
+        z(static_cast<std::size_t>(n) + 1);
     std::vector<int> v(static_cast<std::size_t>(n));
     f.resize(static_cast<std::size_t>(rows)), d.resize(static_cast<std::size_t>(rows));
     for (int c = 0; c < cols; ++c) {
@@ -57,17 +60,20 @@ std::vector<double> SquaredDistanceToHazard(int rows, int cols, const std::vecto
     return out;
 }
 
-std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMaps& planes, const LandingPlatform& platform) {
+std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMaps& planes,
+                                     const LandingPlatform& platform) {
     const double max_slope_rad = platform.max_slope_deg * M_PI / 180.0;
     std::vector<unsigned char> hazard(grid.z_m.size());
     for (std::size_t i = 0; i < hazard.size(); ++i) {
         // NaN roughness (unknown cell, or no plane) fails both comparisons: a hazard.
-        hazard[i] = !(planes.roughness_m[i] <= platform.max_roughness_m) || !(planes.incidence_rad[i] <= max_slope_rad);
+        hazard[i] = !(planes.roughness_m[i] <= platform.max_roughness_m) ||
+                    !(planes.incidence_rad[i] <= max_slope_rad);
     }
     std::vector<double> clearance = SquaredDistanceToHazard(grid.rows, grid.cols, hazard);
     for (int r = 0; r < grid.rows; ++r) {
         for (int c = 0; c < grid.cols; ++c) {
-            const double edge = std::min({r + 1.0, c + 1.0, double(grid.rows - r), double(grid.cols - c)});
+            const double edge =
+                std::min({r + 1.0, c + 1.0, double(grid.rows - r), double(grid.cols - c)});
             double& d = clearance[grid.Index(r, c)];
             d = std::min(std::sqrt(d), edge) * grid.cell_m;
         }

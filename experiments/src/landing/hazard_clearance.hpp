@@ -15,6 +15,7 @@ std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMa
                                      const LandingPlatform& platform);
 
 // Squared distances (in cells) to the nearest cell where `hazard` is set, row-major.
-std::vector<double> SquaredDistanceToHazard(int rows, int cols, const std::vector<unsigned char>& hazard);
+std::vector<double> SquaredDistanceToHazard(int rows, int cols,
+                                            const std::vector<unsigned char>& hazard);
 
 }  // namespace sistr::experiments::landing

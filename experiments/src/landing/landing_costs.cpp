@@ -15,8 +15,8 @@ double SiteCost(const WindowPlane& plane, const LandingPlatform& platform) {
            platform.roughness_weight * plane.rms_m / platform.max_roughness_m;
 }
 
-void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes, const LandingPlatform& platform,
-                         LandingCosts& costs) {
+void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes,
+                         const LandingPlatform& platform, LandingCosts& costs) {
     const std::size_t n = grid.z_m.size();
     costs.slope.resize(n);
     costs.roughness.resize(n);
@@ -28,7 +28,8 @@ void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes, 
             const std::size_t i = grid.Index(r, c);
             costs.slope[i] = planes.incidence_rad[i] / max_slope_rad;
             costs.roughness[i] = planes.roughness_m[i] / platform.max_roughness_m;
-            costs.total[i] = platform.slope_weight * costs.slope[i] + platform.roughness_weight * costs.roughness[i];
+            costs.total[i] = platform.slope_weight * costs.slope[i] +
+                             platform.roughness_weight * costs.roughness[i];
             costs.site[i] = SiteCost(planes.PlaneAt(r, c), platform);
         }
     }

@@ -5,8 +5,8 @@
 namespace sistr::experiments::landing {
 
 // Into `costs`, reusing its buffers.
-void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes, const LandingPlatform& platform,
-                         LandingCosts& costs);
+void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes,
+                         const LandingPlatform& platform, LandingCosts& costs);
 
 // The cost of a site on this plane (NaN unless the window is whole).
 double SiteCost(const WindowPlane& plane, const LandingPlatform& platform);

@@ -18,7 +18,8 @@ void CheckConfig(const GridConfig& config) {
                     std::to_string(config.cell_m));
     }
     if (!(config.fill_radius_m >= 0.0) || !std::isfinite(config.fill_radius_m)) {
-        throw Error("landing grid: fill radius must be >= 0 m, got " + std::to_string(config.fill_radius_m));
+        throw Error("landing grid: fill radius must be >= 0 m, got " +
+                    std::to_string(config.fill_radius_m));
     }
 }
 
@@ -52,8 +53,11 @@ void FillGaps(ElevationGrid& grid, int k) {
 double CellWidthFromScanner(double angular_resolution_rad, double mean_range_m) {
     if (!(angular_resolution_rad > 0.0 && angular_resolution_rad < M_PI) || !(mean_range_m > 0.0) ||
         !std::isfinite(mean_range_m)) {
-        throw Error("landing grid: eq. (6) needs an angular resolution in (0, pi) rad and a mean range > 0 m, got " +
-                    std::to_string(angular_resolution_rad) + " rad and " + std::to_string(mean_range_m) + " m");
+        throw Error(
+            "landing grid: eq. (6) needs an angular resolution in (0, pi) rad and a mean range > 0 "
+            "m, got " +
+            std::to_string(angular_resolution_rad) + " rad and " + std::to_string(mean_range_m) +
+            " m");
     }
     return 2.0 * mean_range_m * std::tan(0.5 * angular_resolution_rad);  // Equation (6)
 }
@@ -67,15 +71,17 @@ double CellsAcrossSwath(double grid_width_m, double cell_width_m) {
     return grid_width_m / cell_width_m;  // Equation (8)
 }
 
-ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w, const GridConfig& config) {
+ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
+                                 const GridConfig& config) {
     CheckConfig(config);
     if (points_w.empty()) throw Error("landing grid: the map has no points");
     Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
     for (std::size_t i = 0; i < points_w.size(); ++i) {
         const Eigen::Vector3d& p = points_w[i];
         if (!p.allFinite()) {
-            throw Error("landing grid: point " + std::to_string(i) + " has a non-finite coordinate (" +
-                        std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+            throw Error("landing grid: point " + std::to_string(i) +
+                        " has a non-finite coordinate (" + std::to_string(p.x()) + ", " +
+                        std::to_string(p.y()) + ", " + std::to_string(p.z()) +
                         "); expected finite x, y, z in metres");
         }
         lo = lo.cwiseMin(p.head<2>());
@@ -95,9 +101,9 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w, c
     const double cols = std::floor(extent.x() / config.cell_m + 1e-9) + 1.0;
     const double rows = std::floor(extent.y() / config.cell_m + 1e-9) + 1.0;
     if (rows * cols > config.max_cells) {
-        throw Error("landing grid: " + std::to_string(rows) + " x " + std::to_string(cols) + " cells of " +
-                    std::to_string(config.cell_m) + " m exceed the limit of " + std::to_string(config.max_cells) +
-                    " cells; choose a larger cell size");
+        throw Error("landing grid: " + std::to_string(rows) + " x " + std::to_string(cols) +
+                    " cells of " + std::to_string(config.cell_m) + " m exceed the limit of " +
+                    std::to_string(config.max_cells) + " cells; choose a larger cell size");
     }
     grid.rows = static_cast<int>(rows);
     grid.cols = static_cast<int>(cols);
@@ -123,11 +129,12 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w, c
     return grid;
 }
 
-ElevationGrid GridFromHeights(int rows, int cols, double cell_m, std::vector<double> z_m, double x_mid_m,
-                              double y_mid_m) {
+ElevationGrid GridFromHeights(int rows, int cols, double cell_m, std::vector<double> z_m,
+                              double x_mid_m, double y_mid_m) {
     if (rows <= 0 || cols <= 0 || !(cell_m > 0.0) ||
         z_m.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols)) {
-        throw Error("landing grid: a raster needs rows, cols > 0, a cell > 0 m and rows x cols heights");
+        throw Error(
+            "landing grid: a raster needs rows, cols > 0, a cell > 0 m and rows x cols heights");
     }
     ElevationGrid grid;
     grid.rows = rows;

@@ -35,16 +35,20 @@ std::size_t HoverScan(const std::vector<ProjectedScan>& scans) {
 }  // namespace
 
 std::size_t LandingPass::FlatScans() const {
-    return static_cast<std::size_t>(std::count_if(flatness.begin(), flatness.end(), [](const ScanFlatness& f) { return f.flat; }));
+    return static_cast<std::size_t>(std::count_if(flatness.begin(), flatness.end(),
+                                                  [](const ScanFlatness& f) { return f.flat; }));
 }
 
-std::vector<RecordingPointCloud> SplitAtTimes(const RecordingPointCloud& cloud, const std::vector<double>& times_s) {
+std::vector<RecordingPointCloud> SplitAtTimes(const RecordingPointCloud& cloud,
+                                              const std::vector<double>& times_s) {
     std::vector<double> times = times_s;
     std::sort(times.begin(), times.end());
     std::vector<RecordingPointCloud> passes(times.size() + 1);
-    for (RecordingPointCloud& pass : passes) pass.angular_resolution_rad = cloud.angular_resolution_rad;
+    for (RecordingPointCloud& pass : passes)
+        pass.angular_resolution_rad = cloud.angular_resolution_rad;
     for (const ProjectedScan& scan : cloud.scans) {
-        const auto k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), scan.t) - times.begin());
+        const auto k = static_cast<std::size_t>(
+            std::upper_bound(times.begin(), times.end(), scan.t) - times.begin());
         passes[k].scans.push_back(scan);
     }
     std::erase_if(passes, [](const RecordingPointCloud& p) { return p.scans.empty(); });
@@ -59,19 +63,21 @@ std::vector<RecordingPointCloud> SplitAtTimes(const RecordingPointCloud& cloud, 
     return passes;
 }
 
-LandingPass AnalyseLandingPass(RecordingPointCloud cloud, LandingZoneConfig config, const ScanFlatnessConfig& flatness,
-                               std::string label) {
+LandingPass AnalyseLandingPass(RecordingPointCloud cloud, LandingZoneConfig config,
+                               const ScanFlatnessConfig& flatness, std::string label) {
     if (cloud.scans.empty() || cloud.Points() == 0) {
         throw Error("landing pass " + label + ": no scan with a return to map");
     }
-    if (!config.cell_m) config.scanner = ScannerGeometry{cloud.angular_resolution_rad, cloud.mean_range_m};
+    if (!config.cell_m)
+        config.scanner = ScannerGeometry{cloud.angular_resolution_rad, cloud.mean_range_m};
     LandingPass pass;
     pass.label = std::move(label);
     pass.t_from_s = cloud.scans.front().t;
     pass.t_to_s = cloud.scans.back().t;
     pass.zone = FindLandingZone(cloud.AllPoints(), config);
     pass.flatness.reserve(cloud.scans.size());
-    for (const ProjectedScan& scan : cloud.scans) pass.flatness.push_back(CheckScanFlatness(scan, flatness));
+    for (const ProjectedScan& scan : cloud.scans)
+        pass.flatness.push_back(CheckScanFlatness(scan, flatness));
     pass.hover_scan = HoverScan(cloud.scans);
     const ScanFlatness& hover = pass.flatness[pass.hover_scan];
     for (std::size_t i = 0; i < hover.s_m.size(); ++i) {
@@ -79,7 +85,8 @@ LandingPass AnalyseLandingPass(RecordingPointCloud cloud, LandingZoneConfig conf
         if (!hover.above_ground[i] || distance <= flatness.half_width_m) continue;
         LandingPass::SideObstacles& side = hover.s_m[i] > 0 ? pass.hover_left : pass.hover_right;
         side.nearest_m = side.returns == 0 ? distance : std::min(side.nearest_m, distance);
-        side.tallest_m = std::max(side.tallest_m, hover.z_m[i] - (hover.line_a * hover.s_m[i] + hover.line_b));
+        side.tallest_m =
+            std::max(side.tallest_m, hover.z_m[i] - (hover.line_a * hover.s_m[i] + hover.line_b));
         ++side.returns;
     }
     pass.cloud = std::move(cloud);
@@ -92,7 +99,8 @@ std::vector<double> ObscurantEventTimes(const std::filesystem::path& recording_d
     std::vector<double> times;
     if (!unknown.contains("run") || !unknown["run"].contains("events")) return times;
     for (const nlohmann::json& event : unknown["run"]["events"]) {
-        if (event.value("kind", "") == "obscurant" && event.contains("t") && event["t"].is_number()) {
+        if (event.value("kind", "") == "obscurant" && event.contains("t") &&
+            event["t"].is_number()) {
             times.push_back(event["t"].get<double>());
         }
     }

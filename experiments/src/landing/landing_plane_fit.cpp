@@ -17,9 +17,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 void CheckConfig(const PlaneFitConfig& config) {
     if (config.half_window_cells < 1 || config.stride_cells < 1 ||
         !(config.min_known_fraction > 0.0 && config.min_known_fraction <= 1.0)) {
-        throw Error("landing plane fit: needs a half window >= 1 cell, a stride >= 1 cell and a known fraction in "
-                    "(0, 1]; got " + std::to_string(config.half_window_cells) + ", " +
-                    std::to_string(config.stride_cells) + ", " + std::to_string(config.min_known_fraction));
+        throw Error(
+            "landing plane fit: needs a half window >= 1 cell, a stride >= 1 cell and a known "
+            "fraction in "
+            "(0, 1]; got " +
+            std::to_string(config.half_window_cells) + ", " + std::to_string(config.stride_cells) +
+            ", " + std::to_string(config.min_known_fraction));
     }
 }
 
@@ -40,7 +43,8 @@ void ResetMaps(const ElevationGrid& grid, const PlaneFitConfig& config, PlaneFit
     maps.stride_cells = config.stride_cells;
     maps.lattice_rows = (grid.rows - 1) / config.stride_cells + 1;
     maps.lattice_cols = (grid.cols - 1) / config.stride_cells + 1;
-    maps.planes.resize(static_cast<std::size_t>(maps.lattice_rows) * static_cast<std::size_t>(maps.lattice_cols));
+    maps.planes.resize(static_cast<std::size_t>(maps.lattice_rows) *
+                       static_cast<std::size_t>(maps.lattice_cols));
 }
 
 // Equations (11)-(13) at every cell from its nearest lattice plane.
@@ -54,7 +58,8 @@ void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
         const int lr = maps.LatticeRow(r);
         for (int c = 0; c < grid.cols; ++c) {
             const int lc = maps.LatticeCol(c);
-            const WindowPlane& plane = maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc];
+            const WindowPlane& plane =
+                maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc];
             const std::size_t i = grid.Index(r, c);
             if (!plane.valid) {
                 maps.incidence_rad[i] = maps.smoothed_z_m[i] = maps.roughness_m[i] = kNaN;
@@ -62,11 +67,13 @@ void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
             }
             maps.incidence_rad[i] = plane.incidence_rad;  // Equation (11)
             // Equation (12); at the plane's own cell it is the plane's centre height.
-            const double z_s = (r == lr * s && c == lc * s)
-                                   ? plane.z_centre_m
-                                   : plane.SmoothedZ((c - lc * s) * grid.cell_m, (r - lr * s) * grid.cell_m);
+            const double z_s =
+                (r == lr * s && c == lc * s)
+                    ? plane.z_centre_m
+                    : plane.SmoothedZ((c - lc * s) * grid.cell_m, (r - lr * s) * grid.cell_m);
             maps.smoothed_z_m[i] = z_s;
-            maps.roughness_m[i] = std::abs(grid.z_m[i] - z_s);  // Equation (13); NaN where Z is unknown
+            maps.roughness_m[i] =
+                std::abs(grid.z_m[i] - z_s);  // Equation (13); NaN where Z is unknown
         }
     }
 }
@@ -75,8 +82,8 @@ void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
 
 namespace landing {
 
-WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_ref_m, double cell_m,
-                             int window_area, double min_known_fraction) {
+WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_ref_m,
+                             double cell_m, int window_area, double min_known_fraction) {
     WindowPlane plane;
     const double n = s[kN];
     plane.known_cells = static_cast<int>(std::lround(n));
@@ -87,7 +94,7 @@ WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_
     const double cuu = s[kUU] - s[kU] * mu, cuv = s[kUV] - s[kU] * mv, cvv = s[kVV] - s[kV] * mv;
     const double cuz = s[kUZ] - s[kU] * mz, cvz = s[kVZ] - s[kV] * mz, czz = s[kZZ] - s[kZ] * mz;
     const double det = cuu * cvv - cuv * cuv;
-    if (!(det > 1e-9 * cuu * cvv)) return plane;  // known cells (nearly) on one line
+    if (!(det > 1e-9 * cuu * cvv)) return plane;     // known cells (nearly) on one line
     const double a = (cuz * cvv - cvz * cuv) / det;  // dz per column
     const double b = (cvz * cuu - cuz * cuv) / det;  // dz per row
     plane.slope_x = a / cell_m;
@@ -110,7 +117,8 @@ Eigen::Vector3d WindowPlane::Normal() const {
 }
 
 double WindowPlane::IncidenceRad(const Eigen::Vector3d& geodetic_normal) const {
-    const double cos_alpha = Normal().dot(geodetic_normal) / geodetic_normal.norm();  // Equation (11)
+    const double cos_alpha =
+        Normal().dot(geodetic_normal) / geodetic_normal.norm();  // Equation (11)
     return std::acos(std::clamp(cos_alpha, -1.0, 1.0));
 }
 
@@ -146,7 +154,8 @@ void FitPlanes(const ElevationGrid& grid, const PlaneFitConfig& config, PlaneFit
     // Cell indices from the grid's centre keep the position moments small (and exact integers).
     const int u0 = grid.cols / 2, v0 = grid.rows / 2;
     const landing::SummedAreaTable<landing::kMomentCount> table(
-        grid.rows, grid.cols, [&](int r, int c, landing::Moments& m) {
+        grid.rows, grid.cols,
+        [&](int r, int c, landing::Moments& m) {
             const double z = grid.At(r, c);
             if (std::isnan(z)) {
                 m.fill(0.0);
@@ -164,14 +173,16 @@ void FitPlanes(const ElevationGrid& grid, const PlaneFitConfig& config, PlaneFit
         for (int lc = 0; lc < maps.lattice_cols; ++lc) {
             const int c = lc * s;
             table.BoxSum(r0, std::max(0, c - h), r1, std::min(grid.cols, c + h + 1), sums);
-            maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc] = landing::PlaneFromMoments(
-                sums, c - u0, r - v0, z_ref, grid.cell_m, area, config.min_known_fraction);
+            maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc] =
+                landing::PlaneFromMoments(sums, c - u0, r - v0, z_ref, grid.cell_m, area,
+                                          config.min_known_fraction);
         }
     }
     FillCellMaps(grid, maps);
 }
 
-WindowPlane FitWindowDirect(const ElevationGrid& grid, int r, int c, int h, double min_known_fraction) {
+WindowPlane FitWindowDirect(const ElevationGrid& grid, int r, int c, int h,
+                            double min_known_fraction) {
     landing::Moments sums{}, m;
     // Coordinates from the window's centre and heights from its centre cell (when known).
     const double z_ref = grid.Known(r, c) ? grid.At(r, c) : 0.0;

@@ -23,7 +23,8 @@ ScanFlatness CheckScanFlatness(const ProjectedScan& scan, const ScanFlatnessConf
         result.s_m[i] = d.dot(across);
         result.z_m[i] = scan.points_w[i].z();
         if (std::abs(result.s_m[i]) > config.half_width_m) continue;
-        ++m, s1 += result.s_m[i], ss += result.s_m[i] * result.s_m[i], sz += result.s_m[i] * result.z_m[i];
+        ++m, s1 += result.s_m[i], ss += result.s_m[i] * result.s_m[i],
+            sz += result.s_m[i] * result.z_m[i];
         z1 += result.z_m[i];
     }
     result.points_beneath = m;
@@ -46,7 +47,8 @@ ScanFlatness CheckScanFlatness(const ProjectedScan& scan, const ScanFlatnessConf
     if (result.slope_deg > config.max_slope_deg) {
         result.why = "ground beneath slopes " + std::to_string(result.slope_deg) + " deg";
     } else if (result.max_residual_m > config.max_residual_m) {
-        result.why = "a return " + std::to_string(result.max_residual_m) + " m off the ground line beneath";
+        result.why =
+            "a return " + std::to_string(result.max_residual_m) + " m off the ground line beneath";
     } else {
         result.flat = true;
     }

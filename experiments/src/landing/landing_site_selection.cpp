@@ -18,7 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDegPerRad = 180.0 / M_PI;
 
 double Residual(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, int rr, int cc) {
-    return std::abs(grid.At(rr, cc) - plane.SmoothedZ((cc - c) * grid.cell_m, (rr - r) * grid.cell_m));
+    return std::abs(grid.At(rr, cc) -
+                    plane.SmoothedZ((cc - c) * grid.cell_m, (rr - r) * grid.cell_m));
 }
 
 // Cells that sank earlier candidates, tried first: neighbouring windows share obstacles, so
@@ -41,7 +42,8 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
 
 }  // namespace
 
-double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m) {
+double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int r, int c,
+                       double radius_m) {
     const int k = static_cast<int>(std::floor(radius_m / grid.cell_m));
     if (r - k < 0 || c - k < 0 || r + k >= grid.rows || c + k >= grid.cols) return kInf;
     const double k2 = (radius_m / grid.cell_m) * (radius_m / grid.cell_m);
@@ -56,10 +58,11 @@ double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int 
     return worst;
 }
 
-double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m,
-                    double max_residual_m, std::string& what) {
+double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c,
+                    double radius_m, double max_residual_m, std::string& what) {
     // The grid's edge: the first cell beyond it is unknown.
-    double nearest_cells = std::min({r + 1.0, c + 1.0, double(grid.rows - r), double(grid.cols - c)});
+    double nearest_cells =
+        std::min({r + 1.0, c + 1.0, double(grid.rows - r), double(grid.cols - c)});
     what = "map edge";
     for (int rr = 0; rr < grid.rows; ++rr) {
         const double dr = rr - r;
@@ -103,9 +106,10 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         const int r = static_cast<int>(i) / planes.lattice_cols * planes.stride_cells;
         const int c = static_cast<int>(i) % planes.lattice_cols * planes.stride_cells;
         const double clearance = clearance_m[grid.Index(r, c)];
-        candidates.push_back({SiteCost(plane, platform) +
-                                  platform.clearance_weight * std::max(0.0, 1.0 - (clearance - radius_m) / radius_m),
-                              static_cast<int>(i)});
+        candidates.push_back(
+            {SiteCost(plane, platform) +
+                 platform.clearance_weight * std::max(0.0, 1.0 - (clearance - radius_m) / radius_m),
+             static_cast<int>(i)});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         return a.cost < b.cost || (a.cost == b.cost && a.lattice < b.lattice);
@@ -132,7 +136,8 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
             const int k = static_cast<int>(std::floor(radius_m / grid.cell_m));
             for (int dr = -k; dr <= k; ++dr) {
                 for (int dc = -k; dc <= k; ++dc) {
-                    if (dr * dr + dc * dc <= k2 && Residual(grid, plane, r, c, r + dr, c + dc) > platform.max_roughness_m) {
+                    if (dr * dr + dc * dc <= k2 &&
+                        Residual(grid, plane, r, c, r + dr, c + dc) > platform.max_roughness_m) {
                         witnesses.Add(r + dr, c + dc);
                         dr = k + 1;
                         break;
@@ -152,7 +157,8 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         site.slope_deg = plane.IncidenceRad() * kDegPerRad;
         site.roughness_m = worst;
         site.rms_roughness_m = plane.rms_m;
-        site.margin_m = HazardMargin(grid, plane, r, c, radius_m, platform.max_roughness_m, site.margin_to);
+        site.margin_m =
+            HazardMargin(grid, plane, r, c, radius_m, platform.max_roughness_m, site.margin_to);
         site.clearance_m = clearance_m[grid.Index(r, c)];
         return site;
     }
@@ -168,11 +174,16 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
         none.reason = rotor + Format("every level window is rougher than %.3f m RMS (least %.4f m)",
                                      platform.max_roughness_m, least_rms);
     } else {
-        none.reason = rotor + Format("every candidate disc has a cell more than %.3f m off its plane (least worst "
-                                     "%.4f m)", platform.max_roughness_m, least_disc_residual);
+        none.reason =
+            rotor +
+            Format(
+                "every candidate disc has a cell more than %.3f m off its plane (least worst "
+                "%.4f m)",
+                platform.max_roughness_m, least_disc_residual);
         if (!std::isfinite(least_disc_residual)) {
-            none.reason = rotor + Format("every candidate disc has a cell more than %.3f m off its plane",
-                                         platform.max_roughness_m);
+            none.reason =
+                rotor + Format("every candidate disc has a cell more than %.3f m off its plane",
+                               platform.max_roughness_m);
         }
     }
     return none;

@@ -15,12 +15,13 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
 
 // Largest |z - plane| over the cells within radius_m of (r, c), against the plane of the window
 // centred there; +infinity if one of them is unknown or off the grid.
-double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m);
+double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int r, int c,
+                       double radius_m);
 
 // From the rim of the disc of radius_m around (r, c) to the nearest hazard: a cell that is
 // unknown, or off the site's plane by more than max_residual_m, or the grid's edge.
 // `what` names the nearest hazard ("map edge", "unknown cell", "cell off the plane").
-double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c, double radius_m,
-                    double max_residual_m, std::string& what);
+double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c,
+                    double radius_m, double max_residual_m, std::string& what);
 
 }  // namespace sistr::experiments::landing

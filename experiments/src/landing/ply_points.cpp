@@ -67,7 +67,8 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
     std::string line;
     int line_no = 0;
     auto next_line = [&]() {
-        if (!std::getline(in, line)) Fail(ply, "header ends before end_header (line " + std::to_string(line_no) + ")");
+        if (!std::getline(in, line))
+            Fail(ply, "header ends before end_header (line " + std::to_string(line_no) + ")");
         ++line_no;
         if (!line.empty() && line.back() == '\r') line.pop_back();
     };
@@ -86,10 +87,15 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
         if (keyword == "format") {
             std::string name, version;
             words >> name >> version;
-            if (name == "ascii") format = PlyFormat::kAscii;
-            else if (name == "binary_little_endian") format = PlyFormat::kBinaryLittle;
-            else if (name == "binary_big_endian") format = PlyFormat::kBinaryBig;
-            else Fail(ply, where + "format \"" + name + "\": expected ascii, binary_little_endian or binary_big_endian");
+            if (name == "ascii")
+                format = PlyFormat::kAscii;
+            else if (name == "binary_little_endian")
+                format = PlyFormat::kBinaryLittle;
+            else if (name == "binary_big_endian")
+                format = PlyFormat::kBinaryBig;
+            else
+                Fail(ply, where + "format \"" + name +
+                              "\": expected ascii, binary_little_endian or binary_big_endian");
         } else if (keyword == "element") {
             PlyElement e;
             long long count = -1;
@@ -102,10 +108,15 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
             PlyProperty p;
             std::string type;
             words >> type;
-            if (type == "list") words >> p.list_count_type >> p.type >> p.name;
-            else p.type = type, words >> p.name;
-            if (TypeSize(p.type) == 0 || (!p.list_count_type.empty() && TypeSize(p.list_count_type) == 0) || p.name.empty()) {
-                Fail(ply, where + "property \"" + line + "\": expected a PLY scalar type and a name");
+            if (type == "list")
+                words >> p.list_count_type >> p.type >> p.name;
+            else
+                p.type = type, words >> p.name;
+            if (TypeSize(p.type) == 0 ||
+                (!p.list_count_type.empty() && TypeSize(p.list_count_type) == 0) ||
+                p.name.empty()) {
+                Fail(ply,
+                     where + "property \"" + line + "\": expected a PLY scalar type and a name");
             }
             elements.back().properties.push_back(p);
         } else {
@@ -113,7 +124,8 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
         }
     }
     if (!format) Fail(ply, "the header has no format line");
-    const bool swap = (*format == PlyFormat::kBinaryLittle) != (std::endian::native == std::endian::little);
+    const bool swap =
+        (*format == PlyFormat::kBinaryLittle) != (std::endian::native == std::endian::little);
 
     std::vector<Eigen::Vector3d> points;
     bool have_vertices = false;
@@ -128,7 +140,8 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
             if (p.name == "z") iz = static_cast<int>(k);
         }
         if (vertices) {
-            if (ix < 0 || iy < 0 || iz < 0) Fail(ply, "element vertex has no scalar x, y and z properties");
+            if (ix < 0 || iy < 0 || iz < 0)
+                Fail(ply, "element vertex has no scalar x, y and z properties");
             have_vertices = true;
             points.reserve(e.count);
         }
@@ -145,12 +158,15 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
                     char* end = nullptr;
                     const double v = (words >> word) ? std::strtod(word.c_str(), &end) : 0.0;
                     if (word.empty() || *end != '\0') {
-                        Fail(ply, "line " + std::to_string(line_no) + " (" + which + "): expected a number for " + p.name +
+                        Fail(ply, "line " + std::to_string(line_no) + " (" + which +
+                                      "): expected a number for " + p.name +
                                       (word.empty() ? "" : ", got \"" + word + "\""));
                     }
                     if (!p.list_count_type.empty()) {
                         for (long long item = 0; item < static_cast<long long>(v); ++item) {
-                            if (!(words >> word)) Fail(ply, "line " + std::to_string(line_no) + ": list " + p.name + " too short");
+                            if (!(words >> word))
+                                Fail(ply, "line " + std::to_string(line_no) + ": list " + p.name +
+                                              " too short");
                         }
                     }
                     values[k] = v;
@@ -159,7 +175,8 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
                 unsigned char bytes[8];
                 for (std::size_t k = 0; k < e.properties.size(); ++k) {
                     const PlyProperty& p = e.properties[k];
-                    const std::string& type = p.list_count_type.empty() ? p.type : p.list_count_type;
+                    const std::string& type =
+                        p.list_count_type.empty() ? p.type : p.list_count_type;
                     if (!in.read(reinterpret_cast<char*>(bytes), TypeSize(type))) {
                         Fail(ply, which + ": the file ends inside the element's data");
                     }
@@ -177,17 +194,23 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
     return points;
 }
 
-void WritePlyPoints(const std::filesystem::path& ply, const std::vector<Eigen::Vector3d>& points_w, bool ascii) {
+void WritePlyPoints(const std::filesystem::path& ply, const std::vector<Eigen::Vector3d>& points_w,
+                    bool ascii) {
     std::ofstream out(ply, std::ios::binary);
     if (!out) Fail(ply, "cannot write the PLY file");
-    out << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian") << " 1.0\ncomment sistr point cloud, W frame, m\n"
-        << "element vertex " << points_w.size() << "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+    out << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian")
+        << " 1.0\ncomment sistr point cloud, W frame, m\n"
+        << "element vertex " << points_w.size()
+        << "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
     if (ascii) {
         out.precision(17);
-        for (const Eigen::Vector3d& p : points_w) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+        for (const Eigen::Vector3d& p : points_w)
+            out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
     } else {
-        static_assert(std::endian::native == std::endian::little, "the writer assumes a little-endian host");
-        for (const Eigen::Vector3d& p : points_w) out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
+        static_assert(std::endian::native == std::endian::little,
+                      "the writer assumes a little-endian host");
+        for (const Eigen::Vector3d& p : points_w)
+            out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
     }
     if (!out) Fail(ply, "writing failed");
 }

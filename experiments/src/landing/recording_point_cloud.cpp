@@ -18,21 +18,26 @@ std::size_t RecordingPointCloud::Points() const {
 std::vector<Eigen::Vector3d> RecordingPointCloud::AllPoints() const {
     std::vector<Eigen::Vector3d> all;
     all.reserve(Points());
-    for (const ProjectedScan& scan : scans) all.insert(all.end(), scan.points_w.begin(), scan.points_w.end());
+    for (const ProjectedScan& scan : scans)
+        all.insert(all.end(), scan.points_w.begin(), scan.points_w.end());
     return all;
 }
 
-RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recording_dir, const RecordingWindow& window) {
+RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recording_dir,
+                                            const RecordingWindow& window) {
     // Spec section 3: what measures the world never reads the scene.
     const recording::Recording rec =
         recording::ReadRecording(recording_dir, {.read_scene = false, .need_scans = true});
-    if (rec.gantry.empty()) throw Error((recording_dir / "gantry.csv").string() + ": no gantry samples to place the scans");
+    if (rec.gantry.empty())
+        throw Error((recording_dir / "gantry.csv").string() +
+                    ": no gantry samples to place the scans");
     const recording::SensorInfo& sensor = rec.metadata.sensor;
     const double metres = recording::MetresPerUnit(sensor.units);
     const Eigen::Matrix3d R_CS = sensor.mount.Rotation();
     const Eigen::Vector3d t_CS = sensor.mount.Translation();
     std::vector<Eigen::Vector3d> d_S(static_cast<std::size_t>(sensor.BeamCount()));
-    for (int i = 0; i < sensor.BeamCount(); ++i) d_S[static_cast<std::size_t>(i)] = sensor.BeamDirection(i);
+    for (int i = 0; i < sensor.BeamCount(); ++i)
+        d_S[static_cast<std::size_t>(i)] = sensor.BeamDirection(i);
 
     RecordingPointCloud cloud;
     cloud.angular_resolution_rad = sensor.res_deg * M_PI / 180.0;
@@ -40,15 +45,18 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
     std::size_t returns = 0;
     for (std::size_t s = 0; s < rec.scans.Scans(); ++s) {
         const double t = rec.scans.t[s];
-        if ((window.t_from_s && t < *window.t_from_s) || (window.t_to_s && t >= *window.t_to_s)) continue;
+        if ((window.t_from_s && t < *window.t_from_s) || (window.t_to_s && t >= *window.t_to_s))
+            continue;
         // Spec section 2: the encoder pose linearly interpolated at the scan's time.
-        const auto after = std::lower_bound(rec.gantry.begin(), rec.gantry.end(), t,
-                                            [](const GantrySample& g, double time) { return g.t < time; });
+        const auto after =
+            std::lower_bound(rec.gantry.begin(), rec.gantry.end(), t,
+                             [](const GantrySample& g, double time) { return g.t < time; });
         if (after == rec.gantry.end() || (after == rec.gantry.begin() && after->t > t)) continue;
         Pose pose = after->encoder;
         if (after->t > t) {
             const GantrySample& before = *(after - 1);
-            pose = Interpolate(before.encoder, after->encoder, (t - before.t) / (after->t - before.t));
+            pose =
+                Interpolate(before.encoder, after->encoder, (t - before.t) / (after->t - before.t));
         }
         const Eigen::Matrix3d R_WC = pose.Rotation();
         ProjectedScan scan;

@@ -11,14 +11,17 @@ namespace sistr::experiments::landing {
 
 template <int K>
 class SummedAreaTable {
-public:
+  public:
     using Values = std::array<double, K>;
 
     // `cell(r, c, out)` writes the K values of cell (r, c) into out. The table lives in
     // `storage`, resized (its memory reused when it is already large enough).
     template <typename CellValues>
     SummedAreaTable(int rows, int cols, CellValues&& cell, std::vector<double>& storage)
-        : rows_(rows), cols_(cols), stride_(static_cast<std::size_t>(cols + 1) * K), sums_(storage) {
+        : rows_(rows),
+          cols_(cols),
+          stride_(static_cast<std::size_t>(cols + 1) * K),
+          sums_(storage) {
         sums_.resize(static_cast<std::size_t>(rows + 1) * stride_);
         std::fill(sums_.begin(), sums_.begin() + static_cast<std::ptrdiff_t>(stride_), 0.0);
         Values v;
@@ -43,14 +46,15 @@ public:
     void BoxSum(int r0, int c0, int r1, int c1, Values& out) const {
         const double* a = &sums_[static_cast<std::size_t>(r0) * stride_];
         const double* b = &sums_[static_cast<std::size_t>(r1) * stride_];
-        const std::size_t i0 = static_cast<std::size_t>(c0) * K, i1 = static_cast<std::size_t>(c1) * K;
+        const std::size_t i0 = static_cast<std::size_t>(c0) * K,
+                          i1 = static_cast<std::size_t>(c1) * K;
         for (int k = 0; k < K; ++k) out[k] = b[i1 + k] - b[i0 + k] - a[i1 + k] + a[i0 + k];
     }
 
     int Rows() const { return rows_; }
     int Cols() const { return cols_; }
 
-private:
+  private:
     int rows_;
     int cols_;
     std::size_t stride_;

@@ -20,7 +20,7 @@ inline void CellMoments(double u, double v, double z, Moments& m) {
 
 // The plane of the moments, evaluated at the window centre (u_c, v_c); z_ref is added back.
 // window_area is (2 h + 1)^2: `full` when every cell of it was known.
-WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_ref_m, double cell_m,
-                             int window_area, double min_known_fraction);
+WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_ref_m,
+                             double cell_m, int window_area, double min_known_fraction);
 
 }  // namespace sistr::experiments::landing

@@ -30,11 +30,12 @@ struct ElevationGrid {
     double cell_m = 0.0;
     double x_mid_m = 0.0;  // world x, y of the grid's centre (the map's bounding-box centre)
     double y_mid_m = 0.0;
-    std::vector<double> z_m;            // row-major, rows x cols; NaN where unknown
-    std::vector<std::uint8_t> measured; // 1 where at least one point fell in the cell
+    std::vector<double> z_m;             // row-major, rows x cols; NaN where unknown
+    std::vector<std::uint8_t> measured;  // 1 where at least one point fell in the cell
 
     std::size_t Index(int r, int c) const {
-        return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c);
+        return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+               static_cast<std::size_t>(c);
     }
     double At(int r, int c) const { return z_m[Index(r, c)]; }
     bool Known(int r, int c) const { return !std::isnan(z_m[Index(r, c)]); }
@@ -42,8 +43,12 @@ struct ElevationGrid {
     double CellY(int r) const { return y_mid_m + (r + 0.5 - 0.5 * rows) * cell_m; }
     // Equation (9): (r, c) = (v / C_w + G_h / 2, x / C_w + G_w / 2) with x, v measured from the
     // grid's centre and G_w, G_h in cells; floor() gives the cell containing the point.
-    int RowOf(double y_m) const { return static_cast<int>(std::floor((y_m - y_mid_m) / cell_m + 0.5 * rows)); }
-    int ColOf(double x_m) const { return static_cast<int>(std::floor((x_m - x_mid_m) / cell_m + 0.5 * cols)); }
+    int RowOf(double y_m) const {
+        return static_cast<int>(std::floor((y_m - y_mid_m) / cell_m + 0.5 * rows));
+    }
+    int ColOf(double x_m) const {
+        return static_cast<int>(std::floor((x_m - x_mid_m) / cell_m + 0.5 * cols));
+    }
 };
 
 struct GridConfig {
@@ -58,7 +63,8 @@ struct GridConfig {
 // Bins the points (eq. 9) over their bounding box and fills the gaps. Throws sistr::Error for an
 // empty cloud, a non-finite coordinate (naming the point's index), a map smaller than
 // min_extent_m, an invalid config, or a grid above max_cells.
-ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w, const GridConfig& config);
+ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
+                                 const GridConfig& config);
 
 // Cells of a grid the point cloud already defines on a raster (tests, benchmarks): z_m row-major
 // rows x cols, NaN unknown; measured is 1 wherever z is known.

@@ -33,7 +33,8 @@ struct LandingPass {
 };
 
 // Scans split at the times (sorted; each time starts a new pass). Empty passes are dropped.
-std::vector<RecordingPointCloud> SplitAtTimes(const RecordingPointCloud& cloud, const std::vector<double>& times_s);
+std::vector<RecordingPointCloud> SplitAtTimes(const RecordingPointCloud& cloud,
+                                              const std::vector<double>& times_s);
 
 // The cell size, unless config gives one, follows eq. (6) from the pass's mean range and the
 // scanner's resolution. Throws sistr::Error as FindLandingZone does, or for a pass without

@@ -30,7 +30,7 @@ struct WindowPlane {
     double z_centre_m = 0.0;  // the plane's height at the window's centre cell
     double slope_x = 0.0;     // dz/dx (1)
     double slope_y = 0.0;     // dz/dy (1)
-    double rms_m = 0.0;       // RMS residual of the window's known cells (the window's mean roughness)
+    double rms_m = 0.0;  // RMS residual of the window's known cells (the window's mean roughness)
     double incidence_rad = 0.0;  // IncidenceRad() against W's z, kept for the maps
     int known_cells = 0;
     bool full = false;  // the whole window lies inside the grid and every cell is known

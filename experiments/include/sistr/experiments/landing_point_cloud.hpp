@@ -23,8 +23,8 @@ struct ProjectedScan {
     double t = 0.0;
     Eigen::Vector3d sensor_w = Eigen::Vector3d::Zero();  // the sensor's origin
     Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();  // sensor frame into W
-    std::vector<Eigen::Vector3d> points_w;                 // returns only
-    std::vector<int> beams;                                // the beam of each point
+    std::vector<Eigen::Vector3d> points_w;               // returns only
+    std::vector<int> beams;                              // the beam of each point
 };
 
 struct RecordingPointCloud {

@@ -16,16 +16,16 @@
 namespace sistr::experiments {
 
 struct ScanFlatnessConfig {
-    double half_width_m = 1.0;     // the rotor's radius (SR100: 2 m rotor)
+    double half_width_m = 1.0;  // the rotor's radius (SR100: 2 m rotor)
     double max_slope_deg = 10.0;
     double max_residual_m = 0.10;
-    int min_points = 10;           // returns beneath the aircraft needed to judge at all
+    int min_points = 10;  // returns beneath the aircraft needed to judge at all
 };
 
 struct ScanFlatness {
     double t = 0.0;
     bool flat = false;
-    std::string why;           // the failed test, when not flat
+    std::string why;  // the failed test, when not flat
     int points_beneath = 0;
     double slope_deg = 0.0;
     double max_residual_m = 0.0;

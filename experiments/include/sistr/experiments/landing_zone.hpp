@@ -41,8 +41,8 @@ struct LandingZoneConfig {
     std::optional<double> cell_m;            // given; else eq. (6) from `scanner`
     std::optional<ScannerGeometry> scanner;  // used when cell_m is empty
     double fill_radius_m = 0.10;             // interpolation reach (landing_grid.hpp)
-    bool paper_stride = false;               // planes every 1/8 rotor diameter instead of every cell
-    double min_known_fraction = 0.5;         // windows with less known have no plane (shown unknown)
+    bool paper_stride = false;        // planes every 1/8 rotor diameter instead of every cell
+    double min_known_fraction = 0.5;  // windows with less known have no plane (shown unknown)
     int max_cells = 64 * 1024 * 1024;
 };
 
@@ -51,15 +51,15 @@ struct LandingSite {
     std::string reason;  // why no site fits, when !found
     int row = -1, col = -1;
     double x_m = 0.0, y_m = 0.0, z_m = 0.0;  // the rotor disc's centre on the fitted plane, W
-    double cost = 0.0;           // LandingCosts::site plus the clearance term
-    double slope_deg = 0.0;      // incidence angle of the site's plane, eq. (11)
-    double roughness_m = 0.0;    // largest |z - plane| over the rotor disc (the max residual)
+    double cost = 0.0;                       // LandingCosts::site plus the clearance term
+    double slope_deg = 0.0;                  // incidence angle of the site's plane, eq. (11)
+    double roughness_m = 0.0;      // largest |z - plane| over the rotor disc (the max residual)
     double rms_roughness_m = 0.0;  // the window's RMS residual (eq. 13's mean)
-    double margin_m = 0.0;       // from the disc's rim to the nearest cell off the site's plane
-                                 // by more than max_roughness_m, or unknown, or the grid's edge
-    std::string margin_to;       // what that nearest hazard is: "map edge", "unknown cell",
-                                 // "cell off the plane"
-    double clearance_m = 0.0;    // from the centre to the nearest hazard cell of the cost maps
+    double margin_m = 0.0;         // from the disc's rim to the nearest cell off the site's plane
+                                   // by more than max_roughness_m, or unknown, or the grid's edge
+    std::string margin_to;         // what that nearest hazard is: "map edge", "unknown cell",
+                                   // "cell off the plane"
+    double clearance_m = 0.0;      // from the centre to the nearest hazard cell of the cost maps
 };
 
 // Per-cell cost maps (rows x cols, NaN where unknown), the panels d-f of Fig. 3.
@@ -84,7 +84,8 @@ struct LandingZone {
 
 // Throws sistr::Error for a rotor diameter <= 0 (or not finite), invalid thresholds, an empty
 // map, NaN coordinates, a map smaller than the rotor, or no way to size the cells.
-LandingZone FindLandingZone(const std::vector<Eigen::Vector3d>& points_w, const LandingZoneConfig& config);
+LandingZone FindLandingZone(const std::vector<Eigen::Vector3d>& points_w,
+                            const LandingZoneConfig& config);
 
 // The same from a grid already built (tests and benchmarks on rasters).
 LandingZone FindLandingZoneOnGrid(ElevationGrid grid, const LandingZoneConfig& config);
@@ -94,7 +95,8 @@ LandingZone FindLandingZoneOnGrid(ElevationGrid grid, const LandingZoneConfig& c
 LandingZone ComputeLandingCostMap(ElevationGrid grid, const LandingZoneConfig& config);
 // The same into `zone`, reusing its memory: a map recomputed as it grows (same grid size) pays
 // for no fresh pages, which on a loaded machine cost more than the arithmetic.
-void UpdateLandingCostMap(const ElevationGrid& grid, const LandingZoneConfig& config, LandingZone& zone);
+void UpdateLandingCostMap(const ElevationGrid& grid, const LandingZoneConfig& config,
+                          LandingZone& zone);
 
 // The cell size FindLandingZone uses for `config` (the given one, else eq. 6).
 double LandingCellSize(const LandingZoneConfig& config);

@@ -24,14 +24,14 @@ struct LandingSiteMark {
 };
 
 struct LandingPanels {
-    std::string title;                     // e.g. the recording's name
-    std::vector<Eigen::Vector3d> points_w; // the input map (subsampled for drawing)
-    LandingRaster elevation_m;             // b: the raw elevation map
-    LandingRaster slope_cost;              // d
-    LandingRaster roughness_cost;          // e
-    LandingRaster total_cost;              // f
-    std::optional<LandingSiteMark> site;   // c marks it; absent: "no site"
-    double cost_limit = 1.0;               // cost where a cell reaches a platform limit
+    std::string title;                      // e.g. the recording's name
+    std::vector<Eigen::Vector3d> points_w;  // the input map (subsampled for drawing)
+    LandingRaster elevation_m;              // b: the raw elevation map
+    LandingRaster slope_cost;               // d
+    LandingRaster roughness_cost;           // e
+    LandingRaster total_cost;               // f
+    std::optional<LandingSiteMark> site;    // c marks it; absent: "no site"
+    double cost_limit = 1.0;                // cost where a cell reaches a platform limit
 };
 
 // File names of the six panels, in the paper's order a-f.
@@ -48,7 +48,8 @@ struct LandingPanelFiles {
 };
 
 // Writes the six PNGs into out_dir (which must exist). Throws sistr::Error on an empty raster.
-LandingPanelFiles WriteLandingPanels(const LandingPanels& panels, const std::filesystem::path& out_dir);
+LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,
+                                     const std::filesystem::path& out_dir);
 
 // One scan across the track (Fig. 8): returns as (s, z), green where they lie on the ground
 // line, red where above it (an obstacle, or smoke); the span judged beneath the aircraft

@@ -10,9 +10,9 @@ namespace sistr::reports {
 
 struct LandingReportSection {
     std::string heading;
-    std::vector<std::pair<std::string, std::string>> facts;  // label, value
-    std::vector<std::string> notes;                           // sentences shown under the table
-    std::vector<std::pair<std::string, std::string>> figures; // PNG relative to the page, caption
+    std::vector<std::pair<std::string, std::string>> facts;    // label, value
+    std::vector<std::string> notes;                            // sentences shown under the table
+    std::vector<std::pair<std::string, std::string>> figures;  // PNG relative to the page, caption
 };
 
 // Writes `html` (its directory must hold the figures). Throws sistr::Error when a figure cannot
