@@ -69,6 +69,18 @@ int main() {
         static_cast<std::size_t>(std::count_if(zone.planes.planes.begin(), zone.planes.planes.end(),
                                                [](const WindowPlane& p) { return p.full; }));
 
+    // The paper's increment of 1/8 rotor diameter between planes (25 cells here).
+    LandingZoneConfig strided = config;
+    strided.paper_stride = true;
+    LandingZone strided_zone;
+    UpdateLandingCostMap(grid, strided, strided_zone);
+    double strided_s = INFINITY;
+    for (int i = 0; i < kRepeats; ++i) {
+        start = std::chrono::steady_clock::now();
+        UpdateLandingCostMap(grid, strided, strided_zone);
+        strided_s = std::min(strided_s, Since(start));
+    }
+
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> cell(0, kCells - 1);
     double checksum = 0.0;
@@ -93,5 +105,7 @@ int main() {
         "%.1f s (checksum %.3g)\n",
         naive_per_window_s * 1e6, kNaiveWindows, windows, naive_s, checksum);
     std::printf("ratio naive / summed-area: %.0fx (goal >= 100x)\n", naive_s / best_s);
+    std::printf("at the paper's stride of 1/8 rotor (planes every %d cells, maps still per cell): %.1f ms\n",
+                strided_zone.planes.stride_cells, strided_s * 1e3);
     return best_s < 0.1 && naive_s / best_s >= 100.0 ? 0 : 1;
 }
