@@ -101,7 +101,10 @@ WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_
     plane.slope_y = b / cell_m;
     plane.z_centre_m = z_ref_m + mz + a * (u_c - mu) + b * (v_c - mv);
     plane.rms_m = std::sqrt(std::max(0.0, czz - a * cuz - b * cvz) / n);
-    plane.incidence_rad = plane.IncidenceRad();
+    // Equation (11) against W's z: acos(n_z) = atan(|grad z|), the same angle at a fraction of
+    // the cost (this runs for every window).
+    plane.incidence_rad =
+        std::atan(std::sqrt(plane.slope_x * plane.slope_x + plane.slope_y * plane.slope_y));
     plane.valid = true;
     return plane;
 }
