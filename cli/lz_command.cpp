@@ -13,6 +13,7 @@
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/experiments/landing_pass.hpp"
+#include "sistr/recording/recording_metadata.hpp"
 #include "sistr/reports/landing_figures.hpp"
 #include "sistr/reports/landing_report.hpp"
 
@@ -301,7 +302,8 @@ Command AddLzCommand(CLI::App& app) {
                     flatness.max_slope_deg = config.platform.max_slope_deg;
                     flatness.max_residual_m = config.platform.max_roughness_m;
                     const std::string rule = config.cell_m ? "given" : "eq. (6)";
-                    const std::string name = source.Dir().filename().string();
+                    // The run's own name (a store run is exported to a temporary directory).
+                    const std::string name = recording::ReadRecordingMetadata(source.Dir()).name;
                     std::vector<double> splits = args->split_at;
                     if (args->split_at_events) {
                         for (double t : experiments::ObscurantEventTimes(source.Dir()))

@@ -170,6 +170,15 @@ TEST(CliLz, FieldTestFindsTheFlatRegionInBothPassesAndTheSmokesFalseObstacleOnTh
     EXPECT_LT(right_clear["tallest_m"].get<double>(), 1.3);
     EXPECT_NEAR(right_smoke["nearest_m"].get<double>(), 2.9 - 1.55, 0.15);  // the plume's face
     EXPECT_GT(right_smoke["tallest_m"].get<double>(), 2.0);
+    // The same run from the native store (sistr run recorded it there too) lands the same.
+    const CommandResult stored =
+        RunSistr({"lz", "field-smoke", "--store", (dir / "runs.sqlite").string(), "--out",
+                  (dir / "lz-store").string()});
+    ASSERT_EQ(stored.status, 0) << stored.err;
+    const Json whole = ReadJson(dir / "lz" / "landing_zone.json");
+    const Json whole_stored = ReadJson(dir / "lz-store" / "landing_zone.json");
+    EXPECT_EQ(whole_stored["x"], whole["x"]);
+    EXPECT_EQ(whole_stored["y"], whole["y"]);
     const Json& left_clear = clear["flatness"]["hover"]["above_ground_left"];
     const Json& left_smoke = smoke["flatness"]["hover"]["above_ground_left"];
     EXPECT_NEAR(left_smoke["nearest_m"].get<double>(), left_clear["nearest_m"].get<double>(), 0.1);
