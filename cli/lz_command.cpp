@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -64,7 +65,9 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
                      {"slope_weight", p.slope_weight},
                      {"roughness_weight", p.roughness_weight},
                      {"clearance_weight", p.clearance_weight}};
-    j["grid"] = {{"rows", zone.grid.rows},
+    j["grid"] = {{"cell_height",
+                  zone.config.cell_height == experiments::CellHeight::kMedian ? "median" : "mean"},
+                 {"rows", zone.grid.rows},
                  {"cols", zone.grid.cols},
                  {"cell_m", zone.grid.cell_m},
                  {"cell_rule", cell_rule},
@@ -248,6 +251,13 @@ Command AddLzCommand(CLI::App& app) {
         ->add_option("--fill-radius", args->config.fill_radius_m,
                      "Interpolation reach from a measured cell (m)")
         ->capture_default_str();
+    command
+        ->add_option("--cell-height", args->config.cell_height,
+                     "What a cell of several points holds: mean (default) or median (ignores stray "
+                     "smoke returns)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, experiments::CellHeight>{
+            {"mean", experiments::CellHeight::kMean},
+            {"median", experiments::CellHeight::kMedian}}));
     command->add_flag("--paper-stride", args->config.paper_stride,
                       "Fit planes every 1/8 rotor diameter, not every cell");
     command->add_option("--split-at", args->split_at,

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "landing_terrain.hpp"
 #include "sistr/core/error.hpp"
@@ -130,6 +131,29 @@ TEST(LandingZone, PrefersTheMiddleOfAPadWiderThanTheRotor) {
     EXPECT_NEAR(zone.site.x_m, 4.0, 0.1);
     EXPECT_NEAR(zone.site.y_m, 4.5, 0.1);
     EXPECT_NEAR(zone.site.margin_m, 1.0, 0.15);
+}
+
+TEST(LandingZone, AMedianCellIgnoresStraySmokeReturnsThatSinkEveryDiscOfTheMeanGrid) {
+    // Flat ground seen 5 times per 5 cm cell, and one return in 100 reflected by smoke 1.5 m up:
+    // nearly every disc holds a cell whose mean it lifts by 0.3 m, while a cell's median needs
+    // three stray returns of five to move.
+    std::mt19937 rng(15);
+    std::uniform_real_distribution<double> jitter(-0.024, 0.024);
+    std::bernoulli_distribution smoke(1.0 / 100.0);
+    std::vector<Eigen::Vector3d> points;
+    for (double y = 0.0; y <= 4.0 + 1e-9; y += 0.05) {
+        for (double x = 0.0; x <= 4.0 + 1e-9; x += 0.05) {
+            for (int k = 0; k < 5; ++k)
+                points.emplace_back(x + jitter(rng), y + jitter(rng), smoke(rng) ? 1.5 : 0.0);
+        }
+    }
+    LandingZoneConfig config = Sr100();
+    const LandingZone mean = FindLandingZone(points, config);
+    EXPECT_FALSE(mean.site.found);
+    config.cell_height = CellHeight::kMedian;
+    const LandingZone median = FindLandingZone(points, config);
+    ASSERT_TRUE(median.site.found) << median.site.reason;
+    EXPECT_NEAR(median.site.roughness_m, 0.0, 1e-12);
 }
 
 TEST(LandingZone, PapersStrideFindsThePadOnItsLattice) {

@@ -110,20 +110,42 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
     grid.x_mid_m = 0.5 * (lo.x() + hi.x());
     grid.y_mid_m = 0.5 * (lo.y() + hi.y());
     const std::size_t n = static_cast<std::size_t>(grid.rows) * static_cast<std::size_t>(grid.cols);
-    std::vector<double> sum(n, 0.0);
-    std::vector<std::uint32_t> count(n, 0);
-    for (const Eigen::Vector3d& p : points_w) {
-        const int r = std::clamp(grid.RowOf(p.y()), 0, grid.rows - 1);  // clamp: rounding at hi
-        const int c = std::clamp(grid.ColOf(p.x()), 0, grid.cols - 1);
-        sum[grid.Index(r, c)] += p.z();
-        ++count[grid.Index(r, c)];
+    std::vector<std::uint32_t> cell_of(points_w.size());
+    std::vector<std::uint32_t> count(n + 1, 0);
+    for (std::size_t i = 0; i < points_w.size(); ++i) {
+        const int r =
+            std::clamp(grid.RowOf(points_w[i].y()), 0, grid.rows - 1);  // clamp: rounding at hi
+        const int c = std::clamp(grid.ColOf(points_w[i].x()), 0, grid.cols - 1);
+        cell_of[i] = static_cast<std::uint32_t>(grid.Index(r, c));
+        ++count[cell_of[i] + 1];
     }
     grid.z_m.assign(n, kNaN);
     grid.measured.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (count[i] == 0) continue;
-        grid.z_m[i] = sum[i] / count[i];
-        grid.measured[i] = 1;
+    if (config.cell_height == CellHeight::kMean) {
+        std::vector<double> sum(n, 0.0);
+        for (std::size_t i = 0; i < points_w.size(); ++i) sum[cell_of[i]] += points_w[i].z();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (count[i + 1] != 0) grid.z_m[i] = sum[i] / count[i + 1], grid.measured[i] = 1;
+        }
+    } else {
+        // Counting sort of the heights by cell, then each cell's median (the mean of the two
+        // middle values for an even count).
+        std::vector<std::uint32_t> start(count.begin(), count.end());
+        for (std::size_t i = 1; i <= n; ++i) start[i] += start[i - 1];
+        std::vector<double> z(points_w.size());
+        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < points_w.size(); ++i) z[next[cell_of[i]]++] = points_w[i].z();
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t k = count[i + 1];
+            if (k == 0) continue;
+            const auto first = z.begin() + start[i],
+                       middle = first + static_cast<std::ptrdiff_t>(k / 2);
+            std::nth_element(first, middle, first + static_cast<std::ptrdiff_t>(k));
+            double median = *middle;
+            if (k % 2 == 0) median = 0.5 * (median + *std::max_element(first, middle));
+            grid.z_m[i] = median;
+            grid.measured[i] = 1;
+        }
     }
     FillGaps(grid, static_cast<int>(std::ceil(config.fill_radius_m / config.cell_m - 1e-9)));
     return grid;

@@ -53,6 +53,7 @@ LandingZone FindLandingZone(const std::vector<Eigen::Vector3d>& points_w,
     GridConfig grid_config;
     grid_config.cell_m = LandingCellSize(config);
     grid_config.fill_radius_m = config.fill_radius_m;
+    grid_config.cell_height = config.cell_height;
     grid_config.min_extent_m = config.platform.rotor_diameter_m;
     grid_config.max_cells = config.max_cells;
     return FindLandingZoneOnGrid(BuildElevationGrid(points_w, grid_config),

@@ -3,9 +3,9 @@
 //
 // Frames and units: points are in the world frame W (m, z up); the grid's rows run along +y and
 // its columns along +x of W, cells are square with side cell_m (m). Cell (r, c) has its centre at
-// (CellX(c), CellY(r)). A cell's value is the mean z (m) of the points that fall in it; cells
-// without points are filled from measured cells within fill_radius_m (a normalised box filter,
-// see docs/landing-zones.md) and cells farther than that from any point stay unknown (NaN).
+// (CellX(c), CellY(r)). A cell's value is the mean (or median) z (m) of the points that fall in it;
+// cells without points are filled from measured cells within fill_radius_m (a normalised box
+// filter, see docs/landing-zones.md) and cells farther than that from any point stay unknown (NaN).
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
@@ -51,8 +51,15 @@ struct ElevationGrid {
     }
 };
 
+// What a cell holds when several points fall in it.
+enum class CellHeight {
+    kMean,    // the least-squares value the plane fits assume (default)
+    kMedian,  // ignores a minority of stray returns (smoke) among ground returns
+};
+
 struct GridConfig {
-    double cell_m = 0.05;         // > 0
+    double cell_m = 0.05;  // > 0
+    CellHeight cell_height = CellHeight::kMean;
     double fill_radius_m = 0.10;  // >= 0: how far interpolation reaches from a measured cell
     // The map must span at least this in x and in y (the rotor diameter): a smaller map cannot
     // hold a landing site.

@@ -41,6 +41,7 @@ struct LandingZoneConfig {
     std::optional<double> cell_m;            // given; else eq. (6) from `scanner`
     std::optional<ScannerGeometry> scanner;  // used when cell_m is empty
     double fill_radius_m = 0.10;             // interpolation reach (landing_grid.hpp)
+    CellHeight cell_height = CellHeight::kMean;
     bool paper_stride = false;        // planes every 1/8 rotor diameter instead of every cell
     double min_known_fraction = 0.5;  // windows with less known have no plane (shown unknown)
     int max_cells = 64 * 1024 * 1024;
