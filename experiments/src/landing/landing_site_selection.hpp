@@ -8,8 +8,9 @@ namespace sistr::experiments::landing {
 
 // Candidates are the lattice windows that are whole (no unknown cell, inside the grid), no
 // steeper than the platform allows and with an RMS residual within its roughness limit; in
-// order of site cost, the first whose largest residual over the rotor disc (every cell within
-// D / 2 of the centre, against the window's own plane) is within the limit is the site.
+// order of site cost plus the clearance term (LandingPlatform::clearance_weight), the first
+// whose largest residual over the rotor disc (every cell within D / 2 of the centre, against the
+// window's own plane) is within the limit is the site.
 LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& planes,
                               const LandingPlatform& platform);
 
