@@ -36,5 +36,6 @@ Command AddMergeCommand(CLI::App& app);
 Command AddDiagnoseCommand(CLI::App& app);
 Command AddMapCommand(CLI::App& app);
 Command AddMapEvalCommand(CLI::App& app);
+Command AddLzCommand(CLI::App& app);
 
 }  // namespace sistr::cli

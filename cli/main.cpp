@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
         sistr::cli::AddDiagnoseCommand(app),
         sistr::cli::AddMapCommand(app),
         sistr::cli::AddMapEvalCommand(app),
+        sistr::cli::AddLzCommand(app),
     };
     CLI11_PARSE(app, argc, argv);
     try {

@@ -11,6 +11,8 @@ sistr_add_library(reports SOURCES
     src/report.cpp
     src/plplot_canvas.cpp
     src/regression.cpp
-    src/diagnosis_report.cpp)
+    src/diagnosis_report.cpp
+    src/landing_figures.cpp
+    src/landing_report.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::experiments
     PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLplot)

@@ -8,3 +8,6 @@ add_dependencies(cli_tests sistr)
 sistr_add_test(cli_map_tests SOURCES cli_map_test.cpp cli_support.cpp
     LIBS sistr::experiments sistr_test_support nlohmann_json::nlohmann_json)
 add_dependencies(cli_map_tests sistr)
+sistr_add_test(cli_lz_tests SOURCES cli_lz_test.cpp cli_support.cpp
+    LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)
+add_dependencies(cli_lz_tests sistr)
