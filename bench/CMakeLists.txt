@@ -25,7 +25,7 @@ sistr_set_warnings(sistr_bench_report)
 # sistr_bench_store: scans and gantry samples per second written to the native store with the
 # 100 ms commit policy, against the LMS200's 75 Hz (goal >= 100x).
 add_executable(sistr_bench_store store_bench.cpp)
-target_link_libraries(sistr_bench_store PRIVATE sistr::store)
+target_link_libraries(sistr_bench_store PRIVATE sistr::store sistr::rig Threads::Threads)
 sistr_set_warnings(sistr_bench_store)
 
 # sistr_bench_mapping RECORDING...: scans aligned per second by `sistr map`'s mapper, single core,

@@ -4,13 +4,16 @@
 // samples per second. The store lives in the system's temporary directory and is removed.
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "sistr/rig/loop_benchmark.hpp"
 #include "sistr/store/run_store.hpp"
 #include "sistr/store/run_writer.hpp"
 
@@ -73,6 +76,28 @@ int main() {
             gantry_per_s = static_cast<double>(writer.CommittedGantry()) / Since(start);
         }
     }
+    // The same scan writer in a thread of its own while the gantry loop runs on the wall clock at
+    // 1 kHz: does the loop keep its rate, and what does the store sustain meanwhile?
+    const sistr::rig::LoopBenchmarkReport alone = sistr::rig::RunLoopBenchmark(2000, 3.0, 1000.0);
+    std::atomic<bool> stop{false};
+    std::atomic<std::size_t> concurrent_scans{0};
+    double concurrent_s = 0.0;
+    std::thread recorder([&] {
+        sistr::store::RunStore store(file);
+        sistr::store::RunWriter writer(store, {kMetadata, "", ""});
+        const auto start = std::chrono::steady_clock::now();
+        for (std::size_t n = 0; !stop.load(); ++n) {
+            writer.AppendScan(static_cast<double>(n) / kLmsScanRateHz, rows[n % rows.size()], telegram);
+        }
+        writer.Close("completed");
+        concurrent_scans = writer.CommittedScans();
+        concurrent_s = Since(start);
+    });
+    const sistr::rig::LoopBenchmarkReport loaded = sistr::rig::RunLoopBenchmark(2000, 3.0, 1000.0);
+    stop = true;
+    recorder.join();
+    const double concurrent_per_s = static_cast<double>(concurrent_scans.load()) / concurrent_s;
+
     const auto bytes = fs::file_size(file);
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(file.string() + suffix);
     std::printf(
@@ -81,5 +106,13 @@ int main() {
         scans_per_s, kTelegramBytes, scans_per_s / kLmsScanRateHz, kLmsScanRateHz);
     std::printf("store gantry: %.0f samples/s = %.0fx a 1 kHz gantry loop (store file %.1f MB)\n",
                 gantry_per_s, gantry_per_s / 1000.0, static_cast<double>(bytes) / 1e6);
-    return scans_per_s >= 100.0 * kLmsScanRateHz ? 0 : 1;
+    std::printf(
+        "rig loop at 1 kHz (wall clock, 3 s): alone %.1f Hz, %zu missed deadlines, p99 jitter %.0f us; "
+        "with the store recording meanwhile %.1f Hz, %zu missed, p99 jitter %.0f us (rate ratio %.3f)\n",
+        alone.wall.achieved_hz, alone.wall.missed_deadlines, alone.wall.p99_jitter_us, loaded.wall.achieved_hz,
+        loaded.wall.missed_deadlines, loaded.wall.p99_jitter_us, loaded.wall.achieved_hz / alone.wall.achieved_hz);
+    std::printf("store scans while the loop runs: %.0f scans/s = %.0fx the LMS200's %.0f Hz (goal >= 100x)\n",
+                concurrent_per_s, concurrent_per_s / kLmsScanRateHz, kLmsScanRateHz);
+    const bool loop_kept = loaded.wall.achieved_hz >= 0.99 * alone.wall.achieved_hz;
+    return scans_per_s >= 100.0 * kLmsScanRateHz && concurrent_per_s >= 100.0 * kLmsScanRateHz && loop_kept ? 0 : 1;
 }
