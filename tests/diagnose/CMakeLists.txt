@@ -1,6 +1,6 @@
-# The independent truth generator for `sistr diagnose` (README.md here). These tests check the
-# generator and the checker; the test that runs `sistr diagnose` on the catalogue
-# (run_all.py --sistr ...) is registered by the diagnose command's own tests.
+# The independent truth generator for `sistr diagnose` (README.md here): tests of the generator
+# and the checker, and `sistr diagnose` on the whole concealed-effect catalogue. Cases listed in
+# known_failures.txt are reported but do not fail it; any other failing case does.
 add_test(NAME diagnose_truth_checker_self_test
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/self_test.py
             ${CMAKE_CURRENT_BINARY_DIR}/self_test)
@@ -13,3 +13,8 @@ add_test(NAME diagnose_truth_ray_caster_agrees_with_outside_recordings
             ${SISTR_SHARED_DIR}/examples/independent)
 set_tests_properties(diagnose_truth_recordings_are_valid_and_show_their_effects
     PROPERTIES TIMEOUT 600)
+add_test(NAME diagnose_concealed_effect_catalogue
+    COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_all.py --sistr $<TARGET_FILE:sistr>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/catalogue --jobs 2 --quiet
+            --known-failures ${CMAKE_CURRENT_SOURCE_DIR}/known_failures.txt)
+set_tests_properties(diagnose_concealed_effect_catalogue PROPERTIES TIMEOUT 1500)

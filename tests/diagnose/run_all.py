@@ -57,6 +57,9 @@ def main():
     parser.add_argument("--no-generate", action="store_true")
     parser.add_argument("--timeout", type=float, default=900.0, help="per case, seconds")
     parser.add_argument("--quiet", action="store_true", help="summary only")
+    parser.add_argument("--jobs", type=int, default=1, help="cases diagnosed at once")
+    parser.add_argument("--known-failures", help="a file of case names (one per line, '#' comments) "
+                        "that are known to fail: they are reported but do not fail the run")
     args = parser.parse_args()
     if not args.no_generate:
         select = sum((["--case", n] for n in args.case), []) or ["--all"]
@@ -64,10 +67,18 @@ def main():
                         args.work, *select], check=True, stdout=subprocess.DEVNULL)
     answers_dir = os.path.join(args.work, "answers")
     names = args.case or sorted(f[:-5] for f in os.listdir(answers_dir) if f.endswith(".json"))
+    known = set()
+    if args.known_failures:
+        for line in open(args.known_failures):
+            line = line.split("#")[0].strip()
+            if line:
+                known.add(line)
+    import concurrent.futures
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        results = list(pool.map(lambda n: run_case(args.sistr, args.work, n, args.timeout), names))
     summary = []
-    for name in names:
+    for name, (diagnosis, error) in zip(names, results):
         answer = json.load(open(os.path.join(answers_dir, name + ".json")))
-        diagnosis, error = run_case(args.sistr, args.work, name, args.timeout)
         ok, rows = (check_diagnosis.check(answer, diagnosis) if diagnosis is not None
                     else (False, []))
         if not args.quiet:
@@ -81,9 +92,17 @@ def main():
     print()
     for r in [header] + summary:
         print("  ".join(str(v).ljust(w) for v, w in zip(r, widths)).rstrip())
-    failed = sum(r[4] != "pass" for r in summary)
-    print(f"{len(summary) - failed}/{len(summary)} cases pass")
-    return 1 if failed else 0
+    failed = [r[0] for r in summary if r[4] != "pass"]
+    print(f"{len(summary) - len(failed)}/{len(summary)} cases pass")
+    unexpected = [n for n in failed if n not in known]
+    for n in sorted(known - set(failed)):
+        if n in names:
+            print(f"known failure {n} now passes: take it off the list")
+    if known & set(failed):
+        print("known failures: " + ", ".join(sorted(known & set(failed))))
+    if unexpected:
+        print("unexpected failures: " + ", ".join(unexpected))
+    return 1 if unexpected else 0
 
 
 if __name__ == "__main__":

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace sistr::experiments::diagnose {
 namespace {
@@ -84,12 +83,6 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             spread = var > kSpreadRatio && var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
         }
         k.flagged = many_improbable || shifted || spread;
-        if (k.flagged && std::getenv("SISTR_DIAGNOSE_DEBUG")) {
-            std::fprintf(stderr, "block %zu: n %zu improbable %zu n_z %zu mean %.3f var %.3f (%d %d %d)\n",
-                         static_cast<std::size_t>(&k - blocks.data()), k.n, k.improbable, k.n_z,
-                         k.n_z ? k.sum_z / static_cast<double>(k.n_z) : 0.0,
-                         k.n_z ? k.sum_z2 / static_cast<double>(k.n_z) : 0.0, many_improbable, shifted, spread);
-        }
         k.strong = shifted || spread || k.improbable >= 12;
     }
     // Connected components (8-neighbourhood) of flagged blocks.

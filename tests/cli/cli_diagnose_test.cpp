@@ -1,0 +1,110 @@
+// sistr diagnose through the real binary: recordings written outside the project that follow the
+// nominal model come out without a mismatch; the seed paper's smoke characterisation, diagnosed
+// against the clear-air nominal model, names the obscurant and estimates its visibility; bad
+// input is an error naming the file. (The concealed-effect catalogue is tests/diagnose/.)
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "temp_dir.hpp"
+
+namespace sistr::testing {
+namespace {
+
+nlohmann::json ReadJson(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+std::filesystem::path Independent(const std::string& name) {
+    return std::filesystem::path(SISTR_SHARED_DIR) / "examples/independent" / name;
+}
+
+TEST(CliDiagnose, OutsideRecordingsThatFollowTheNominalModelHaveNoMismatch) {
+    const TempDir dir("diagnose-null");
+    for (const char* name : {"null-boxes-x", "null-characterisation-3m"}) {
+        const auto out = dir / (std::string(name) + ".json");
+        const CommandResult run = RunSistr({"diagnose", Independent(name).string(), "--json", out.string()});
+        ASSERT_EQ(run.status, 0) << run.err;
+        const auto d = ReadJson(out);
+        EXPECT_EQ(d["format"], "sistr-diagnosis/1");
+        EXPECT_FALSE(d["mismatch"].get<bool>()) << name << ": " << run.out;
+        EXPECT_TRUE(d["effects"].empty()) << name;
+        EXPECT_TRUE(d["regions"].empty()) << name;
+        // The range noise, plus what the encoders' noise does at grazing beams (boxes-x).
+        EXPECT_GT(d["baseline"]["scans"]["rms_m"].get<double>(), 0.010) << name;
+        EXPECT_LT(d["baseline"]["scans"]["rms_m"].get<double>(), 0.020) << name;
+    }
+}
+
+TEST(CliDiagnose, TheSmokeCharacterisationNamesTheObscurantAndItsVisibility) {
+    const TempDir dir("diagnose-smoke");
+    const auto rec = dir / "rec";
+    ASSERT_EQ(RunSistr({"run", ExamplePath("characterisation_smoke.yaml").string(), "--out", rec.string(), "--no-store"})
+                  .status,
+              0);
+    const auto out = dir / "d.json";
+    const CommandResult run =
+        RunSistr({"diagnose", rec.string(), "--json", out.string(), "--report", (dir / "report").string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto d = ReadJson(out);
+    EXPECT_TRUE(d["mismatch"].get<bool>());
+    ASSERT_FALSE(d["effects"].empty()) << run.out;
+    const auto& e = d["effects"][0];
+    EXPECT_EQ(e["name"], "obscurant") << run.out;
+    // The experiment's smoke: visibility 15 m (seed paper section 3.3).
+    EXPECT_GT(e["params"]["visibility_m"].get<double>(), 7.5) << run.out;
+    EXPECT_LT(e["params"]["visibility_m"].get<double>(), 30.0) << run.out;
+    EXPECT_LT(e["delta_bic"].get<double>(), 0.0);
+    EXPECT_LT(e["after"]["scans"]["nll_per_sample"].get<double>(), d["baseline"]["scans"]["nll_per_sample"].get<double>());
+    EXPECT_NE(run.out.find("smoke"), std::string::npos) << run.out;
+    EXPECT_TRUE(std::filesystem::exists(dir / "report/diagnosis.html"));
+}
+
+TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
+    const TempDir dir("diagnose-bad");
+    const auto copy = dir / "rec";
+    std::filesystem::copy(Independent("null-characterisation-3m"), copy);
+    // A recording without a scene has nothing to predict its scans from.
+    std::ifstream in(copy / "recording.json");
+    auto meta = nlohmann::json::parse(in);
+    in.close();
+    meta.erase("scene");
+    std::ofstream(copy / "recording.json") << meta.dump();
+    CommandResult run = RunSistr({"diagnose", copy.string(), "--json", (dir / "d.json").string()});
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.err.find("recording.json: field 'scene'"), std::string::npos) << run.err;
+    // NaN in gantry.csv.
+    const auto nan = dir / "nan";
+    std::filesystem::copy(Independent("null-characterisation-3m"), nan);
+    {
+        std::ifstream g(nan / "gantry.csv");
+        std::string header, first, rest, line;
+        std::getline(g, header);
+        std::getline(g, first);
+        while (std::getline(g, line)) rest += line + "\n";
+        first = first.substr(0, first.find(',')) + ",nan" + first.substr(first.find(',', first.find(',') + 1));
+        std::ofstream(nan / "gantry.csv") << header << "\n" << first << "\n" << rest;
+    }
+    run = RunSistr({"diagnose", nan.string(), "--json", (dir / "d.json").string()});
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.err.find("gantry.csv"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("line 2"), std::string::npos) << run.err;
+    // Too short to decide.
+    const auto short_rec = dir / "short";
+    std::filesystem::copy(Independent("null-characterisation-3m"), short_rec);
+    {
+        std::ifstream s(short_rec / "scans.csv");
+        std::string line, kept;
+        for (int i = 0; i < 6 && std::getline(s, line); ++i) kept += line + "\n";
+        std::ofstream(short_rec / "scans.csv") << kept;
+    }
+    run = RunSistr({"diagnose", short_rec.string(), "--json", (dir / "d.json").string()});
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.err.find("too short to decide"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace sistr::testing
