@@ -38,3 +38,7 @@ sistr_set_warnings(sistr_bench_mapping)
 add_executable(sistr_bench_landing landing_bench.cpp)
 target_link_libraries(sistr_bench_landing PRIVATE sistr::experiments)
 sistr_set_warnings(sistr_bench_landing)
+# sistr_bench_diagnose [RECORDING]: diagnose of a 10-minute recording, time per stage, goal < 60 s.
+add_executable(sistr_bench_diagnose diagnose_bench.cpp)
+target_link_libraries(sistr_bench_diagnose PRIVATE sistr::experiments)
+sistr_set_warnings(sistr_bench_diagnose)

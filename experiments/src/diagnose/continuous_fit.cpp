@@ -56,7 +56,7 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     ceres::GradientProblem problem(function);  // takes ownership
     std::vector<double> u(x0.size(), 0.0);
     ceres::GradientProblemSolver::Options options;
-    options.max_num_iterations = 30;
+    options.max_num_iterations = 20;
     options.function_tolerance = 1e-8;
     options.gradient_tolerance = 1e-8;
     options.logging_type = ceres::SILENT;

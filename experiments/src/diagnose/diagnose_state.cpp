@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "sistr/core/error.hpp"
 
@@ -43,9 +44,21 @@ DiagnoseState::DiagnoseState(const recording::Recording& r, const NominalModel& 
         for (std::size_t i = 0; i < all_scans_.size(); ++i) all_scans_[i] = static_cast<std::uint32_t>(i);
         const std::size_t stride = std::max<std::size_t>(1, (all_scans_.size() + kFitScans - 1) / kFitScans);
         for (std::size_t i = 0; i < all_scans_.size(); i += stride) fit_scans_.push_back(static_cast<std::uint32_t>(i));
-        // The pose sensitivity hardly changes with the small geometry effects: once, nominal.
-        geometry_->PoseSensitivity({}, all_scans_, nominal.encoder_sd_m, nominal.encoder_sd_rad, pose_sd_, edge_alt_,
+        // The pose sensitivity hardly changes with the small geometry effects: once, nominal,
+        // each half of the scans on one of the machine's two cores.
+        const std::size_t half = all_scans_.size() / 2;
+        const std::vector<std::uint32_t> first(all_scans_.begin(), all_scans_.begin() + static_cast<std::ptrdiff_t>(half));
+        const std::vector<std::uint32_t> second(all_scans_.begin() + static_cast<std::ptrdiff_t>(half), all_scans_.end());
+        std::vector<float> sd2, alt2, share2;
+        std::thread other([&] {
+            geometry_->PoseSensitivity({}, second, nominal.encoder_sd_m, nominal.encoder_sd_rad, sd2, alt2, share2);
+        });
+        geometry_->PoseSensitivity({}, first, nominal.encoder_sd_m, nominal.encoder_sd_rad, pose_sd_, edge_alt_,
                                    edge_share_);
+        other.join();
+        pose_sd_.insert(pose_sd_.end(), sd2.begin(), sd2.end());
+        edge_alt_.insert(edge_alt_.end(), alt2.begin(), alt2.end());
+        edge_share_.insert(edge_share_.end(), share2.begin(), share2.end());
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "continuous_fit.hpp"
@@ -156,8 +157,21 @@ Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullMo
 
 // --- geometric effects: each evaluation casts the fit subset again ---
 
+// Geometry fits re-cast every evaluation: on every other scan of the fit subset.
+std::vector<std::uint32_t> GeometryScans(const DiagnoseState& s) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < s.FitScans().size(); i += 2) out.push_back(s.FitScans()[i]);
+    return out;
+}
+
+double GeoScale(const DiagnoseState& s) {
+    return static_cast<double>(s.AllScans().size()) / static_cast<double>(GeometryScans(s).size());
+}
+
 double GeometryNll(const DiagnoseState& s, const FullModel& cur, const GeometryParams& g) {
-    return ScanNll(s, s.Predict(g, s.FitScans()), cur.range);
+    static thread_local std::vector<std::uint32_t> scans;
+    scans = GeometryScans(s);
+    return ScanNll(s, s.Predict(g, scans), cur.range);
 }
 
 Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) {
@@ -178,9 +192,9 @@ Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) 
             g.latency_s = x[0];
             return GeometryNll(s, cur, g);
         },
-        {best}, {0.005}, s.FitScale());
+        {best}, {0.005}, GeoScale(s));
     m.geometry.latency_s = fit.x[0];
-    Candidate c = Make("pose_latency", m, (fit.nll - base) * s.FitScale(), 1);
+    Candidate c = Make("pose_latency", m, (fit.nll - base) * GeoScale(s), 1);
     c.params["latency_s"] = fit.x[0];
     c.stderr_["latency_s"] = fit.stderr_[0];
     return c;
@@ -191,7 +205,7 @@ Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double b
     std::vector<double> x0{cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw};
     for (int axis = 0; axis < 3; ++axis) {
         double best = x0[axis], best_nll = std::numeric_limits<double>::infinity();
-        for (double d = -0.06; d <= 0.0601; d += 0.01) {
+        for (double d = -0.06; d <= 0.0601; d += 0.02) {
             GeometryParams g = cur.geometry;
             double* angle = axis == 0 ? &g.roll : axis == 1 ? &g.pitch : &g.yaw;
             *angle = x0[axis] + d;
@@ -211,12 +225,12 @@ Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double b
             g.yaw = x[2];
             return GeometryNll(s, cur, g);
         },
-        x0, {0.002, 0.002, 0.002}, s.FitScale());
+        x0, {0.002, 0.002, 0.002}, GeoScale(s));
     FullModel m = cur;
     m.geometry.roll = fit.x[0];
     m.geometry.pitch = fit.x[1];
     m.geometry.yaw = fit.x[2];
-    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * s.FitScale(), 3);
+    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * GeoScale(s), 3);
     const char* names[] = {"roll", "pitch", "yaw"};
     for (int i = 0; i < 3; ++i) {
         c.params[names[i]] = fit.x[i];
@@ -246,10 +260,10 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
     // The footprint sampling makes the likelihood step-like: the error from the curvature of a
     // parabola through three points a tenth apart.
     const double h = 0.1 * refined, lo = nll_at(refined - h), hi = nll_at(refined + h);
-    const double curvature = (lo - 2 * v + hi) / (h * h) * s.FitScale();
+    const double curvature = (lo - 2 * v + hi) / (h * h) * GeoScale(s);
     FullModel m = cur;
     m.geometry.divergence_rad = refined;
-    Candidate c = Make("mixed_pixels", m, (v - base) * s.FitScale(), 1);
+    Candidate c = Make("mixed_pixels", m, (v - base) * GeoScale(s), 1);
     c.params["beam_divergence_rad"] = refined;
     c.stderr_["beam_divergence_rad"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
     return c;
@@ -518,16 +532,24 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
 std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, const std::set<std::string>& taken,
                                      const std::vector<ScanRegionStats>& regions) {
     std::vector<Candidate> out;
+    // The geometry effects re-cast the scans at every evaluation: they run on a thread of their
+    // own while the range, smoke and gantry effects are fitted on this one (the machine's 2 cores).
+    std::future<std::vector<Candidate>> geometric;
     if (s.HasScans()) {
+        geometric = std::async(std::launch::async, [&s, &cur, &taken] {
+            std::vector<Candidate> found;
+            const double geo_base = GeometryNll(s, cur, cur.geometry);
+            if (!taken.count("pose_latency")) found.push_back(FitLatency(s, cur, geo_base));
+            if (!taken.count("mount_misalignment")) found.push_back(FitMisalignment(s, cur, geo_base));
+            if (!taken.count("mixed_pixels")) found.push_back(FitMixedPixels(s, cur, geo_base));
+            return found;
+        });
         const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
         const double base = ScanNll(s, fit, cur.range);
         if (!taken.count("range_bias")) out.push_back(FitBias(s, fit, cur, base));
         if (!taken.count("range_scale")) out.push_back(FitScaleEffect(s, fit, cur, base));
         if (!taken.count("warmup_drift")) out.push_back(FitDrift(s, fit, cur, base));
         if (!taken.count("noise_level")) out.push_back(FitNoise(s, fit, cur, base));
-        if (!taken.count("pose_latency")) out.push_back(FitLatency(s, cur, base));
-        if (!taken.count("mount_misalignment")) out.push_back(FitMisalignment(s, cur, base));
-        if (!taken.count("mixed_pixels")) out.push_back(FitMixedPixels(s, cur, base));
         if (!taken.count("obscurant")) {
             if (auto c = FitObscurant(s, cur, regions)) out.push_back(*c);
         } else if (!taken.count("downwash_clearing")) {
@@ -536,6 +558,9 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, con
     }
     for (int axis = 0; axis < kAxisCount; ++axis) {
         for (Candidate& c : FitAxis(s, cur, axis, taken)) out.push_back(std::move(c));
+    }
+    if (geometric.valid()) {
+        for (Candidate& c : geometric.get()) out.push_back(std::move(c));
     }
     (void)kDegPerRad;
     return out;

@@ -14,6 +14,7 @@ constexpr double kImprobableNll = 6.5;     // -log density beyond ~4.5 sigma of 
 constexpr double kNominalImprobable = 3e-4;  // the rate of such readings the model allows
 constexpr double kSigmas = 6.0;
 constexpr double kSpreadRatio = 2.5;
+constexpr std::size_t kMinBlocks = 3;
 
 struct Block {
     std::size_t n = 0, improbable = 0, n_z = 0;
@@ -22,7 +23,6 @@ struct Block {
     // of that scan's beams share (it moves them together).
     double var_sum_z = 0.0;
     bool flagged = false;
-    bool strong = false;  // beyond what one stray block of outliers could be
 };
 
 std::string Metres(double v) {
@@ -83,7 +83,6 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             spread = var > kSpreadRatio && var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
         }
         k.flagged = many_improbable || shifted || spread;
-        k.strong = shifted || spread || k.improbable >= 12;
     }
     // Connected components (8-neighbourhood) of flagged blocks.
     std::vector<int> label(blocks.size(), -1);
@@ -110,8 +109,13 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                 }
             }
         }
-        const bool strong = std::any_of(members.begin(), members.end(), [&](std::size_t m) { return blocks[m].strong; });
-        if (members.size() == 1 && !strong) {
+        // A physical effect covers many blocks; one or two flagged blocks are a local oddity of
+        // the scene's geometry (a wire or an edge within the encoders' noise) unless most of
+        // their readings are improbable.
+        const bool overwhelming = std::any_of(members.begin(), members.end(), [&](std::size_t m) {
+            return blocks[m].improbable * 3 >= blocks[m].n;
+        });
+        if (members.size() < kMinBlocks && !overwhelming) {
             label[start] = -2;  // isolated outliers: not a region
             continue;
         }

@@ -47,6 +47,7 @@ ScanGeometry::ScanGeometry(const recording::Recording& recording)
       reach_m_(recording.metadata.sensor.max_range_m + 0.1),
       caster_(SolidsOnly(recording)),
       foliage_(recording.scene->foliage) {
+    for (int b = 0; b < beams_; ++b) beam_dirs_s_.push_back(sensor_.BeamDirection(b));
     gantry_t_.reserve(recording.gantry.size());
     encoder_.reserve(recording.gantry.size());
     for (const GantrySample& g : recording.gantry) {
@@ -77,11 +78,25 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     std::vector<Eigen::Vector3d> dirs(beams);
     std::vector<sensor::SurfaceHit> hits(beams);
     std::mt19937_64 unused(1);  // solids only: the caster draws nothing
+    // A footprint straddling a depth edge returns the mean of what it covers. The footprint is a
+    // uniform disc of the divergence (full angle): seven rays, the centre and six at 0.74 of the
+    // radius (the centroids of seven equal-area cells). Their directions in S, once per call.
+    std::vector<Eigen::Vector3d> footprint;
+    if (params.divergence_rad > 0.0) {
+        const double ring = 0.74 * params.divergence_rad / 2.0;
+        for (std::size_t b = 0; b < beams; ++b) {
+            const double phi = first + static_cast<double>(b) * step;
+            for (int k = 0; k < 6; ++k) {
+                const double a = phi + ring * std::cos(k * M_PI / 3), e = ring * std::sin(k * M_PI / 3);
+                footprint.emplace_back(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
+            }
+        }
+    }
     for (std::size_t j = 0; j < scans.size(); ++j) {
         const Eigen::Isometry3d T_ws = CarriageAt(scans[j], params.latency_s).Transform() * T_cs;
         const Eigen::Matrix3d R = T_ws.linear();
         const Eigen::Vector3d o = T_ws.translation();
-        for (std::size_t b = 0; b < beams; ++b) dirs[b] = R * sensor_.BeamDirection(static_cast<int>(b));
+        for (std::size_t b = 0; b < beams; ++b) dirs[b] = R * beam_dirs_s_[b];
         sensor::BeamFan fan{o, R, first, step, dirs};
         caster_.CastFan(fan, reach_m_, unused, hits);
         float* row = out.data() + j * beams;
@@ -89,18 +104,11 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
             if (std::isfinite(hits[b].range_m)) row[b] = static_cast<float>(hits[b].range_m);
         }
         if (params.divergence_rad > 0.0) {
-            // A footprint straddling a depth edge returns the mean of what it covers. The footprint
-            // is a uniform disc of the divergence (full angle): seven rays, the centre and six at
-            // 0.74 of the radius (the centroids of seven equal-area cells).
-            const double ring = 0.74 * params.divergence_rad / 2.0;
             for (std::size_t b = 0; b < beams; ++b) {
-                const double phi = first + static_cast<double>(b) * step;
                 double sum = std::isfinite(hits[b].range_m) ? hits[b].range_m : 0.0;
                 int n = std::isfinite(hits[b].range_m) ? 1 : 0;
                 for (int k = 0; k < 6; ++k) {
-                    const double a = phi + ring * std::cos(k * M_PI / 3), e = ring * std::sin(k * M_PI / 3);
-                    const Eigen::Vector3d d_s(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
-                    const double r = caster_.Cast(o, R * d_s, reach_m_, unused).range_m;
+                    const double r = caster_.Cast(o, R * footprint[b * 6 + static_cast<std::size_t>(k)], reach_m_, unused).range_m;
                     if (std::isfinite(r)) {
                         sum += r;
                         ++n;
@@ -142,7 +150,7 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
     auto cast = [&](const Pose& carriage, std::vector<sensor::SurfaceHit>& hits) {
         const Eigen::Isometry3d T_ws = carriage.Transform() * T_cs;
         const Eigen::Matrix3d R = T_ws.linear();
-        for (std::size_t b = 0; b < beams; ++b) dirs[b] = R * sensor_.BeamDirection(static_cast<int>(b));
+        for (std::size_t b = 0; b < beams; ++b) dirs[b] = R * beam_dirs_s_[b];
         caster_.CastFan(sensor::BeamFan{T_ws.translation(), R, first, step, dirs}, reach_m_, unused, hits);
     };
     for (std::size_t j = 0; j < scans.size(); ++j) {

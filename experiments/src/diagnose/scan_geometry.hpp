@@ -52,6 +52,7 @@ private:
     std::vector<double> gantry_t_;
     std::vector<Pose> encoder_;
     recording::SensorInfo sensor_;
+    std::vector<Eigen::Vector3d> beam_dirs_s_;  // d_i in S (spec section 1), computed once
     int beams_ = 0;
     double reach_m_ = 0.0;
     sensor::SceneCaster caster_;

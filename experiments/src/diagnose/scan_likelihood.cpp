@@ -101,7 +101,8 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
             ++score.n;
             if (sample_nll) (*sample_nll)[sample] = static_cast<float>(nll);
             // Readings near the reach are truncated (beyond it they read 0): no residual there.
-            if (target && r > 0.0 && mu + 3 * sd < obs.max_range_m) {
+            // Nor where foliage may have answered instead of the target (its hits are random).
+            if (target && r > 0.0 && mu + 3 * sd < obs.max_range_m && through > 0.999) {
                 const double e = r - mu;
                 // Scaled to the model's range noise, so that e / sd_m is the standardised residual.
                 if (residual_m) (*residual_m)[sample] = static_cast<float>(e * m.sd_m / sd);
