@@ -63,6 +63,25 @@ TEST(CliDiagnose, TheSmokeCharacterisationNamesTheObscurantAndItsVisibility) {
     EXPECT_TRUE(std::filesystem::exists(dir / "report/diagnosis.html"));
 }
 
+TEST(CliDiagnose, ADescentThroughSmokeClearedByDownwashNamesBoth) {
+    const TempDir dir("diagnose-downwash");
+    const auto rec = dir / "rec";
+    ASSERT_EQ(RunSistr({"run", ExamplePath("descent_downwash.yaml").string(), "--out", rec.string(), "--no-store"})
+                  .status,
+              0);
+    const auto out = dir / "d.json";
+    const CommandResult run = RunSistr({"diagnose", rec.string(), "--json", out.string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto d = ReadJson(out);
+    ASSERT_GE(d["effects"].size(), 2u) << run.out;
+    EXPECT_EQ(d["effects"][0]["name"], "obscurant") << run.out;
+    EXPECT_EQ(d["effects"][1]["name"], "downwash_clearing") << run.out;
+    // The clear sector lies inside the 25 deg cone (the clearing fades towards its surface).
+    const double half = d["effects"][1]["params"]["half_angle_deg"].get<double>();
+    EXPECT_GT(half, 1.0) << run.out;
+    EXPECT_LT(half, 25.0) << run.out;
+}
+
 TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     const TempDir dir("diagnose-bad");
     const auto copy = dir / "rec";

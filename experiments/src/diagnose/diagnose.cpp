@@ -190,6 +190,39 @@ std::vector<float> Sampled(const std::vector<float>& residual_m) {
     return out;
 }
 
+// Stepwise: once an effect joins, the range effects named before it are fitted again (one that
+// absorbed part of the newcomer is corrected), and one that no longer earns its place by the BIC
+// margin, or has shrunk below the smallest effect reported, is dropped.
+void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& current, std::set<std::string>& taken,
+             double log_n, const DiagnoseOptions& options) {
+    for (std::size_t i = 0; i + 1 < d.effects.size();) {
+        DiagnosedEffect& e = d.effects[i];
+        const std::optional<Candidate> refit = RefitRangeEffect(s, model, e.name);
+        if (!refit) {
+            ++i;
+            continue;
+        }
+        const FullModel without = WithoutRangeEffect(s, refit->model, e.name);
+        const Evaluation with_it = s.Evaluate(refit->model);
+        const Evaluation without_it = s.Evaluate(without);
+        const double keep_gain = 2 * (with_it.Nll() - without_it.Nll()) + refit->parameters * log_n;
+        if (keep_gain > options.model.min_delta_bic || !LargeEnough(*refit, s, options.model)) {
+            if (options.log) options.log("dropped " + e.name + ": no longer needed (delta BIC " + std::to_string(keep_gain) + ")");
+            taken.erase(e.name);
+            d.effects.erase(d.effects.begin() + static_cast<std::ptrdiff_t>(i));
+            model = without;
+            current = without_it;
+            continue;
+        }
+        e.params = refit->params;
+        e.stderr_ = refit->stderr_;
+        model = refit->model;
+        current = with_it;
+        ++i;
+    }
+    if (!d.effects.empty()) d.effects.back().after = current.fit;
+}
+
 }  // namespace
 
 Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions& options) {
@@ -256,6 +289,7 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             model = c.model;
             current = after;
             accepted = true;
+            Revisit(s, d, model, current, taken, log_n, options);
         }
         if (!accepted) break;
         if (s.HasScans()) {

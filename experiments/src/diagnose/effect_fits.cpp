@@ -566,4 +566,23 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, con
     return out;
 }
 
+std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur, const std::string& name) {
+    const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
+    const double base = ScanNll(s, fit, cur.range);
+    if (name == "range_bias") return FitBias(s, fit, cur, base);
+    if (name == "range_scale") return FitScaleEffect(s, fit, cur, base);
+    if (name == "warmup_drift") return FitDrift(s, fit, cur, base);
+    if (name == "noise_level") return FitNoise(s, fit, cur, base);
+    return std::nullopt;
+}
+
+FullModel WithoutRangeEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
+    FullModel m = cur;
+    if (name == "range_bias") m.range.bias_m = s.Nominal().range_bias_m;
+    if (name == "range_scale") m.range.scale = 0.0;
+    if (name == "warmup_drift") m.range.drift_amplitude_m = 0.0;
+    if (name == "noise_level") m.range.sd_m = s.Nominal().range_sd_m;
+    return m;
+}
+
 }  // namespace sistr::experiments::diagnose
