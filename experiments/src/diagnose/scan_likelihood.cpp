@@ -105,7 +105,8 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
             if (target && r > 0.0 && mu + 3 * sd < obs.max_range_m && through > 0.999) {
                 const double e = r - mu;
                 // Scaled to the model's range noise, so that e / sd_m is the standardised residual.
-                if (residual_m) (*residual_m)[sample] = static_cast<float>(e * m.sd_m / sd);
+                // Only readings the model puts down to the target (not smoke or foliage) have one.
+                if (residual_m && attributed) (*residual_m)[sample] = static_cast<float>(e * m.sd_m / sd);
                 if (attributed) {
                     score.sum_sq += e * e;
                     ++score.n_residual;
