@@ -12,6 +12,7 @@ sistr_add_library(reports SOURCES
     src/plplot_canvas.cpp
     src/regression.cpp
     src/diagnosis_report.cpp
+    src/diagnosis_figures.cpp src/diagnosis_gantry_figure.cpp
     src/landing_figures.cpp
     src/landing_report.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::experiments

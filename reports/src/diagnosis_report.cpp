@@ -1,28 +1,243 @@
 #include "sistr/reports/diagnosis_report.hpp"
 
+#include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <utility>
+#include <vector>
 
+#include "diagnosis_figures.hpp"
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
 
 namespace sistr::reports {
+namespace {
 
-std::filesystem::path WriteDiagnosisReport(const experiments::Diagnosis& d, const std::string& name,
+using experiments::Diagnosis;
+
+constexpr const char* kStyle =
+    "body{font-family:sans-serif;margin:2em;max-width:1250px;color:#111;background:#fff}"
+    "table{border-collapse:collapse;margin:0.5em 0 1em}"
+    "td,th{border:1px solid #bbb;padding:0.2em 0.6em;text-align:left;vertical-align:top}"
+    "td.n{text-align:right;font-variant-numeric:tabular-nums}"
+    "img{max-width:100%;height:auto;border:1px solid #ddd}"
+    "p.verdict{font-size:1.2em;font-weight:bold}";
+
+struct FigureFile {
+    std::string png, caption;
+};
+
+std::string Fixed(const char* format, double v) {
+    char text[64];
+    std::snprintf(text, sizeof(text), format, v);
+    return text;
+}
+
+// The final model's sd is all the Diagnosis keeps; it is still the nominal one unless the
+// noise_level effect was accepted, and then the spec's nominal (NominalModel's default) is drawn.
+double NominalRangeSd(const Diagnosis& d) {
+    for (const auto& e : d.effects)
+        if (e.name == "noise_level") return experiments::NominalModel{}.range_sd_m;
+    return d.fitted_range_sd_m;
+}
+
+std::string ReadBytes(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw Error(file.string() + ": cannot read the figure to embed it");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteText(const std::filesystem::path& file, const std::string& text) {
+    std::ofstream out(file);
+    out << text;
+    if (!out.flush()) throw Error(file.string() + ": cannot write the diagnosis report");
+}
+
+std::string Where(const experiments::DiagnosisRegion& r) {
+    std::string where = Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
+    if (r.beam0 && r.beam1) where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
+    if (r.axis) where += ", axis " + *r.axis;
+    return where;
+}
+
+void FitRows(std::ostream& html, const std::string& label, const experiments::ModelFit& f) {
+    if (f.has_scans) {
+        html << "<tr><td>" << EscapeHtml(label) << "</td><td>scans</td><td class=\"n\">" << f.scans.n
+             << "</td><td class=\"n\">" << Fixed("%.4f", f.scans.rms_m) << "</td><td class=\"n\">"
+             << Fixed("%.3f", f.scans.nll_per_sample) << "</td></tr>\n";
+    }
+    html << "<tr><td>" << EscapeHtml(label) << "</td><td>gantry</td><td class=\"n\">" << f.gantry.n
+         << "</td><td class=\"n\">" << Fixed("%.5f", f.gantry.rms_m) << "</td><td class=\"n\">"
+         << Fixed("%.3f", f.gantry.nll_per_sample) << "</td></tr>\n";
+}
+
+void Baseline(std::ostream& html, const Diagnosis& d) {
+    html << "<h2>Fit of the nominal model</h2>\n<table><thead><tr><th>model</th><th>channel</th>"
+            "<th>n</th><th>rms (m; gantry m or rad)</th><th>nll per sample</th></tr></thead><tbody>\n";
+    FitRows(html, "nominal", d.baseline);
+    if (!d.effects.empty()) FitRows(html, "with all the effects", d.effects.back().after);
+    html << "</tbody></table>\n";
+}
+
+void Regions(std::ostream& html, const Diagnosis& d) {
+    html << "<h2>Where the recording departs from the nominal model</h2>\n";
+    if (d.regions.empty()) {
+        html << "<p>No region.</p>\n";
+        return;
+    }
+    html << "<table><thead><tr><th>#</th><th>channel</th><th>where</th><th>what</th></tr></thead><tbody>\n";
+    for (std::size_t i = 0; i < d.regions.size(); ++i) {
+        const auto& r = d.regions[i];
+        html << "<tr><td class=\"n\">" << i << "</td><td>" << EscapeHtml(r.channel) << "</td><td>"
+             << EscapeHtml(Where(r)) << "</td><td>" << EscapeHtml(r.what) << "</td></tr>\n";
+    }
+    html << "</tbody></table>\n";
+}
+
+std::string Parameters(const experiments::DiagnosedEffect& e) {
+    std::string text = e.axis ? "axis = " + *e.axis : "";
+    for (const auto& [key, value] : e.params) {
+        if (!text.empty()) text += "; ";
+        text += key + " = " + Fixed("%.4g", value);
+        const auto err = e.stderr_.find(key);
+        if (err != e.stderr_.end()) text += " \xC2\xB1 " + Fixed("%.2g", err->second);
+    }
+    return text;
+}
+
+std::string After(const experiments::ChannelFit& c, const char* rms_format) {
+    return Fixed(rms_format, c.rms_m) + " / " + Fixed("%.3f", c.nll_per_sample);
+}
+
+void Effects(std::ostream& html, const Diagnosis& d) {
+    html << "<h2>Effects (most important first)</h2>\n";
+    if (d.effects.empty()) {
+        html << "<p>No effect improves the fit enough to be accepted (BIC).</p>\n";
+        return;
+    }
+    html << "<table><thead><tr><th>#</th><th>effect</th><th>parameters \xC2\xB1 standard error</th>"
+            "<th>region</th><th>delta BIC</th><th>after: scans rms (m) / nll</th>"
+            "<th>after: gantry rms / nll</th></tr></thead><tbody>\n";
+    for (std::size_t i = 0; i < d.effects.size(); ++i) {
+        const auto& e = d.effects[i];
+        html << "<tr><td class=\"n\">" << i + 1 << "</td><td>" << EscapeHtml(e.name) << "</td><td>"
+             << EscapeHtml(Parameters(e)) << "</td><td>" << (e.region ? "#" + std::to_string(*e.region) : "-")
+             << "</td><td class=\"n\">" << Fixed("%.1f", e.delta_bic) << "</td><td class=\"n\">"
+             << (e.after.has_scans ? After(e.after.scans, "%.4f") : "-") << "</td><td class=\"n\">"
+             << After(e.after.gantry, "%.5f") << "</td></tr>\n";
+    }
+    html << "</tbody></table>\n<ol>\n";
+    for (const auto& e : d.effects) {
+        html << "<li><b>" << EscapeHtml(e.name) << "</b>: " << EscapeHtml(e.explanation) << "</li>\n";
+    }
+    html << "</ol>\n";
+}
+
+void Unexplained(std::ostream& html, const Diagnosis& d) {
+    html << "<h2>Left unexplained</h2>\n";
+    if (d.unexplained.empty()) {
+        html << "<p>Nothing: the final model accounts for every region.</p>\n";
+        return;
+    }
+    html << "<table><thead><tr><th>channel</th><th>where</th><th>what</th><th>correlation with</th>"
+            "</tr></thead><tbody>\n";
+    for (const auto& u : d.unexplained) {
+        std::string correlations;
+        for (const auto& [key, r] : u.correlations) {
+            correlations += (correlations.empty() ? "" : ", ") + key + " " + Fixed("%.2f", r);
+        }
+        html << "<tr><td>" << EscapeHtml(u.region.channel) << "</td><td>" << EscapeHtml(Where(u.region))
+             << "</td><td>" << EscapeHtml(u.what) << "</td><td>" << EscapeHtml(correlations.empty() ? "-" : correlations)
+             << "</td></tr>\n";
+    }
+    html << "</tbody></table>\n";
+}
+
+void Timings(std::ostream& html, const Diagnosis& d) {
+    html << "<h2>Time per stage</h2>\n<table><thead><tr><th>stage</th><th>s</th></tr></thead><tbody>\n";
+    double total = 0.0;
+    for (const auto& t : d.timings) {
+        html << "<tr><td>" << EscapeHtml(t.stage) << "</td><td class=\"n\">" << Fixed("%.2f", t.seconds)
+             << "</td></tr>\n";
+        total += t.seconds;
+    }
+    html << "<tr><th>total</th><th class=\"n\">" << Fixed("%.2f", total) << "</th></tr>\n</tbody></table>\n";
+}
+
+void Figures(std::ostream& html, const std::filesystem::path& dir, const std::vector<FigureFile>& figures,
+             const std::vector<std::string>& notes) {
+    html << "<h2>Figures</h2>\n";
+    for (const std::string& note : notes) html << "<p>" << EscapeHtml(note) << "</p>\n";
+    for (const FigureFile& f : figures) {
+        html << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadBytes(dir / f.png)) << "\" alt=\""
+             << EscapeHtml(f.caption) << "\"><figcaption>" << EscapeHtml(f.caption) << " (<a href=\""
+             << EscapeHtml(f.png) << "\">" << EscapeHtml(f.png) << "</a>)</figcaption></figure>\n";
+    }
+}
+
+}  // namespace
+
+std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string& name,
                                            const std::filesystem::path& out_dir) {
     std::filesystem::create_directories(out_dir);
-    std::ofstream json(out_dir / "diagnosis.json");
-    json << experiments::DiagnosisJson(d);
-    const auto page = out_dir / "diagnosis.html";
-    std::ofstream html(page);
-    html << "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>Diagnosis of "
-         << EscapeHtml(name) << "</title></head><body><h1>Diagnosis of " << EscapeHtml(name) << "</h1><p>Mismatch: "
-         << (d.mismatch ? "yes" : "no") << "</p><table><tr><th>effect</th><th>delta BIC</th><th>explanation</th></tr>";
-    for (const auto& e : d.effects) {
-        html << "<tr><td>" << EscapeHtml(e.name) << "</td><td>" << e.delta_bic << "</td><td>"
-             << EscapeHtml(e.explanation) << "</td></tr>";
+    WriteText(out_dir / "diagnosis.json", experiments::DiagnosisJson(d));
+
+    std::vector<FigureFile> figures;
+    std::vector<std::string> notes;
+    const double nominal_sd = NominalRangeSd(d);
+    if (d.residual_before.rows > 0 && d.residual_after.rows > 0) {
+        WriteResidualImage(d.residual_before, name + ": residual / sd, nominal model", out_dir / "residuals_before.png");
+        WriteResidualImage(d.residual_after, name + ": residual / sd, with the effects", out_dir / "residuals_after.png");
+        figures.push_back({"residuals_before.png",
+                           "Scan residual against time and beam before the effects, in units of the nominal range "
+                           "sd " + Fixed("%.4f", nominal_sd) + " m (blue: reading short of the model; grey: no value)"});
+        figures.push_back({"residuals_after.png", "The same after the effects, in units of the final model's range sd " +
+                                                      Fixed("%.4f", d.fitted_range_sd_m) + " m"});
+    } else {
+        notes.push_back("The recording has no scans: no residual images.");
     }
-    html << "</table><pre>" << EscapeHtml(experiments::FormatDiagnosis(d)) << "</pre></body></html>\n";
-    if (!html.flush() || !json.flush()) throw Error(out_dir.string() + ": cannot write the diagnosis report");
+    if (!d.scan_residuals_before.empty() || !d.scan_residuals_after.empty()) {
+        WriteResidualHistogram(d.scan_residuals_before, d.scan_residuals_after, nominal_sd, d.fitted_range_sd_m,
+                               out_dir / "residual_histogram.png");
+        figures.push_back({"residual_histogram.png",
+                           "Histograms of the scan residuals before and after (log counts), with N(0, sd) of the "
+                           "nominal and of the final model dashed and dotted"});
+    } else {
+        notes.push_back("No scan residual: no residual histogram.");
+    }
+    const std::vector<std::string> axes = GantryAxesWithResiduals(d);
+    if (!axes.empty()) {
+        WriteGantryResiduals(d, out_dir / "gantry_residuals.png");
+        std::string drawn;
+        for (const std::string& a : axes) drawn += (drawn.empty() ? "" : ", ") + a;
+        figures.push_back({"gantry_residuals.png",
+                           "Gantry tracking residual (encoder minus predicted) before and after, axes " + drawn +
+                               "; the other axes have no residual"});
+    } else {
+        notes.push_back("No gantry axis has a nonzero residual: no gantry figure.");
+    }
+
+    std::ostringstream html;
+    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Diagnosis of "
+         << EscapeHtml(name) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>Diagnosis of "
+         << EscapeHtml(name) << "</h1>\n<p class=\"verdict\">Mismatch: "
+         << (d.mismatch ? "yes. The recording departs from the nominal model: " + std::to_string(d.effects.size()) +
+                              " effect(s) accepted, " + std::to_string(d.unexplained.size()) +
+                              " region(s) left unexplained."
+                        : std::string("no. The recording follows the nominal model within its noise."))
+         << "</p>\n";
+    Baseline(html, d);
+    Regions(html, d);
+    Effects(html, d);
+    Unexplained(html, d);
+    Figures(html, out_dir, figures, notes);
+    Timings(html, d);
+    html << "<h2>Files</h2>\n<ul>\n<li><a href=\"diagnosis.json\">diagnosis.json</a> (spec section 6)</li>\n";
+    for (const FigureFile& f : figures) html << "<li><a href=\"" << f.png << "\">" << f.png << "</a></li>\n";
+    html << "</ul>\n</body>\n</html>\n";
+    const auto page = out_dir / "diagnosis.html";
+    WriteText(page, html.str());
     return page;
 }
 

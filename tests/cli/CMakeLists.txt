@@ -11,3 +11,7 @@ add_dependencies(cli_map_tests sistr)
 sistr_add_test(cli_lz_tests SOURCES cli_lz_test.cpp cli_support.cpp
     LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(cli_lz_tests sistr)
+find_package(OpenCVComponents REQUIRED COMPONENTS core imgcodecs)
+sistr_add_test(cli_diagnose_report_tests SOURCES cli_diagnose_report_test.cpp cli_support.cpp
+    LIBS sistr::reports sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB OpenCV::core OpenCV::imgcodecs)
+add_dependencies(cli_diagnose_report_tests sistr)
