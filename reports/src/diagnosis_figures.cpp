@@ -16,6 +16,7 @@ constexpr int kGrey = 14;
 // plimagefr leaves values outside [zmin, zmax] undrawn: empty cells show the grey beneath.
 constexpr PLFLT kUndrawn = 1e30;
 constexpr int kHistogramBins = 120;
+constexpr int kCurvePoints = 2000;
 
 // ColorBrewer RdBu at five stops, blue for readings short of the model, red for long: diverging
 // about a white zero and readable by colour-blind readers.
@@ -86,18 +87,28 @@ std::vector<double> Centimetres(const std::vector<float>& m) {
     return cm;
 }
 
-// The half-width drawn: the central 99 % of both sets with a margin, at least 6 and at most 40
-// of the larger sd, so that a few gross outliers (returns from smoke) neither hide the core's
-// shape nor go unseen.
-double HalfWidthCm(std::vector<double> all, double sd_cm) {
-    double q = 0.0;
-    if (!all.empty()) {
-        for (double& v : all) v = std::abs(v);
-        const auto at = all.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(all.size() - 1));
-        std::nth_element(all.begin(), at, all.end());
-        q = *at * 1.1;
-    }
-    return std::clamp(q, 6.0 * sd_cm, 40.0 * sd_cm);
+struct Span {
+    double lo, hi;
+};
+
+// The residuals drawn: the central 99 % of both sets with a 10 % margin, and at least +-6 of the
+// larger sd, so that a few gross outliers do not squash the core, while a bulk far from zero
+// (every reading short in smoke) is drawn where it is.
+Span DrawnSpanCm(std::vector<double> all, double sd_cm) {
+    Span s{-6.0 * sd_cm, 6.0 * sd_cm};
+    if (all.empty()) return s;
+    const auto at = [&](double q) {
+        const auto it = all.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(all.size() - 1));
+        std::nth_element(all.begin(), it, all.end());
+        return *it;
+    };
+    const double q_lo = at(0.005), q_hi = at(0.995), margin = 0.1 * (q_hi - q_lo);
+    return {std::min(s.lo, q_lo - margin), std::max(s.hi, q_hi + margin)};
+}
+
+// The normal curve's height in counts per bin of `width`.
+double CurvePeak(std::size_t n, double width, double sd) {
+    return static_cast<double>(n) * width / (sd * std::sqrt(2.0 * M_PI));
 }
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
@@ -154,8 +165,8 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
     const std::array<double, 2> sd_cm = {nominal_sd_m * kCmPerM, final_sd_m * kCmPerM};
     std::vector<double> all = sets[0];
     all.insert(all.end(), sets[1].begin(), sets[1].end());
-    const double half = HalfWidthCm(all, std::max(sd_cm[0], sd_cm[1]));
-    const double width = 2.0 * half / kHistogramBins;
+    const Span span = DrawnSpanCm(std::move(all), std::max(sd_cm[0], sd_cm[1]));
+    const double width = (span.hi - span.lo) / kHistogramBins;
 
     std::array<std::vector<double>, 2> counts;
     std::array<std::size_t, 2> beyond = {0, 0};
@@ -163,7 +174,7 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
     for (std::size_t i = 0; i < 2; ++i) {
         counts[i].assign(kHistogramBins, 0.0);
         for (double v : sets[i]) {
-            const int bin = static_cast<int>(std::floor((v + half) / width));
+            const int bin = static_cast<int>(std::floor((v - span.lo) / width));
             if (bin < 0 || bin >= kHistogramBins) {
                 ++beyond[i];
                 continue;
@@ -171,29 +182,31 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
             counts[i][static_cast<std::size_t>(bin)] += 1.0;
         }
         peak = std::max(peak, *std::max_element(counts[i].begin(), counts[i].end()));
+        if (sd_cm[i] > 0.0) peak = std::max(peak, CurvePeak(sets[i].size(), width, sd_cm[i]));
     }
-    // Counts on a log axis: empty bins drop to the floor (half a count), below every real bin.
-    const double floor_log = std::log10(0.5), top_log = std::log10(peak) + 0.4;
+    // Counts on a log axis: empty bins drop to the floor (half a count), below every real bin;
+    // room above the highest bin or curve for the legend.
+    const double floor_log = std::log10(0.5), top_log = std::log10(peak) + 0.6;
 
     PlplotCanvas canvas(png, kResidualHistogramWidthPx, kResidualHistogramHeightPx);
     plstream& pls = canvas.Stream();
     pls.adv(0);
     pls.vpor(0.1, 0.95, 0.12, 0.9);
-    pls.wind(-half, half, floor_log, top_log);
+    pls.wind(span.lo, span.hi, floor_log, top_log);
     pls.box("bcnst", 0.0, 0, "bclnstv", 0.0, 0);
     pls.lab("residual, reading - model, scaled to the model's range sd (cm)",
             Format("count per %.2f cm bin", width).c_str(),
             "Scan residuals before and after the effects, with the noise model");
-    const std::array<const char*, 2> names = {"before (nominal model)", "after (with the effects)"};
+    const std::array<const char*, 2> names = {"before (nominal)", "after the effects"};
     for (std::size_t i = 0; i < 2; ++i) {
         canvas.Series(static_cast<int>(i));
         std::vector<PLFLT> x, y;
         for (int b = 0; b < kHistogramBins; ++b) {
             const double c = counts[i][static_cast<std::size_t>(b)];
             const double level = c > 0.0 ? std::log10(c) : floor_log;
-            x.push_back(-half + b * width);
+            x.push_back(span.lo + b * width);
             y.push_back(level);
-            x.push_back(-half + (b + 1) * width);
+            x.push_back(span.lo + (b + 1) * width);
             y.push_back(level);
         }
         pls.width(i == 0 ? 2.0 : 1.0);
@@ -201,10 +214,11 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
         pls.width(1.0);
         const Summary s = Summarise(sets[i]);
         if (s.n > 0 && sd_cm[i] > 0.0) {
-            const double scale = static_cast<double>(s.n) * width / (sd_cm[i] * std::sqrt(2.0 * M_PI));
+            const double scale = CurvePeak(s.n, width, sd_cm[i]);
             std::vector<PLFLT> cx, cy;
-            for (int k = 0; k <= 400; ++k) {
-                const double v = -half + 2.0 * half * k / 400.0;
+            // Fine enough for a curve a few bins wide when the span is wide.
+            for (int k = 0; k <= kCurvePoints; ++k) {
+                const double v = span.lo + (span.hi - span.lo) * k / kCurvePoints;
                 cx.push_back(v);
                 cy.push_back(std::log10(std::max(scale * std::exp(-0.5 * std::pow(v / sd_cm[i], 2)), 1e-3)));
             }
@@ -214,10 +228,9 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
         }
         pls.schr(0.0, 0.75);
         const std::string legend = std::string(names[i]) +
-                                   Format(": n %.0f, rms %.2f cm; curve N(0, %.2f cm)", static_cast<double>(s.n),
+                                   Format(": n %.0f, rms %.2f cm, curve N(0, %.2f cm)", static_cast<double>(s.n),
                                           s.rms, sd_cm[i]) +
-                                   (beyond[i] > 0 ? Format("; %.0f beyond +-%.1f cm not drawn",
-                                                           static_cast<double>(beyond[i]), half)
+                                   (beyond[i] > 0 ? Format("; %.0f off the axis", static_cast<double>(beyond[i]))
                                                   : std::string());
         pls.mtex("t", -1.5 - 1.4 * static_cast<double>(i), 0.02, 0.0, legend.c_str());
         pls.schr(0.0, 1.0);

@@ -25,7 +25,8 @@ void WriteResidualImage(const experiments::ResidualImage& image, const std::stri
                         const std::filesystem::path& png);
 
 // The scan residuals (m, shown in cm) before and after, overlaid on a log count axis, with the
-// normal curves N(0, nominal_sd_m) scaled to `before` and N(0, final_sd_m) scaled to `after`.
+// normal curves N(0, nominal_sd_m) scaled to `before` and N(0, final_sd_m) scaled to `after`;
+// the x axis spans the central 99 % of the residuals and at least +-6 sd.
 // At least one of the two sets must hold a residual.
 void WriteResidualHistogram(const std::vector<float>& before_m, const std::vector<float>& after_m,
                             double nominal_sd_m, double final_sd_m,

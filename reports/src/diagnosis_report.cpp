@@ -1,5 +1,6 @@
 #include "sistr/reports/diagnosis_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -101,7 +102,10 @@ std::string Parameters(const experiments::DiagnosedEffect& e) {
         if (!text.empty()) text += "; ";
         text += key + " = " + Fixed("%.4g", value);
         const auto err = e.stderr_.find(key);
-        if (err != e.stderr_.end()) text += " \xC2\xB1 " + Fixed("%.2g", err->second);
+        // A parameter found by search, or at a bound, has no standard error (NaN): said so.
+        if (err != e.stderr_.end()) {
+            text += std::isfinite(err->second) ? " \xC2\xB1 " + Fixed("%.2g", err->second) : " (no standard error)";
+        }
     }
     return text;
 }
@@ -122,7 +126,7 @@ void Effects(std::ostream& html, const Diagnosis& d) {
     for (std::size_t i = 0; i < d.effects.size(); ++i) {
         const auto& e = d.effects[i];
         html << "<tr><td class=\"n\">" << i + 1 << "</td><td>" << EscapeHtml(e.name) << "</td><td>"
-             << EscapeHtml(Parameters(e)) << "</td><td>" << (e.region ? "#" + std::to_string(*e.region) : "-")
+             << EscapeHtml(Parameters(e)) << "</td><td>" << (e.region ? Fixed("#%.0f", *e.region) : "-")
              << "</td><td class=\"n\">" << Fixed("%.1f", e.delta_bic) << "</td><td class=\"n\">"
              << (e.after.has_scans ? After(e.after.scans, "%.4f") : "-") << "</td><td class=\"n\">"
              << After(e.after.gantry, "%.5f") << "</td></tr>\n";
@@ -211,9 +215,10 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
         WriteGantryResiduals(d, out_dir / "gantry_residuals.png");
         std::string drawn;
         for (const std::string& a : axes) drawn += (drawn.empty() ? "" : ", ") + a;
+        const bool all_drawn = axes.size() == d.gantry_axes.size();
         figures.push_back({"gantry_residuals.png",
                            "Gantry tracking residual (encoder minus predicted) before and after, axes " + drawn +
-                               "; the other axes have no residual"});
+                               (all_drawn ? "" : "; the other axes have no residual")});
     } else {
         notes.push_back("No gantry axis has a nonzero residual: no gantry figure.");
     }

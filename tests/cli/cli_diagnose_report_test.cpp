@@ -63,6 +63,8 @@ Diagnosis HandMadeDiagnosis() {
     lag.axis = "x";
     lag.params["tau_s"] = 0.123;
     lag.stderr_["tau_s"] = 0.004;
+    lag.params["gain"] = 0.97;
+    lag.stderr_["gain"] = NAN;  // found by search
     lag.region = 0;
     lag.delta_bic = -512.3;
     lag.after = d.baseline;
@@ -129,7 +131,7 @@ TEST(CliDiagnoseReport, WritesEveryFigureAndThePageEmbedsThemAndNamesTheEffect) 
     EXPECT_NE(html.find("hand &lt;made&gt;"), std::string::npos);
     EXPECT_NE(html.find("Mismatch: yes"), std::string::npos);
     EXPECT_NE(html.find("<td>servo_lag</td>"), std::string::npos);
-    EXPECT_NE(html.find("axis = x; tau_s = 0.123 \xC2\xB1 0.004"), std::string::npos);
+    EXPECT_NE(html.find("axis = x; gain = 0.97 (no standard error); tau_s = 0.123 \xC2\xB1 0.004"), std::string::npos);
     EXPECT_NE(html.find("-512.3"), std::string::npos);
     EXPECT_NE(html.find("123 ms late (a first-order servo)"), std::string::npos);
     EXPECT_NE(html.find("range 0.81, time -0.12"), std::string::npos);  // the unexplained's correlations
