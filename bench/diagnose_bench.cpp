@@ -1,6 +1,7 @@
 // sistr_bench_diagnose [RECORDING]: `sistr diagnose` on a long recording, with the time per
 // stage, against the goal of a 10-minute recording (37.5 Hz x 361 beams, about 8 million ranges,
-// plus 100 Hz gantry data) in under 60 s on the 2-core machine, all twelve effects tried.
+// plus 100 Hz gantry data) in under 60 s on the 2-core machine, all twelve effects tried (fitted
+// even though the recording hides none).
 // Default RECORDING: /tmp/diagnose-10min, made by
 //   sistr run bench/data/diagnose_10min.yaml --out /tmp/diagnose-10min --no-store
 #include <chrono>
@@ -16,7 +17,9 @@ int main(int argc, char** argv) {
         const auto start = std::chrono::steady_clock::now();
         const sistr::recording::Recording recording = sistr::recording::ReadRecording(dir);
         const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const sistr::experiments::Diagnosis d = sistr::experiments::Diagnose(recording, {});
+        sistr::experiments::DiagnoseOptions options;
+        options.always_try_effects = true;  // all twelve effects fitted, as the goal asks
+        const sistr::experiments::Diagnosis d = sistr::experiments::Diagnose(recording, options);
         const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::printf("recording %s: %zu scans x %d beams = %zu ranges, %zu gantry samples\n", dir.c_str(),
                     recording.scans.Scans(), recording.scans.beams, recording.scans.ranges.size(),

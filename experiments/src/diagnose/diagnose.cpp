@@ -251,7 +251,7 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     Evaluation current = base.evaluation;
     std::vector<ScanRegionStats> scan_regions = base.scans;
     std::set<std::string> taken;
-    const bool anything_located = !d.regions.empty();
+    const bool anything_located = !d.regions.empty() || options.always_try_effects;
     for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
         std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
         std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {

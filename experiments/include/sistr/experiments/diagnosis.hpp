@@ -83,6 +83,9 @@ struct Diagnosis {
 struct DiagnoseOptions {
     NominalModel model;
     std::function<void(const std::string&)> log;  // progress lines; may be empty
+    // Fit every effect even when nothing departs from the nominal model (the benchmark's
+    // worst case; the result is the same, only slower).
+    bool always_try_effects = false;
 };
 
 // Throws sistr::Error when the recording cannot be diagnosed: no scene while it has scans
