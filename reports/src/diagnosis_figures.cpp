@@ -29,19 +29,6 @@ void SetDiverging(plstream& pls) {
     pls.scmap1l(true, 5, pos.data(), r.data(), g.data(), b.data(), nullptr);
 }
 
-// A matrix PLplot indexes as data[x][y].
-struct Grid {
-    std::vector<PLFLT> cells;
-    std::vector<PLFLT*> columns;
-    Grid(int nx, int ny)
-        : cells(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), kUndrawn) {
-        for (int x = 0; x < nx; ++x)
-            columns.push_back(cells.data() +
-                              static_cast<std::size_t>(x) * static_cast<std::size_t>(ny));
-    }
-    PLFLT& At(int x, int y) { return columns[static_cast<std::size_t>(x)][y]; }
-};
-
 void FillBox(plstream& pls, double x0, double x1, double y0, double y1) {
     std::array<PLFLT, 4> x = {x0, x1, x1, x0}, y = {y0, y0, y1, y1};
     pls.fill(4, x.data(), y.data());
@@ -50,7 +37,7 @@ void FillBox(plstream& pls, double x0, double x1, double y0, double y1) {
 void ColourBar(PlplotCanvas& canvas) {
     plstream& pls = canvas.Stream();
     const double lo = -kResidualClampSigma, hi = kResidualClampSigma;
-    Grid bar(2, 256);
+    PlplotGrid bar(2, 256, kUndrawn);
     for (int y = 0; y < 256; ++y) bar.At(0, y) = bar.At(1, y) = lo + (hi - lo) * y / 255.0;
     pls.vpor(0.86, 0.89, 0.25, 0.9);
     pls.wind(0.0, 1.0, lo, hi);
@@ -127,7 +114,7 @@ void WriteResidualImage(const experiments::ResidualImage& image, const std::stri
                     " values for " + std::to_string(image.rows) + " x " + std::to_string(image.cols) +
                     " cells; expected rows * cols and at least one of each");
     }
-    Grid grid(image.cols, image.rows);
+    PlplotGrid grid(image.cols, image.rows, kUndrawn);
     for (int y = 0; y < image.rows; ++y) {
         for (int x = 0; x < image.cols; ++x) {
             const float v = image.values[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.cols) +

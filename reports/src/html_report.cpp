@@ -10,13 +10,7 @@
 namespace sistr::reports {
 namespace {
 
-constexpr const char* kStyle =
-    "body{font-family:sans-serif;margin:2em;max-width:1250px;color:#111;background:#fff}"
-    "table{border-collapse:collapse;margin:0.5em 0 1em}"
-    "td,th{border:1px solid #bbb;padding:0.2em 0.6em;text-align:left;vertical-align:top}"
-    "td.n{text-align:right;font-variant-numeric:tabular-nums}"
-    "img{max-width:100%;height:auto;border:1px solid #ddd}"
-    "p.note{color:#8a4b00}";
+const std::string kStyle = std::string(kReportStyle) + "p.note{color:#8a4b00}";
 
 std::string Fixed(double value, int digits) {
     char text[64];

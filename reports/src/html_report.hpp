@@ -9,6 +9,14 @@
 
 namespace sistr::reports {
 
+// The pages' common look (no external resources); each page appends its own rules.
+inline constexpr const char* kReportStyle =
+    "body{font-family:sans-serif;margin:2em;max-width:1250px;color:#111;background:#fff}"
+    "table{border-collapse:collapse;margin:0.5em 0 1em}"
+    "td,th{border:1px solid #bbb;padding:0.2em 0.6em;text-align:left;vertical-align:top}"
+    "td.n{text-align:right;font-variant-numeric:tabular-nums}"
+    "img{max-width:100%;height:auto;border:1px solid #ddd}";
+
 // RFC 4648 section 4 base64, with '=' padding.
 std::string EncodeBase64(std::string_view bytes);
 

@@ -14,15 +14,6 @@ constexpr int kWidthPx = 900;
 constexpr int kHeightPx = 760;
 constexpr int kGrey = 14, kRed = 13, kGreen = 12, kLightGreen = 11;
 
-void SetViridis(plstream& pls) {
-    std::array<PLFLT, 5> pos = {0.0, 0.25, 0.5, 0.75, 1.0};
-    std::array<PLFLT, 5> r = {68 / 255.0, 59 / 255.0, 33 / 255.0, 94 / 255.0, 253 / 255.0};
-    std::array<PLFLT, 5> g = {1 / 255.0, 82 / 255.0, 145 / 255.0, 201 / 255.0, 231 / 255.0};
-    std::array<PLFLT, 5> b = {84 / 255.0, 139 / 255.0, 140 / 255.0, 98 / 255.0, 37 / 255.0};
-    pls.scmap1n(256);
-    pls.scmap1l(true, 5, pos.data(), r.data(), g.data(), b.data(), nullptr);
-}
-
 void SetColours(plstream& pls) {
     pls.scol0(kGrey, 170, 170, 170);
     pls.scol0(kRed, 220, 30, 30);

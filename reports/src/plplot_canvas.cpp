@@ -35,4 +35,18 @@ void PlplotCanvas::Series(int i) {
     stream_->col0(static_cast<PLINT>(1 + i % static_cast<int>(kPalette.size())));
 }
 
+void SetViridis(plstream& pls) {
+    std::array<PLFLT, 5> pos = {0.0, 0.25, 0.5, 0.75, 1.0};
+    std::array<PLFLT, 5> r = {68 / 255.0, 59 / 255.0, 33 / 255.0, 94 / 255.0, 253 / 255.0};
+    std::array<PLFLT, 5> g = {1 / 255.0, 82 / 255.0, 145 / 255.0, 201 / 255.0, 231 / 255.0};
+    std::array<PLFLT, 5> b = {84 / 255.0, 139 / 255.0, 140 / 255.0, 98 / 255.0, 37 / 255.0};
+    pls.scmap1n(256);
+    pls.scmap1l(true, 5, pos.data(), r.data(), g.data(), b.data(), nullptr);
+}
+
+PlplotGrid::PlplotGrid(int nx, int ny, PLFLT fill)
+    : cells(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), fill) {
+    for (int x = 0; x < nx; ++x) columns.push_back(cells.data() + static_cast<std::size_t>(x) * static_cast<std::size_t>(ny));
+}
+
 }  // namespace sistr::reports

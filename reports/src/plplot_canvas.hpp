@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 namespace sistr::reports {
 
@@ -23,6 +24,18 @@ public:
 private:
     static constexpr int kForeground = 15;
     std::unique_ptr<plstream> stream_;
+};
+
+// Viridis at five stops as PLplot's colour map 1: perceptually uniform and readable in grey and
+// by colour-blind readers.
+void SetViridis(plstream& pls);
+
+// A matrix PLplot indexes as data[x][y], every cell `fill` to begin with.
+struct PlplotGrid {
+    std::vector<PLFLT> cells;
+    std::vector<PLFLT*> columns;
+    PlplotGrid(int nx, int ny, PLFLT fill = 0.0);
+    PLFLT& At(int x, int y) { return columns[static_cast<std::size_t>(x)][y]; }
 };
 
 }  // namespace sistr::reports

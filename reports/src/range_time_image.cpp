@@ -15,28 +15,6 @@ namespace {
 // no-return survives only where the whole group is no-returns.
 constexpr std::size_t kMaxDrawnScans = 600;
 
-// Viridis at five stops: perceptually uniform and readable in grey and by colour-blind readers.
-void SetViridis(plstream& pls) {
-    std::array<PLFLT, 5> pos = {0.0, 0.25, 0.5, 0.75, 1.0};
-    std::array<PLFLT, 5> r = {68 / 255.0, 59 / 255.0, 33 / 255.0, 94 / 255.0, 253 / 255.0};
-    std::array<PLFLT, 5> g = {1 / 255.0, 82 / 255.0, 145 / 255.0, 201 / 255.0, 231 / 255.0};
-    std::array<PLFLT, 5> b = {84 / 255.0, 139 / 255.0, 140 / 255.0, 98 / 255.0, 37 / 255.0};
-    pls.scmap1n(256);
-    pls.scmap1l(true, 5, pos.data(), r.data(), g.data(), b.data(), nullptr);
-}
-
-// A matrix PLplot indexes as data[x][y].
-struct Grid {
-    std::vector<PLFLT> cells;
-    std::vector<PLFLT*> columns;
-    Grid(int nx, int ny) : cells(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0.0) {
-        for (int x = 0; x < nx; ++x)
-            columns.push_back(cells.data() +
-                              static_cast<std::size_t>(x) * static_cast<std::size_t>(ny));
-    }
-    PLFLT& At(int x, int y) { return columns[static_cast<std::size_t>(x)][y]; }
-};
-
 }  // namespace
 
 void WriteRangeTimeImage(const recording::ScanTable& scans, const recording::SensorInfo& sensor,
@@ -49,7 +27,7 @@ void WriteRangeTimeImage(const recording::ScanTable& scans, const recording::Sen
     const int nx = scans.beams;
     const std::size_t group = (scans.Scans() + kMaxDrawnScans - 1) / kMaxDrawnScans;
     const int ny = static_cast<int>((scans.Scans() + group - 1) / group);
-    Grid grid(nx, ny);
+    PlplotGrid grid(nx, ny);
     double lo = INFINITY, hi = -INFINITY;
     for (int y = 0; y < ny; ++y) {
         const std::size_t first = static_cast<std::size_t>(y) * group;
@@ -93,7 +71,7 @@ void WriteRangeTimeImage(const recording::ScanTable& scans, const recording::Sen
     pls.lab("beam angle (deg)", "time (s)", (title + ": range against time").c_str());
 
     // The colour bar: the colour map as an image beside its range axis.
-    Grid bar(2, 256);
+    PlplotGrid bar(2, 256);
     for (int y = 0; y < 256; ++y) bar.At(0, y) = bar.At(1, y) = lo + (hi - lo) * y / 255.0;
     pls.vpor(0.86, 0.89, 0.25, 0.9);
     pls.wind(0.0, 1.0, lo, hi);
