@@ -32,6 +32,11 @@ sistr_add_library(experiments SOURCES
     src/diagnose/locate.cpp
     src/diagnose/diagnose_state.cpp
     src/diagnose/effect_fits.cpp
+    src/diagnose/effect_fit_support.cpp
+    src/diagnose/range_effect_fits.cpp
+    src/diagnose/geometry_effect_fits.cpp
+    src/diagnose/smoke_effect_fits.cpp
+    src/diagnose/gantry_effect_fits.cpp
     src/diagnose/explain.cpp
     src/diagnose/diagnose.cpp
     src/diagnose/diagnosis_json.cpp

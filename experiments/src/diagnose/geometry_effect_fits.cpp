@@ -1,0 +1,128 @@
+// Part of the effect fits (effect_fits.hpp): the geometry effects (latency, mount, mixed pixels); each evaluation casts again.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "continuous_fit.hpp"
+#include "effect_fit_parts.hpp"
+
+namespace sistr::experiments::diagnose {
+
+
+namespace {
+
+// Geometry fits re-cast every evaluation: on every other scan of the fit subset.
+std::vector<std::uint32_t> GeometryScans(const DiagnoseState& s) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < s.FitScans().size(); i += 2) out.push_back(s.FitScans()[i]);
+    return out;
+}
+
+double GeoScale(const DiagnoseState& s) {
+    return static_cast<double>(s.AllScans().size()) / static_cast<double>(GeometryScans(s).size());
+}
+
+}  // namespace
+
+double GeometryNll(const DiagnoseState& s, const FullModel& cur, const GeometryParams& g) {
+    static thread_local std::vector<std::uint32_t> scans;
+    scans = GeometryScans(s);
+    return ScanNll(s, s.Predict(g, scans), cur.range);
+}
+
+Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) {
+    double best = cur.geometry.latency_s, best_nll = std::numeric_limits<double>::infinity();
+    for (double l = -0.3; l <= 0.3001; l += 0.02) {
+        GeometryParams g = cur.geometry;
+        g.latency_s = cur.geometry.latency_s + l;
+        const double v = GeometryNll(s, cur, g);
+        if (v < best_nll) {
+            best_nll = v;
+            best = g.latency_s;
+        }
+    }
+    FullModel m = cur;
+    const auto fit = FitContinuous(
+        [&](std::span<const double> x) {
+            GeometryParams g = cur.geometry;
+            g.latency_s = x[0];
+            return GeometryNll(s, cur, g);
+        },
+        {best}, {0.005}, GeoScale(s));
+    m.geometry.latency_s = fit.x[0];
+    Candidate c = Make("pose_latency", m, (fit.nll - base) * GeoScale(s), 1);
+    c.params["latency_s"] = fit.x[0];
+    c.stderr_["latency_s"] = fit.stderr_[0];
+    return c;
+}
+
+Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double base) {
+    // A coarse start per angle (the likelihood is flat far from the answer), then all three.
+    std::vector<double> x0{cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw};
+    for (int axis = 0; axis < 3; ++axis) {
+        double best = x0[axis], best_nll = std::numeric_limits<double>::infinity();
+        for (double d = -0.06; d <= 0.0601; d += 0.02) {
+            GeometryParams g = cur.geometry;
+            double* angle = axis == 0 ? &g.roll : axis == 1 ? &g.pitch : &g.yaw;
+            *angle = x0[axis] + d;
+            const double v = GeometryNll(s, cur, g);
+            if (v < best_nll) {
+                best_nll = v;
+                best = *angle;
+            }
+        }
+        x0[axis] = best;
+    }
+    const auto fit = FitContinuous(
+        [&](std::span<const double> x) {
+            GeometryParams g = cur.geometry;
+            g.roll = x[0];
+            g.pitch = x[1];
+            g.yaw = x[2];
+            return GeometryNll(s, cur, g);
+        },
+        x0, {0.002, 0.002, 0.002}, GeoScale(s));
+    FullModel m = cur;
+    m.geometry.roll = fit.x[0];
+    m.geometry.pitch = fit.x[1];
+    m.geometry.yaw = fit.x[2];
+    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * GeoScale(s), 3);
+    const char* names[] = {"roll", "pitch", "yaw"};
+    for (int i = 0; i < 3; ++i) {
+        c.params[names[i]] = fit.x[i];
+        c.stderr_[names[i]] = fit.stderr_[i];
+    }
+    return c;
+}
+
+Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base) {
+    double best = 0.0, best_nll = std::numeric_limits<double>::infinity();
+    for (double d : {0.003, 0.006, 0.01, 0.015, 0.02, 0.025, 0.03, 0.04, 0.05, 0.065}) {
+        GeometryParams g = cur.geometry;
+        g.divergence_rad = d;
+        const double v = GeometryNll(s, cur, g);
+        if (v < best_nll) {
+            best_nll = v;
+            best = d;
+        }
+    }
+    auto nll_at = [&](double d) {
+        GeometryParams g = cur.geometry;
+        g.divergence_rad = d;
+        return GeometryNll(s, cur, g);
+    };
+    const double refined = MinimiseOnInterval(nll_at, best * 0.7, best * 1.3, 12);
+    const double v = nll_at(refined);
+    // The footprint sampling makes the likelihood step-like: the error from the curvature of a
+    // parabola through three points a tenth apart.
+    const double h = 0.1 * refined, lo = nll_at(refined - h), hi = nll_at(refined + h);
+    const double curvature = (lo - 2 * v + hi) / (h * h) * GeoScale(s);
+    FullModel m = cur;
+    m.geometry.divergence_rad = refined;
+    Candidate c = Make("mixed_pixels", m, (v - base) * GeoScale(s), 1);
+    c.params["beam_divergence_rad"] = refined;
+    c.stderr_["beam_divergence_rad"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
+    return c;
+}
+
+}  // namespace sistr::experiments::diagnose
