@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SISTR_BUILD_TESTS "Build the test suite" ON)
 option(SISTR_BUILD_BENCH "Build the benchmarks" ON)
+option(SISTR_BUILD_FUZZ "Build the libFuzzer targets (clang; see fuzz/)" OFF)
 
 # Every dependency comes from Debian packages (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -53,4 +54,7 @@ endif()
 if(SISTR_BUILD_BENCH)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
+endif()
+if(SISTR_BUILD_FUZZ)
+    add_subdirectory(fuzz)
 endif()

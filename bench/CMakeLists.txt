@@ -33,3 +33,9 @@ sistr_set_warnings(sistr_bench_store)
 add_executable(sistr_bench_mapping mapping_bench.cpp)
 target_link_libraries(sistr_bench_mapping PRIVATE sistr::experiments benchmark::benchmark)
 sistr_set_warnings(sistr_bench_mapping)
+
+# sistr_bench_load [SECONDS [CLIENTS [POLL_HZ]]]: 8 Modbus clients polling the drive emulator at
+# 1 kHz each for 60 s while the controller runs; its loop rate against the unloaded rate.
+add_executable(sistr_bench_load load_bench.cpp)
+target_link_libraries(sistr_bench_load PRIVATE sistr::rig PkgConfig::libmodbus Threads::Threads)
+sistr_set_warnings(sistr_bench_load)

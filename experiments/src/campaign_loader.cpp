@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -8,6 +10,9 @@
 
 namespace sistr::experiments {
 namespace {
+
+// Leaves room for "-NNN" in the 64-byte run name.
+constexpr std::size_t kMaxCampaignName = 48;
 
 struct SweepAxis {
     std::vector<std::string> key_path;  // "obscurant.visibility_m" -> {"obscurant", "visibility_m"}
@@ -80,6 +85,19 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     Campaign campaign;
     campaign.file = file;
     campaign.name = y.String(y.Required(root, "", "campaign"), "campaign");
+    // Each run is recorded in OUT/<campaign>-NNN: the name must be one plain folder name, so
+    // that no file can put a run outside the output directory (or two runs in one folder).
+    const bool plain = !campaign.name.empty() && campaign.name.size() <= kMaxCampaignName &&
+                       campaign.name.front() != '.' &&
+                       std::all_of(campaign.name.begin(), campaign.name.end(), [](char c) {
+                           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' ||
+                                  c == '_' || c == '.';
+                       });
+    if (!plain) {
+        y.Fail(root["campaign"], "campaign",
+               "'" + campaign.name + "' is not a plain folder name (letters, digits, '-', '_', '.'; "
+               "not starting with '.'; at most " + std::to_string(kMaxCampaignName) + " characters)");
+    }
     std::filesystem::path base = y.String(y.Required(root, "", "experiment"), "experiment");
     if (base.is_relative()) base = file.parent_path() / base;
     if (!std::filesystem::is_regular_file(base)) y.Fail(root["experiment"], "experiment", "no such file " + base.string());

@@ -27,6 +27,16 @@ double NumberField(const Json& object, const std::string& key, const std::string
     return value;
 }
 
+// An optional string field: `fallback` when absent, an error naming the field when it is there
+// but not a string (nlohmann's own type_error would name neither file nor field).
+std::string StringField(const Json& object, const std::string& key, const std::string& where,
+                        const std::string& fallback, const std::filesystem::path& file) {
+    const auto it = object.find(key);
+    if (it == object.end()) return fallback;
+    if (!it->is_string()) Fail(file, where + key, "expected a string, got " + it->dump());
+    return it->get<std::string>();
+}
+
 std::array<double, 3> Triple(const Json& object, const std::string& key, const std::string& where,
                              const std::filesystem::path& file) {
     const auto it = object.find(key);
@@ -45,7 +55,7 @@ std::array<double, 3> Triple(const Json& object, const std::string& key, const s
 SensorInfo ParseSensor(const Json& sensor, const std::filesystem::path& file, Json& unknown) {
     if (!sensor.is_object()) Fail(file, "sensor", "expected an object");
     SensorInfo info;
-    info.model = sensor.value("model", std::string("LMS200"));
+    info.model = StringField(sensor, "model", "sensor.", "LMS200", file);
     info.fov_deg = NumberField(sensor, "fov_deg", "sensor.", file);
     info.res_deg = NumberField(sensor, "res_deg", "sensor.", file);
     if (info.fov_deg <= 0.0 || info.fov_deg > 360.0) {
@@ -98,7 +108,7 @@ RecordingMetadata ParseRecordingMetadata(const std::string& json_text,
     Json root;
     try {
         root = Json::parse(json_text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number too large
         throw Error(file.string() + ": not valid JSON: " + e.what());
     }
     if (!root.is_object()) Fail(file, "(top level)", "expected an object");
@@ -108,8 +118,8 @@ RecordingMetadata ParseRecordingMetadata(const std::string& json_text,
                                  (format == root.end() ? std::string("nothing") : format->dump()));
     }
     RecordingMetadata meta;
-    meta.name = root.value("name", std::string());
-    meta.notes = root.value("notes", std::string());
+    meta.name = StringField(root, "name", "", "", file);
+    meta.notes = StringField(root, "notes", "", "", file);
     const auto sensor = root.find("sensor");
     if (sensor == root.end()) Fail(file, "sensor", "missing");
     Json sensor_unknown = Json::object();

@@ -93,7 +93,7 @@ Scene ParseScene(const std::string& json_text, const std::string& origin) {
     Json root;
     try {
         root = Json::parse(json_text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number too large
         throw Error(origin + ": not valid JSON: " + e.what());
     }
     if (!root.is_object()) p.Fail("(top level)", "expected an object");

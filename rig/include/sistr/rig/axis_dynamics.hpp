@@ -34,8 +34,13 @@ class AxisDynamics {
     // Makes `setpoint` the previous setpoint, so the next Track sees no commanded jump from it.
     void Rebase(double setpoint) { previous_setpoint_ = setpoint; }
 
+    // A setpoint is a whole number of counts: the count nearest to a point of the reach is in
+    // reach, though it may lie up to half a count beyond an edge that falls between counts
+    // (e.g. 30 deg = 523598.78 urad, sent as 523599 by a controller clipped to the edge).
     bool InReach(double setpoint) const {
-        return setpoint >= limits_.min_position && setpoint <= limits_.max_position;
+        const double half_count = 0.5 * setpoint_quantum_;
+        return setpoint >= limits_.min_position - half_count &&
+               setpoint <= limits_.max_position + half_count;
     }
     double Position() const { return position_; }
     double Velocity() const { return velocity_; }

@@ -1,0 +1,32 @@
+# libFuzzer targets (clang only): `cmake --preset fuzz && cmake --build --preset fuzz`, then
+# fuzz/run.sh. The libraries are instrumented by the preset's flags (-fsanitize=fuzzer-no-link,
+# address, undefined); each target links libFuzzer's main. Seed corpora: fuzz/corpus/<target>/.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SISTR_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset "
+        "(clang++-14, Debian's clang-14 and libclang-rt-14-dev)")
+endif()
+
+function(sistr_add_fuzzer name)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${name} PRIVATE SISTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    sistr_set_warnings(${name})
+endfunction()
+
+sistr_add_fuzzer(fuzz_lms_telegram LIBS sistr::sensor)
+sistr_add_fuzzer(fuzz_lms_stream LIBS sistr::sensor)
+sistr_add_fuzzer(fuzz_modbus_server LIBS sistr::rig)
+sistr_add_fuzzer(fuzz_experiment_yaml LIBS sistr::experiments)
+sistr_add_fuzzer(fuzz_recording_json LIBS sistr::recording)
+sistr_add_fuzzer(fuzz_recording_csv LIBS sistr::recording)
+sistr_add_fuzzer(fuzz_scene LIBS sistr::recording)
+sistr_add_fuzzer(fuzz_carmen LIBS sistr::recording)
+
+# Writes the binary seeds (LMS telegrams and streams) into fuzz/corpus/; plain-text seeds are
+# files of the repository. Not a fuzzer: an ordinary program built with the targets.
+add_executable(fuzz_make_seeds make_seeds.cpp)
+target_link_libraries(fuzz_make_seeds PRIVATE sistr::sensor)
+sistr_set_warnings(fuzz_make_seeds)
