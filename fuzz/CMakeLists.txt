@@ -1,10 +1,16 @@
 # libFuzzer targets (clang only): `cmake --preset fuzz && cmake --build --preset fuzz`, then
-# fuzz/run.sh. The libraries are instrumented by the preset's flags (-fsanitize=fuzzer-no-link,
-# address, undefined); each target links libFuzzer's main. Seed corpora: fuzz/corpus/<target>/.
+# fuzz/run.sh. ASan + UBSan come from the preset's flags; the coverage libFuzzer steers by
+# (-fsanitize=fuzzer-no-link) is added here to the libraries whose parsers are fuzzed, and to
+# nothing else, so the sanitizer test build that also builds these targets pays for it only
+# there. Each target links libFuzzer's main. Seed corpora: fuzz/corpus/<target>/.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SISTR_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset "
         "(clang++-14, Debian's clang-14 and libclang-rt-14-dev)")
 endif()
+
+foreach(library sistr_core sistr_recording sistr_rig sistr_sensor sistr_experiments)
+    target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
 
 function(sistr_add_fuzzer name)
     cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})

@@ -10,7 +10,9 @@ sistr_add_test(reliability_sensor_tests SOURCES lms_bit_flip_test.cpp
 sistr_add_test(reliability_rig_tests SOURCES random_trajectories_test.cpp
     LIBS sistr::rig PkgConfig::libmodbus)
 sistr_add_test(reliability_cli_tests
-    SOURCES link_drop_test.cpp path_escape_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_support.cpp
-    LIBS sistr::rig PkgConfig::libmodbus sistr_tcp_proxy sistr_test_support nlohmann_json::nlohmann_json)
+    SOURCES link_drop_test.cpp path_escape_test.cpp emulator_bind_test.cpp
+        ${PROJECT_SOURCE_DIR}/tests/cli/cli_support.cpp
+    LIBS sistr::rig sistr::store PkgConfig::libmodbus sistr_tcp_proxy sistr_test_support
+        nlohmann_json::nlohmann_json)
 target_include_directories(reliability_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 add_dependencies(reliability_cli_tests sistr)
