@@ -140,12 +140,15 @@ int main(int argc, char** argv) {
     constexpr int kFastCycles = 20000;
     try {
         DriveEmulatorConfig config;
-        config.max_connections = clients + 1;  // the pollers and the controller
+        // The pollers, the controller, and room for a closed connection the server has not yet
+        // noticed.
+        config.max_connections = clients + 4;
         DriveEmulatorServer server(config);
         server.Start();
         const int port = server.Port();
         std::printf("drive emulator on 127.0.0.1:%d; %d clients polling the status block at %.0f Hz "
                     "for %.0f s\n", port, clients, poll_hz, seconds);
+        std::fflush(stdout);
 
         const double unloaded_s = std::min(seconds, 10.0);
         const LoopFigures wall_alone = RunController(port, ClockMode::kWall, kLoopHz, unloaded_s);
@@ -158,9 +161,15 @@ int main(int argc, char** argv) {
         const auto load_start = Clock::now();
         for (auto& p : pollers) threads.emplace_back([&, &p = p] { Poll(port, poll_hz, stop, p); });
         std::this_thread::sleep_for(std::chrono::milliseconds(200));  // every client connected
-        const LoopFigures wall_loaded = RunController(port, ClockMode::kWall, kLoopHz, seconds);
-        const LoopFigures fast_loaded =
-            RunController(port, ClockMode::kAccelerated, kLoopHz, kFastCycles / kLoopHz);
+        LoopFigures wall_loaded, fast_loaded;
+        try {
+            wall_loaded = RunController(port, ClockMode::kWall, kLoopHz, seconds);
+            fast_loaded = RunController(port, ClockMode::kAccelerated, kLoopHz, kFastCycles / kLoopHz);
+        } catch (...) {
+            stop.store(true);
+            for (auto& t : threads) t.join();
+            throw;
+        }
         stop.store(true);
         for (auto& t : threads) t.join();
         const double load_s = std::chrono::duration<double>(Clock::now() - load_start).count();

@@ -52,6 +52,10 @@ void YamlFields::ExpectMap(const YAML::Node& node, const std::string& key_path,
     if (!node.IsMap()) Fail(node, key_path, "expected a map with keys " + Join(allowed) +
                                                 ", got " + Shown(node));
     for (const auto& entry : node) {
+        // A key may itself be a list or a map in YAML ("? [a, b]: c"); ours are plain names.
+        if (!entry.first.IsScalar()) {
+            Fail(entry.first, key_path, "expected a plain key name, got " + Shown(entry.first));
+        }
         const std::string key = entry.first.as<std::string>();
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
             Fail(entry.first, key_path.empty() ? key : key_path + "." + key,
@@ -146,6 +150,10 @@ Pose YamlFields::PoseOf(const YAML::Node& node, const std::string& key_path,
     allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
     if (!node.IsMap()) Fail(node, key_path, "expected {xyz: [x, y, z], rpy_deg: [r, p, y]}");
     for (const auto& entry : node) {
+        // A key may itself be a list or a map in YAML ("? [a, b]: c"); ours are plain names.
+        if (!entry.first.IsScalar()) {
+            Fail(entry.first, key_path, "expected a plain key name, got " + Shown(entry.first));
+        }
         const std::string key = entry.first.as<std::string>();
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
             Fail(entry.first, key_path + "." + key,

@@ -16,3 +16,5 @@ sistr_add_test(reliability_cli_tests
         nlohmann_json::nlohmann_json)
 target_include_directories(reliability_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 add_dependencies(reliability_cli_tests sistr)
+sistr_add_test(reliability_fuzz_findings_tests SOURCES fuzz_findings_test.cpp
+    LIBS sistr::recording sistr::experiments sistr_test_support)

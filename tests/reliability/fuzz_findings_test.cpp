@@ -1,0 +1,53 @@
+// What the fuzz targets found (docs/reliability.md), kept as ordinary tests: each input is now
+// refused with a sistr::Error naming the file and the field or line, not a library exception.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "sistr/core/error.hpp"
+#include "sistr/experiments/experiment.hpp"
+#include "sistr/recording/recording_metadata.hpp"
+#include "sistr/recording/scene.hpp"
+#include "temp_dir.hpp"
+
+namespace sistr::testing {
+namespace {
+
+template <class F>
+std::string ErrorOf(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no sistr::Error)";
+}
+
+TEST(FuzzFindings, ARecordingNameThatIsNotAStringNamesTheField) {
+    const std::string text = R"({"format": "sistr-recording/1", "name": {"model": "LMS200"},
+        "sensor": {"fov_deg": 180, "res_deg": 0.5, "units": "mm", "max_range_m": 8,
+                   "mount": {"xyz": [0, 0, 0], "rpy": [0, 0, 0]}}})";
+    const std::string error = ErrorOf([&] { recording::ParseRecordingMetadata(text, "r/recording.json"); });
+    EXPECT_NE(error.find("r/recording.json: field 'name': expected a string"), std::string::npos) << error;
+}
+
+TEST(FuzzFindings, ANumberTooLargeForADoubleIsInvalidJsonNotACrash) {
+    const std::string scene = R"({"format": "sistr-scene/1", "floor_z": 5E5555555555})";
+    const std::string error = ErrorOf([&] { recording::ParseScene(scene, "s.json"); });
+    EXPECT_NE(error.find("s.json: not valid JSON"), std::string::npos) << error;
+    const std::string meta = R"({"format": "sistr-recording/1", "x": 1E999999})";
+    const std::string meta_error = ErrorOf([&] { recording::ParseRecordingMetadata(meta, "m.json"); });
+    EXPECT_NE(meta_error.find("m.json: not valid JSON"), std::string::npos) << meta_error;
+}
+
+TEST(FuzzFindings, AYamlKeyThatIsAListNamesTheLine) {
+    const TempDir dir("fuzz-yaml-key");
+    const auto file = dir.Write("e.yaml", "name: x\nkind: rig_sweep\n? [a, b]\n: c\n");
+    const std::string error = ErrorOf([&] { experiments::LoadExperiment(file); });
+    EXPECT_NE(error.find("e.yaml:3"), std::string::npos) << error;
+    EXPECT_NE(error.find("expected a plain key name"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace sistr::testing
