@@ -11,16 +11,36 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include "sistr/rig/drive_emulator_server.hpp"
 
 namespace {
 
 constexpr int kReplyTimeoutMs = 2000;
+
+// libFuzzer's -timeout alarm (SIGALRM, every second) interrupts this thread's system calls:
+// retried, or an EINTR would look like a server that stopped answering.
+int PollRetrying(pollfd* p, int timeout_ms) {
+    int n;
+    do {
+        n = poll(p, 1, timeout_ms);
+    } while (n < 0 && errno == EINTR);
+    return n;
+}
+
+ssize_t RecvRetrying(int fd, std::uint8_t* buffer, std::size_t size) {
+    ssize_t n;
+    do {
+        n = recv(fd, buffer, size, 0);
+    } while (n < 0 && errno == EINTR);
+    return n;
+}
 
 int Connect(int port) {
     const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
@@ -29,8 +49,17 @@ int Connect(int port) {
     address.sin_port = htons(static_cast<std::uint16_t>(port));
     address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) != 0) {
-        std::perror("fuzz_modbus_server: connect");
-        std::abort();
+        // Interrupted, the connection still completes in the background: wait for it.
+        pollfd p{fd, POLLOUT, 0};
+        int error = errno;
+        socklen_t length = sizeof(error);
+        if (error == EINTR && PollRetrying(&p, kReplyTimeoutMs) > 0) {
+            getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length);
+        }
+        if (error != 0) {
+            std::fprintf(stderr, "fuzz_modbus_server: connect: %s\n", std::strerror(error));
+            std::abort();
+        }
     }
     const int one = 1;
     setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
@@ -40,6 +69,7 @@ int Connect(int port) {
 void SendAll(int fd, const std::uint8_t* data, std::size_t size) {
     while (size > 0) {
         const ssize_t n = send(fd, data, size, MSG_NOSIGNAL);
+        if (n < 0 && errno == EINTR) continue;
         if (n <= 0) return;  // the server closed early: allowed
         data += n;
         size -= static_cast<std::size_t>(n);
@@ -51,8 +81,8 @@ std::size_t Drain(int fd) {
     std::uint8_t buffer[512];
     std::size_t total = 0;
     pollfd p{fd, POLLIN, 0};
-    while (poll(&p, 1, kReplyTimeoutMs) > 0) {
-        const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
+    while (PollRetrying(&p, kReplyTimeoutMs) > 0) {
+        const ssize_t n = RecvRetrying(fd, buffer, sizeof(buffer));
         if (n <= 0) break;
         total += static_cast<std::size_t>(n);
     }
@@ -87,8 +117,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t got = 0;
     bool closed = false;
     while (got < 11) {
-        if (poll(&p, 1, kReplyTimeoutMs) <= 0) break;
-        const ssize_t n = recv(probe, reply + got, sizeof(reply) - got, 0);
+        if (PollRetrying(&p, kReplyTimeoutMs) <= 0) break;
+        const ssize_t n = RecvRetrying(probe, reply + got, sizeof(reply) - got);
         if (n <= 0) {
             closed = true;
             break;
