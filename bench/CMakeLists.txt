@@ -42,3 +42,9 @@ sistr_set_warnings(sistr_bench_landing)
 add_executable(sistr_bench_diagnose diagnose_bench.cpp)
 target_link_libraries(sistr_bench_diagnose PRIVATE sistr::experiments)
 sistr_set_warnings(sistr_bench_diagnose)
+
+# sistr_bench_load [SECONDS [CLIENTS [POLL_HZ]]]: 8 Modbus clients polling the drive emulator at
+# 1 kHz each for 60 s while the controller runs; its loop rate against the unloaded rate.
+add_executable(sistr_bench_load load_bench.cpp)
+target_link_libraries(sistr_bench_load PRIVATE sistr::rig PkgConfig::libmodbus Threads::Threads)
+sistr_set_warnings(sistr_bench_load)
