@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sistr/sensor/lms_emulator.hpp"
@@ -147,13 +148,15 @@ TEST(LmsBitFlips, OnePercentOfBitsFlippedCountsCrcFailuresStoresNoCorruptScanAnd
     EXPECT_NEAR(static_cast<double>(flipped_bits) / static_cast<double>(noisy_bits), 0.01, 0.001);
 
     const std::vector<SentTelegram> sent = SentScans(proxy.ServerBytes());
-    std::map<Bytes, std::size_t> index_of;
-    for (std::size_t k = 0; k < sent.size(); ++k) index_of[sent[k].frame] = k;
+    // Keyed by the frame's bytes as a string: GCC 12 warns falsely on vector<uint8_t> keys.
+    const auto key = [](const Bytes& b) { return std::string(b.begin(), b.end()); };
+    std::map<std::string, std::size_t> index_of;
+    for (std::size_t k = 0; k < sent.size(); ++k) index_of[key(sent[k].frame)] = k;
 
     // No corrupt scan: each delivered telegram is, byte for byte, one the unit sent, in order.
     std::size_t last = 0;
     for (std::size_t d = 0; d < delivered.size(); ++d) {
-        const auto found = index_of.find(delivered[d]);
+        const auto found = index_of.find(key(delivered[d]));
         ASSERT_NE(found, index_of.end()) << "scan " << d << " was never sent: a corrupt scan passed";
         if (d > 0) {
             EXPECT_GT(found->second, last) << d;
