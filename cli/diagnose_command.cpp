@@ -22,6 +22,7 @@ Command AddDiagnoseCommand(CLI::App& app) {
         std::string report;
         std::string store;
         bool verbose = false;
+        bool try_all = false;
     };
     auto args = std::make_shared<Arguments>();
     command->add_option("RECORDING", args->run, "Recording directory, or a run of the native store (id or name)")
@@ -32,9 +33,12 @@ Command AddDiagnoseCommand(CLI::App& app) {
     command->add_option("--report", args->report, "Directory for the figures and the HTML report");
     command->add_option("--store", args->store, "Store to find runs in (default: $SISTR_STORE, else runs.sqlite)");
     command->add_flag("--verbose", args->verbose, "Print each stage and candidate as it is tried");
+    command->add_flag("--try-all-effects", args->try_all,
+                      "Fit every effect even where no region departs from the nominal model");
     return {command, [args]() {
                 experiments::DiagnoseOptions options;
                 if (!args->model.empty()) options.model = experiments::LoadNominalModel(args->model);
+                options.always_try_effects = args->try_all;
                 if (args->verbose) options.log = [](const std::string& line) { std::cerr << line << '\n'; };
                 const RunSource source(args->run, args->store);
                 const recording::Recording recording = recording::ReadRecording(source.Dir());

@@ -14,7 +14,8 @@ packages=(
     # Figures: PLplot's C++ binding with its cairo PNG driver (README, "Dependencies").
     libplplot-dev plplot-driver-cairo
     # Stock Modbus clients the tests drive the gantry emulator with.
-    mbpoll python3-pymodbus
+    # pymodbus imports serial_asyncio even for TCP; Debian only recommends it.
+    mbpoll python3-pymodbus python3-serial-asyncio
     # numpy for the independent truth generator of sistr diagnose (tests/diagnose).
     python3-numpy
     # For the report test: headless Chromium renders report.html (tests/cli/cli_html_report_test.cpp).

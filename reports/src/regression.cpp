@@ -85,11 +85,11 @@ RegressionResult RunRegression(const std::filesystem::path& dir) {
         Json expected;
         try {
             expected = Json::parse(in);
-        } catch (const Json::parse_error& e) {
+        } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number beyond a double
             result.problems.push_back((rec / kExpectedFile).string() + ": not valid JSON: " + e.what());
             continue;
         }
-        if (expected.value("format", "") != kExpectedFormat) {
+        if (!expected.is_object() || !expected.contains("format") || expected["format"] != kExpectedFormat) {
             result.problems.push_back((rec / kExpectedFile).string() + ": format is not " + kExpectedFormat);
             continue;
         }
@@ -100,30 +100,36 @@ RegressionResult RunRegression(const std::filesystem::path& dir) {
             result.problems.push_back(e.what());
             continue;
         }
-        const Json& want = expected["results"];
-        const Json& tol = expected["tolerances"];
-        Compare(rec, "gantry samples", want["gantry_samples"], actual["gantry_samples"], tol["count"], result);
-        for (Axis axis : kAllAxes) {
-            const std::string name(AxisName(axis));
-            for (const char* q : {"rms", "max_abs"}) {
-                Compare(rec, "tracking " + name + " " + q, want["tracking"][name][q], actual["tracking"][name][q],
-                        tol["tracking_m_or_rad"], result);
+        // A field missing or of the wrong type is that file's problem, named; the other
+        // recordings are still compared.
+        try {
+            const Json& want = expected.at("results");
+            const Json& tol = expected.at("tolerances");
+            Compare(rec, "gantry samples", want.at("gantry_samples"), actual.at("gantry_samples"), tol.at("count"), result);
+            for (Axis axis : kAllAxes) {
+                const std::string name(AxisName(axis));
+                for (const char* q : {"rms", "max_abs"}) {
+                    Compare(rec, "tracking " + name + " " + q, want.at("tracking").at(name).at(q), actual.at("tracking").at(name).at(q),
+                            tol.at("tracking_m_or_rad"), result);
+                }
             }
-        }
-        if (want.contains("range") != actual.contains("range")) {
-            result.problems.push_back(rec.string() + ": scans.csv " +
-                                      (want.contains("range") ? "expected but missing" : "present but not expected"));
-            continue;
-        }
-        if (want.contains("range")) {
-            const Json& w = want["range"];
-            const Json& a = actual["range"];
-            Compare(rec, "range samples", w["samples"], a["samples"], tol["count"], result);
-            Compare(rec, "range returns", w["returns"], a["returns"], tol["count"], result);
-            Compare(rec, "range mean_m", w["mean_m"], a["mean_m"], tol["mean_m"], result);
-            Compare(rec, "range sd_m", w["sd_m"], a["sd_m"], tol["sd_m"], result);
-            Compare(rec, "range no_return_fraction", w["no_return_fraction"], a["no_return_fraction"],
-                    tol["fraction"], result);
+            if (want.contains("range") != actual.contains("range")) {
+                result.problems.push_back(rec.string() + ": scans.csv " +
+                                          (want.contains("range") ? "expected but missing" : "present but not expected"));
+                continue;
+            }
+            if (want.contains("range")) {
+                const Json& w = want.at("range");
+                const Json& a = actual.at("range");
+                Compare(rec, "range samples", w.at("samples"), a.at("samples"), tol.at("count"), result);
+                Compare(rec, "range returns", w.at("returns"), a.at("returns"), tol.at("count"), result);
+                Compare(rec, "range mean_m", w.at("mean_m"), a.at("mean_m"), tol.at("mean_m"), result);
+                Compare(rec, "range sd_m", w.at("sd_m"), a.at("sd_m"), tol.at("sd_m"), result);
+                Compare(rec, "range no_return_fraction", w.at("no_return_fraction"), a.at("no_return_fraction"),
+                        tol.at("fraction"), result);
+            }
+        } catch (const Json::exception& e) {
+            result.problems.push_back((rec / kExpectedFile).string() + ": " + e.what());
         }
     }
     return result;

@@ -3,6 +3,9 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -33,7 +36,10 @@ TEST(CliRegress, AShiftedRangeIsARegressionNamedInTheTable) {
         std::string field;
         std::getline(fields, field, ',');
         out += field;
-        while (std::getline(fields, field, ',')) out += "," + std::to_string(std::stoi(field) == 0 ? 0 : std::stoi(field) + 10);
+        while (std::getline(fields, field, ',')) {
+            out += ',';  // appended apart: GCC 12 warns falsely (-Wrestrict) on "," + std::string
+            out += std::to_string(std::stoi(field) == 0 ? 0 : std::stoi(field) + 10);
+        }
         out += "\n";
     }
     in.close();
@@ -54,6 +60,32 @@ TEST(CliRegress, ARecordingWithoutExpectedResultsIsAProblemUntilBlessed) {
     EXPECT_NE(before.out.find("expected.json: missing"), std::string::npos) << before.out;
     EXPECT_EQ(RunSistr({"regress", dir.Path().string(), "--bless"}).status, 0);
     EXPECT_EQ(RunSistr({"regress", dir.Path().string()}).status, 0);
+}
+
+// An expected.json that parses but lacks a field, or has one of the wrong type, or a number
+// beyond a double: that file is named as a problem (exit 1) and the other recordings compared.
+TEST(CliRegress, ABrokenExpectedFileIsAProblemNamingItNotACrash) {
+    const TempDir dir("regress-broken");
+    for (const char* name : {"clear", "smoke"}) {
+        std::filesystem::copy(kStored / name, dir / name, std::filesystem::copy_options::recursive);
+    }
+    nlohmann::json expected;
+    std::ifstream(dir / "clear/expected.json") >> expected;
+    const std::vector<std::pair<std::string, std::string>> broken = {
+        {"missing field", [&] { auto e = expected; e["results"].erase("tracking"); return e.dump(); }()},
+        {"wrong type", [&] { auto e = expected; e["tolerances"]["count"] = "many"; return e.dump(); }()},
+        {"results not an object", [&] { auto e = expected; e["results"] = 3; return e.dump(); }()},
+        {"format a number", [&] { auto e = expected; e["format"] = 1; return e.dump(); }()},
+        {"number too large", "{\"format\": 1e99999}"},
+    };
+    for (const auto& [what, text] : broken) {
+        std::ofstream(dir / "clear/expected.json") << text;
+        const CommandResult regress = RunSistr({"regress", dir.Path().string(), "--all"});
+        EXPECT_EQ(regress.status, 1) << what << "\n" << regress.out << regress.err;
+        EXPECT_NE(regress.out.find("clear/expected.json"), std::string::npos) << what << "\n" << regress.out;
+        EXPECT_NE(regress.out.find("smoke"), std::string::npos) << what << ": the other recording is still compared\n"
+                                                               << regress.out;
+    }
 }
 
 }  // namespace

@@ -190,24 +190,59 @@ std::vector<float> Sampled(const std::vector<float>& residual_m) {
     return out;
 }
 
-// Stepwise: once an effect joins, the range effects named before it are fitted again (one that
-// absorbed part of the newcomer is corrected), and one that no longer earns its place by the BIC
-// margin, or has shrunk below the smallest effect reported, is dropped.
+struct Refitted {
+    std::size_t effect = 0;  // index into the diagnosis's effects
+    Candidate fit;
+};
+
+// `m` with every effect of `d` but the one at `except` fitted again in turn (those RefitEffect takes): a later effect
+// may have been fitted around the one being dropped (a fast drift on top of a bias, where the
+// truth is a slow drift alone), and only refitted does it show what it explains by itself.
+FullModel RefitOtherEffects(DiagnoseState& s, FullModel m, const Diagnosis& d, std::size_t except,
+                                 std::vector<Refitted>& refitted) {
+    for (std::size_t k = 0; k < d.effects.size(); ++k) {
+        if (k == except) continue;
+        std::optional<Candidate> c = RefitEffect(s, m, d.effects[k].name);
+        if (!c) continue;
+        m = c->model;
+        refitted.push_back({k, std::move(*c)});
+    }
+    return m;
+}
+
+// Stepwise: once an effect joins, the range and continuous geometry effects named before it are
+// fitted again (one that absorbed part of the newcomer is corrected), and one that no longer earns
+// its place by the BIC margin, against the model without it and the others refitted, or has
+// shrunk below the smallest effect reported, is dropped.
 void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& current, std::set<std::string>& taken,
              double log_n, const DiagnoseOptions& options) {
     for (std::size_t i = 0; i + 1 < d.effects.size();) {
         DiagnosedEffect& e = d.effects[i];
-        const std::optional<Candidate> refit = RefitRangeEffect(s, model, e.name);
+        const std::optional<Candidate> refit = RefitEffect(s, model, e.name);
         if (!refit) {
             ++i;
             continue;
         }
-        const FullModel without = WithoutRangeEffect(s, refit->model, e.name);
         const Evaluation with_it = s.Evaluate(refit->model);
-        const Evaluation without_it = s.Evaluate(without);
+        FullModel without = WithoutEffect(s, refit->model, e.name);
+        Evaluation without_it = s.Evaluate(without);
+        std::vector<Refitted> refitted;
+        const FullModel others_refitted = RefitOtherEffects(s, without, d, i, refitted);
+        const Evaluation others_refitted_it = s.Evaluate(others_refitted);
+        const bool use_refitted = !refitted.empty() && others_refitted_it.Nll() < without_it.Nll();
+        if (use_refitted) {
+            without = others_refitted;
+            without_it = others_refitted_it;
+        }
         const double keep_gain = 2 * (with_it.Nll() - without_it.Nll()) + refit->parameters * log_n;
         if (keep_gain > options.model.min_delta_bic || !LargeEnough(*refit, s, options.model)) {
             if (options.log) options.log("dropped " + e.name + ": no longer needed (delta BIC " + std::to_string(keep_gain) + ")");
+            if (use_refitted) {
+                for (const Refitted& r : refitted) {
+                    d.effects[r.effect].params = r.fit.params;
+                    d.effects[r.effect].stderr_ = r.fit.stderr_;
+                }
+            }
             taken.erase(e.name);
             d.effects.erase(d.effects.begin() + static_cast<std::ptrdiff_t>(i));
             model = without;
@@ -257,6 +292,11 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
             return 2 * a.delta_nll + a.parameters * log_n < 2 * b.delta_nll + b.parameters * log_n;
         });
+        if (options.log) {
+            for (const Candidate& c : candidates) {
+                log("  fitted " + Taken(c) + ": estimated delta BIC " + std::to_string(2 * c.delta_nll + c.parameters * log_n));
+            }
+        }
         bool accepted = false;
         for (std::size_t i = 0; i < std::min<std::size_t>(3, candidates.size()) && !accepted; ++i) {
             Candidate& c = candidates[i];
@@ -277,7 +317,6 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             e.region = RegionOf(c, d.regions);
             e.delta_bic = delta_bic;
             e.after = after.fit;
-            e.explanation = Explain(e, current.fit, e.region ? &d.regions[static_cast<std::size_t>(*e.region)] : nullptr);
             if (c.name == "downwash_clearing") {
                 // The obscurant's visibility was refitted with the sector cleared.
                 for (DiagnosedEffect& o : d.effects) {
@@ -297,6 +336,13 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             s.Evaluate(model, &nll, &residual);
             scan_regions = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), nll, residual, model.range.sd_m);
         }
+    }
+    // Said last, from the final parameters (the stepwise refits may have moved them), each
+    // improvement counted from the effect before it.
+    for (std::size_t i = 0; i < d.effects.size(); ++i) {
+        DiagnosedEffect& e = d.effects[i];
+        e.explanation = Explain(e, i == 0 ? d.baseline : d.effects[i - 1].after,
+                                e.region ? &d.regions[static_cast<std::size_t>(*e.region)] : nullptr);
     }
     stage("explain");
 

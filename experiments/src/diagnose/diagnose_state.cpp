@@ -80,13 +80,16 @@ std::vector<std::uint32_t> DiagnoseState::ScansBetween(double t0, double t1) con
 }
 
 double DiagnoseState::FitScale() const {
-    return fit_scans_.empty() ? 1.0 : static_cast<double>(all_scans_.size()) / fit_scans_.size();
+    return fit_scans_.empty() ? 1.0 : static_cast<double>(all_scans_.size()) / static_cast<double>(fit_scans_.size());
 }
 
 ScanPrediction DiagnoseState::Predict(const GeometryParams& g, const std::vector<std::uint32_t>& scans) const {
     ScanPrediction p;
     p.scans = scans;
-    geometry_->Predict(g, scans, p.true_m, geometry_->HasFoliage() ? &p.foliage : nullptr);
+    std::vector<MixedPixelSpread> mixed;
+    const SpreadRequest spread{nominal_.encoder_sd_m, nominal_.encoder_sd_rad, &mixed};
+    geometry_->Predict(g, scans, p.true_m, geometry_->HasFoliage() ? &p.foliage : nullptr,
+                       g.divergence_rad > 0.0 ? &spread : nullptr);
     const auto beams = static_cast<std::size_t>(obs_.beams);
     p.pose_sd_m.resize(p.true_m.size());
     p.edge_alt_m.resize(p.true_m.size());
@@ -97,6 +100,20 @@ ScanPrediction DiagnoseState::Predict(const GeometryParams& g, const std::vector
         std::copy_n(pose_sd_.begin() + from, beams, p.pose_sd_m.begin() + to);
         std::copy_n(edge_alt_.begin() + from, beams, p.edge_alt_m.begin() + to);
         std::copy_n(edge_share_.begin() + from, beams, p.edge_share.begin() + to);
+    }
+    // A footprint's mixed pixels move with the pose as no thin beam does.
+    for (const MixedPixelSpread& m : mixed) {
+        p.pose_sd_m[m.sample] = m.sd_m;
+        p.edge_alt_m[m.sample] = m.share > 0.0f ? m.alt_m : NAN;
+        p.edge_share[m.sample] = m.share;
+    }
+    // The sensitivity is per encoder sample's noise; the scan's pose averages several.
+    for (std::size_t j = 0; j < scans.size(); ++j) {
+        const auto scale = static_cast<float>(std::sqrt(geometry_->InterpolationVariance(scans[j], g.latency_s)));
+        for (std::size_t b = j * beams; b < (j + 1) * beams; ++b) {
+            p.pose_sd_m[b] *= scale;
+            p.edge_share[b] *= scale;
+        }
     }
     return p;
 }
@@ -119,7 +136,7 @@ Evaluation DiagnoseState::Evaluate(const FullModel& model, std::vector<float>* s
         const ScanScore s = ScoreScans(obs_, FullPrediction(model.geometry), model.range, sample_nll, residual_m);
         e.scan_nll = s.nll;
         e.fit.has_scans = true;
-        e.fit.scans = {s.n, s.n_residual ? std::sqrt(s.sum_sq / s.n_residual) : 0.0, s.n ? s.nll / s.n : 0.0};
+        e.fit.scans = {s.n, s.n_residual ? std::sqrt(s.sum_sq / static_cast<double>(s.n_residual)) : 0.0, s.n ? s.nll / static_cast<double>(s.n) : 0.0};
     }
     double sum_sq = 0.0;
     std::size_t n = 0;
@@ -129,7 +146,7 @@ Evaluation DiagnoseState::Evaluate(const FullModel& model, std::vector<float>* s
         if (a < 3) sum_sq += s.sum_sq;  // rms over the linear axes, in metres
         n += s.n;
     }
-    e.fit.gantry = {n, std::sqrt(sum_sq / std::max<std::size_t>(1, n / 2)), n ? e.gantry_nll / n : 0.0};
+    e.fit.gantry = {n, std::sqrt(sum_sq / static_cast<double>(std::max<std::size_t>(1, n / 2))), n ? e.gantry_nll / static_cast<double>(n) : 0.0};
     return e;
 }
 

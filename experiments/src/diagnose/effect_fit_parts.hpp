@@ -25,12 +25,17 @@ Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullMod
 Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
 Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
 Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
+// A range effect fitted again with everything else held; nullopt for other effects.
+std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur, const std::string& name);
 
 // Geometry effects, on every other scan of the fit subset; `base` is GeometryNll of the current model.
 double GeometryNll(const DiagnoseState& s, const FullModel& cur, const GeometryParams& g);
 Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base);
 Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double base);
 Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base);
+// pose_latency or mount_misalignment fitted again from where it is (a local fit, no coarse
+// search); nullopt for other effects (mixed pixels' step-like likelihood needs its search).
+std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name);
 
 // The obscurant (from the located regions) and, once it is in the model, the downwash clearing.
 std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, const std::vector<ScanRegionStats>& regions);

@@ -42,4 +42,20 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, con
     return out;
 }
 
+std::optional<Candidate> RefitEffect(DiagnoseState& s, const FullModel& cur, const std::string& name) {
+    if (std::optional<Candidate> c = RefitRangeEffect(s, cur, name)) return c;
+    return RefitGeometryEffect(s, cur, name);
+}
+
+FullModel WithoutEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
+    FullModel m = cur;
+    if (name == "range_bias") m.range.bias_m = s.Nominal().range_bias_m;
+    if (name == "range_scale") m.range.scale = 0.0;
+    if (name == "warmup_drift") m.range.drift_amplitude_m = 0.0;
+    if (name == "noise_level") m.range.sd_m = s.Nominal().range_sd_m;
+    if (name == "pose_latency") m.geometry.latency_s = 0.0;
+    if (name == "mount_misalignment") m.geometry.roll = m.geometry.pitch = m.geometry.yaw = 0.0;
+    return m;
+}
+
 }  // namespace sistr::experiments::diagnose

@@ -27,12 +27,13 @@ struct Candidate {
 std::vector<Candidate> FitCandidates(DiagnoseState& state, const FullModel& current, const std::set<std::string>& taken,
                                      const std::vector<ScanRegionStats>& regions);
 
-// The range effects (range_bias, range_scale, warmup_drift, noise_level) fitted again with
-// everything else in `current` held: after a later effect joins, an earlier one that absorbed part
-// of it is corrected. nullopt for other effects.
-std::optional<Candidate> RefitRangeEffect(DiagnoseState& state, const FullModel& current, const std::string& name);
+// An effect already in `current` fitted again with everything else held: after a later effect
+// joins, an earlier one that absorbed part of it is corrected. The range effects (range_bias,
+// range_scale, warmup_drift, noise_level) and the continuous geometry ones (pose_latency,
+// mount_misalignment); nullopt for the others.
+std::optional<Candidate> RefitEffect(DiagnoseState& state, const FullModel& current, const std::string& name);
 
-// `current` without the range effect `name` (its parameters back to nominal).
-FullModel WithoutRangeEffect(const DiagnoseState& state, const FullModel& current, const std::string& name);
+// `current` without the effect `name` (its parameters back to nominal), for those RefitEffect takes.
+FullModel WithoutEffect(const DiagnoseState& state, const FullModel& current, const std::string& name);
 
 }  // namespace sistr::experiments::diagnose

@@ -125,4 +125,46 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
     return c;
 }
 
+std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
+    const double base = GeometryNll(s, cur, cur.geometry);
+    if (name == "pose_latency") {
+        const auto fit = FitContinuous(
+            [&](std::span<const double> x) {
+                GeometryParams g = cur.geometry;
+                g.latency_s = x[0];
+                return GeometryNll(s, cur, g);
+            },
+            {cur.geometry.latency_s}, {0.005}, GeoScale(s));
+        FullModel m = cur;
+        m.geometry.latency_s = fit.x[0];
+        Candidate c = Make(name, m, (fit.nll - base) * GeoScale(s), 1);
+        c.params["latency_s"] = fit.x[0];
+        c.stderr_["latency_s"] = fit.stderr_[0];
+        return c;
+    }
+    if (name == "mount_misalignment") {
+        const auto fit = FitContinuous(
+            [&](std::span<const double> x) {
+                GeometryParams g = cur.geometry;
+                g.roll = x[0];
+                g.pitch = x[1];
+                g.yaw = x[2];
+                return GeometryNll(s, cur, g);
+            },
+            {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw}, {0.002, 0.002, 0.002}, GeoScale(s));
+        FullModel m = cur;
+        m.geometry.roll = fit.x[0];
+        m.geometry.pitch = fit.x[1];
+        m.geometry.yaw = fit.x[2];
+        Candidate c = Make(name, m, (fit.nll - base) * GeoScale(s), 3);
+        const char* names[] = {"roll", "pitch", "yaw"};
+        for (int i = 0; i < 3; ++i) {
+            c.params[names[i]] = fit.x[i];
+            c.stderr_[names[i]] = fit.stderr_[i];
+        }
+        return c;
+    }
+    return std::nullopt;
+}
+
 }  // namespace sistr::experiments::diagnose

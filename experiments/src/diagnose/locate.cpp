@@ -40,7 +40,7 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
     const auto beams = static_cast<std::size_t>(obs.beams);
     if (scans == 0) return {};
     const double duration = obs.t[p.scans.back()] - obs.t[p.scans.front()];
-    const double rate = duration > 0 ? (scans - 1) / duration : 1.0;
+    const double rate = duration > 0 ? static_cast<double>(scans - 1) / duration : 1.0;
     const std::size_t scans_per_block =
         std::max<std::size_t>(kMinScansPerBlock, static_cast<std::size_t>(std::lround(kBlockSeconds * rate)));
     const std::size_t rows = (scans + scans_per_block - 1) / scans_per_block;
@@ -69,14 +69,14 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
         for (std::size_t c = 0; c < cols; ++c) blocks[(j / scans_per_block) * cols + c].var_sum_z += shared[c] * shared[c];
     }
     for (Block& k : blocks) {
-        const double expected = k.n * kNominalImprobable;
+        const double expected = static_cast<double>(k.n) * kNominalImprobable;
         const bool many_improbable =
-            k.improbable >= 4 && k.improbable > expected + kSigmas * std::sqrt(expected + 1.0) + 2.0;
+            k.improbable >= 4 && static_cast<double>(k.improbable) > expected + kSigmas * std::sqrt(expected + 1.0) + 2.0;
         bool shifted = false, spread = false;
         if (k.n_z >= 16) {
-            const double mean = k.sum_z / k.n_z;
+            const double mean = k.sum_z / static_cast<double>(k.n_z);
             // The spread test uses the truncated normal's variance (|z| < 4.5: 0.9997).
-            const double var = k.sum_z2 / k.n_z - mean * mean;
+            const double var = k.sum_z2 / static_cast<double>(k.n_z) - mean * mean;
             shifted = std::abs(k.sum_z) > kSigmas * std::sqrt(k.var_sum_z);
             // Only a clearly wider spread: the pose part of the model's spread is approximate (a
             // linearisation), so up to 2.5 times the variance is model detail, not noise.
@@ -153,9 +153,9 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                 }
             }
         }
-        stats.mean_residual_m = n_e ? sum_e / n_e : 0.0;
-        stats.lost_fraction = expected_return ? static_cast<double>(lost) / expected_return : 0.0;
-        stats.short_fraction = expected_return ? static_cast<double>(shorts.size()) / expected_return : 0.0;
+        stats.mean_residual_m = n_e ? sum_e / static_cast<double>(n_e) : 0.0;
+        stats.lost_fraction = expected_return ? static_cast<double>(lost) / static_cast<double>(expected_return) : 0.0;
+        stats.short_fraction = expected_return ? static_cast<double>(shorts.size()) / static_cast<double>(expected_return) : 0.0;
         if (!shorts.empty()) {
             std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
             stats.median_short_m = shorts[shorts.size() / 2];

@@ -48,8 +48,12 @@ Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const 
 }
 
 Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base) {
+    // The coarse start fits the whole drift, so its residuals are taken without the current one
+    // (a refit starts from all the drift there is, not from what the last fit left over).
+    RangeModel without_drift = cur.range;
+    without_drift.drift_amplitude_m = 0.0;
     std::vector<double> e, truth, t;
-    Residuals(s, p, cur.range, e, truth, t);
+    Residuals(s, p, without_drift, e, truth, t);
     // Coarse start: for each time constant, the amplitude by least squares on exp(-t / tau).
     double best_tau = 10.0, best_amp = 0.0, best_sse = std::numeric_limits<double>::infinity();
     for (double tau : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0}) {
@@ -115,15 +119,6 @@ std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur
     if (name == "warmup_drift") return FitDrift(s, fit, cur, base);
     if (name == "noise_level") return FitNoise(s, fit, cur, base);
     return std::nullopt;
-}
-
-FullModel WithoutRangeEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
-    FullModel m = cur;
-    if (name == "range_bias") m.range.bias_m = s.Nominal().range_bias_m;
-    if (name == "range_scale") m.range.scale = 0.0;
-    if (name == "warmup_drift") m.range.drift_amplitude_m = 0.0;
-    if (name == "noise_level") m.range.sd_m = s.Nominal().range_sd_m;
-    return m;
 }
 
 }  // namespace sistr::experiments::diagnose

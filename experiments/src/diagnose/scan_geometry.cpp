@@ -1,6 +1,7 @@
 #include "scan_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -56,18 +57,56 @@ ScanGeometry::ScanGeometry(const recording::Recording& recording)
     }
 }
 
-Pose ScanGeometry::CarriageAt(std::size_t scan, double latency_s) const {
-    const double t = std::clamp(scan_t_[scan] - latency_s, gantry_t_.front(), gantry_t_.back());
+std::vector<ScanGeometry::SampleWeight> ScanGeometry::Weights(std::size_t scan, double latency_s) const {
+    std::vector<SampleWeight> w;
+    const auto add = [&w](std::size_t sample, double weight) {
+        for (SampleWeight& e : w) {
+            if (e.sample == sample) {
+                e.weight += weight;
+                return;
+            }
+        }
+        if (weight > 0.0) w.push_back({sample, weight});
+    };
+    // Linear interpolation at time u, with weight `share`.
+    const auto interpolate = [&](double u, double share) {
+        u = std::clamp(u, gantry_t_.front(), gantry_t_.back());
+        const auto it = std::upper_bound(gantry_t_.begin(), gantry_t_.end(), u);
+        if (it == gantry_t_.end()) return add(gantry_t_.size() - 1, share);
+        const auto k = static_cast<std::size_t>(it - gantry_t_.begin());
+        if (k == 0) return add(0, share);
+        const double s = (u - gantry_t_[k - 1]) / (gantry_t_[k] - gantry_t_[k - 1]);
+        add(k - 1, share * (1.0 - s));
+        add(k, share * s);
+    };
+    const double t = scan_t_[scan] - latency_s;
     const auto it = std::upper_bound(gantry_t_.begin(), gantry_t_.end(), t);
-    if (it == gantry_t_.end()) return encoder_.back();
-    const std::size_t k = static_cast<std::size_t>(it - gantry_t_.begin());
-    if (k == 0) return encoder_.front();
-    const double s = (t - gantry_t_[k - 1]) / (gantry_t_[k] - gantry_t_[k - 1]);
-    return Interpolate(encoder_[k - 1], encoder_[k], s);
+    const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - gantry_t_.begin(), 1,
+                                                                       static_cast<std::ptrdiff_t>(gantry_t_.size()) - 1));
+    const double half = gantry_t_.size() > 1 ? 0.5 * (gantry_t_[k] - gantry_t_[k - 1]) : 0.0;
+    interpolate(t - half, 0.5);
+    interpolate(t + half, 0.5);
+    return w;
+}
+
+Pose ScanGeometry::CarriageAt(std::size_t scan, double latency_s) const {
+    Pose p;
+    for (const SampleWeight& w : Weights(scan, latency_s)) {
+        for (int a = 0; a < kAxisCount; ++a) {
+            p.values[static_cast<std::size_t>(a)] += w.weight * encoder_[w.sample].values[static_cast<std::size_t>(a)];
+        }
+    }
+    return p;
+}
+
+double ScanGeometry::InterpolationVariance(std::size_t scan, double latency_s) const {
+    double v = 0.0;
+    for (const SampleWeight& w : Weights(scan, latency_s)) v += w.weight * w.weight;
+    return v;
 }
 
 void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::uint32_t> scans, std::vector<float>& out,
-                           std::vector<FoliageCrossing>* foliage) const {
+                           std::vector<FoliageCrossing>* foliage, const SpreadRequest* spread) const {
     const auto beams = static_cast<std::size_t>(beams_);
     out.assign(scans.size() * beams, std::numeric_limits<float>::infinity());
     if (foliage != nullptr) foliage->clear();
@@ -82,16 +121,65 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     // uniform disc of the divergence (full angle): seven rays, the centre and six at 0.74 of the
     // radius (the centroids of seven equal-area cells). Their directions in S, once per call.
     std::vector<Eigen::Vector3d> footprint;
+    constexpr std::size_t kRing = 6;
     if (params.divergence_rad > 0.0) {
         const double ring = 0.74 * params.divergence_rad / 2.0;
         for (std::size_t b = 0; b < beams; ++b) {
             const double phi = first + static_cast<double>(b) * step;
-            for (int k = 0; k < 6; ++k) {
-                const double a = phi + ring * std::cos(k * M_PI / 3), e = ring * std::sin(k * M_PI / 3);
+            for (std::size_t k = 0; k < kRing; ++k) {
+                const double ang = static_cast<double>(k) * M_PI / 3;
+                const double a = phi + ring * std::cos(ang), e = ring * std::sin(ang);
                 footprint.emplace_back(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
             }
         }
     }
+    // The footprint's range: the mean over its rays that hit, when most do; else no return.
+    // `mixed`: its rays straddle a depth edge (some off every surface, or two opposite rays off
+    // the line through the centre: a slope, even at grazing incidence, keeps them on it).
+    const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R, std::size_t b, double centre,
+                                     bool* mixed) {
+        std::array<double, kRing> ring{};
+        double sum = std::isfinite(centre) ? centre : 0.0;
+        int n = std::isfinite(centre) ? 1 : 0;
+        for (std::size_t k = 0; k < kRing; ++k) {
+            ring[k] = caster_.Cast(o, R * footprint[b * kRing + k], reach_m_, unused).range_m;
+            if (std::isfinite(ring[k])) {
+                sum += ring[k];
+                ++n;
+            }
+        }
+        constexpr int kAll = static_cast<int>(kRing) + 1;
+        if (mixed != nullptr) {
+            *mixed = n > 0 && n < kAll;
+            for (std::size_t k = 0; k < kRing / 2 && n == kAll; ++k) {
+                *mixed = *mixed || std::abs(ring[k] + ring[k + kRing / 2] - 2 * centre) > 0.05;
+            }
+        }
+        return 2 * n >= kAll ? sum / n : std::numeric_limits<double>::infinity();
+    };
+    // A mixed pixel under one sd of each pose component, as PoseSensitivity does for thin beams.
+    const auto add_spread = [&](std::size_t sample, double a, const Pose& carriage, std::size_t b) {
+        double sum = 0.0, alt = 0.0;
+        int jumps = 0;
+        for (int k = 0; k < 2 * kAxisCount; ++k) {
+            Pose p = carriage;
+            p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
+            const Eigen::Isometry3d T = p.Transform() * T_cs;
+            const double m = footprint_range(T.translation(), T.linear(),
+                                             b, caster_.Cast(T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m,
+                                             nullptr);
+            if (std::isfinite(a) != std::isfinite(m) || (std::isfinite(a) && std::abs(m - a) > 0.05)) {
+                ++jumps;
+                alt = m;
+                continue;
+            }
+            if (std::isfinite(a)) sum += 0.5 * (m - a) * (m - a);
+        }
+        MixedPixelSpread out{static_cast<std::uint32_t>(sample), static_cast<float>(std::sqrt(sum)), static_cast<float>(alt), 0.0f};
+        if (jumps > 0) out.share = static_cast<float>(0.5 * jumps / (2.0 * kAxisCount) + 0.05);
+        spread->out->push_back(out);
+    };
+    if (spread != nullptr) spread->out->clear();
     for (std::size_t j = 0; j < scans.size(); ++j) {
         const Eigen::Isometry3d T_ws = CarriageAt(scans[j], params.latency_s).Transform() * T_cs;
         const Eigen::Matrix3d R = T_ws.linear();
@@ -105,17 +193,10 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
         }
         if (params.divergence_rad > 0.0) {
             for (std::size_t b = 0; b < beams; ++b) {
-                double sum = std::isfinite(hits[b].range_m) ? hits[b].range_m : 0.0;
-                int n = std::isfinite(hits[b].range_m) ? 1 : 0;
-                for (int k = 0; k < 6; ++k) {
-                    const double r = caster_.Cast(o, R * footprint[b * 6 + static_cast<std::size_t>(k)], reach_m_, unused).range_m;
-                    if (std::isfinite(r)) {
-                        sum += r;
-                        ++n;
-                    }
-                }
-                // Most of the footprint on a surface: a return at the mean; else none.
-                row[b] = n >= 4 ? static_cast<float>(sum / n) : std::numeric_limits<float>::infinity();
+                bool mixed = false;
+                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed);
+                row[b] = static_cast<float>(r);
+                if (mixed && spread != nullptr) add_spread(j * beams + b, r, CarriageAt(scans[j], params.latency_s), b);
             }
         }
         if (foliage != nullptr && !foliage_.empty()) {
@@ -169,9 +250,8 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
                     edge_alt_m[j * beams + b] = static_cast<float>(m);  // +inf: nothing there
                     continue;
                 }
-                // Half for the two signs; 2/3 because a scan's pose interpolates two encoder
-                // samples, whose noises average: E[(1-s)^2 + s^2] = 2/3 over the sample interval.
-                if (std::isfinite(a)) sum[b] += 0.5 * (2.0 / 3.0) * (m - a) * (m - a);
+                // Half for the two signs.
+                if (std::isfinite(a)) sum[b] += 0.5 * (m - a) * (m - a);
             }
         }
         for (std::size_t b = 0; b < beams; ++b) {
