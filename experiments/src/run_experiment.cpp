@@ -158,7 +158,18 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
         },
         options.stop_requested);
     true_poses.Close();
-    if (sensor) result.sensor = sensor->Finish();
+    if (sensor) {
+        result.sensor = sensor->Finish();
+        // The logger can fail after the motion ended, draining the last scans (a slow simulated
+        // unit, a slow machine): scans.csv is as incomplete as when it fails mid-run.
+        const auto failure = sensor->LoggingFailure();
+        if (failure && result.outcome.status == rig::RunStatus::kCompleted) {
+            result.outcome.status = rig::RunStatus::kRecordingFailed;
+            result.outcome.message = "recording failed after the motion: scans: " + *failure +
+                                     "; the rig had completed its run, " + std::to_string(result.outcome.cycles) +
+                                     " samples were recorded";
+        }
+    }
     if (!result.sensor.problem.empty()) log("sensor: " + result.sensor.problem);
     try {
         recording.Finish(rig::RunStatusName(result.outcome.status), result.outcome.message,

@@ -11,8 +11,7 @@
 namespace sistr::reports {
 namespace {
 
-constexpr double kCmPerM = 100.0;
-constexpr int kGrey = 14;
+constexpr int kCellGrey = 14;
 // plimagefr leaves values outside [zmin, zmax] undrawn: empty cells show the grey beneath.
 constexpr PLFLT kUndrawn = 1e30;
 constexpr int kHistogramBins = 120;
@@ -47,7 +46,7 @@ void ColourBar(PlplotCanvas& canvas) {
     pls.mtex("r", 5.0, 0.5, 0.5, "(reading - model) / sd, clamped");
     pls.vpor(0.86, 0.89, 0.1, 0.15);
     pls.wind(0.0, 1.0, 0.0, 1.0);
-    pls.col0(kGrey);
+    pls.col0(kCellGrey);
     FillBox(pls, 0.0, 1.0, 0.0, 1.0);
     canvas.Foreground();
     pls.box("bc", 0.0, 0, "bc", 0.0, 0);
@@ -128,11 +127,11 @@ void WriteResidualImage(const experiments::ResidualImage& image, const std::stri
     PlplotCanvas canvas(png, kResidualImageWidthPx, kResidualImageHeightPx);
     plstream& pls = canvas.Stream();
     SetDiverging(pls);
-    pls.scol0(kGrey, 150, 150, 150);
+    pls.scol0(kCellGrey, 150, 150, 150);
     pls.adv(0);
     pls.vpor(0.09, 0.80, 0.1, 0.9);
     pls.wind(x0, x1, t0, t1);
-    pls.col0(kGrey);
+    pls.col0(kCellGrey);
     FillBox(pls, x0, x1, t0, t1);
     // imagefr with the colour range fixed at the clamp: plimage would scale the colours to the
     // data's own extremes, which include the undrawn cells.

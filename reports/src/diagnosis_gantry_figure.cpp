@@ -12,7 +12,6 @@
 namespace sistr::reports {
 namespace {
 
-constexpr double kMilli = 1000.0;  // residuals shown in mm and mrad
 // Beyond this many groups the samples are drawn as each group's extremes: a 1200 px figure
 // shows no more, and a spike (a stiction jump) must not vanish in the decimation.
 constexpr std::size_t kMaxDrawnGroups = 2000;

@@ -17,7 +17,7 @@ namespace {
 
 using experiments::Diagnosis;
 
-const std::string kStyle = std::string(kReportStyle) + "p.verdict{font-size:1.2em;font-weight:bold}";
+const std::string kDiagnosisStyle = std::string(kReportStyle) + "p.verdict{font-size:1.2em;font-weight:bold}";
 
 struct FigureFile {
     std::string png, caption;
@@ -35,12 +35,6 @@ double NominalRangeSd(const Diagnosis& d) {
     for (const auto& e : d.effects)
         if (e.name == "noise_level") return experiments::NominalModel{}.range_sd_m;
     return d.fitted_range_sd_m;
-}
-
-std::string ReadBytes(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(file.string() + ": cannot read the figure to embed it");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void WriteText(const std::filesystem::path& file, const std::string& text) {
@@ -168,7 +162,7 @@ void Figures(std::ostream& html, const std::filesystem::path& dir, const std::ve
     html << "<h2>Figures</h2>\n";
     for (const std::string& note : notes) html << "<p>" << EscapeHtml(note) << "</p>\n";
     for (const FigureFile& f : figures) {
-        html << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadBytes(dir / f.png)) << "\" alt=\""
+        html << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadFigureBytes(dir / f.png)) << "\" alt=\""
              << EscapeHtml(f.caption) << "\"><figcaption>" << EscapeHtml(f.caption) << " (<a href=\""
              << EscapeHtml(f.png) << "\">" << EscapeHtml(f.png) << "</a>)</figcaption></figure>\n";
     }
@@ -219,7 +213,7 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
 
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Diagnosis of "
-         << EscapeHtml(name) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>Diagnosis of "
+         << EscapeHtml(name) << "</title>\n<style>" << kDiagnosisStyle << "</style>\n</head>\n<body>\n<h1>Diagnosis of "
          << EscapeHtml(name) << "</h1>\n<p class=\"verdict\">Mismatch: "
          << (d.mismatch ? "yes. The recording departs from the nominal model: " + std::to_string(d.effects.size()) +
                               " effect(s) accepted, " + std::to_string(d.unexplained.size()) +

@@ -8,7 +8,6 @@
 namespace sistr::reports {
 namespace {
 
-constexpr double kMilli = 1000.0;  // differences shown in mm and mrad
 // Rows beyond this are decimated for drawing only: a 1200 px figure shows no more.
 constexpr std::size_t kMaxDrawnSamples = 4000;
 

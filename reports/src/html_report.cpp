@@ -10,23 +10,11 @@
 namespace sistr::reports {
 namespace {
 
-const std::string kStyle = std::string(kReportStyle) + "p.note{color:#8a4b00}";
-
-std::string Fixed(double value, int digits) {
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.*f", digits, value);
-    return text;
-}
-
-std::string ReadBytes(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(file.string() + ": cannot read the figure to embed it");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+const std::string kRunReportStyle = std::string(kReportStyle) + "p.note{color:#8a4b00}";
 
 void Figure(std::ostream& html, const std::filesystem::path& out, const std::string& png,
             const std::string& caption) {
-    html << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadBytes(out / png))
+    html << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadFigureBytes(out / png))
          << "\" alt=\"" << EscapeHtml(caption) << "\"><figcaption>" << EscapeHtml(caption)
          << " (<a href=\"" << EscapeHtml(png) << "\">" << EscapeHtml(png)
          << "</a>)</figcaption></figure>\n";
@@ -47,14 +35,14 @@ void Conditions(std::ostream& html, const RunConditions& c) {
 }
 
 void Tracking(std::ostream& html, const TrackingReport& t) {
-    html << "<p>" << t.samples << " gantry samples over " << Fixed(t.duration_s, 2)
+    html << "<p>" << t.samples << " gantry samples over " << FormatFixed(t.duration_s, 2)
          << " s; encoder minus commanded:</p>\n<table><thead><tr><th>axis</th><th>unit</th>"
             "<th>mean</th><th>rms</th><th>max |e|</th></tr></thead><tbody>\n";
     for (Axis axis : kAllAxes) {
         const AxisTracking& a = t.axes[Index(axis)];
         html << "<tr><td>" << AxisName(axis) << "</td><td>" << (IsAngular(axis) ? "mrad" : "mm")
-             << "</td><td class=\"n\">" << Fixed(a.mean * 1000.0, 3) << "</td><td class=\"n\">"
-             << Fixed(a.rms * 1000.0, 3) << "</td><td class=\"n\">" << Fixed(a.max_abs * 1000.0, 3)
+             << "</td><td class=\"n\">" << FormatFixed(a.mean * 1000.0, 3) << "</td><td class=\"n\">"
+             << FormatFixed(a.rms * 1000.0, 3) << "</td><td class=\"n\">" << FormatFixed(a.max_abs * 1000.0, 3)
              << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
@@ -68,14 +56,26 @@ void Statistics(std::ostream& html, const Report& report) {
         const RangeStatistics& r = *run.ranges;
         html << "<tr><td>" << EscapeHtml(r.name) << "</td><td>" << r.beam_first << "-"
              << r.beam_last << "</td><td class=\"n\">" << r.ranges_m.size()
-             << "</td><td class=\"n\">" << Fixed(r.mean_m * 100.0, 2) << "</td><td class=\"n\">"
-             << Fixed(r.sd_m * 100.0, 2) << "</td><td class=\"n\">"
-             << Fixed(100.0 * r.NoReturnFraction(), 1) << " % of " << r.samples << "</td></tr>\n";
+             << "</td><td class=\"n\">" << FormatFixed(r.mean_m * 100.0, 2) << "</td><td class=\"n\">"
+             << FormatFixed(r.sd_m * 100.0, 2) << "</td><td class=\"n\">"
+             << FormatFixed(100.0 * r.NoReturnFraction(), 1) << " % of " << r.samples << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
 
 }  // namespace
+
+std::string ReadFigureBytes(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw Error(file.string() + ": cannot read the figure to embed it");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string FormatFixed(double value, int digits) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.*f", digits, value);
+    return text;
+}
 
 std::string EncodeBase64(std::string_view bytes) {
     static constexpr char kAlphabet[] =
@@ -125,7 +125,7 @@ void WriteHtmlReport(const Report& report, const std::filesystem::path& out) {
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<title>sistr report</title>\n<style>"
-         << kStyle
+         << kRunReportStyle
          << "</style>\n</head>\n<body>\n"
             "<h1>sistr report</h1>\n<p>"
          << report.runs.size() << " run(s).</p>\n";

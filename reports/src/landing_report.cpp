@@ -9,18 +9,8 @@
 namespace sistr::reports {
 namespace {
 
-constexpr const char* kStyle =
-    "body{font-family:sans-serif;margin:2em;max-width:1250px;color:#111;background:#fff}"
-    "table{border-collapse:collapse;margin:0.5em 0 1em}"
-    "td,th{border:1px solid #bbb;padding:0.2em 0.6em;text-align:left}"
-    "figure{display:inline-block;width:48%;margin:0.5%;vertical-align:top}"
-    "img{max-width:100%;height:auto;border:1px solid #ddd}";
-
-std::string ReadBytes(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(file.string() + ": cannot read the figure to embed it");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+const std::string kLandingStyle =
+    std::string(kReportStyle) + "figure{display:inline-block;width:48%;margin:0.5%;vertical-align:top}";
 
 }  // namespace
 
@@ -30,7 +20,7 @@ void WriteLandingReportHtml(const std::filesystem::path& html, const std::string
     std::ofstream out(html);
     if (!out) throw Error(html.string() + ": cannot write the landing-zone report");
     out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>"
-        << EscapeHtml(title) << "</title><style>" << kStyle << "</style></head><body>\n<h1>"
+        << EscapeHtml(title) << "</title><style>" << kLandingStyle << "</style></head><body>\n<h1>"
         << EscapeHtml(title) << "</h1>\n";
     for (const LandingReportSection& section : sections) {
         out << "<h2>" << EscapeHtml(section.heading) << "</h2>\n<table><tbody>\n";
@@ -41,7 +31,7 @@ void WriteLandingReportHtml(const std::filesystem::path& html, const std::string
         out << "</tbody></table>\n";
         for (const std::string& note : section.notes) out << "<p>" << EscapeHtml(note) << "</p>\n";
         for (const auto& [png, caption] : section.figures) {
-            out << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadBytes(dir / png))
+            out << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadFigureBytes(dir / png))
                 << "\" alt=\"" << EscapeHtml(caption) << "\"><figcaption>" << EscapeHtml(caption)
                 << " (<a href=\"" << EscapeHtml(png) << "\">" << EscapeHtml(png)
                 << "</a>)</figcaption></figure>\n";

@@ -9,6 +9,10 @@
 
 namespace sistr::reports {
 
+// Units the figures draw in: cm for ranges, mm and mrad for gantry residuals.
+inline constexpr double kCmPerM = 100.0;
+inline constexpr double kMilli = 1000.0;
+
 class PlplotCanvas {
 public:
     PlplotCanvas(const std::filesystem::path& png, int width_px, int height_px);

@@ -10,7 +10,6 @@
 namespace sistr::reports {
 namespace {
 
-constexpr double kCmPerM = 100.0;
 constexpr double kBinCm = 0.5;  // half the 1 cm unit of a cm-mode LMS, finer than every sd seen
 
 std::string Legend(const RangeStatistics& r) {

@@ -12,7 +12,6 @@ namespace {
 
 constexpr std::uint32_t kMaxCyclePeriodUs = 1'000'000;
 constexpr std::uint32_t kDefaultCyclePeriodUs = 10'000;  // 100 Hz
-constexpr double kMaxWatchdogS = 65.535;                 // u16 milliseconds
 
 bool Touches(int offset, int count, int reg) { return reg >= offset && reg < offset + count; }
 
@@ -26,7 +25,7 @@ DriveBank::DriveBank(const DriveEmulatorConfig& config, Clock::time_point now)
                     std::to_string(config.encoder_noise_m) + " m, " +
                     std::to_string(config.encoder_noise_rad) + " rad)");
     }
-    if (!(config.watchdog_s >= 0.0 && config.watchdog_s <= kMaxWatchdogS)) {
+    if (!(config.watchdog_s >= 0.0 && config.watchdog_s <= regs::kMaxWatchdogS)) {
         throw Error("drive emulator: watchdog_s must lie in [0, 65.535] s (got " +
                     std::to_string(config.watchdog_s) + ")");
     }

@@ -14,7 +14,6 @@ namespace sistr::rig {
 namespace {
 
 constexpr double kMaxRateHz = 10'000.0;
-constexpr double kMaxWatchdogS = 65.535;  // u16 milliseconds in the register
 
 using CyclicBlock = std::array<std::uint16_t, regs::kCyclicCount>;
 using StatusBlock = std::array<std::uint16_t, regs::kStatusCount>;
@@ -90,7 +89,7 @@ GantryController::GantryController(RigEndpoint endpoint, ControllerConfig config
         throw Error("gantry controller: rate_hz must lie in (0, 10000] (got " +
                     std::to_string(config_.rate_hz) + ")");
     }
-    if (!(config_.watchdog_s >= 2.0 / config_.rate_hz && config_.watchdog_s <= kMaxWatchdogS)) {
+    if (!(config_.watchdog_s >= 2.0 / config_.rate_hz && config_.watchdog_s <= regs::kMaxWatchdogS)) {
         throw Error("gantry controller: watchdog_s must lie in [2 periods, 65.535] s (got " +
                     std::to_string(config_.watchdog_s) + " at " + std::to_string(config_.rate_hz) +
                     " Hz)");

@@ -4,7 +4,15 @@
 #include <span>
 #include <vector>
 
+#include "sistr/sensor/lms_messages.hpp"
+
 namespace sistr::sensor::detail {
+
+// A decoding failure: the error and an empty message.
+template <class T>
+Decoded<T> Fail(MessageError error) {
+    return {error, T{}};
+}
 
 inline void PutU16(std::vector<std::uint8_t>& out, std::uint16_t value) {
     out.push_back(static_cast<std::uint8_t>(value & 0xFF));

@@ -8,14 +8,11 @@
 namespace sistr::sensor {
 namespace {
 
+using detail::Fail;
 using detail::GetU16;
 using detail::PutU16;
 using detail::PutU16At;
 
-template <class T>
-Decoded<T> Fail(MessageError error) {
-    return {error, T{}};
-}
 
 // Offsets into the 0xB1 payload (command byte at 0), from sicktoolbox _getSickStatus.
 constexpr std::size_t kStatusVersionAt = 1;

@@ -9,13 +9,10 @@
 namespace sistr::sensor {
 namespace {
 
+using detail::Fail;
 using detail::GetU16;
 using detail::PutU16;
 
-template <class T>
-Decoded<T> Fail(MessageError error) {
-    return {error, T{}};
-}
 
 // The data bytes a mode change carries (sicktoolbox _switchSickOperatingMode).
 std::size_t ModeDataSize(std::uint8_t mode) {

@@ -11,7 +11,7 @@
 namespace sistr::aircraft {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kRadPerDeg = M_PI / 180.0;
 // WGS84 defining constants (NIMA TR8350.2, Table 3.1).
 constexpr double kA = 6378137.0;
 constexpr double kF = 1.0 / 298.257223563;
@@ -19,7 +19,7 @@ constexpr double kE2 = kF * (2.0 - kF);
 
 // Geodetic -> geocentric (ECEF) by the closed-form textbook formula (TR8350.2, Eq. 4-14).
 Eigen::Vector3d Ecef(const Geodetic& g) {
-    const double lat = g.latitude_deg * kDeg, lon = g.longitude_deg * kDeg;
+    const double lat = g.latitude_deg * kRadPerDeg, lon = g.longitude_deg * kRadPerDeg;
     const double n = kA / std::sqrt(1.0 - kE2 * std::sin(lat) * std::sin(lat));
     return {(n + g.height_m) * std::cos(lat) * std::cos(lon),
             (n + g.height_m) * std::cos(lat) * std::sin(lon),
@@ -28,7 +28,7 @@ Eigen::Vector3d Ecef(const Geodetic& g) {
 
 // ECEF difference rotated into East-North-Up at the origin.
 Eigen::Vector3d EnuByFormula(const Geodetic& origin, const Geodetic& point) {
-    const double lat = origin.latitude_deg * kDeg, lon = origin.longitude_deg * kDeg;
+    const double lat = origin.latitude_deg * kRadPerDeg, lon = origin.longitude_deg * kRadPerDeg;
     const Eigen::Vector3d d = Ecef(point) - Ecef(origin);
     const Eigen::Vector3d east(-std::sin(lon), std::cos(lon), 0.0);
     const Eigen::Vector3d north(-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon),

@@ -18,15 +18,11 @@ nlohmann::json ReadJson(const std::filesystem::path& file) {
     return nlohmann::json::parse(in);
 }
 
-std::filesystem::path Independent(const std::string& name) {
-    return std::filesystem::path(SISTR_SHARED_DIR) / "examples/independent" / name;
-}
-
 TEST(CliDiagnose, OutsideRecordingsThatFollowTheNominalModelHaveNoMismatch) {
     const TempDir dir("diagnose-null");
     for (const char* name : {"null-boxes-x", "null-characterisation-3m"}) {
         const auto out = dir / (std::string(name) + ".json");
-        const CommandResult run = RunSistr({"diagnose", Independent(name).string(), "--json", out.string()});
+        const CommandResult run = RunSistr({"diagnose", IndependentExample(name).string(), "--json", out.string()});
         ASSERT_EQ(run.status, 0) << run.err;
         const auto d = ReadJson(out);
         EXPECT_EQ(d["format"], "sistr-diagnosis/1");
@@ -85,7 +81,7 @@ TEST(CliDiagnose, ADescentThroughSmokeClearedByDownwashNamesBoth) {
 TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     const TempDir dir("diagnose-bad");
     const auto copy = dir / "rec";
-    std::filesystem::copy(Independent("null-characterisation-3m"), copy);
+    std::filesystem::copy(IndependentExample("null-characterisation-3m"), copy);
     // A recording without a scene has nothing to predict its scans from.
     std::ifstream in(copy / "recording.json");
     auto meta = nlohmann::json::parse(in);
@@ -97,7 +93,7 @@ TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     EXPECT_NE(run.err.find("recording.json: field 'scene'"), std::string::npos) << run.err;
     // NaN in gantry.csv.
     const auto nan = dir / "nan";
-    std::filesystem::copy(Independent("null-characterisation-3m"), nan);
+    std::filesystem::copy(IndependentExample("null-characterisation-3m"), nan);
     {
         std::ifstream g(nan / "gantry.csv");
         std::string header, first, rest, line;
@@ -113,7 +109,7 @@ TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     EXPECT_NE(run.err.find("line 2"), std::string::npos) << run.err;
     // Too short to decide.
     const auto short_rec = dir / "short";
-    std::filesystem::copy(Independent("null-characterisation-3m"), short_rec);
+    std::filesystem::copy(IndependentExample("null-characterisation-3m"), short_rec);
     {
         std::ifstream s(short_rec / "scans.csv");
         std::string line, kept;

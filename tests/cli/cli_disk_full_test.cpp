@@ -43,7 +43,11 @@ TEST(CliDiskFull, AFullDiskStopsTheRunNamingTheFileAndKeepsWholeRows) {
     EXPECT_EQ(run.status, 3) << run.out << run.err;
     EXPECT_NE(run.err.find((out / "scans.csv").string() + ": write failed: File too large"), std::string::npos)
         << run.err;
-    EXPECT_NE(run.err.find("controlled stop"), std::string::npos) << run.err;
+    // Mid-run, the rig is stopped; where the logger lags (a sanitizer build) it fails only while
+    // draining the last scans after the motion, and the run is failed all the same.
+    EXPECT_TRUE(run.err.find("controlled stop") != std::string::npos ||
+                run.err.find("recording failed after the motion") != std::string::npos)
+        << run.err;
     const CommandResult check = CheckRecording(out, /*need_scans=*/true);
     EXPECT_EQ(check.status, 0) << check.out << check.err;
     EXPECT_EQ(RunField(out, "status"), "recording_failed");

@@ -22,10 +22,6 @@ constexpr const char* kChromium = "/usr/bin/chromium";
 const std::vector<std::string> kRuns = {"independent-null-characterisation-3m",
                                         "independent-null-boxes-x"};
 
-std::string Independent(const std::string& name) {
-    return std::string(SISTR_SHARED_DIR) + "/examples/independent/" + name;
-}
-
 std::string Slurp(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -63,8 +59,8 @@ class HtmlReport : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         dir_ = new TempDir("html-report");
-        const CommandResult r = RunSistr({"report", Independent("null-characterisation-3m"),
-                                          Independent("null-boxes-x"), "--out", Out().string()});
+        const CommandResult r = RunSistr({"report", IndependentExample("null-characterisation-3m").string(),
+                                          IndependentExample("null-boxes-x").string(), "--out", Out().string()});
         ASSERT_EQ(r.status, 0) << r.out << r.err;
     }
     static void TearDownTestSuite() { delete dir_; }
@@ -207,7 +203,7 @@ TEST_F(HtmlReport, TheStatisticsCsvAgreesWithTheJson) {
 
 TEST_F(HtmlReport, TheTrackingCsvHoldsTheRmsOfEncoderMinusCommandedInMillimetres) {
     // Recomputed here from gantry.csv: columns 1-6 commanded, 7-12 encoder.
-    std::ifstream gantry(Independent("null-characterisation-3m") + "/gantry.csv");
+    std::ifstream gantry(IndependentExample("null-characterisation-3m") / "gantry.csv");
     std::string line;
     std::getline(gantry, line);
     std::array<double, 6> sum_sq{};

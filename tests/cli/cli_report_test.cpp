@@ -11,14 +11,10 @@
 namespace sistr::testing {
 namespace {
 
-std::string Independent(const std::string& name) {
-    return std::string(SISTR_SHARED_DIR) + "/examples/independent/" + name;
-}
-
 TEST(CliReport, TheIndependentCharacterisationReadsThreeMetresWithTheClearAirSpread) {
     const TempDir dir("report");
     const CommandResult report =
-        RunSistr({"report", Independent("null-characterisation-3m"), "--out", dir.Path().string()});
+        RunSistr({"report", IndependentExample("null-characterisation-3m").string(), "--out", dir.Path().string()});
     ASSERT_EQ(report.status, 0) << report.out << report.err;
     std::ifstream in(dir / "range_statistics.json");
     const auto stats = nlohmann::json::parse(in)["runs"][0];
@@ -33,7 +29,7 @@ TEST(CliReport, TheIndependentCharacterisationReadsThreeMetresWithTheClearAirSpr
 
 TEST(CliReport, ABeamTheSensorDoesNotHaveIsNamed) {
     const TempDir dir("report-beams");
-    const CommandResult report = RunSistr({"report", Independent("null-characterisation-3m"), "--out",
+    const CommandResult report = RunSistr({"report", IndependentExample("null-characterisation-3m").string(), "--out",
                                            dir.Path().string(), "--beams", "300-400"});
     EXPECT_EQ(report.status, 1);
     EXPECT_NE(report.err.find("beam 400 does not exist"), std::string::npos) << report.err;
@@ -45,7 +41,7 @@ TEST(CliReport, AGantryOnlyRecordingStillGetsItsTrackingAndConditions) {
     // A gantry-only recording (the spec allows scans.csv to be absent).
     std::filesystem::create_directories(rec);
     for (const char* file : {"recording.json", "gantry.csv", "scene.json"}) {
-        std::filesystem::copy_file(Independent("null-boxes-x") + "/" + file, rec / file);
+        std::filesystem::copy_file(IndependentExample("null-boxes-x") / file, rec / file);
     }
     const auto out = dir / "r";
     const CommandResult report = RunSistr({"report", rec.string(), "--out", out.string()});
@@ -65,7 +61,7 @@ TEST(CliReport, ARecordingWithNeitherGantryNorScansHasNothingToReport) {
     const TempDir dir("report-empty");
     const auto rec = dir / "rec";
     std::filesystem::create_directories(rec);
-    std::filesystem::copy_file(Independent("null-boxes-x") + "/recording.json", rec / "recording.json");
+    std::filesystem::copy_file(IndependentExample("null-boxes-x") / "recording.json", rec / "recording.json");
     const CommandResult report = RunSistr({"report", rec.string(), "--out", (dir / "r").string()});
     EXPECT_EQ(report.status, 1);
     EXPECT_NE(report.err.find("nothing to report"), std::string::npos) << report.err;

@@ -23,6 +23,10 @@ CommandResult CheckRecording(const std::filesystem::path& dir, bool need_scans) 
     return RunCommand(argv);
 }
 
+std::filesystem::path IndependentExample(const std::string& name) {
+    return std::filesystem::path(SISTR_SHARED_DIR) / "examples/independent" / name;
+}
+
 std::filesystem::path ExamplePath(const std::string& name) {
     return std::filesystem::path(SISTR_SOURCE_DIR) / "experiments/examples" / name;
 }

@@ -26,6 +26,8 @@ CommandResult RunSistr(const std::vector<std::string>& args);
 CommandResult CheckRecording(const std::filesystem::path& dir, bool need_scans = false);
 
 std::filesystem::path ExamplePath(const std::string& name);  // experiments/examples/NAME
+// ../shared/examples/independent/NAME: recordings written by an independent implementation.
+std::filesystem::path IndependentExample(const std::string& name);
 
 // recording.json's "run" object, as text of its field `key`.
 std::string RunField(const std::filesystem::path& recording_dir, const std::string& key);

@@ -136,7 +136,7 @@ TEST(CarmenLog, EqualOdometryTimesAreSpreadByOneMicrosecondInRecordOrder) {
     EXPECT_DOUBLE_EQ(rec.gantry[3].encoder[Axis::kX], 0.2);
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string CarmenErrorOf(const std::string& text) {
     const testing::TempDir dir("carmen-bad");
     try {
         ReadCarmenLog(dir.Write("bad.log", text));
@@ -150,7 +150,7 @@ TEST(CarmenLog, AFlaserWithTooFewFieldsIsAnErrorNamingFileLineAndCounts) {
     std::string text = FlaserLog(180);
     const std::size_t end = text.find(" 1 2 0.5 1 2 0.5");
     text.erase(end - 18, 18);  // the last two ranges, " 2.780000 2.790000"
-    const std::string error = ErrorOf(text);
+    const std::string error = CarmenErrorOf(text);
     EXPECT_NE(error.find("bad.log line 4: FLASER with 180 ranges has "), std::string::npos)
         << error;
     EXPECT_NE(error.find("fields, expected 191"), std::string::npos) << error;
@@ -160,12 +160,12 @@ TEST(CarmenLog, ANonNumberIsAnErrorNamingTheField) {
     std::string text = FlaserLog(180);
     const std::size_t r11 = text.find("1.100000");
     text.replace(r11, 8, "abc");
-    EXPECT_NE(ErrorOf(text).find("bad.log line 4: FLASER field 12 (r_11): 'abc' is not a number"),
+    EXPECT_NE(CarmenErrorOf(text).find("bad.log line 4: FLASER field 12 (r_11): 'abc' is not a number"),
               std::string::npos)
-        << ErrorOf(text);
-    EXPECT_NE(ErrorOf("ODOM 0 0 x 0 0 0 1 h 1\n").find("line 1: ODOM field 3 (theta)"),
+        << CarmenErrorOf(text);
+    EXPECT_NE(CarmenErrorOf("ODOM 0 0 x 0 0 0 1 h 1\n").find("line 1: ODOM field 3 (theta)"),
               std::string::npos);
-    EXPECT_NE(ErrorOf("ODOM 0 0 0 0 0 1 h 1\n").find("line 1: ODOM has 9 fields, expected 10"),
+    EXPECT_NE(CarmenErrorOf("ODOM 0 0 0 0 0 1 h 1\n").find("line 1: ODOM has 9 fields, expected 10"),
               std::string::npos);
 }
 

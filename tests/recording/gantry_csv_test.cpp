@@ -17,7 +17,7 @@ fs::path TempFile(const std::string& name) {
     return fs::temp_directory_path() / ("sistr-test-" + name + "-" + std::to_string(::getpid()) + ".csv");
 }
 
-std::string ErrorOf(const std::string& content) {
+std::string GantryCsvErrorOf(const std::string& content) {
     const fs::path file = TempFile("bad");
     std::ofstream(file) << content;
     try {
@@ -58,30 +58,30 @@ TEST(GantryCsv, RoundTripsEveryDoubleExactly) {
 }
 
 TEST(GantryCsv, WrongHeaderIsNamed) {
-    EXPECT_NE(ErrorOf("t,x\n0,1\n").find("line 1: header"), std::string::npos);
+    EXPECT_NE(GantryCsvErrorOf("t,x\n0,1\n").find("line 1: header"), std::string::npos);
 }
 
 TEST(GantryCsv, MissingFieldNamesTheLine) {
     const std::string header(kGantryHeader);
-    const std::string e = ErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,1,2\n");
+    const std::string e = GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,1,2\n");
     EXPECT_NE(e.find("line 3: 3 fields, expected 13"), std::string::npos) << e;
 }
 
 TEST(GantryCsv, NotANumberNamesLineAndColumn) {
     const std::string header(kGantryHeader);
-    const std::string e = ErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0,0,x,0,0,0,0\n");
+    const std::string e = GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0,0,x,0,0,0,0\n");
     EXPECT_NE(e.find("line 3, column enc_y: 'x' is not a number"), std::string::npos) << e;
 }
 
 TEST(GantryCsv, NanIsRefused) {
     const std::string header(kGantryHeader);
-    const std::string e = ErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,nan,0,0,0,0,0,0,0,0,0\n");
+    const std::string e = GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,nan,0,0,0,0,0,0,0,0,0\n");
     EXPECT_NE(e.find("column cmd_z"), std::string::npos) << e;
 }
 
 TEST(GantryCsv, TimesMustIncrease) {
     const std::string header(kGantryHeader);
-    const std::string e = ErrorOf(header + "\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n");
+    const std::string e = GantryCsvErrorOf(header + "\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n");
     EXPECT_NE(e.find("line 3, column t"), std::string::npos) << e;
 }
 

@@ -14,16 +14,16 @@ namespace {
 using Clock = DriveBank::Clock;
 using namespace std::chrono_literals;
 
-const RegisterLayout kMap;  // the default: 1 um / 1 urad counts
+const RegisterLayout kCountsMap;  // the default: 1 um / 1 urad counts
 
 std::uint16_t StatusAt(const DriveBank& bank, int offset) {
     return bank.Status()[static_cast<std::size_t>(offset)];
 }
 double VelocityOf(const DriveBank& bank, Axis axis) {
-    return kMap.FromCounts(regs::GetI32(&bank.Status()[regs::VelocityOffset(axis)]));
+    return kCountsMap.FromCounts(regs::GetI32(&bank.Status()[regs::VelocityOffset(axis)]));
 }
 double EncoderOf(const DriveBank& bank, Axis axis) {
-    return kMap.FromCounts(regs::GetI32(&bank.Status()[regs::EncoderOffset(axis)]));
+    return kCountsMap.FromCounts(regs::GetI32(&bank.Status()[regs::EncoderOffset(axis)]));
 }
 
 void WriteOne(DriveBank& bank, int reg, std::uint16_t value, Clock::time_point now) {
@@ -45,7 +45,7 @@ void EnableStepped(DriveBank& bank, Clock::time_point now) {
 // One controller cycle: heartbeat and counter k, x setpoint, other axes at home, in counts of
 // `layout`'s unit.
 void Cycle(DriveBank& bank, std::uint32_t k, double x, Clock::time_point now,
-           const RegisterLayout& layout = kMap) {
+           const RegisterLayout& layout = kCountsMap) {
     std::vector<std::uint16_t> block(regs::kCyclicCount);
     block[0] = static_cast<std::uint16_t>(k);
     regs::PutU32(&block[regs::kCycleCounter - regs::kCyclicOffset], k);

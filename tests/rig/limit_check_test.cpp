@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "rig_test_support.hpp"
 #include "sistr/rig/workspace_mapping.hpp"
@@ -13,7 +14,6 @@ using testing::Centre;
 using testing::Distance;
 using testing::Sampled;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Holds at the centre, then moves `axis` at `speed` for `duration_s` from t = 1 s, then holds.
 Trajectory ConstantSpeed(Axis axis, double speed, double duration_s, double rate_hz = 100.0) {
@@ -130,7 +130,7 @@ TEST(CheckTrajectory, JudgesASpeedChangeBetweenWaypointsOverTheirMeanSegmentDura
 Trajectory Excursions(double duration_s) {
     return Sampled(duration_s, 100.0, [](double t) {
         Pose p = Centre();
-        p[Axis::kZ] = 5.7 + 0.2 * std::sin(2.0 * kPi * t / 3.0);
+        p[Axis::kZ] = 5.7 + 0.2 * std::sin(2.0 * std::numbers::pi * t / 3.0);
         return p;
     });
 }

@@ -18,15 +18,15 @@ namespace {
 using testing::EmulatorProcess;
 using testing::RawClient;
 
-const RegisterLayout kMap;  // the default map
+const RegisterLayout kDefaultMap;  // the default map
 
 TEST(ModbusExceptions, AWriteToAReadOnlyStatusRegisterGetsException02) {
     EmulatorProcess emulator;
     RawClient client(emulator.Port());
-    EXPECT_EQ(modbus_write_register(client.get(), kMap.StatusAddress(regs::kStatusWord), 1), -1);
+    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.StatusAddress(regs::kStatusWord), 1), -1);
     EXPECT_EQ(errno, EMBXILADD);
     const std::uint16_t values[2] = {0, 0};
-    EXPECT_EQ(modbus_write_registers(client.get(), kMap.StatusAddress(regs::kEncoders), 2, values),
+    EXPECT_EQ(modbus_write_registers(client.get(), kDefaultMap.StatusAddress(regs::kEncoders), 2, values),
               -1);
     EXPECT_EQ(errno, EMBXILADD);
 }
@@ -35,11 +35,11 @@ TEST(ModbusExceptions, ARequestBeyondTheMapGetsException02) {
     EmulatorProcess emulator;
     RawClient client(emulator.Port());
     std::uint16_t value = 0;
-    EXPECT_EQ(modbus_read_registers(client.get(), kMap.MapEnd(), 1, &value), -1);
+    EXPECT_EQ(modbus_read_registers(client.get(), kDefaultMap.MapEnd(), 1, &value), -1);
     EXPECT_EQ(errno, EMBXILADD);
     EXPECT_EQ(modbus_read_registers(client.get(), 0x0050, 1, &value), -1);  // between the blocks
     EXPECT_EQ(errno, EMBXILADD);
-    EXPECT_EQ(modbus_write_register(client.get(), kMap.CommandAddress(regs::kCommandCount), 1), -1);
+    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.CommandAddress(regs::kCommandCount), 1), -1);
     EXPECT_EQ(errno, EMBXILADD);
 }
 
@@ -59,11 +59,11 @@ TEST(ModbusExceptions, ACountOverTheProtocolLimitGetsException03) {
 TEST(ModbusExceptions, AnInvalidValueGetsException03AndChangesNothing) {
     EmulatorProcess emulator;
     RawClient client(emulator.Port());
-    EXPECT_EQ(modbus_write_register(client.get(), kMap.CommandAddress(regs::kClockMode), 7), -1);
+    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.CommandAddress(regs::kClockMode), 7), -1);
     EXPECT_EQ(errno, EMBXILVAL);
     std::uint16_t clock_mode = 99;
     ASSERT_EQ(
-        modbus_read_registers(client.get(), kMap.CommandAddress(regs::kClockMode), 1, &clock_mode),
+        modbus_read_registers(client.get(), kDefaultMap.CommandAddress(regs::kClockMode), 1, &clock_mode),
         1);
     EXPECT_EQ(clock_mode, static_cast<std::uint16_t>(regs::ClockModeValue::kFreeRunning));
 }

@@ -11,8 +11,8 @@ namespace sistr::rig {
 namespace {
 
 constexpr int kTcpHeader = 7;
-const RegisterLayout kMap;  // the default: command block at 0x0000, status block at 0x0100
-const int kStatusBase = kMap.status_base;
+const RegisterLayout kLayout;  // the default: command block at 0x0000, status block at 0x0100
+const int kStatusBase = kLayout.status_base;
 
 // A Modbus TCP ADU: MBAP (transaction 1, protocol 0, length, unit 1) then the PDU bytes.
 std::vector<std::uint8_t> Adu(std::vector<std::uint8_t> pdu) {
@@ -24,7 +24,7 @@ std::vector<std::uint8_t> Adu(std::vector<std::uint8_t> pdu) {
 std::uint8_t Hi(int v) { return static_cast<std::uint8_t>(v >> 8); }
 std::uint8_t Lo(int v) { return static_cast<std::uint8_t>(v & 0xFF); }
 
-RequestCheck Check(const std::vector<std::uint8_t>& adu, const RegisterLayout& layout = kMap) {
+RequestCheck Check(const std::vector<std::uint8_t>& adu, const RegisterLayout& layout = kLayout) {
     return CheckRequest(adu.data(), static_cast<int>(adu.size()), kTcpHeader, layout);
 }
 
@@ -35,7 +35,7 @@ TEST(ModbusRequest, AcceptsAReadOfTheStatusBlock) {
 }
 
 TEST(ModbusRequest, AnswersException02ForAWriteIntoTheReadOnlyStatusBlock) {
-    const int status_word = kMap.StatusAddress(regs::kStatusWord);
+    const int status_word = kLayout.StatusAddress(regs::kStatusWord);
     const auto check = Check(Adu({0x06, Hi(status_word), Lo(status_word), 0, 1}));
     EXPECT_EQ(check.action, RequestAction::kException);
     EXPECT_EQ(check.exception_code, MODBUS_EXCEPTION_ILLEGAL_DATA_ADDRESS);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "rig_test_support.hpp"
 #include "sistr/core/error.hpp"
@@ -13,7 +14,6 @@ namespace {
 using testing::Centre;
 using testing::Sampled;
 
-constexpr double kPi = 3.14159265358979323846;
 
 WorkspaceMapping Identity(bool clip = false) { return {1.0, Pose{}, clip}; }
 
@@ -128,7 +128,7 @@ TEST(LimitViolation, DescribesTimeAxisValueAndLimitWithUnits) {
                   .Describe(),
               "t=0.50 s axis x: moves at 0.005 m/s, below the minimum speed 0.012 m/s "
               "(Table 1); the rig would not follow");
-    EXPECT_EQ((LimitViolation{2.0, Axis::kYaw, LimitKind::kSpeedAboveMax, kPi / 2, kPi / 3,
+    EXPECT_EQ((LimitViolation{2.0, Axis::kYaw, LimitKind::kSpeedAboveMax, std::numbers::pi / 2, std::numbers::pi / 3,
                               false})
                   .Describe(),
               "t=2.00 s axis yaw: speed 1.571 rad/s (90.0 deg/s) above the maximum 1.047 rad/s "
@@ -139,7 +139,7 @@ TEST(LimitViolation, DescribesTimeAxisValueAndLimitWithUnits) {
 Trajectory EverythingWrong() {
     return Sampled(12.0, 100.0, [](double t) {
         Pose p = Centre();
-        p[Axis::kX] = 3.0 + 3.0 * std::sin(2.0 * kPi * t / 10.0);  // out of reach, 1.9 m/s
+        p[Axis::kX] = 3.0 + 3.0 * std::sin(2.0 * std::numbers::pi * t / 10.0);  // out of reach, 1.9 m/s
         p[Axis::kY] = 3.0 + 0.005 * std::clamp(t - 1.0, 0.0, 3.0);  // 15 mm creep
         p[Axis::kZ] = t < 2.0 ? 3.0 : 4.0;                          // a 1 m step
         p[Axis::kYaw] = 0.5 * t;                                   // past 170 deg at 5.9 s

@@ -5,12 +5,12 @@
 
 namespace sistr::experiments::landing {
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoCost = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadPerDeg = M_PI / 180.0;
 }  // namespace
 
 double SiteCost(const WindowPlane& plane, const LandingPlatform& platform) {
-    if (!plane.valid || !plane.full) return kNaN;
+    if (!plane.valid || !plane.full) return kNoCost;
     return platform.slope_weight * plane.incidence_rad / (platform.max_slope_deg * kRadPerDeg) +
            platform.roughness_weight * plane.rms_m / platform.max_roughness_m;
 }

@@ -10,7 +10,7 @@
 namespace sistr::experiments {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kEmptyCell = std::numeric_limits<double>::quiet_NaN();
 
 void CheckConfig(const GridConfig& config) {
     if (!(config.cell_m > 0.0) || !std::isfinite(config.cell_m)) {
@@ -119,7 +119,7 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
         cell_of[i] = static_cast<std::uint32_t>(grid.Index(r, c));
         ++count[cell_of[i] + 1];
     }
-    grid.z_m.assign(n, kNaN);
+    grid.z_m.assign(n, kEmptyCell);
     grid.measured.assign(n, 0);
     if (config.cell_height == CellHeight::kMean) {
         std::vector<double> sum(n, 0.0);

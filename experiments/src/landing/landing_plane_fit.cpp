@@ -12,7 +12,7 @@
 namespace sistr::experiments {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 
 void CheckConfig(const PlaneFitConfig& config) {
     if (config.half_window_cells < 1 || config.stride_cells < 1 ||
@@ -62,7 +62,7 @@ void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
                 maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc];
             const std::size_t i = grid.Index(r, c);
             if (!plane.valid) {
-                maps.incidence_rad[i] = maps.smoothed_z_m[i] = maps.roughness_m[i] = kNaN;
+                maps.incidence_rad[i] = maps.smoothed_z_m[i] = maps.roughness_m[i] = kUndefined;
                 continue;
             }
             maps.incidence_rad[i] = plane.incidence_rad;  // Equation (11)

@@ -28,6 +28,7 @@ inline constexpr int kControlWord = 0x0000;        // bits below
 inline constexpr int kClockMode = 0x0001;          // ClockModeValue
 inline constexpr int kCyclePeriodUs = 0x0002;      // u32, 2 registers, 1..1'000'000 us
 inline constexpr int kWatchdogTimeoutMs = 0x0004;  // 0 disables the watchdog
+inline constexpr double kMaxWatchdogS = 65.535;    // the longest timeout it holds (u16 ms)
 inline constexpr int kEmergencyStop = 0x0005;      // 1 asserted, 0 released
 inline constexpr int kHeartbeat = 0x0006;          // any change counts as a heartbeat
 inline constexpr int kCycleCounter = 0x0007;       // u32, 2 registers

@@ -120,7 +120,6 @@ private:
     LmsHandshake handshake_;
     LmsLoggerCounters counters_;
     std::atomic<bool> stop_{false};
-    double epoch_s_ = 0.0;
     std::optional<std::int64_t> last_sweep_;
     double last_arrival_s_ = 0.0;
     double first_anchor_t_s_ = 0.0;
