@@ -52,7 +52,7 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
         ->check(CLI::PositiveNumber);
     command.add_option("--max-iterations", o.max_iterations, "Association/minimisation rounds at most (default 30)")
         ->check(CLI::PositiveNumber);
-    command.add_option("--tolerance", o.tolerance, "Stop when eq. 5 changes by less than this fraction (default 1e-4)")
+    command.add_option("--tolerance", o.tolerance, "Stop when eq. 5 changes by less than this fraction (6-DOF default 1e-3, planar 1e-4)")
         ->check(CLI::PositiveNumber);
 }
 

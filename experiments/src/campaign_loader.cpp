@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <system_error>
 
 #include "experiment_sections.hpp"
 #include "sistr/core/error.hpp"
@@ -100,7 +101,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     }
     std::filesystem::path base = y.String(y.Required(root, "", "experiment"), "experiment");
     if (base.is_relative()) base = file.parent_path() / base;
-    if (!std::filesystem::is_regular_file(base)) y.Fail(root["experiment"], "experiment", "no such file " + base.string());
+    std::error_code error;  // a name the OS refuses (too long, say) is no such file either
+    if (!std::filesystem::is_regular_file(base, error)) y.Fail(root["experiment"], "experiment", "no such file " + base.string());
     const YamlFields base_fields(base);
     const YAML::Node base_root = base_fields.Load();
     if (base_root.IsMap() && base_root["campaign"]) y.Fail(root["experiment"], "experiment", "names another campaign");

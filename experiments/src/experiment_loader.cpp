@@ -1,6 +1,7 @@
 // An experiment file's top level and its sweep path (the other sections have files of their
 // own: experiment_sections.hpp, rig_section.hpp).
 #include <cmath>
+#include <system_error>
 
 #include "experiment_sections.hpp"
 #include "rig_section.hpp"
@@ -40,7 +41,8 @@ Experiment ReadExperiment(const YamlFields& y, const YAML::Node& root) {
     if (root["scene"]) {
         std::filesystem::path scene = y.String(root["scene"], "scene");
         if (scene.is_relative()) scene = file.parent_path() / scene;
-        if (!std::filesystem::is_regular_file(scene)) {
+        std::error_code error;  // a name the OS refuses (too long, say) is no such file either
+        if (!std::filesystem::is_regular_file(scene, error)) {
             y.Fail(root["scene"], "scene", "no such file " + scene.string());
         }
         e.scene_file = scene;

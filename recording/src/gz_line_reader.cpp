@@ -2,8 +2,11 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
+#include <system_error>
 
 #include "sistr/core/error.hpp"
 
@@ -12,7 +15,12 @@ namespace sistr::recording {
 GzLineReader::GzLineReader(const std::filesystem::path& file) : name_(file.string()) {
     gzFile gz = gzopen(file.c_str(), "rb");
     if (gz == nullptr) throw Error(name_ + ": cannot open: " + std::strerror(errno));
-    gzbuffer(gz, 1 << 17);
+    // 128 KiB reads for the large logs, but no more than the file holds (zlib's 8 KiB at least):
+    // zlib allocates three times the buffer, which a small file would never fill.
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(file, error);
+    const std::uintmax_t buffer = error ? std::uintmax_t{1} << 17 : std::clamp<std::uintmax_t>(size, 8192, 1 << 17);
+    gzbuffer(gz, static_cast<unsigned>(buffer));
     file_ = gz;
 }
 

@@ -1,6 +1,7 @@
 #include "sistr/reports/run_conditions.hpp"
 
 #include <cstdio>
+#include <system_error>
 #include <nlohmann/json.hpp>
 
 #include "html_report.hpp"
@@ -32,7 +33,8 @@ std::string SceneRow(const recording::RecordingMetadata& meta, const std::filesy
     }
     if (meta.scene_path.empty()) return "none (a field recording)";
     const std::filesystem::path file = dir / meta.scene_path;
-    if (!std::filesystem::exists(file)) return meta.scene_path + " (not in the recording)";
+    std::error_code error;
+    if (!std::filesystem::exists(file, error)) return meta.scene_path + " (not in the recording)";
     try {
         return meta.scene_path + ": " + SceneSummary(recording::ReadScene(file));
     } catch (const Error& e) {

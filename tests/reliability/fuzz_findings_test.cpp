@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sistr/core/error.hpp"
+#include "sistr/experiments/campaign.hpp"
 #include "sistr/experiments/experiment.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scene.hpp"
@@ -47,6 +48,20 @@ TEST(FuzzFindings, AYamlKeyThatIsAListNamesTheLine) {
     const std::string error = ErrorOf([&] { experiments::LoadExperiment(file); });
     EXPECT_NE(error.find("e.yaml:3"), std::string::npos) << error;
     EXPECT_NE(error.find("expected a plain key name"), std::string::npos) << error;
+}
+
+// A scene or base experiment whose name the OS refuses (longer than NAME_MAX): std::filesystem
+// threw filesystem_error from is_regular_file (found in 143,000 executions of fuzz_experiment_yaml).
+TEST(FuzzFindings, AFileNameTooLongForTheOsIsNoSuchFileNamingTheField) {
+    const TempDir dir("fuzz-long-name");
+    const std::string name(5000, 'a');
+    const auto experiment = dir.Write("e.yaml", "name: x\nkind: rig_sweep\nscene: " + name + ".json\n");
+    const std::string error = ErrorOf([&] { experiments::LoadExperiment(experiment); });
+    EXPECT_NE(error.find("e.yaml:3"), std::string::npos) << error.substr(0, 200);
+    EXPECT_NE(error.find("no such file"), std::string::npos) << error.substr(0, 200);
+    const auto campaign = dir.Write("c.yaml", "campaign: c\nexperiment: " + name + ".yaml\nsweep: {key: seed, values: [1, 2]}\n");
+    const std::string campaign_error = ErrorOf([&] { experiments::LoadCampaign(campaign); });
+    EXPECT_NE(campaign_error.find("no such file"), std::string::npos) << campaign_error.substr(0, 200);
 }
 
 }  // namespace

@@ -7,8 +7,6 @@
 #include "effect_fit_parts.hpp"
 
 namespace sistr::experiments::diagnose {
-
-
 namespace {
 
 // Geometry fits re-cast every evaluation: on every other scan of the fit subset.
@@ -30,6 +28,51 @@ double GeometryNll(const DiagnoseState& s, const FullModel& cur, const GeometryP
     return ScanNll(s, s.Predict(g, scans), cur.range);
 }
 
+namespace {
+
+// Ceres on the latency from `start` (a grid's best, or the value kept so far).
+Candidate LatencyFrom(const DiagnoseState& s, const FullModel& cur, double base, double start) {
+    const auto fit = FitContinuous(
+        [&](std::span<const double> x) {
+            GeometryParams g = cur.geometry;
+            g.latency_s = x[0];
+            return GeometryNll(s, cur, g);
+        },
+        {start}, {0.005}, GeoScale(s));
+    FullModel m = cur;
+    m.geometry.latency_s = fit.x[0];
+    Candidate c = Make("pose_latency", m, (fit.nll - base) * GeoScale(s), 1);
+    c.params["latency_s"] = fit.x[0];
+    c.stderr_["latency_s"] = fit.stderr_[0];
+    return c;
+}
+
+// Ceres on roll, pitch and yaw together from `start`.
+Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base, const std::vector<double>& start) {
+    const auto fit = FitContinuous(
+        [&](std::span<const double> x) {
+            GeometryParams g = cur.geometry;
+            g.roll = x[0];
+            g.pitch = x[1];
+            g.yaw = x[2];
+            return GeometryNll(s, cur, g);
+        },
+        start, {0.002, 0.002, 0.002}, GeoScale(s));
+    FullModel m = cur;
+    m.geometry.roll = fit.x[0];
+    m.geometry.pitch = fit.x[1];
+    m.geometry.yaw = fit.x[2];
+    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * GeoScale(s), 3);
+    const char* names[] = {"roll", "pitch", "yaw"};
+    for (std::size_t i = 0; i < 3; ++i) {
+        c.params[names[i]] = fit.x[i];
+        c.stderr_[names[i]] = fit.stderr_[i];
+    }
+    return c;
+}
+
+}  // namespace
+
 Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) {
     double best = cur.geometry.latency_s, best_nll = std::numeric_limits<double>::infinity();
     for (double l = -0.3; l <= 0.3001; l += 0.02) {
@@ -41,19 +84,7 @@ Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) 
             best = g.latency_s;
         }
     }
-    FullModel m = cur;
-    const auto fit = FitContinuous(
-        [&](std::span<const double> x) {
-            GeometryParams g = cur.geometry;
-            g.latency_s = x[0];
-            return GeometryNll(s, cur, g);
-        },
-        {best}, {0.005}, GeoScale(s));
-    m.geometry.latency_s = fit.x[0];
-    Candidate c = Make("pose_latency", m, (fit.nll - base) * GeoScale(s), 1);
-    c.params["latency_s"] = fit.x[0];
-    c.stderr_["latency_s"] = fit.stderr_[0];
-    return c;
+    return LatencyFrom(s, cur, base, best);
 }
 
 Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double base) {
@@ -73,26 +104,7 @@ Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double b
         }
         x0[axis] = best;
     }
-    const auto fit = FitContinuous(
-        [&](std::span<const double> x) {
-            GeometryParams g = cur.geometry;
-            g.roll = x[0];
-            g.pitch = x[1];
-            g.yaw = x[2];
-            return GeometryNll(s, cur, g);
-        },
-        x0, {0.002, 0.002, 0.002}, GeoScale(s));
-    FullModel m = cur;
-    m.geometry.roll = fit.x[0];
-    m.geometry.pitch = fit.x[1];
-    m.geometry.yaw = fit.x[2];
-    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * GeoScale(s), 3);
-    const char* names[] = {"roll", "pitch", "yaw"};
-    for (int i = 0; i < 3; ++i) {
-        c.params[names[i]] = fit.x[i];
-        c.stderr_[names[i]] = fit.stderr_[i];
-    }
-    return c;
+    return MountFrom(s, cur, base, x0);
 }
 
 Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base) {
@@ -127,42 +139,9 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
 
 std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
     const double base = GeometryNll(s, cur, cur.geometry);
-    if (name == "pose_latency") {
-        const auto fit = FitContinuous(
-            [&](std::span<const double> x) {
-                GeometryParams g = cur.geometry;
-                g.latency_s = x[0];
-                return GeometryNll(s, cur, g);
-            },
-            {cur.geometry.latency_s}, {0.005}, GeoScale(s));
-        FullModel m = cur;
-        m.geometry.latency_s = fit.x[0];
-        Candidate c = Make(name, m, (fit.nll - base) * GeoScale(s), 1);
-        c.params["latency_s"] = fit.x[0];
-        c.stderr_["latency_s"] = fit.stderr_[0];
-        return c;
-    }
+    if (name == "pose_latency") return LatencyFrom(s, cur, base, cur.geometry.latency_s);
     if (name == "mount_misalignment") {
-        const auto fit = FitContinuous(
-            [&](std::span<const double> x) {
-                GeometryParams g = cur.geometry;
-                g.roll = x[0];
-                g.pitch = x[1];
-                g.yaw = x[2];
-                return GeometryNll(s, cur, g);
-            },
-            {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw}, {0.002, 0.002, 0.002}, GeoScale(s));
-        FullModel m = cur;
-        m.geometry.roll = fit.x[0];
-        m.geometry.pitch = fit.x[1];
-        m.geometry.yaw = fit.x[2];
-        Candidate c = Make(name, m, (fit.nll - base) * GeoScale(s), 3);
-        const char* names[] = {"roll", "pitch", "yaw"};
-        for (int i = 0; i < 3; ++i) {
-            c.params[names[i]] = fit.x[i];
-            c.stderr_[names[i]] = fit.stderr_[i];
-        }
-        return c;
+        return MountFrom(s, cur, base, {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw});
     }
     return std::nullopt;
 }

@@ -18,7 +18,14 @@
 
 namespace sistr::experiments {
 
-MappingConfig MappingConfig::Rotorcraft() { return MappingConfig{}; }
+MappingConfig MappingConfig::Rotorcraft() {
+    MappingConfig config;
+    // On the noisy Fig. 2 pass 1e-3 stops after 20 alternations instead of 29 with the same
+    // accuracy (pose RMS 2.71 against 2.74 cm, map p95 2.21 against 2.29 cm): the last ones
+    // move the likelihood by less than the noise of the association.
+    config.nll_tolerance = 1e-3;
+    return config;
+}
 
 MappingConfig MappingConfig::PlanarOdometry() {
     MappingConfig config;
