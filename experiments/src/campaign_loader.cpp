@@ -14,6 +14,8 @@ namespace {
 
 // Leaves room for "-NNN" in the 64-byte run name.
 constexpr std::size_t kMaxCampaignName = 48;
+// Sweeps multiply: a few short lines could ask for billions of runs, each loaded here.
+constexpr std::size_t kMaxCampaignRuns = 10000;
 
 struct SweepAxis {
     std::vector<std::string> key_path;  // "obscurant.visibility_m" -> {"obscurant", "visibility_m"}
@@ -134,8 +136,18 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     // Every combination of the sweep values (the first axis slowest), then seeds, then repeats.
     std::vector<std::size_t> at(axes.size(), 0);
     std::size_t combinations = 1;
-    for (const SweepAxis& a : axes) combinations *= a.values.size();
     const std::size_t seed_count = seeds.empty() ? 1 : seeds.size();
+    std::size_t total = seed_count * static_cast<std::size_t>(repeat);  // repeat <= 10000
+    for (const SweepAxis& a : axes) {
+        combinations *= a.values.size();
+        total *= a.values.size();
+        if (total > kMaxCampaignRuns) break;  // and before it can overflow
+    }
+    if (total > kMaxCampaignRuns) {
+        y.Fail(root["campaign"], "campaign",
+               "its sweep, seeds and repeat make more than " + std::to_string(kMaxCampaignRuns) +
+                   " runs; split it into smaller campaigns");
+    }
     for (std::size_t c = 0; c < combinations; ++c) {
         std::size_t rest = c;
         for (std::size_t a = axes.size(); a-- > 0;) {

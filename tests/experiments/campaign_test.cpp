@@ -85,5 +85,29 @@ TEST(Campaign, UnknownKeysAndMissingBasesAreErrorsWithTheirLine) {
     }
 }
 
+// Sweeps multiply: five axes of ten values is 100,000 runs from five short lines. Refused before
+// any run is loaded (found as a slow input by fuzz_experiment_yaml), naming the campaign.
+TEST(Campaign, MoreThanTenThousandRunsIsRefusedBeforeAnyIsLoaded) {
+    const sistr::testing::TempDir dir("campaign-huge");
+    dir.Write("base.yaml", "name: b\nkind: rig_sweep\nseed: 1\nnotes: n\nscans: 1\nclip: false\n"
+                           "path:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n");
+    std::string sweep = "sweep:\n";
+    for (const char* key : {"seed", "notes", "scans", "clip", "path.hold_s"}) {
+        sweep += std::string("  - {key: ") + key + ", values: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]}\n";
+    }
+    for (const std::string& extra : {sweep, std::string("repeat: 10000\nseeds: [1, 2]\n")}) {
+        try {
+            LoadCampaign(dir.Write("c.yaml", "campaign: huge\nexperiment: base.yaml\n" + extra));
+            FAIL() << extra;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("c.yaml:1: campaign: its sweep, seeds and repeat make more than 10000 runs"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    const Campaign fits = LoadCampaign(dir.Write("c.yaml", "campaign: ok\nexperiment: base.yaml\nrepeat: 5000\nseeds: [1, 2]\n"));
+    EXPECT_EQ(fits.runs.size(), 10000u);
+}
+
 }  // namespace
 }  // namespace sistr::experiments
