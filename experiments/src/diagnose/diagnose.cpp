@@ -195,11 +195,12 @@ struct Refitted {
     Candidate fit;
 };
 
-// `m` with every effect of `d` but the one at `except` fitted again in turn (those RefitEffect takes): a later effect
-// may have been fitted around the one being dropped (a fast drift on top of a bias, where the
-// truth is a slow drift alone), and only refitted does it show what it explains by itself.
+// `m` with every effect of `d` but the one at `except` fitted again in turn (those RefitEffect
+// takes): a later effect may have been fitted around the one being dropped (a fast drift on top
+// of a bias, where the truth is a slow drift alone), and only refitted does it show what it
+// explains by itself.
 FullModel RefitOtherEffects(DiagnoseState& s, FullModel m, const Diagnosis& d, std::size_t except,
-                                 std::vector<Refitted>& refitted) {
+                            std::vector<Refitted>& refitted) {
     for (std::size_t k = 0; k < d.effects.size(); ++k) {
         if (k == except) continue;
         std::optional<Candidate> c = RefitEffect(s, m, d.effects[k].name);
