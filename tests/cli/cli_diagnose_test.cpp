@@ -35,6 +35,25 @@ TEST(CliDiagnose, OutsideRecordingsThatFollowTheNominalModelHaveNoMismatch) {
     }
 }
 
+// --try-all-effects fits every effect although no region departs; a null recording still has no
+// mismatch (nothing clears the BIC margin). Without the flag nothing is fitted.
+TEST(CliDiagnose, TryAllEffectsFitsEveryEffectOnANullRecordingAndStillFindsNoMismatch) {
+    const TempDir dir("diagnose-try-all");
+    const std::string rec = IndependentExample("null-characterisation-3m").string();
+    const auto out = dir / "d.json";
+    const CommandResult plain = RunSistr({"diagnose", rec, "--json", out.string(), "--verbose"});
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(plain.err.find("estimated delta BIC"), std::string::npos) << plain.err;
+    const CommandResult all = RunSistr({"diagnose", rec, "--json", out.string(), "--verbose", "--try-all-effects"});
+    ASSERT_EQ(all.status, 0) << all.err;
+    for (const char* effect : {"range_bias", "range_scale", "noise_level", "pose_latency", "mount_misalignment"}) {
+        EXPECT_NE(all.err.find(std::string("fitted ") + effect), std::string::npos) << effect << "\n" << all.err;
+    }
+    const auto d = ReadJson(out);
+    EXPECT_FALSE(d["mismatch"].get<bool>()) << all.out;
+    EXPECT_TRUE(d["effects"].empty()) << all.out;
+}
+
 TEST(CliDiagnose, TheSmokeCharacterisationNamesTheObscurantAndItsVisibility) {
     const TempDir dir("diagnose-smoke");
     const auto rec = dir / "rec";

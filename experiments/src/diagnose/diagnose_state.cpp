@@ -104,7 +104,7 @@ ScanPrediction DiagnoseState::Predict(const GeometryParams& g, const std::vector
     // A footprint's mixed pixels move with the pose as no thin beam does.
     for (const MixedPixelSpread& m : mixed) {
         p.pose_sd_m[m.sample] = m.sd_m;
-        p.edge_alt_m[m.sample] = m.share > 0.0f ? m.alt_m : NAN;
+        p.edge_alt_m[m.sample] = m.alt_m;
         p.edge_share[m.sample] = m.share;
     }
     // The sensitivity is per encoder sample's noise; the scan's pose averages several.

@@ -21,6 +21,27 @@ recording::Scene SolidsOnly(const recording::Recording& r) {
     return scene;
 }
 
+// How a range moves under one sd of each pose component, both signs: the root sum of half the
+// squared changes; a change over 5 cm is not a slope but a jump across a depth edge, counted
+// apart with the range it jumps to (+inf: nothing there).
+struct PoseSpread {
+    double sum = 0.0;
+    int jumps = 0;
+    double alt_m = std::numeric_limits<double>::quiet_NaN();
+
+    void Add(double centre, double moved) {
+        if (std::isfinite(centre) != std::isfinite(moved) || (std::isfinite(centre) && std::abs(moved - centre) > 0.05)) {
+            ++jumps;
+            alt_m = moved;
+            return;
+        }
+        if (std::isfinite(centre)) sum += 0.5 * (moved - centre) * (moved - centre);
+    }
+    float Sd() const { return static_cast<float>(std::sqrt(sum)); }
+    // Half the perturbations that crossed are the chance the true pose was across.
+    float Share() const { return jumps > 0 ? static_cast<float>(0.5 * jumps / (2.0 * kAxisCount) + 0.05) : 0.0f; }
+};
+
 // The part of a ray inside an axis-aligned box, [t_in, t_out]; false when it misses.
 bool Slab(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
           double& t_in, double& t_out) {
@@ -159,25 +180,15 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     };
     // A mixed pixel under one sd of each pose component, as PoseSensitivity does for thin beams.
     const auto add_spread = [&](std::size_t sample, double a, const Pose& carriage, std::size_t b) {
-        double sum = 0.0, alt = 0.0;
-        int jumps = 0;
+        PoseSpread moves;
         for (int k = 0; k < 2 * kAxisCount; ++k) {
             Pose p = carriage;
             p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
             const Eigen::Isometry3d T = p.Transform() * T_cs;
-            const double m = footprint_range(T.translation(), T.linear(),
-                                             b, caster_.Cast(T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m,
-                                             nullptr);
-            if (std::isfinite(a) != std::isfinite(m) || (std::isfinite(a) && std::abs(m - a) > 0.05)) {
-                ++jumps;
-                alt = m;
-                continue;
-            }
-            if (std::isfinite(a)) sum += 0.5 * (m - a) * (m - a);
+            const double centre = caster_.Cast(T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
+            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr));
         }
-        MixedPixelSpread out{static_cast<std::uint32_t>(sample), static_cast<float>(std::sqrt(sum)), static_cast<float>(alt), 0.0f};
-        if (jumps > 0) out.share = static_cast<float>(0.5 * jumps / (2.0 * kAxisCount) + 0.05);
-        spread->out->push_back(out);
+        spread->out->push_back({static_cast<std::uint32_t>(sample), moves.Sd(), static_cast<float>(moves.alt_m), moves.Share()});
     };
     if (spread != nullptr) spread->out->clear();
     for (std::size_t j = 0; j < scans.size(); ++j) {
@@ -220,13 +231,12 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
     out.assign(scans.size() * beams, 0.0f);
     edge_alt_m.assign(scans.size() * beams, std::numeric_limits<float>::quiet_NaN());
     edge_share.assign(scans.size() * beams, 0.0f);
-    std::vector<int> jumps(beams);
+    std::vector<PoseSpread> moves(beams);
     Eigen::Isometry3d T_cs = sensor_.mount.Transform();
     T_cs.linear() = T_cs.linear() * RotationFromRpy(params.roll, params.pitch, params.yaw);
     const double first = sensor_.BeamAngleDeg(0) * M_PI / 180.0, step = sensor_.res_deg * M_PI / 180.0;
     std::vector<Eigen::Vector3d> dirs(beams);
     std::vector<sensor::SurfaceHit> centre(beams), moved(beams);
-    std::vector<double> sum(beams);
     std::mt19937_64 unused(1);
     auto cast = [&](const Pose& carriage, std::vector<sensor::SurfaceHit>& hits) {
         const Eigen::Isometry3d T_ws = carriage.Transform() * T_cs;
@@ -237,27 +247,17 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
     for (std::size_t j = 0; j < scans.size(); ++j) {
         const Pose carriage = CarriageAt(scans[j], params.latency_s);
         cast(carriage, centre);
-        std::fill(sum.begin(), sum.end(), 0.0);
-        std::fill(jumps.begin(), jumps.end(), 0);
+        std::fill(moves.begin(), moves.end(), PoseSpread{});
         for (int k = 0; k < 2 * kAxisCount; ++k) {
             Pose p = carriage;
             p.values[k / 2] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? sd_m : sd_rad);
             cast(p, moved);
-            for (std::size_t b = 0; b < beams; ++b) {
-                const double a = centre[b].range_m, m = moved[b].range_m;
-                if (std::isfinite(a) != std::isfinite(m) || (std::isfinite(a) && std::abs(m - a) > 0.05)) {
-                    ++jumps[b];
-                    edge_alt_m[j * beams + b] = static_cast<float>(m);  // +inf: nothing there
-                    continue;
-                }
-                // Half for the two signs.
-                if (std::isfinite(a)) sum[b] += 0.5 * (m - a) * (m - a);
-            }
+            for (std::size_t b = 0; b < beams; ++b) moves[b].Add(centre[b].range_m, moved[b].range_m);
         }
         for (std::size_t b = 0; b < beams; ++b) {
-            out[j * beams + b] = static_cast<float>(std::sqrt(sum[b]));
-            // Half the perturbations that crossed are the chance the true pose was across.
-            if (jumps[b] > 0) edge_share[j * beams + b] = static_cast<float>(0.5 * jumps[b] / (2.0 * kAxisCount) + 0.05);
+            out[j * beams + b] = moves[b].Sd();
+            edge_alt_m[j * beams + b] = static_cast<float>(moves[b].alt_m);
+            edge_share[j * beams + b] = moves[b].Share();
         }
     }
 }

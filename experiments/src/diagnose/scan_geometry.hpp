@@ -45,7 +45,7 @@ public:
     int Beams() const { return beams_; }
     std::size_t Scans() const { return scan_t_.size(); }
     // The carriage pose at the scan: the encoder pose linearly interpolated at t - latency (spec
-    // section 1), averaged with itself half a rig sample either side. The average is unbiased at
+    // section 2), averaged with itself half a rig sample either side. The average is unbiased at
     // constant speed and halves the encoder noise or better at every fraction between samples;
     // plain interpolation leaves the full noise on a sample and half of it half way between, so a
     // recording whose scans fall on its samples rewards any latency of half a sample.
