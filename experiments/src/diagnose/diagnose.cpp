@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "diagnose_state.hpp"
@@ -295,7 +296,9 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         });
         if (options.log) {
             for (const Candidate& c : candidates) {
-                log("  fitted " + Taken(c) + ": estimated delta BIC " + std::to_string(2 * c.delta_nll + c.parameters * log_n));
+                char took[32];
+                std::snprintf(took, sizeof took, " (%.2f s)", c.seconds);
+                log("  fitted " + Taken(c) + ": estimated delta BIC " + std::to_string(2 * c.delta_nll + c.parameters * log_n) + took);
             }
         }
         bool accepted = false;
@@ -304,6 +307,10 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             if (2 * c.delta_nll + c.parameters * log_n > options.model.min_delta_bic) break;
             if (!LargeEnough(c, s, options.model)) {
                 log("candidate " + Taken(c) + ": below the smallest effect reported");
+                continue;
+            }
+            if (!c.veto.empty()) {
+                log("candidate " + Taken(c) + ": not this effect: " + c.veto);
                 continue;
             }
             const Evaluation after = s.Evaluate(c.model);

@@ -115,6 +115,11 @@ ScanPrediction DiagnoseState::Predict(const GeometryParams& g, const std::vector
             p.edge_share[b] *= scale;
         }
     }
+    // The footprint's own sampling error does not average with the encoder samples.
+    for (const MixedPixelSpread& m : mixed) {
+        p.pose_sd_m[m.sample] = std::hypot(p.pose_sd_m[m.sample], m.sampling_sd_m);
+    }
+    p.mixed = std::move(mixed);
     return p;
 }
 

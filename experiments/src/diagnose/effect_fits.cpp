@@ -1,10 +1,35 @@
 #include "effect_fits.hpp"
 
+#include <chrono>
 #include <future>
+#include <type_traits>
 
 #include "effect_fit_parts.hpp"
 
 namespace sistr::experiments::diagnose {
+
+namespace {
+
+// `fit()` (a Candidate, an optional one or a vector of them) appended to `out`, with its time.
+template <class Fit>
+void AddTimed(std::vector<Candidate>& out, Fit&& fit) {
+    const auto start = std::chrono::steady_clock::now();
+    auto found = fit();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto add = [&](Candidate c) {
+        c.seconds = seconds;
+        out.push_back(std::move(c));
+    };
+    if constexpr (std::is_same_v<decltype(found), Candidate>) {
+        add(std::move(found));
+    } else if constexpr (std::is_same_v<decltype(found), std::optional<Candidate>>) {
+        if (found) add(std::move(*found));
+    } else {
+        for (Candidate& c : found) add(std::move(c));
+    }
+}
+
+}  // namespace
 
 std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, const std::set<std::string>& taken,
                                      const std::vector<ScanRegionStats>& regions) {
@@ -16,25 +41,25 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, con
         geometric = std::async(std::launch::async, [&s, &cur, &taken] {
             std::vector<Candidate> found;
             const double geo_base = GeometryNll(s, cur, cur.geometry);
-            if (!taken.count("pose_latency")) found.push_back(FitLatency(s, cur, geo_base));
-            if (!taken.count("mount_misalignment")) found.push_back(FitMisalignment(s, cur, geo_base));
-            if (!taken.count("mixed_pixels")) found.push_back(FitMixedPixels(s, cur, geo_base));
+            if (!taken.count("pose_latency")) AddTimed(found, [&] { return FitLatency(s, cur, geo_base); });
+            if (!taken.count("mount_misalignment")) AddTimed(found, [&] { return FitMisalignment(s, cur, geo_base); });
+            if (!taken.count("mixed_pixels")) AddTimed(found, [&] { return FitMixedPixels(s, cur, geo_base); });
             return found;
         });
         const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
         const double base = ScanNll(s, fit, cur.range);
-        if (!taken.count("range_bias")) out.push_back(FitBias(s, fit, cur, base));
-        if (!taken.count("range_scale")) out.push_back(FitScaleEffect(s, fit, cur, base));
-        if (!taken.count("warmup_drift")) out.push_back(FitDrift(s, fit, cur, base));
-        if (!taken.count("noise_level")) out.push_back(FitNoise(s, fit, cur, base));
+        if (!taken.count("range_bias")) AddTimed(out, [&] { return FitBias(s, fit, cur, base); });
+        if (!taken.count("range_scale")) AddTimed(out, [&] { return FitScaleEffect(s, fit, cur, base); });
+        if (!taken.count("warmup_drift")) AddTimed(out, [&] { return FitDrift(s, fit, cur, base); });
+        if (!taken.count("noise_level")) AddTimed(out, [&] { return FitNoise(s, fit, cur, base); });
         if (!taken.count("obscurant")) {
-            if (auto c = FitObscurant(s, cur, regions)) out.push_back(*c);
+            AddTimed(out, [&] { return FitObscurant(s, cur, regions); });
         } else if (!taken.count("downwash_clearing")) {
-            if (auto c = FitDownwash(s, cur)) out.push_back(*c);
+            AddTimed(out, [&] { return FitDownwash(s, cur); });
         }
     }
     for (int axis = 0; axis < kAxisCount; ++axis) {
-        for (Candidate& c : FitAxis(s, cur, axis, taken)) out.push_back(std::move(c));
+        AddTimed(out, [&] { return FitAxis(s, cur, axis, taken); });
     }
     if (geometric.valid()) {
         for (Candidate& c : geometric.get()) out.push_back(std::move(c));

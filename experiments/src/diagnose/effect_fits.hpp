@@ -21,6 +21,8 @@ struct Candidate {
     std::map<std::string, double> params, stderr_;
     int parameters = 1;
     double delta_nll = 0.0;  // estimated for the whole recording; negative = better
+    double seconds = 0.0;    // the fit's wall time (--verbose prints it); axis effects share theirs
+    std::string veto;        // why the data contradict the effect's physics despite the gain ("": they do not)
 };
 
 // Every effect not yet in the model (`taken` holds names, "servo_lag:x" for axis effects).

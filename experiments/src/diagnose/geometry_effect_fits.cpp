@@ -1,7 +1,9 @@
 // Part of the effect fits (effect_fits.hpp): the geometry effects (latency, mount, mixed pixels); each evaluation casts again.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "continuous_fit.hpp"
 #include "effect_fit_parts.hpp"
@@ -107,6 +109,37 @@ Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double b
     return MountFrom(s, cur, base, x0);
 }
 
+namespace {
+
+// A footprint straddling a depth edge reads between its surfaces; a thin beam reads one or the
+// other. The footprint's wider likelihood at edges also soaks up misfit that has nothing to do
+// with a footprint (a mount a little off moves every edge), so mixed pixels are named only when
+// the readings of the straddling beams do lie between the surfaces: in a quarter of them at
+// least (a real footprint: more than half), and far more often than the outliers would.
+std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur, const GeometryParams& g) {
+    constexpr double kMinShare = 0.25;
+    const ScanPrediction p = s.Predict(g, s.FitScans());
+    const ScanObservations& obs = s.Observations();
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    const double margin = 4 * cur.range.sd_m;
+    double between = 0.0, by_chance = 0.0;
+    for (const MixedPixelSpread& x : p.mixed) {
+        const double lo = x.near_m + margin, hi = x.far_m - margin;
+        if (hi <= lo) continue;
+        const float r = obs.measured_m[p.scans[x.sample / beams] * beams + x.sample % beams];
+        if (r > lo && r < hi) ++between;
+        by_chance += cur.range.outlier_fraction * (hi - lo) / obs.max_range_m;
+    }
+    const auto straddling = static_cast<double>(p.mixed.size());
+    if (between >= kMinShare * straddling && between > 3 * by_chance + 10) return {};
+    char why[160];
+    std::snprintf(why, sizeof why, "only %.0f of %.0f beams straddling an edge read between its surfaces", between,
+                  straddling);
+    return why;
+}
+
+}  // namespace
+
 Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base) {
     double best = 0.0, best_nll = std::numeric_limits<double>::infinity();
     for (double d : {0.003, 0.006, 0.01, 0.015, 0.02, 0.025, 0.03, 0.04, 0.05, 0.065}) {
@@ -134,6 +167,7 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
     Candidate c = Make("mixed_pixels", m, (v - base) * GeoScale(s), 1);
     c.params["beam_divergence_rad"] = refined;
     c.stderr_["beam_divergence_rad"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
+    c.veto = BetweenTheSurfacesVeto(s, cur, m.geometry);
     return c;
 }
 

@@ -157,8 +157,15 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     // The footprint's range: the mean over its rays that hit, when most do; else no return.
     // `mixed`: its rays straddle a depth edge (some off every surface, or two opposite rays off
     // the line through the centre: a slope, even at grazing incidence, keeps them on it).
+    // `sampling_sd`: seven rays estimate the mean over the disc only to within the spread of
+    // their ranges over the square root of their number. At an edge a metre deep that is
+    // centimetres, and so is how far the true footprint's energy profile (uniform, Gaussian)
+    // moves the mean: a mixed pixel's prediction is that uncertain, not exact.
+    struct FootprintSpread {
+        double sampling_sd = 0.0, near = 0.0, far = 0.0;
+    };
     const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R, std::size_t b, double centre,
-                                     bool* mixed) {
+                                     bool* mixed, FootprintSpread* spread_out) {
         std::array<double, kRing> ring{};
         double sum = std::isfinite(centre) ? centre : 0.0;
         int n = std::isfinite(centre) ? 1 : 0;
@@ -176,19 +183,34 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
                 *mixed = *mixed || std::abs(ring[k] + ring[k + kRing / 2] - 2 * centre) > 0.05;
             }
         }
-        return 2 * n >= kAll ? sum / n : std::numeric_limits<double>::infinity();
+        if (2 * n < kAll) return std::numeric_limits<double>::infinity();
+        const double mean = sum / n;
+        if (spread_out != nullptr) {
+            double squares = 0.0, near = std::numeric_limits<double>::infinity(), far = 0.0;
+            const auto add = [&](double r) {
+                if (!std::isfinite(r)) return;
+                squares += (r - mean) * (r - mean);
+                near = std::min(near, r);
+                far = std::max(far, r);
+            };
+            add(centre);
+            for (double r : ring) add(r);
+            *spread_out = {std::sqrt(squares / n / n), near, far};
+        }
+        return mean;
     };
     // A mixed pixel under one sd of each pose component, as PoseSensitivity does for thin beams.
-    const auto add_spread = [&](std::size_t sample, double a, const Pose& carriage, std::size_t b) {
+    const auto add_spread = [&](std::size_t sample, double a, const FootprintSpread& f, const Pose& carriage, std::size_t b) {
         PoseSpread moves;
         for (int k = 0; k < 2 * kAxisCount; ++k) {
             Pose p = carriage;
             p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
             const Eigen::Isometry3d T = p.Transform() * T_cs;
             const double centre = caster_.Cast(T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
-            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr));
+            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr));
         }
-        spread->out->push_back({static_cast<std::uint32_t>(sample), moves.Sd(), static_cast<float>(moves.alt_m), moves.Share()});
+        spread->out->push_back({static_cast<std::uint32_t>(sample), moves.Sd(), static_cast<float>(moves.alt_m), moves.Share(),
+                                static_cast<float>(f.sampling_sd), static_cast<float>(f.near), static_cast<float>(f.far)});
     };
     if (spread != nullptr) spread->out->clear();
     for (std::size_t j = 0; j < scans.size(); ++j) {
@@ -205,9 +227,10 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
         if (params.divergence_rad > 0.0) {
             for (std::size_t b = 0; b < beams; ++b) {
                 bool mixed = false;
-                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed);
+                FootprintSpread f;
+                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f);
                 row[b] = static_cast<float>(r);
-                if (mixed && spread != nullptr) add_spread(j * beams + b, r, CarriageAt(scans[j], params.latency_s), b);
+                if (mixed && spread != nullptr) add_spread(j * beams + b, r, f, CarriageAt(scans[j], params.latency_s), b);
             }
         }
         if (foliage != nullptr && !foliage_.empty()) {

@@ -32,6 +32,8 @@ struct MixedPixelSpread {
     float sd_m = 0.0f;         // for one encoder sample's noise, as PoseSensitivity's
     float alt_m = 0.0f;        // where the noise makes the return jump (+inf: vanish), its range
     float share = 0.0f;        // and the chance of it; 0 when it never jumps
+    float sampling_sd_m = 0.0f;  // the seven rays' estimate of the footprint's mean, its error
+    float near_m = 0.0f, far_m = 0.0f;  // the nearest and farthest of its rays that hit
 };
 struct SpreadRequest {
     double sd_m = 0.0, sd_rad = 0.0;  // one sd of encoder noise

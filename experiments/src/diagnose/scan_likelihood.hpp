@@ -56,6 +56,7 @@ struct ScanPrediction {
     std::vector<float> edge_alt_m;         // per sample: the range across a nearby edge (NaN none)
     std::vector<float> edge_share;         // per sample: the chance the beam was across it
     std::vector<FoliageCrossing> foliage;  // sorted by sample
+    std::vector<MixedPixelSpread> mixed;   // with a footprint: the beams straddling a depth edge
 };
 
 struct ScanScore {
