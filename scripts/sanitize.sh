@@ -1,25 +1,34 @@
 #!/usr/bin/env bash
-# The whole test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang-14, -O1,
+# The whole test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang-14, -O2,
 # the `sanitize` preset, build-san/), then every libFuzzer target for a short time
 # (FUZZ_SECONDS each, default 5; fuzz/run.sh). Prints how long each step took.
-# Excluded under the sanitizers by default: the ten end-to-end numerical runs that take 30 s to
-# 8 min each there (Eigen and Ceres at -O1 with ASan run 5-20x slower; Release runs them all),
-# and the truth generator's tests, which are Python (docs/reliability.md has the times).
-# SANITIZE_EXCLUDE='^$' runs everything; it takes a ctest regex.
+# Two passes: every test with ASan's stack-use-after-return check on (the preset's options), then
+# the nine end-to-end numerical runs with it off (ASan's default): with it they take 2x longer,
+# 30 s to 8 min each (docs/reliability.md has the times). Left out: the truth generator's four
+# tests (diagnose_*): three are Python only, the fourth runs the 33-case catalogue, about half an
+# hour under ASan; the Release run has them all.
+# SANITIZE_EXCLUDE (a ctest regex) replaces the truth generator's: '^$' runs those too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-heavy='^(diagnose_|CliDiagnose\.(ADescent|TheSmoke)|CliLz\.FieldTest|Characterisation\.SmokeOf'
+heavy='^(CliDiagnose\.(ADescent|TheSmoke)|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|IntelLog))'
-exclude="${SANITIZE_EXCLUDE:-$heavy}"
+exclude="${SANITIZE_EXCLUDE:-^diagnose_}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }
 cmake --build build-san -j"$jobs" >> build-san.log 2>&1 || { tail -50 build-san.log; exit 1; }
 t1=$(date +%s)
 echo "sanitize: build ok in $((t1 - t0)) s (log in build-san.log)"
-ctest --preset sanitize -j"$jobs" -E "$exclude"
+ctest --preset sanitize -j"$jobs" -E "$exclude|$heavy"
 t2=$(date +%s)
 echo "sanitize: tests passed under ASan + UBSan in $((t2 - t1)) s"
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0" \
+UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+    ctest --test-dir build-san --output-on-failure -j"$jobs" --timeout 900 -R "$heavy" -E "$exclude"
+t2b=$(date +%s)
+echo "sanitize: the end-to-end numerical runs passed under ASan + UBSan in $((t2b - t2)) s"
+t2=$t2b
 BUILD_DIR=build-san SECONDS_PER_TARGET="${FUZZ_SECONDS:-5}" fuzz/run.sh
 t3=$(date +%s)
 echo "sanitize: fuzzing done in $((t3 - t2)) s; sanitizer steps $((t3 - t0)) s in all"
