@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# The whole test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang-14, -O2,
-# the `sanitize` preset, build-san/), then every libFuzzer target for a short time
-# (FUZZ_SECONDS each, default 5; fuzz/run.sh). Prints how long each step took.
-# Two passes: every test with ASan's stack-use-after-return check on (the preset's options), then
-# the nine end-to-end numerical runs with it off (ASan's default): with it they take 2x longer,
-# 30 s to 8 min each (docs/reliability.md has the times). Left out: the truth generator's four
-# tests (diagnose_*): three are Python only, the fourth runs the 33-case catalogue, about half an
-# hour under ASan; the Release run has them all.
-# SANITIZE_EXCLUDE (a ctest regex) replaces the truth generator's: '^$' runs those too.
+# The test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (clang-14, -O1, the
+# `sanitize` preset, build-san/), then every libFuzzer target for a short time (FUZZ_SECONDS
+# each, default 5; fuzz/run.sh). Prints how long each step took.
+# Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
+# eight end-to-end numerical runs with it off (ASan's default), which it makes twice as slow
+# (15 s to 2.5 min each without it). Left out (the Release run has them): the truth generator's
+# four tests (diagnose_*; three are Python only, the fourth diagnoses the 33-case catalogue, half
+# an hour under ASan) and the downwash descent's diagnosis (over 5 min under ASan, its own limit).
+# docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is left out:
+# '^$' runs everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-heavy='^(CliDiagnose\.(ADescent|TheSmoke)|CliLz\.FieldTest|Characterisation\.SmokeOf'
+heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|IntelLog))'
-exclude="${SANITIZE_EXCLUDE:-^diagnose_}"
+exclude="${SANITIZE_EXCLUDE:-^(diagnose_|CliDiagnose\.ADescentThroughSmoke)}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }
