@@ -1,7 +1,8 @@
 # libFuzzer targets (clang only): `cmake --preset fuzz && cmake --build --preset fuzz`, then
 # fuzz/run.sh. ASan + UBSan come from the preset's flags; the coverage libFuzzer steers by
-# (-fsanitize=fuzzer-no-link) is added here to the parsers that are fuzzed, and to nothing else,
-# so the sanitizer test build that also builds these targets pays for it only there. Each target links libFuzzer's main. Seed corpora: fuzz/corpus/<target>/.
+# (-fsanitize=fuzzer-no-link) is added here to the code the targets fuzz, and to nothing else, so
+# the sanitizer test build that also builds these targets does not trace the numerical code with
+# it. Each target links libFuzzer's main. Seed corpora: fuzz/corpus/<target>/.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SISTR_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset "
         "(clang++-14, Debian's clang-14 and libclang-rt-14-dev)")

@@ -157,10 +157,11 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     // The footprint's range: the mean over its rays that hit, when most do; else no return.
     // `mixed`: its rays straddle a depth edge (some off every surface, or two opposite rays off
     // the line through the centre: a slope, even at grazing incidence, keeps them on it).
-    // `sampling_sd`: seven rays estimate the mean over the disc only to within the spread of
-    // their ranges over the square root of their number. At an edge a metre deep that is
-    // centimetres, and so is how far the true footprint's energy profile (uniform, Gaussian)
-    // moves the mean: a mixed pixel's prediction is that uncertain, not exact.
+    // `spread_out`: its nearest and farthest rays' ranges, and its sampling error: seven rays
+    // estimate the mean over the disc only to within the spread of their ranges over the square
+    // root of their number. At an edge a metre deep that is centimetres, and so is how far the
+    // true footprint's energy profile (uniform, Gaussian) moves the mean: a mixed pixel's
+    // prediction is that uncertain, not exact.
     struct FootprintSpread {
         double sampling_sd = 0.0, near = 0.0, far = 0.0;
     };

@@ -25,8 +25,9 @@ struct FoliageCrossing {
     float rate = 0.0f;         // hits per m
 };
 
-// A mixed pixel's spread under the encoders' noise (mixed_pixels): with a footprint the range
-// moves continuously across a depth edge, by far more than a thin beam's on either side of it.
+// A mixed pixel (mixed_pixels): its spread under the encoders' noise (with a footprint the range
+// moves continuously across a depth edge, by far more than a thin beam's on either side of it),
+// the footprint's own sampling error, and the span of ranges its rays saw.
 struct MixedPixelSpread {
     std::uint32_t sample = 0;  // index into the prediction
     float sd_m = 0.0f;         // for one encoder sample's noise, as PoseSensitivity's

@@ -52,7 +52,7 @@ struct RangeModel {
 struct ScanPrediction {
     std::vector<std::uint32_t> scans;
     std::vector<float> true_m;
-    std::vector<float> pose_sd_m;          // per sample: the range's spread from encoder noise
+    std::vector<float> pose_sd_m;          // per sample: the range's spread from encoder noise (and a mixed pixel's sampling error)
     std::vector<float> edge_alt_m;         // per sample: the range across a nearby edge (NaN none)
     std::vector<float> edge_share;         // per sample: the chance the beam was across it
     std::vector<FoliageCrossing> foliage;  // sorted by sample
