@@ -1,6 +1,6 @@
 // sistr_bench_mapping RECORDING...: scans aligned per second by the mapper of eqs. 1-5, single
 // core, against the goal of 1000 scans/s (13x the LMS200's 75 Hz), with the time per stage
-// (association, optimisation). Each recording is mapped as `sistr map` maps it (defaults; a
+// (planar pair search, association, optimisation). Each recording is mapped as `sistr map` maps it (defaults; a
 // recording whose scans carry 361 beams is the goal's case); the Fig. 2 noise with
 // SISTR_BENCH_NOISE=1. Build the Fig. 2 recording with
 //   sistr run experiments/examples/rig_sweep.yaml --out /tmp/sweep --no-store
@@ -22,11 +22,12 @@ void MapRecording(benchmark::State& state, std::string dir) {
         overrides.prior_sd_m = 0.03;
         overrides.differential_sd_m = 0.05;
     }
-    double scans = 0, total = 0, association = 0, optimisation = 0, beams = 0;
+    double scans = 0, total = 0, pair_search = 0, association = 0, optimisation = 0, beams = 0;
     for (auto _ : state) {
         const auto mapped = sistr::experiments::MapRecording(dir, overrides, noise);
         scans += static_cast<double>(mapped.result.poses.size());
         total += mapped.total_s;
+        pair_search += mapped.result.pair_search_s;
         association += mapped.result.association_s;
         optimisation += mapped.result.optimisation_s;
         beams = mapped.recording.scans.beams;
@@ -34,6 +35,7 @@ void MapRecording(benchmark::State& state, std::string dir) {
     state.counters["beams"] = beams;
     state.counters["scans_per_s"] = scans / total;
     state.counters["goal_ratio"] = scans / total / 1000.0;
+    state.counters["pair_search_ms_per_scan"] = 1e3 * pair_search / scans;
     state.counters["association_ms_per_scan"] = 1e3 * association / scans;
     state.counters["optimisation_ms_per_scan"] = 1e3 * optimisation / scans;
 }

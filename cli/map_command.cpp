@@ -67,10 +67,13 @@ json ConfigJson(const experiments::MappingConfig& c) {
             {"differential_sd_m", c.differential_sd_m},
             {"differential_sd_rad", c.differential_sd_rad},
             {"point_sd_m", c.point_sd_m},
+            {"point_normal_sd_m", c.point_normal_sd_m},
             {"alpha", c.alpha},
             {"point_stride", c.point_stride},
             {"max_iterations", c.max_iterations},
-            {"nll_tolerance", c.nll_tolerance}};
+            {"nll_tolerance", c.nll_tolerance},
+            {"pair_search_rad", c.dof == experiments::MappingDof::kPlanar ? c.pair_search_rad : 0.0},
+            {"pair_search_step_rad", c.pair_search_step_rad}};
 }
 
 }  // namespace
@@ -93,7 +96,9 @@ json MappingSummaryJson(const MappedRecording& mapped) {
             {"config", ConfigJson(mapped.config)},
             {"converged", r.converged},
             {"iterations", iterations},
-            {"timing", {{"association_s", r.association_s},
+            {"pairs_reoriented", r.pairs_reoriented},
+            {"timing", {{"pair_search_s", r.pair_search_s},
+                        {"association_s", r.association_s},
                         {"optimisation_s", r.optimisation_s},
                         {"total_s", mapped.total_s},
                         {"scans_per_s", mapped.total_s > 0.0 ? scans / mapped.total_s : 0.0}}},
@@ -151,10 +156,11 @@ Command AddMapCommand(CLI::App& app) {
                 WriteJsonFile(out / "map.json", summary);
 
                 for (const std::string& warning : mapped.result.warnings) std::cerr << "warning: " << warning << "\n";
-                std::printf("%zu scans aligned in %.2f s (%.0f scans/s; association %.2f s, optimisation %.2f s), "
-                            "%zu iterations, %s\n",
+                std::printf("%zu scans aligned in %.2f s (%.0f scans/s; pair search %.2f s, association %.2f s, "
+                            "optimisation %.2f s), %zu iterations, %s\n",
                             mapped.result.poses.size(), mapped.total_s,
-                            static_cast<double>(mapped.result.poses.size()) / std::max(mapped.total_s, 1e-9), mapped.result.association_s,
+                            static_cast<double>(mapped.result.poses.size()) / std::max(mapped.total_s, 1e-9),
+                            mapped.result.pair_search_s, mapped.result.association_s,
                             mapped.result.optimisation_s, mapped.result.iterations.size(),
                             mapped.result.converged ? "converged" : "not converged (max iterations)");
                 if (summary["evaluation"].contains("pose_error_vs_encoders")) {

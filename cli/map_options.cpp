@@ -17,10 +17,12 @@ experiments::MappingOverrides MapOptions::Overrides() const {
     o.differential_sd_m = differential_sd_m;
     o.differential_sd_rad = differential_sd_rad;
     o.point_sd_m = point_sd_m;
+    o.point_normal_sd_m = point_normal_sd_m;
     o.alpha = alpha;
     o.nll_tolerance = tolerance;
     o.point_stride = stride;
     o.max_iterations = max_iterations;
+    o.pair_search_rad = pair_search_rad;
     return o;
 }
 
@@ -44,8 +46,12 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
     command.add_option("--diff-sd-rad", o.differential_sd_rad,
                        "Eq. 2, D: rotation sd per scan, rad (6-DOF 0.002, planar 0.03)")
         ->check(CLI::PositiveNumber);
-    command.add_option("--point-sd-m", o.point_sd_m, "Eq. 3, B: point sd in the scan plane, m (6-DOF 0.02, planar 0.1)")
+    command.add_option("--point-sd-m", o.point_sd_m,
+                       "Eq. 3, B: point sd in the scan plane (along the surface with --point-normal-sd-m), m (6-DOF 0.02, planar 0.1)")
         ->check(CLI::PositiveNumber);
+    command.add_option("--point-normal-sd-m", o.point_normal_sd_m,
+                       "Eq. 3, B: point sd across the previous scan's surface, m (point-to-line; 6-DOF 0: isotropic, planar 0.03)")
+        ->check(CLI::NonNegativeNumber);
     command.add_option("--alpha", o.alpha, "Eq. 3 truncation of the squared Mahalanobis distance (default 9)")
         ->check(CLI::PositiveNumber);
     command.add_option("--stride", o.stride, "Use every Nth return of the current scan in eq. 3 (6-DOF 2, planar 1)")
@@ -54,6 +60,9 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
         ->check(CLI::PositiveNumber);
     command.add_option("--tolerance", o.tolerance, "Stop when eq. 5 changes by less than this fraction (6-DOF default 1e-3, planar 1e-4)")
         ->check(CLI::PositiveNumber);
+    command.add_option("--pair-search-rad", o.pair_search_rad,
+                       "Planar: search each scan pair's initial yaw within +-this of the odometry, rad (default 0.6; 0: off)")
+        ->check(CLI::NonNegativeNumber);
 }
 
 void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json) {

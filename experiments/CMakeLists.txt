@@ -21,6 +21,8 @@ sistr_add_library(experiments SOURCES
     src/mapping/mapping_outputs.cpp
     src/mapping/mapping_recording.cpp
     src/mapping/mapping_run.cpp
+    src/mapping/pair_search.cpp
+    src/mapping/point_information.cpp
     src/mapping/scan_association.cpp
     src/mapping/scan_aligner.cpp
     src/diagnose/nominal_model.cpp

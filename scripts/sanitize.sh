@@ -3,8 +3,8 @@
 # `sanitize` preset, build-san/), then every libFuzzer target for a short time (FUZZ_SECONDS
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
-# eight end-to-end numerical runs with it off (ASan's default), which it makes twice as slow
-# (15 s to 2.5 min each without it). Left out (the Release run has them): the truth generator's
+# the end-to-end numerical runs (seven, and the four public logs' mapping) with it off (ASan's
+# default), which it makes twice as slow (15 s to 2.5 min each without it). Left out (the Release run has them): the truth generator's
 # four tests (diagnose_*; three are Python only, the fourth diagnoses the 33-case catalogue, half
 # an hour under ASan) and the downwash descent's diagnosis (over 5 min under ASan, its own limit).
 # docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is left out:
@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
-heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|IntelLog))'
+heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.Fig2|Logs/CliMapPublicLog\.)'
 exclude="${SANITIZE_EXCLUDE:-^(diagnose_|CliDiagnose\.ADescentThroughSmoke)}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)

@@ -1,12 +1,15 @@
 // `sistr map` and `sistr map-eval` on real files: the seed paper's Fig. 2 (a gantry pass over the
-// mock urban scene, Gaussian noise added to the encoder positions), the public Intel LMS log
-// against the published scan-matching figure, and bad input.
+// mock urban scene, Gaussian noise added to the encoder positions), the four public LMS logs with
+// odometry against their measured relation errors and the published scan-matching figures, and
+// bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
 
 #include "cli_support.hpp"
 #include "sistr/experiments/mapping_evaluation.hpp"
@@ -125,24 +128,53 @@ TEST(CliMap, Fig2KeepsTheLedgeTruckCinderBlocksAndMatRidge) {
     EXPECT_LT(P95Inside(after, scene, {2.0, 2.55, 0.02}, {3.2, 2.85, 0.6}), 0.035);
 }
 
-TEST(CliMap, IntelLogBeatsPublishedScanMatching) {
-    TempDir dir("cli-map-intel");
-    const auto log = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public/intel-lab/intel-corrected.log.gz";
-    ASSERT_EQ(RunSistr({"import-carmen", log.string(), "--out", (dir / "rec").string()}).status, 0);
+// A public log, what published scan matching reached on it (Kuemmerle et al. 2009 on the
+// benchmark's relations: REFERENCE_ACCURACY.md table B) and what we measured on relations built
+// from its GMapping poses (docs/mapping.md), with a margin: a regression bound on stored logs.
+struct PublicLog {
+    const char* name;
+    const char* path;  // under ../shared/data/lms-public
+    int relations;     // one_step
+    double published_m;
+    double one_step_max_m;
+    double within_max_m;
+    double of_odometry;  // the estimate's share of odometry's error, at most
+};
+
+void PrintTo(const PublicLog& log, std::ostream* os) { *os << log.name; }
+
+class CliMapPublicLog : public ::testing::TestWithParam<PublicLog> {};
+
+INSTANTIATE_TEST_SUITE_P(
+    Logs, CliMapPublicLog,
+    ::testing::Values(PublicLog{"Intel", "intel-lab/intel-corrected.log.gz", 909, 0.220, 0.035, 0.045, 0.5},
+                      PublicLog{"Aces", "aces/aces-corrected.log.gz", 439, 0.173, 0.05, 0.065, 0.6},
+                      PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.15, 0.35},
+                      PublicLog{"Fr079", "fr079/freiburg-079-corrected.log.gz", 4790, 0.258, 0.03, 0.06, 0.9}),
+    [](const ::testing::TestParamInfo<PublicLog>& info) { return std::string(info.param.name); });
+
+TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
+    const PublicLog& log = GetParam();
+    TempDir dir(std::string("cli-map-") + log.name);
+    const auto file = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / log.path;
+    ASSERT_EQ(RunSistr({"import-carmen", file.string(), "--out", (dir / "rec").string()}).status, 0);
     const auto result = RunSistr({"map-eval", (dir / "rec").string(), "--reference",
                                   (dir / "rec" / "carmen_poses.csv").string(), "--json", (dir / "eval.json").string()});
     ASSERT_EQ(result.status, 0) << result.err;
     const json eval = ReadJson(dir / "eval.json");
+    EXPECT_EQ(eval["results"]["one_step"]["estimate"]["relations"].get<int>(), log.relations);
     for (const char* set : {"one_step", "within_max_dt"}) {
         const json& r = eval["results"][set];
         const double mapped = r["estimate"]["abs_trans_m"][0].get<double>();
-        // Kuemmerle et al. 2009, scan matching on Intel: 0.220 +- 0.296 m (REFERENCE_ACCURACY.md,
-        // table B; their relations, not ours).
-        EXPECT_LT(mapped, 0.220) << set;
-        EXPECT_LT(mapped, 0.7 * r["odometry"]["abs_trans_m"][0].get<double>()) << set;
+        EXPECT_LT(mapped, std::string(set) == "one_step" ? log.one_step_max_m : log.within_max_m) << set;
+        EXPECT_LT(mapped, log.of_odometry * r["odometry"]["abs_trans_m"][0].get<double>()) << set;
         EXPECT_LT(r["estimate"]["abs_rot_deg"][0].get<double>(), r["odometry"]["abs_rot_deg"][0].get<double>()) << set;
+        // Below the published scan-matching figure (their relations, not ours), except CSAIL
+        // <= 10 s: 0.125 m against 0.106 (docs/mapping.md says why).
+        if (std::string(log.name) != "Csail" || std::string(set) == "one_step") {
+            EXPECT_LT(mapped, log.published_m) << set;
+        }
     }
-    EXPECT_EQ(eval["results"]["one_step"]["estimate"]["relations"].get<int>(), 909);
 }
 
 TEST(CliMap, RefusesARecordingWhoseScansAreAllNoReturn) {

@@ -69,11 +69,28 @@ MappingInput Trajectory(const std::vector<Segment>& walls, int scans, double odo
     return input;
 }
 
-TEST(MappingAlignment, RecoversTheRelativeMotionThatOdometryGotWrong) {
+// The motion from pose a to pose b, in a's frame.
+Eigen::Isometry3d Motion(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return Pose::FromXyzRpy(a.x(), a.y(), 0, 0, 0, a.z()).Transform().inverse() *
+           Pose::FromXyzRpy(b.x(), b.y(), 0, 0, 0, b.z()).Transform();
+}
+
+double YawErrorDeg(const Eigen::Isometry3d& truth, const Eigen::Isometry3d& estimate) {
+    const Eigen::Matrix3d R = (truth.inverse() * estimate).linear();
+    return std::abs(std::atan2(R(1, 0), R(0, 0))) * 180.0 / std::numbers::pi;
+}
+
+class MappingAlignmentB : public ::testing::TestWithParam<double> {};
+
+// Point-to-point (B isotropic) and point-to-line (B thin across the wall, the planar default).
+INSTANTIATE_TEST_SUITE_P(PointToPointAndLine, MappingAlignmentB, ::testing::Values(0.0, 0.03));
+
+TEST_P(MappingAlignmentB, RecoversTheRelativeMotionThatOdometryGotWrong) {
     std::vector<Eigen::Vector3d> truth;
     const MappingInput input = Trajectory(Room(), 30, 0.03, truth);
     MappingConfig config = MappingConfig::PlanarOdometry();
     config.point_sd_m = 0.05;
+    config.point_normal_sd_m = GetParam();
     const MappingResult result = AlignScans(input, config);
     ASSERT_EQ(result.poses.size(), truth.size());
     EXPECT_TRUE(result.converged);
@@ -95,6 +112,31 @@ TEST(MappingAlignment, RecoversTheRelativeMotionThatOdometryGotWrong) {
     // sanitizer build, against < 6 mm with gcc 12 Release).
     EXPECT_GT(std::sqrt(odometry_sq / n), 0.03);
     EXPECT_LT(std::sqrt(mapped_sq / n), 0.008);
+}
+
+TEST(MappingAlignment, FindsATurnThatOdometryMissedByThirtyDegrees) {
+    // Odometry misses 30 deg of one step's turn (a B21 in the CSAIL log misses up to 38): from
+    // there, nearest neighbours pull towards a wrong alignment; the pair search starts elsewhere.
+    std::vector<Eigen::Vector3d> truth;
+    MappingInput input = Trajectory(Room(), 12, 0.0, truth);
+    const double missed = 30.0 * std::numbers::pi / 180.0;
+    for (std::size_t s = 6; s < input.measured.size(); ++s) {
+        const Eigen::Vector3d yaw_origin = truth[5];
+        // The odometry after step 6 turned about the pose of scan 5 by -missed.
+        const Eigen::Rotation2Dd turn(-missed);
+        const Eigen::Vector2d p = yaw_origin.head<2>() + turn * (truth[s].head<2>() - yaw_origin.head<2>());
+        input.measured[s] = Pose::FromXyzRpy(p.x(), p.y(), 0, 0, 0, truth[s].z() - missed);
+    }
+    const auto step_error = [&](const MappingConfig& config) {
+        const MappingResult result = AlignScans(input, config);
+        return YawErrorDeg(Motion(truth[5], truth[6]),
+                           result.poses[5].Transform().inverse() * result.poses[6].Transform());
+    };
+    MappingConfig searched = MappingConfig::PlanarOdometry();
+    MappingConfig local = searched;
+    local.pair_search_rad = 0.0;
+    EXPECT_LT(step_error(searched), 0.5);
+    EXPECT_GT(step_error(local), 5.0);  // the test can tell: without the search the turn stays wrong
 }
 
 TEST(MappingAlignment, KeepsTheFirstPoseWithoutAPrior) {

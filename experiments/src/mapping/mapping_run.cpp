@@ -12,10 +12,12 @@ MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
     c.differential_sd_m = o.differential_sd_m.value_or(c.differential_sd_m);
     c.differential_sd_rad = o.differential_sd_rad.value_or(c.differential_sd_rad);
     c.point_sd_m = o.point_sd_m.value_or(c.point_sd_m);
+    c.point_normal_sd_m = o.point_normal_sd_m.value_or(c.point_normal_sd_m);
     c.alpha = o.alpha.value_or(c.alpha);
     c.nll_tolerance = o.nll_tolerance.value_or(c.nll_tolerance);
     c.point_stride = o.point_stride.value_or(c.point_stride);
     c.max_iterations = o.max_iterations.value_or(c.max_iterations);
+    c.pair_search_rad = o.pair_search_rad.value_or(c.pair_search_rad);
     return c;
 }
 

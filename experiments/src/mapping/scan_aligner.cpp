@@ -10,6 +10,8 @@
 
 #include "differential_cost.hpp"
 #include "mapping_checks.hpp"
+#include "pair_search.hpp"
+#include "point_information.hpp"
 #include "pose_prior_cost.hpp"
 #include "scan_association.hpp"
 #include "scan_consistency_cost.hpp"
@@ -38,6 +40,14 @@ MappingConfig MappingConfig::PlanarOdometry() {
     // Point-to-point between 1-deg beams some metres away: neighbours are ~10 cm apart.
     config.point_sd_m = 0.1;
     config.point_stride = 1;
+    // B21 and Pioneer odometry in the logs' turns: tens of degrees off per step (CSAIL: median
+    // 3.9, 95th percentile 19.5, largest 37.6 deg against the reference), beyond the reach of a
+    // local alignment.
+    config.pair_search_rad = 0.8;
+    // Point-to-line: walls are flat to a few centimetres, and B21/Pioneer turns between the logs'
+    // scans (20-65 deg at CSAIL) sample them at other bearings, which biases point-to-point yaw
+    // (CSAIL <= 10 s relations 0.19 -> 0.13 m).
+    config.point_normal_sd_m = 0.03;
     return config;
 }
 
@@ -54,6 +64,7 @@ double Seconds(Clock::time_point since) {
 struct PreparedScans {
     std::vector<std::vector<Eigen::Vector3d>> points_c;  // returns in their carriage frame
     std::vector<std::unique_ptr<mapping::ScanTree>> trees;  // null: too few returns
+    std::vector<std::vector<Eigen::Matrix2d>> information;  // B^-1 of each return
 };
 
 PreparedScans Prepare(const MappingInput& input, const MappingConfig& config,
@@ -62,6 +73,7 @@ PreparedScans Prepare(const MappingInput& input, const MappingConfig& config,
     const std::size_t n = input.t.size();
     prepared.points_c.resize(n);
     prepared.trees.resize(n);
+    prepared.information.resize(n);
     for (std::size_t s = 0; s < n; ++s) {
         const auto& points = input.points_s[s];
         if (static_cast<int>(points.size()) < config.min_points) continue;
@@ -71,6 +83,7 @@ PreparedScans Prepare(const MappingInput& input, const MappingConfig& config,
                                            mount.t_carriage_sensor);
         }
         prepared.trees[s] = std::make_unique<mapping::ScanTree>(points);
+        prepared.information[s] = mapping::PointInformation(points, config.point_sd_m, config.point_normal_sd_m);
     }
     return prepared;
 }
@@ -103,6 +116,45 @@ Terms EvaluatePoseTerms(const std::vector<PoseBlock>& poses, const std::vector<P
 
 Pose ToPose(const PoseBlock& b) { return Pose{{b[0], b[1], b[2], b[3], b[4], b[5]}}; }
 
+// The planar motion from pose block a to b, in a's frame (yaw unwrapped: b[5] - a[5]).
+mapping::PlanarMotion PlanarMotionBetween(const PoseBlock& a, const PoseBlock& b) {
+    const double c = std::cos(a[5]), s = std::sin(a[5]);
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    return {c * dx + s * dy, -s * dx + c * dy, b[5] - a[5]};
+}
+
+// Planar initial guess (pair_search.hpp): each pair's searched motion, chained from the first
+// measured pose; z, roll and pitch stay as measured. Returns the number of pairs reoriented.
+std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& prepared,
+                               const std::vector<PoseBlock>& measured,
+                               const mapping::MountGeometry& mount, const MappingConfig& config,
+                               std::vector<PoseBlock>& poses) {
+    const mapping::PairSearchSettings settings{config.pair_search_rad,     config.pair_search_step_rad,
+                                               config.point_sd_m,          config.alpha,
+                                               config.point_stride,        config.differential_sd_m,
+                                               config.differential_sd_rad};
+    std::size_t reoriented = 0;
+    for (std::size_t s = 1; s < measured.size(); ++s) {
+        const mapping::PlanarMotion measured_motion = PlanarMotionBetween(measured[s - 1], measured[s]);
+        mapping::PlanarMotion motion = measured_motion;
+        if (prepared.trees[s - 1] && prepared.trees[s]) {
+            motion = mapping::SearchPairMotion(*prepared.trees[s - 1], input.points_s[s - 1],
+                                               prepared.points_c[s - 1], prepared.information[s - 1],
+                                               prepared.points_c[s], measured_motion, mount, settings);
+            // The search returns yaw in (-pi, pi]; keep the chain continuous with the measurement.
+            motion.yaw = measured_motion.yaw + std::remainder(motion.yaw - measured_motion.yaw, 2.0 * M_PI);
+            if (std::abs(motion.yaw - measured_motion.yaw) > 0.5 * config.pair_search_step_rad) ++reoriented;
+        }
+        const PoseBlock& a = poses[s - 1];
+        const double c = std::cos(a[5]), sn = std::sin(a[5]);
+        poses[s] = measured[s];
+        poses[s][0] = a[0] + c * motion.x - sn * motion.y;
+        poses[s][1] = a[1] + sn * motion.x + c * motion.y;
+        poses[s][5] = a[5] + motion.yaw;
+    }
+    return reoriented;
+}
+
 }  // namespace
 
 MappingResult AlignScans(const MappingInput& input, const MappingConfig& config) {
@@ -120,6 +172,11 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
         for (int k = 0; k < kPoseSize; ++k) measured[s][k] = input.measured[s].values[k];
     }
     poses = measured;
+    if (config.dof == MappingDof::kPlanar && config.pair_search_rad > 0.0) {
+        const auto search_start = Clock::now();
+        result.pairs_reoriented = SearchInitialPoses(input, prepared, measured, mount, config, poses);
+        result.pair_search_s = Seconds(search_start);
+    }
 
     ceres::Solver::Options solver_options;
     solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -138,8 +195,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
         for (std::size_t s = 1; s < n; ++s) {
             if (!prepared.trees[s - 1] || !prepared.trees[s]) continue;
             associations[s] = mapping::AssociatePair(
-                *prepared.trees[s - 1], input.points_s[s - 1], prepared.points_c[s],
-                ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.point_sd_m, config.alpha,
+                *prepared.trees[s - 1], input.points_s[s - 1], prepared.information[s - 1],
+                prepared.points_c[s], ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.alpha,
                 config.point_stride);
             stats.nll_scans += 0.5 * associations[s].nll_scans;
             stats.inliers += associations[s].inliers.size();
@@ -182,7 +239,7 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             if (!associations[s].inliers.empty()) {
                 problem.AddResidualBlock(
                     mapping::ScanConsistencyCost::Create(associations[s].inliers, R_sc.data(),
-                                                         mount.t_carriage_sensor, config.point_sd_m),
+                                                         mount.t_carriage_sensor),
                     nullptr, poses[s - 1].data(), poses[s].data());
             }
         }

@@ -17,10 +17,10 @@ std::size_t ScanTree::Nearest(const Eigen::Vector2d& q_s, double& squared_distan
 
 PairAssociation AssociatePair(const ScanTree& previous_tree,
                               const std::vector<Eigen::Vector2d>& previous_points_s,
+                              const std::vector<Eigen::Matrix2d>& previous_information,
                               const std::vector<Eigen::Vector3d>& points_current_c,
                               const Pose& pose_previous, const Pose& pose_current,
-                              const MountGeometry& mount, double point_sd_m, double alpha,
-                              int point_stride) {
+                              const MountGeometry& mount, double alpha, int point_stride) {
     // Current carriage frame -> previous sensor frame.
     const Eigen::Isometry3d T_previous_current =
         pose_previous.Transform().inverse() * pose_current.Transform();
@@ -28,7 +28,6 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
     const Eigen::Matrix3d R = R_sc * T_previous_current.linear();
     const Eigen::Vector3d t =
         R_sc * (T_previous_current.translation() - mount.t_carriage_sensor);
-    const double inv_variance = 1.0 / (point_sd_m * point_sd_m);
 
     PairAssociation association;
     association.inliers.reserve(points_current_c.size() / static_cast<std::size_t>(point_stride) + 1);
@@ -36,9 +35,10 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
         const Eigen::Vector3d q = R * points_current_c[i] + t;
         double squared_distance = 0.0;
         const std::size_t j = previous_tree.Nearest(q.head<2>(), squared_distance);
-        const double mahalanobis = squared_distance * inv_variance;
+        const Eigen::Vector2d d = q.head<2>() - previous_points_s[j];
+        const double mahalanobis = d.dot(previous_information[j] * d);
         if (mahalanobis < alpha) {
-            association.inliers.push_back({points_current_c[i], previous_points_s[j]});
+            association.inliers.push_back({points_current_c[i], previous_points_s[j], previous_information[j]});
             association.nll_scans += mahalanobis;
         } else {
             ++association.outliers;

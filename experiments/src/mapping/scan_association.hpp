@@ -49,12 +49,13 @@ struct MountGeometry {
 };
 
 // Associates every point_stride-th point of the current scan (points_current_c: carriage frame)
-// with the previous scan's tree, at the poses given.
+// with the previous scan's tree, at the poses given. The nearest point is Euclidean; its B
+// (previous_information, point_information.hpp) scores the distance.
 PairAssociation AssociatePair(const ScanTree& previous_tree,
                               const std::vector<Eigen::Vector2d>& previous_points_s,
+                              const std::vector<Eigen::Matrix2d>& previous_information,
                               const std::vector<Eigen::Vector3d>& points_current_c,
                               const Pose& pose_previous, const Pose& pose_current,
-                              const MountGeometry& mount, double point_sd_m, double alpha,
-                              int point_stride);
+                              const MountGeometry& mount, double alpha, int point_stride);
 
 }  // namespace sistr::experiments::mapping

@@ -36,6 +36,10 @@ struct MappingConfig {
     // Eq. 3, B = sd^2 I in the previous scan's plane (a scan does not sample the surface off its
     // own plane, so the gap between consecutive scan planes is not a measurement error).
     double point_sd_m = 0.02;
+    // > 0: B across the surface the previous point lies on (a line through its neighbours),
+    // point_sd_m staying along it: point-to-line, unbiased where a turned scan samples a wall at
+    // other bearings. 0: B isotropic (point-to-point).
+    double point_normal_sd_m = 0.0;
     // Eq. 3's truncation of the squared Mahalanobis distance: points farther are outliers.
     double alpha = 9.0;
     // Every point_stride-th return of the current scan enters eq. 3 (all of the previous scan
@@ -49,6 +53,12 @@ struct MappingConfig {
     // A scan whose point directions are all within this ratio of one line (smallest over largest
     // eigenvalue of its tangent tensor) is featureless along that line: warned.
     double degenerate_ratio = 0.01;
+    // Planar only: the initial poses come from a global yaw search over each consecutive pair's
+    // eq. 2 + eq. 3 (ICP started from the measured motion turned by every multiple of
+    // pair_search_step_rad within +-pair_search_rad), chained; 0 starts from the measurements.
+    // The alternation of eq. 5 is local, and wheel odometry is off by tens of degrees in turns.
+    double pair_search_rad = 0.0;
+    double pair_search_step_rad = 0.1;
 
     // Defaults for a noisy rotorcraft pose source (GPS-class absolute, INS-class differential).
     static MappingConfig Rotorcraft();
@@ -82,6 +92,8 @@ struct MappingResult {
     bool converged = false;
     double association_s = 0.0;  // totals
     double optimisation_s = 0.0;
+    double pair_search_s = 0.0;         // the planar initial guess (pair_search_rad)
+    std::size_t pairs_reoriented = 0;   // pairs whose initial yaw moved > pair_search_step_rad / 2 off the measured
     std::vector<std::string> warnings;  // featureless stretches, scans without returns
 };
 

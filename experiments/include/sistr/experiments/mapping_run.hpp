@@ -22,7 +22,7 @@ struct MappingOverrides {
     std::optional<bool> use_pose_prior;
     std::optional<double> prior_sd_m, prior_sd_rad;
     std::optional<double> differential_sd_m, differential_sd_rad;
-    std::optional<double> point_sd_m, alpha, nll_tolerance;
+    std::optional<double> point_sd_m, point_normal_sd_m, alpha, nll_tolerance, pair_search_rad;
     std::optional<int> point_stride, max_iterations;
 };
 

@@ -1,0 +1,172 @@
+#include "pair_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace sistr::experiments::mapping {
+
+namespace {
+
+constexpr double kInitialGateM = 1.0;  // first ICP gate: odometry's translation error in a turn
+constexpr double kGateShrink = 0.7;    // per ICP iteration, down to eq. 3's sqrt(alpha) sd
+constexpr int kMaxIcpIterations = 20;
+constexpr int kMinPairs = 5;
+// Every start runs on every 4th return; the best two are refined and scored on all of them.
+constexpr int kCoarseStride = 4;
+constexpr std::size_t kRefinedStarts = 2;
+constexpr double kAcceptedInlierShare = 0.8;
+
+double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+class PairMatcher {
+  public:
+    PairMatcher(const ScanTree& tree, const std::vector<Eigen::Vector2d>& previous_points_s,
+                const std::vector<Eigen::Vector3d>& previous_points_c,
+                const std::vector<Eigen::Matrix2d>& previous_information,
+                const std::vector<Eigen::Vector3d>& current_points_c, const MountGeometry& mount)
+        : tree_(tree),
+          previous_points_s_(previous_points_s),
+          previous_points_c_(previous_points_c),
+          previous_information_(previous_information),
+          current_points_c_(current_points_c),
+          R_sc_(mount.R_carriage_sensor.transpose()),
+          t_cs_(mount.t_carriage_sensor) {}
+
+    // Current point i under motion m in the previous sensor frame's plane.
+    Eigen::Vector2d InPreviousSensor(std::size_t i, const PlanarMotion& m) const {
+        const double c = std::cos(m.yaw), s = std::sin(m.yaw);
+        const Eigen::Vector3d& p = current_points_c_[i];
+        const Eigen::Vector3d p_previous(c * p.x() - s * p.y() + m.x, s * p.x() + c * p.y() + m.y, p.z());
+        return (R_sc_ * (p_previous - t_cs_)).head<2>();
+    }
+
+    // Point-to-point ICP in the plane from m, the gate shrinking to final_gate_m.
+    PlanarMotion Refine(PlanarMotion m, double final_gate_m, int stride) const {
+        double gate = std::max(kInitialGateM, final_gate_m);
+        for (int iteration = 0; iteration < kMaxIcpIterations; ++iteration) {
+            Eigen::Vector2d mean_a = Eigen::Vector2d::Zero(), mean_b = Eigen::Vector2d::Zero();
+            pairs_a_.clear();
+            pairs_b_.clear();
+            for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
+                double d2 = 0.0;
+                const std::size_t j = tree_.Nearest(InPreviousSensor(i, m), d2);
+                if (d2 > gate * gate) continue;
+                pairs_a_.push_back(current_points_c_[i].head<2>());
+                pairs_b_.push_back(previous_points_c_[j].head<2>());
+                mean_a += pairs_a_.back();
+                mean_b += pairs_b_.back();
+            }
+            if (static_cast<int>(pairs_a_.size()) < kMinPairs) return m;
+            mean_a /= static_cast<double>(pairs_a_.size());
+            mean_b /= static_cast<double>(pairs_b_.size());
+            // Closed-form 2-D rigid fit of b ~ R a + t (Umeyama without scale).
+            double sxx = 0.0, sxy = 0.0, syx = 0.0, syy = 0.0;
+            for (std::size_t k = 0; k < pairs_a_.size(); ++k) {
+                const Eigen::Vector2d a = pairs_a_[k] - mean_a, b = pairs_b_[k] - mean_b;
+                sxx += a.x() * b.x();
+                sxy += a.x() * b.y();
+                syx += a.y() * b.x();
+                syy += a.y() * b.y();
+            }
+            const double yaw = std::atan2(sxy - syx, sxx + syy);
+            const double c = std::cos(yaw), s = std::sin(yaw);
+            const PlanarMotion next{mean_b.x() - (c * mean_a.x() - s * mean_a.y()),
+                                    mean_b.y() - (s * mean_a.x() + c * mean_a.y()), yaw};
+            const bool still = std::hypot(next.x - m.x, next.y - m.y) < 1e-4 &&
+                               std::abs(WrapAngle(next.yaw - m.yaw)) < 1e-5;
+            m = next;
+            if (still && gate <= final_gate_m) break;
+            gate = std::max(final_gate_m, gate * kGateShrink);
+        }
+        return m;
+    }
+
+    struct ScanScore {
+        double nll = 0.0;          // sum_i min[alpha, d_i^T B_j^-1 d_i] (eq. 3 without the 1/2)
+        double inlier_share = 0.0; // of the points scored, those below alpha
+    };
+
+    // Eq. 3 of the pair at m, over every stride-th current point.
+    ScanScore ScanTerm(const PlanarMotion& m, double alpha, int stride) const {
+        ScanScore score;
+        std::size_t inliers = 0, scored = 0;
+        for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
+            const Eigen::Vector2d q = InPreviousSensor(i, m);
+            double d2 = 0.0;
+            const std::size_t j = tree_.Nearest(q, d2);
+            const Eigen::Vector2d d = q - previous_points_s_[j];
+            const double mahalanobis = d.dot(previous_information_[j] * d);
+            score.nll += std::min(alpha, mahalanobis);
+            inliers += mahalanobis < alpha ? 1 : 0;
+            ++scored;
+        }
+        score.inlier_share = scored > 0 ? static_cast<double>(inliers) / static_cast<double>(scored) : 0.0;
+        return score;
+    }
+
+  private:
+    const ScanTree& tree_;
+    const std::vector<Eigen::Vector2d>& previous_points_s_;
+    const std::vector<Eigen::Vector3d>& previous_points_c_;
+    const std::vector<Eigen::Matrix2d>& previous_information_;
+    const std::vector<Eigen::Vector3d>& current_points_c_;
+    Eigen::Matrix3d R_sc_;
+    Eigen::Vector3d t_cs_;
+    mutable std::vector<Eigen::Vector2d> pairs_a_, pairs_b_;
+};
+
+// Eq. 2 of the pair (without the 1/2): m against the measured motion, both in the previous frame.
+double DifferentialTerm(const PlanarMotion& m, const PlanarMotion& measured, const PairSearchSettings& s) {
+    const double dx = (m.x - measured.x) / s.differential_sd_m;
+    const double dy = (m.y - measured.y) / s.differential_sd_m;
+    const double dyaw = WrapAngle(m.yaw - measured.yaw) / s.differential_sd_rad;
+    return dx * dx + dy * dy + dyaw * dyaw;
+}
+
+}  // namespace
+
+PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
+                              const std::vector<Eigen::Vector2d>& previous_points_s,
+                              const std::vector<Eigen::Vector3d>& previous_points_c,
+                              const std::vector<Eigen::Matrix2d>& previous_information,
+                              const std::vector<Eigen::Vector3d>& current_points_c,
+                              const PlanarMotion& measured, const MountGeometry& mount,
+                              const PairSearchSettings& settings) {
+    const PairMatcher matcher(previous_tree, previous_points_s, previous_points_c, previous_information,
+                              current_points_c, mount);
+    const double final_gate_m = std::sqrt(settings.alpha) * settings.point_sd_m;
+    const int offsets = settings.step_rad > 0.0 ? static_cast<int>(std::floor(settings.search_rad / settings.step_rad + 1e-9)) : 0;
+
+    // Starts in the order 0, +step, -step, +2 step, ...; a measured start that aligns nearly
+    // every point is taken as it is (most pairs: the robot went straight).
+    std::vector<std::pair<double, PlanarMotion>> coarse;
+    for (int n = 0; n <= 2 * offsets; ++n) {
+        const int k = n % 2 == 1 ? (n + 1) / 2 : -(n / 2);
+        PlanarMotion start = measured;
+        start.yaw += k * settings.step_rad;
+        const PlanarMotion refined = matcher.Refine(start, final_gate_m, kCoarseStride);
+        const auto score = matcher.ScanTerm(refined, settings.alpha, kCoarseStride);
+        coarse.push_back({kCoarseStride * score.nll + DifferentialTerm(refined, measured, settings), refined});
+        if (n == 0 && score.inlier_share >= kAcceptedInlierShare) break;
+    }
+    std::sort(coarse.begin(), coarse.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    PlanarMotion best = measured;
+    double best_nll = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < coarse.size() && c < kRefinedStarts; ++c) {
+        const PlanarMotion refined = matcher.Refine(coarse[c].second, final_gate_m, settings.point_stride);
+        const double nll = matcher.ScanTerm(refined, settings.alpha, settings.point_stride).nll +
+                           DifferentialTerm(refined, measured, settings);
+        if (nll < best_nll) {
+            best_nll = nll;
+            best = refined;
+        }
+    }
+    // The measured motion itself keeps its place if nothing beats it (a pair without overlap).
+    const double measured_nll = matcher.ScanTerm(measured, settings.alpha, settings.point_stride).nll;
+    if (measured_nll <= best_nll) best = measured;
+    return best;
+}
+
+}  // namespace sistr::experiments::mapping
