@@ -3,17 +3,17 @@
 # `sanitize` preset, build-san/), then every libFuzzer target for a short time (FUZZ_SECONDS
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
-# the end-to-end numerical runs (seven, and the four public logs' mapping) with it off (ASan's
-# default), which it makes twice as slow (15 s to 2.5 min each without it). Left out (the Release run has them): the truth generator's
-# four tests (diagnose_*; three are Python only, the fourth diagnoses the 33-case catalogue, half
-# an hour under ASan) and the downwash descent's diagnosis (over 5 min under ASan, its own limit).
-# docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is left out:
-# '^$' runs everything.
+# eight end-to-end numerical runs (the downwash descent's diagnosis among them) and the four
+# public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
+# each without it). Left out (the Release run has it): the truth generator's catalogue test,
+# which diagnoses 33 recordings (over the whole CI budget under ASan). docs/reliability.md has
+# the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is left out: '^$' runs everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
-heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.Fig2|Logs/CliMapPublicLog\.)'
-exclude="${SANITIZE_EXCLUDE:-^(diagnose_|CliDiagnose\.ADescentThroughSmoke)}"
+heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.Fig2|Logs/CliMapPublicLog\.'
+heavy+='|CliDiagnose\.ADescentThroughSmoke)'
+exclude="${SANITIZE_EXCLUDE:-^diagnose_concealed_effect_catalogue\$}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }

@@ -125,7 +125,15 @@ bool SceneCaster::BeamSpan(const BeamFan& fan, const Bound& bound, double max_ra
     const Eigen::Vector3d normal = fan.R_world_sensor.col(2);
     const Eigen::Vector3d center = 0.5 * (bound.min + bound.max);
     const Eigen::Vector3d half = 0.5 * (bound.max - bound.min);
-    if (std::fabs(normal.dot(center - o)) > normal.cwiseAbs().dot(half)) return false;
+    // The bound's nearest distance from the scan plane (> 0: all on one side of it).
+    const double off_plane = std::fabs(normal.dot(center - o)) - normal.cwiseAbs().dot(half);
+    if (off_plane > 0.0) {
+        if (fan.spread_rad <= 0.0) return false;
+        // A ray within spread_rad of the plane is at most t sin(spread) off it at distance t, and
+        // reaches the bound no farther than its farthest corner or the range limit.
+        const double farthest = std::min(max_range_m, (center - o).norm() + half.norm());
+        if (off_plane > std::sin(fan.spread_rad) * farthest + kBoundPadM) return false;
+    }
 
     // The fan covers angles in [0, pi] of S for any LMS200 variant; wider fans are not culled.
     const double fan_last = fan.first_angle_rad + (n - 1) * fan.step_rad;
@@ -150,8 +158,10 @@ bool SceneCaster::BeamSpan(const BeamFan& fan, const Bound& bound, double max_ra
     }
     // Corners not within a half-plane of the fan's plane: the bound surrounds the origin.
     if (hi - lo >= M_PI - 1e-6) return true;
-    lo += phi_center - kAngleMarginRad;
-    hi += phi_center + kAngleMarginRad;
+    // A ray within spread_rad of beam i's direction projects onto the plane within spread_rad of
+    // its angle (cos spread <= cos elevation cos azimuth difference <= cos azimuth difference).
+    lo += phi_center - kAngleMarginRad - fan.spread_rad;
+    hi += phi_center + kAngleMarginRad + fan.spread_rad;
     // [lo, hi] is shorter than pi and the fan lies in [0, pi]: at most one 2 pi turn of the
     // interval meets the fan, and an interval wholly below 0 meets it one turn up.
     if (hi < 0.0) {

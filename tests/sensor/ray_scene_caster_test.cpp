@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -118,6 +119,48 @@ TEST(SceneCaster, FanCastEqualsBeamByBeamCastOnTheMockUrbanScene) {
             }
         }
         EXPECT_GT(hits_seen, 1000);  // the poses do see objects, not only the floor
+    }
+}
+
+// A footprint's off-centre rays (diagnose's mixed pixels): each beam's ray turned by up to the
+// fan's spread, off the scan plane too. The widened culling must still never drop one.
+TEST(SceneCaster, FanCastOfRaysWithinASpreadOfTheBeamsEqualsCast) {
+    recording::Scene scene = MockUrbanScene();
+    scene.foliage.clear();
+    const SceneCaster caster(scene);
+    recording::SensorInfo sensor;
+    std::mt19937_64 pose_rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::mt19937_64 rng(1);
+    for (const double spread : {0.002, 0.03}) {
+        int hits_seen = 0, differ_from_centre = 0;
+        for (int scan = 0; scan < 200; ++scan) {
+            const Pose carriage = Pose::FromXyzRpy(
+                5.79 * u(pose_rng), 5.49 * u(pose_rng), 0.5 + 2.0 * u(pose_rng),
+                0.6 * (u(pose_rng) - 0.5), 0.6 * (u(pose_rng) - 0.5), 6.28 * u(pose_rng));
+            const Eigen::Isometry3d T_ws = carriage.Transform() * sensor.mount.Transform();
+            std::vector<Vector3d> centres, dirs;
+            for (int i = 0; i < sensor.BeamCount(); ++i) {
+                const Vector3d d = sensor.BeamDirection(i);
+                // Turned by the full spread about a random axis normal to the beam.
+                const Vector3d axis = d.cross(Vector3d(u(pose_rng) - 0.5, u(pose_rng) - 0.5, u(pose_rng) - 0.5)).normalized();
+                centres.push_back(T_ws.linear() * d);
+                dirs.push_back(T_ws.linear() * (Eigen::AngleAxisd(spread, axis) * d));
+            }
+            const double first = sensor.BeamAngleDeg(0) * M_PI / 180.0, step = sensor.res_deg * M_PI / 180.0;
+            std::vector<SurfaceHit> hits(dirs.size()), centre_hits(dirs.size());
+            caster.CastFan(BeamFan{T_ws.translation(), T_ws.linear(), first, step, dirs, spread}, 8.0, rng, hits);
+            caster.CastFan(BeamFan{T_ws.translation(), T_ws.linear(), first, step, centres}, 8.0, rng, centre_hits);
+            for (std::size_t i = 0; i < dirs.size(); ++i) {
+                const SurfaceHit one = caster.Cast(T_ws.translation(), dirs[i], 8.0, rng);
+                ASSERT_EQ(hits[i].range_m, one.range_m) << "spread " << spread << " scan " << scan << " beam " << i;
+                ASSERT_EQ(hits[i].reflectivity, one.reflectivity);
+                hits_seen += (one.range_m != kNoHit && one.reflectivity != kFloorReflectivity);
+                differ_from_centre += (one.reflectivity != centre_hits[i].reflectivity);
+            }
+        }
+        EXPECT_GT(hits_seen, 1000);
+        EXPECT_GT(differ_from_centre, 10) << spread;  // the turned rays do cross edges the beams do not
     }
 }
 

@@ -43,8 +43,11 @@ struct PoseSpread {
 };
 
 // The part of a ray inside an axis-aligned box, [t_in, t_out]; false when it misses.
-bool Slab(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-          double& t_in, double& t_out) {
+bool Slab(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const Eigen::Vector3d& min,
+          const Eigen::Vector3d& max, double& t_in, double& t_out) {
+    // Raw arrays: Eigen's element access is a call each in the sanitizer build (-O1), where this
+    // loop over every beam and foliage volume was a fifth of a diagnosis.
+    const double *o = origin.data(), *d = direction.data(), *lo = min.data(), *hi = max.data();
     t_in = 0.0;
     t_out = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 3; ++k) {
@@ -136,7 +139,7 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     T_cs.linear() = mount.linear() * RotationFromRpy(params.roll, params.pitch, params.yaw);
     const double first = sensor_.BeamAngleDeg(0) * M_PI / 180.0, step = sensor_.res_deg * M_PI / 180.0;
     std::vector<Eigen::Vector3d> dirs(beams);
-    std::vector<sensor::SurfaceHit> hits(beams);
+    std::vector<sensor::SurfaceHit> hits(beams), ring_hits(beams);
     std::mt19937_64 unused(1);  // solids only: the caster draws nothing
     // A footprint straddling a depth edge returns the mean of what it covers. The footprint is a
     // uniform disc of the divergence (full angle): seven rays, the centre and six at 0.74 of the
@@ -165,13 +168,15 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     struct FootprintSpread {
         double sampling_sd = 0.0, near = 0.0, far = 0.0;
     };
+    // `cast_ring`: the ring's ranges already cast (a whole scan's, by fans), else cast here.
     const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R, std::size_t b, double centre,
-                                     bool* mixed, FootprintSpread* spread_out) {
+                                     bool* mixed, FootprintSpread* spread_out, const std::array<double, kRing>* cast_ring) {
         std::array<double, kRing> ring{};
         double sum = std::isfinite(centre) ? centre : 0.0;
         int n = std::isfinite(centre) ? 1 : 0;
         for (std::size_t k = 0; k < kRing; ++k) {
-            ring[k] = caster_.Cast(o, R * footprint[b * kRing + k], reach_m_, unused).range_m;
+            ring[k] = cast_ring != nullptr ? (*cast_ring)[k]
+                                           : caster_.Cast(o, R * footprint[b * kRing + k], reach_m_, unused).range_m;
             if (std::isfinite(ring[k])) {
                 sum += ring[k];
                 ++n;
@@ -208,12 +213,17 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
             p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
             const Eigen::Isometry3d T = p.Transform() * T_cs;
             const double centre = caster_.Cast(T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
-            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr));
+            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr, nullptr));
         }
         spread->out->push_back({static_cast<std::uint32_t>(sample), moves.Sd(), static_cast<float>(moves.alt_m), moves.Share(),
                                 static_cast<float>(f.sampling_sd), static_cast<float>(f.near), static_cast<float>(f.far)});
     };
     if (spread != nullptr) spread->out->clear();
+    // The ring rays of every beam with the same ring index k form a fan within the ring's angle
+    // of the scan plane: cast them as one (culled as CastFan culls; the same ranges as Cast's).
+    const double ring_spread = 0.74 * params.divergence_rad / 2.0 * (1.0 + 1e-6) + 1e-12;
+    std::vector<Eigen::Vector3d> ring_dirs(params.divergence_rad > 0.0 ? beams : 0);
+    std::vector<std::array<double, kRing>> ring_ranges(params.divergence_rad > 0.0 ? beams : 0);
     for (std::size_t j = 0; j < scans.size(); ++j) {
         const Eigen::Isometry3d T_ws = CarriageAt(scans[j], params.latency_s).Transform() * T_cs;
         const Eigen::Matrix3d R = T_ws.linear();
@@ -226,10 +236,15 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
             if (std::isfinite(hits[b].range_m)) row[b] = static_cast<float>(hits[b].range_m);
         }
         if (params.divergence_rad > 0.0) {
+            for (std::size_t k = 0; k < kRing; ++k) {
+                for (std::size_t b = 0; b < beams; ++b) ring_dirs[b] = R * footprint[b * kRing + k];
+                caster_.CastFan(sensor::BeamFan{o, R, first, step, ring_dirs, ring_spread}, reach_m_, unused, ring_hits);
+                for (std::size_t b = 0; b < beams; ++b) ring_ranges[b][k] = ring_hits[b].range_m;
+            }
             for (std::size_t b = 0; b < beams; ++b) {
                 bool mixed = false;
                 FootprintSpread f;
-                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f);
+                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f, &ring_ranges[b]);
                 row[b] = static_cast<float>(r);
                 if (mixed && spread != nullptr) add_spread(j * beams + b, r, f, CarriageAt(scans[j], params.latency_s), b);
             }

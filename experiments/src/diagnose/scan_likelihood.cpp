@@ -19,7 +19,9 @@ double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 double QuantisedDensity(double r, double mu, double sd, double unit) {
     if (unit < 0.25 * sd) {
         const double z = (r - mu) / sd;
-        return kInvSqrt2Pi / sd * std::exp(-0.5 * z * z);
+        // exp below -746 is 0 anyway; libm's underflow path (errno) would cost a tenth of a fit.
+        const double exponent = 0.5 * z * z;
+        return exponent > 746.0 ? 0.0 : kInvSqrt2Pi / sd * std::exp(-exponent);
     }
     return (NormalCdf((r + unit / 2 - mu) / sd) - NormalCdf((r - unit / 2 - mu) / sd)) / unit;
 }

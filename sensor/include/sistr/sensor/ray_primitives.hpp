@@ -37,16 +37,19 @@ inline double FirstCrossing(const RayInterval& iv) {
 inline RayInterval RayBox(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                           const Eigen::Vector3d& inv_direction, const Eigen::Vector3d& min,
                           const Eigen::Vector3d& max) {
+    // Raw arrays: Eigen's element access is a call each in the sanitizer build (-O1).
+    const double *o = origin.data(), *d = direction.data(), *inv = inv_direction.data();
+    const double *lo = min.data(), *hi = max.data();
     double t_in = -kNoHit;
     double t_out = kNoHit;
     for (int k = 0; k < 3; ++k) {
-        if (direction[k] == 0.0) {
+        if (d[k] == 0.0) {
             // Parallel to the slab: (min - o) * inf would be NaN on a face; decide by position.
-            if (origin[k] < min[k] || origin[k] > max[k]) return {};
+            if (o[k] < lo[k] || o[k] > hi[k]) return {};
             continue;
         }
-        double t0 = (min[k] - origin[k]) * inv_direction[k];
-        double t1 = (max[k] - origin[k]) * inv_direction[k];
+        double t0 = (lo[k] - o[k]) * inv[k];
+        double t1 = (hi[k] - o[k]) * inv[k];
         if (t0 > t1) std::swap(t0, t1);
         t_in = t0 > t_in ? t0 : t_in;
         t_out = t1 < t_out ? t1 : t_out;

@@ -4,9 +4,10 @@
 // process of hits inside a volume). Primitive semantics are those of ray_primitives.hpp.
 //
 // CastFan casts all beams of one scan at once. The beams share an origin and lie in the sensor's
-// x-y plane, so a primitive can be hit only by the beams whose angles span its bounding box as
-// seen within that plane: each primitive is culled once per scan (box-plane test, then the
-// angular interval of its box's corners) and then tested against its few beams only.
+// x-y plane (or within a small angle of it), so a primitive can be hit only by the beams whose
+// angles span its bounding box as seen within that plane: each primitive is culled once per scan
+// (box-plane test, then the angular interval of its box's corners) and then tested against its
+// few beams only.
 #include <Eigen/Core>
 #include <cstdint>
 #include <random>
@@ -25,13 +26,16 @@ struct SurfaceHit {
 
 // One scan's beams: origin and orientation of the sensor S in W, and the beam directions in W.
 // Beam i must have the angle first_angle_rad + i * step_rad in S (recording format, section 1:
-// direction (sin phi, -cos phi, 0) in S).
+// direction (sin phi, -cos phi, 0) in S), or lie within spread_rad of that direction: one ray of
+// each beam's footprint, off the scan plane. The culling widens by spread_rad, so the answers stay
+// Cast's.
 struct BeamFan {
     Eigen::Vector3d origin_w = Eigen::Vector3d::Zero();
     Eigen::Matrix3d R_world_sensor = Eigen::Matrix3d::Identity();
     double first_angle_rad = 0.0;
     double step_rad = 0.0;
     std::span<const Eigen::Vector3d> directions_w;  // unit vectors
+    double spread_rad = 0.0;                        // small: a beam's divergence, not degrees
 };
 
 class SceneCaster {
