@@ -6,8 +6,9 @@
 # eight end-to-end numerical runs (the downwash descent's diagnosis among them) and the four
 # public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
 # each without it). Left out (the Release run has it): the truth generator's catalogue test,
-# which diagnoses 33 recordings (over the whole CI budget under ASan). docs/reliability.md has
-# the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is left out: '^$' runs everything.
+# which diagnoses 33 recordings (12.6 min under ASan, half the CI budget); its stiction case runs
+# on its own after the second pass. docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest
+# regex) replaces what is left out: '^$' runs everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
@@ -29,7 +30,15 @@ LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     ctest --test-dir build-san --output-on-failure -j"$jobs" --timeout 900 -R "$heavy" -E "$exclude"
 t2b=$(date +%s)
 echo "sanitize: the end-to-end numerical runs passed under ASan + UBSan in $((t2b - t2)) s"
-t2=$t2b
+# One case of the left-out catalogue: stiction, the one effect no other test's diagnosis fits.
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0" \
+UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+    /usr/bin/python3 tests/diagnose/run_all.py --sistr build-san/sistr --work build-san/catalogue-sample \
+    --case c32-urban-xgraded --quiet
+t2c=$(date +%s)
+echo "sanitize: the catalogue's stiction case passed under ASan + UBSan in $((t2c - t2b)) s"
+t2=$t2c
 BUILD_DIR=build-san SECONDS_PER_TARGET="${FUZZ_SECONDS:-5}" fuzz/run.sh
 t3=$(date +%s)
 echo "sanitize: fuzzing done in $((t3 - t2)) s; sanitizer steps $((t3 - t0)) s in all"

@@ -139,8 +139,8 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
     const double final_gate_m = std::sqrt(settings.alpha) * settings.point_sd_m;
     const int offsets = settings.step_rad > 0.0 ? static_cast<int>(std::floor(settings.search_rad / settings.step_rad + 1e-9)) : 0;
 
-    // Starts in the order 0, +step, -step, +2 step, ...; a measured start that aligns nearly
-    // every point is taken as it is (most pairs: the robot went straight).
+    // Starts in the order 0, +step, -step, +2 step, ...; when the measured start aligns 80 % of
+    // the points, the others are not tried (most pairs: the robot went straight).
     std::vector<std::pair<double, PlanarMotion>> coarse;
     for (int n = 0; n <= 2 * offsets; ++n) {
         const int k = n % 2 == 1 ? (n + 1) / 2 : -(n / 2);

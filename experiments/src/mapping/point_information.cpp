@@ -37,7 +37,8 @@ std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>
             scatter.noalias() += d * d.transpose();
         }
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
-        if (eigen.eigenvalues()[0] > kLineRatio * eigen.eigenvalues()[1]) continue;
+        // No spread (repeated points) or no line: no surface direction to trust.
+        if (eigen.eigenvalues()[1] <= 0.0 || eigen.eigenvalues()[0] > kLineRatio * eigen.eigenvalues()[1]) continue;
         const Eigen::Vector2d normal = eigen.eigenvectors().col(0);
         const Eigen::Matrix2d across = normal * normal.transpose();
         information[j] = across / (normal_sd_m * normal_sd_m) +
