@@ -8,12 +8,12 @@
 # each without it). Left out (the Release run has it): the truth generator's catalogue test,
 # which diagnoses 33 recordings (12.6 min under ASan, half the CI budget); its stiction case runs
 # on its own after the second pass. docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest
-# regex) replaces what is left out: '^$' runs everything.
+# regex) replaces what is left out: '^$' runs everything (the catalogue in the second pass).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.Fig2|Logs/CliMapPublicLog\.'
-heavy+='|CliDiagnose\.ADescentThroughSmoke)'
+heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
 exclude="${SANITIZE_EXCLUDE:-^diagnose_concealed_effect_catalogue\$}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
