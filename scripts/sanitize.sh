@@ -3,7 +3,7 @@
 # `sanitize` preset, build-san/), then every libFuzzer target for a short time (FUZZ_SECONDS
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
-# eight end-to-end numerical runs (the downwash descent's diagnosis among them) and the four
+# nine end-to-end numerical runs (the downwash descent's diagnosis among them) and the four
 # public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
 # each without it). Left out (the Release run has it): the truth generator's catalogue test,
 # which diagnoses 33 recordings (12.6 min under ASan, half the CI budget); its stiction case runs
@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
-heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.Fig2|Logs/CliMapPublicLog\.'
+heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
 heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
 exclude="${SANITIZE_EXCLUDE:-^diagnose_concealed_effect_catalogue\$}"
 jobs="${SANITIZE_JOBS:-2}"

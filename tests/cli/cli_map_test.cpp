@@ -177,6 +177,31 @@ TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
     }
 }
 
+TEST(CliMap, APlanarLogStatesItsPairSearchAndPointToLineBInMapJson) {
+    TempDir dir("cli-map-planar-json");
+    const auto log = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public/aces/aces-corrected.log.gz";
+    ASSERT_EQ(RunSistr({"import-carmen", log.string(), "--out", (dir / "rec").string()}).status, 0);
+    const auto searched = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "searched").string()});
+    ASSERT_EQ(searched.status, 0) << searched.err;
+    const json on = ReadJson(dir / "searched" / "map.json");
+    EXPECT_EQ(on["config"]["dof"], "planar");
+    EXPECT_DOUBLE_EQ(on["config"]["pair_search_rad"].get<double>(), 0.8);
+    EXPECT_DOUBLE_EQ(on["config"]["point_normal_sd_m"].get<double>(), 0.03);
+    // ACES' odometry is off by degrees in its turns: some pairs start elsewhere, most do not.
+    EXPECT_GT(on["pairs_reoriented"].get<int>(), 10);
+    EXPECT_LT(on["pairs_reoriented"].get<int>(), on["scans"].get<int>() / 2);
+    EXPECT_GT(on["timing"]["pair_search_s"].get<double>(), 0.0);
+    EXPECT_NE(searched.out.find("pair search"), std::string::npos) << searched.out;
+
+    const auto local = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "local").string(),
+                                 "--pair-search-rad", "0", "--point-normal-sd-m", "0"});
+    ASSERT_EQ(local.status, 0) << local.err;
+    const json off = ReadJson(dir / "local" / "map.json");
+    EXPECT_EQ(off["pairs_reoriented"].get<int>(), 0);
+    EXPECT_EQ(off["timing"]["pair_search_s"].get<double>(), 0.0);
+    EXPECT_EQ(off["config"]["point_normal_sd_m"].get<double>(), 0.0);
+}
+
 TEST(CliMap, RefusesARecordingWhoseScansAreAllNoReturn) {
     TempDir dir("cli-map-empty");
     std::filesystem::copy(SweepRecording(), dir / "rec", std::filesystem::copy_options::recursive);
