@@ -96,9 +96,7 @@ TEST_P(MappingAlignmentB, RecoversTheRelativeMotionThatOdometryGotWrong) {
     EXPECT_TRUE(result.converged);
     double odometry_sq = 0.0, mapped_sq = 0.0;
     for (std::size_t s = 1; s < truth.size(); ++s) {
-        const Eigen::Isometry3d true_motion =
-            Pose::FromXyzRpy(truth[s - 1].x(), truth[s - 1].y(), 0, 0, 0, truth[s - 1].z()).Transform().inverse() *
-            Pose::FromXyzRpy(truth[s].x(), truth[s].y(), 0, 0, 0, truth[s].z()).Transform();
+        const Eigen::Isometry3d true_motion = Motion(truth[s - 1], truth[s]);
         const auto error = [&](const std::vector<Pose>& poses) {
             const Eigen::Isometry3d motion = poses[s - 1].Transform().inverse() * poses[s].Transform();
             return (true_motion.inverse() * motion).translation().squaredNorm();

@@ -146,8 +146,8 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     // radius (the centroids of seven equal-area cells). Their directions in S, once per call.
     std::vector<Eigen::Vector3d> footprint;
     constexpr std::size_t kRing = 6;
+    const double ring = 0.74 * params.divergence_rad / 2.0;  // the ring rays' angle off the beam
     if (params.divergence_rad > 0.0) {
-        const double ring = 0.74 * params.divergence_rad / 2.0;
         for (std::size_t b = 0; b < beams; ++b) {
             const double phi = first + static_cast<double>(b) * step;
             for (std::size_t k = 0; k < kRing; ++k) {
@@ -221,7 +221,7 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     if (spread != nullptr) spread->out->clear();
     // The ring rays of every beam with the same ring index k form a fan within the ring's angle
     // of the scan plane: cast them as one (culled as CastFan culls; the same ranges as Cast's).
-    const double ring_spread = 0.74 * params.divergence_rad / 2.0 * (1.0 + 1e-6) + 1e-12;
+    const double ring_spread = ring * (1.0 + 1e-6) + 1e-12;
     std::vector<Eigen::Vector3d> ring_dirs(params.divergence_rad > 0.0 ? beams : 0);
     std::vector<std::array<double, kRing>> ring_ranges(params.divergence_rad > 0.0 ? beams : 0);
     for (std::size_t j = 0; j < scans.size(); ++j) {

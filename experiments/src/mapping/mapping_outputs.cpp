@@ -10,19 +10,12 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
+#include "pose_math.hpp"
 #include "sistr/core/error.hpp"
 
 namespace sistr::experiments {
-namespace {
-
-double Wrapped(double angle) {
-    return std::remainder(angle, 2.0 * std::numbers::pi);
-}
-
-}  // namespace
 
 void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>& t,
                    const std::vector<Pose>& poses) {
@@ -31,8 +24,8 @@ void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>&
     std::fprintf(out, "t,x,y,z,roll,pitch,yaw\n");
     for (std::size_t s = 0; s < poses.size(); ++s) {
         const auto& v = poses[s].values;
-        std::fprintf(out, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f\n", t[s], v[0], v[1], v[2], Wrapped(v[3]),
-                     Wrapped(v[4]), Wrapped(v[5]));
+        std::fprintf(out, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f\n", t[s], v[0], v[1], v[2], mapping::WrapAngle(v[3]),
+                     mapping::WrapAngle(v[4]), mapping::WrapAngle(v[5]));
     }
     if (std::fclose(out) != 0) throw Error(file.string() + ": write failed");
 }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include "pose_math.hpp"
+
 namespace sistr::experiments::mapping {
 
 namespace {
@@ -17,8 +19,6 @@ constexpr int kMinPairs = 5;
 constexpr int kCoarseStride = 4;
 constexpr std::size_t kRefinedStarts = 2;
 constexpr double kAcceptedInlierShare = 0.8;
-
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 class PairMatcher {
   public:

@@ -142,7 +142,7 @@ std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& p
                                                prepared.points_c[s - 1], prepared.information[s - 1],
                                                prepared.points_c[s], measured_motion, mount, settings);
             // The search returns yaw in (-pi, pi]; keep the chain continuous with the measurement.
-            motion.yaw = measured_motion.yaw + std::remainder(motion.yaw - measured_motion.yaw, 2.0 * M_PI);
+            motion.yaw = measured_motion.yaw + mapping::WrapAngle(motion.yaw - measured_motion.yaw);
             if (std::abs(motion.yaw - measured_motion.yaw) > 0.5 * config.pair_search_step_rad) ++reoriented;
         }
         const PoseBlock& a = poses[s - 1];
