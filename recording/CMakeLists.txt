@@ -11,5 +11,6 @@ sistr_add_library(recording SOURCES
     src/recording.cpp
     src/gz_line_reader.cpp
     src/carmen_log.cpp
+    src/carmen_clock.cpp
     src/carmen_import.cpp)
 target_link_libraries(sistr_recording PUBLIC sistr::core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -20,7 +20,8 @@ constexpr double kRangeEpsilonM = 1e-6;  // ranges are printed to 1 cm; r * 100 
 
 struct Clock {
     bool synthetic = false;
-    double origin_s = 0.0;  // raw ipc_timestamp of t = 0
+    const ClockAnchors* anchors = nullptr;  // the borrowed clock (replaces the synthetic one)
+    double origin_s = 0.0;                  // raw (or anchored) ipc_timestamp of t = 0
 };
 
 // Sorts one stream by time (stable: record order breaks ties), then spreads equal times by
@@ -49,7 +50,8 @@ std::vector<std::size_t> OrderStream(std::vector<double>& t, double tie_step_s,
     return order;
 }
 
-Clock ChooseClock(const CarmenLog& log) {
+Clock ChooseClock(const CarmenLog& log, const CarmenImportOptions& options,
+                  std::optional<ClockAnchors>& borrowed) {
     std::set<double> distinct;
     double origin = log.lasers.front().ipc_timestamp_s;
     for (const CarmenLaser& l : log.lasers) {
@@ -59,14 +61,26 @@ Clock ChooseClock(const CarmenLog& log) {
     for (const CarmenOdometry& o : log.odometry) origin = std::min(origin, o.ipc_timestamp_s);
     // Half the scans sharing a timestamp means the clock is not a clock (csail prints
     // 1.13486e+09 for every line, campus 0).
-    if (2 * distinct.size() < log.lasers.size() || *distinct.rbegin() == 0.0) return {true, 0.0};
-    return {false, origin};
+    const bool usable = 2 * distinct.size() >= log.lasers.size() && *distinct.rbegin() != 0.0;
+    if (options.clock_from != nullptr && usable) {
+        throw Error(log.file + ": has its own clock (" + std::to_string(distinct.size()) +
+                    " distinct scan timestamps); a clock from " + options.clock_from->file +
+                    " is for a log without one");
+    }
+    if (options.clock_from != nullptr) {
+        borrowed = MatchClockAnchors(log, *options.clock_from);
+        // Record 0 is the first kept record: the anchored times increase with the record index.
+        return {false, &*borrowed, borrowed->IpcTime(0)};
+    }
+    if (!usable) return {true, nullptr, 0.0};
+    return {false, nullptr, origin};
 }
 
 double Time(const Clock& clock, double ipc_timestamp_s, std::size_t record, double period_s) {
+    if (clock.synthetic) return static_cast<double>(record) * period_s;
+    const double ipc = clock.anchors ? clock.anchors->IpcTime(record) : ipc_timestamp_s;
     // The logs print at most microseconds: rounding to them drops the subtraction's noise.
-    return clock.synthetic ? static_cast<double>(record) * period_s
-                           : std::round((ipc_timestamp_s - clock.origin_s) * 1e6) / 1e6;
+    return std::round((ipc - clock.origin_s) * 1e6) / 1e6;
 }
 
 // An LMS resolution (0.25, 0.5, 1 deg) printed to 6 decimals in radians, snapped back to it.
@@ -141,9 +155,9 @@ CarmenRecording ConvertCarmenLog(const CarmenLog& log, const CarmenImportOptions
     CheckLayout(log);
     const CarmenLaser& first = log.lasers.front();
     const bool flaser = first.kind == CarmenLaserKind::kFlaser;
-    const Clock clock = ChooseClock(log);
-    const double clip_m = DetectClip(log);
     CarmenRecording out;
+    const Clock clock = ChooseClock(log, options, out.clock);
+    const double clip_m = DetectClip(log);
     double mount_yaw = 0.0;
     out.metadata.sensor = Sensor(first, clip_m, mount_yaw);
     // ROBOTLASER1 states the laser pose beside the robot's: their offset is the mount.
@@ -195,8 +209,18 @@ CarmenRecording ConvertCarmenLog(const CarmenLog& log, const CarmenImportOptions
     carmen["odometry_records"] = log.odometry.size();
     carmen["gfs2log_artefacts_dropped"] = log.gfs2log_artefacts;
     carmen["skipped_records"] = log.skipped;
-    carmen["time_source"] = clock.synthetic ? "synthetic: record index * synthetic_period_s"
-                                            : "ipc_timestamp - clock_origin_s";
+    if (clock.anchors) {
+        carmen["time_source"] =
+            "anchored: the ipc_timestamp of the identical scans of clock_from, linear in record "
+            "index between them, minus clock_origin_s";
+        carmen["clock_from"] = clock.anchors->source;
+        carmen["clock_anchors"] = clock.anchors->anchors.size();
+        carmen["clock_anchors_ambiguous"] = clock.anchors->ambiguous;
+        carmen["clock_seconds_per_record"] = clock.anchors->SecondsPerRecord();
+    } else {
+        carmen["time_source"] = clock.synthetic ? "synthetic: record index * synthetic_period_s"
+                                                : "ipc_timestamp - clock_origin_s";
+    }
     if (clock.synthetic)
         carmen["synthetic_period_s"] = options.synthetic_period_s;
     else

@@ -125,6 +125,29 @@ TEST(CliCarmen, AcesClippedRangesBecomeNoReturn) {
     EXPECT_EQ(ZerosInScans(dir / "rec/scans.csv"), clipped);
 }
 
+TEST(CliCarmen, CsailCorrectedTakesItsClockFromFlirtsLogOfTheSameRun) {
+    const TempDir dir("carmen-clock");
+    const CommandResult import =
+        RunSistr({"import-carmen", Public("mit-csail/csail-corrected.log.gz").string(), "--out",
+                  (dir / "rec").string(), "--clock-from", Public("mit-csail/mit-cscail.log").string()});
+    ASSERT_EQ(import.status, 0) << import.err;
+    EXPECT_NE(import.out.find("clock: 234 of 406 scans found in mit-cscail.log (0 ambiguous)"),
+              std::string::npos)
+        << import.out;
+    EXPECT_EQ(CheckRecording(dir / "rec", true).status, 0);
+    std::ifstream json(dir / "rec/recording.json");
+    const std::string text((std::istreambuf_iterator<char>(json)), {});
+    EXPECT_NE(text.find("\"time_source\": \"anchored:"), std::string::npos) << text;
+
+    // intel-corrected has a clock of its own: borrowing one is an error, and nothing is written.
+    const CommandResult own =
+        RunSistr({"import-carmen", Public("intel-lab/intel-corrected.log.gz").string(), "--out",
+                  (dir / "intel").string(), "--clock-from", Public("intel-lab/intel-lab.log").string()});
+    EXPECT_EQ(own.status, 1);
+    EXPECT_NE(own.err.find("intel-corrected.log.gz: has its own clock"), std::string::npos) << own.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "intel"));
+}
+
 std::string FlaserLine(std::size_t ranges) {
     std::string line = "FLASER 180";
     for (std::size_t i = 0; i < ranges; ++i) line += " 2.50";

@@ -139,6 +139,7 @@ struct PublicLog {
     double one_step_max_m;
     double within_max_m;
     double of_odometry;  // the estimate's share of odometry's error, at most
+    const char* clock_from = nullptr;  // a timed log of the same run, for a log without a clock
 };
 
 void PrintTo(const PublicLog& log, std::ostream* os) { *os << log.name; }
@@ -149,7 +150,8 @@ INSTANTIATE_TEST_SUITE_P(
     Logs, CliMapPublicLog,
     ::testing::Values(PublicLog{"Intel", "intel-lab/intel-corrected.log.gz", 909, 0.220, 0.035, 0.045, 0.5},
                       PublicLog{"Aces", "aces/aces-corrected.log.gz", 439, 0.173, 0.05, 0.065, 0.6},
-                      PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.15, 0.35},
+                      PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.10, 0.35,
+                                "mit-csail/mit-cscail.log"},
                       PublicLog{"Fr079", "fr079/freiburg-079-corrected.log.gz", 4790, 0.258, 0.03, 0.06, 0.9}),
     [](const ::testing::TestParamInfo<PublicLog>& info) { return std::string(info.param.name); });
 
@@ -157,7 +159,12 @@ TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
     const PublicLog& log = GetParam();
     TempDir dir(std::string("cli-map-") + log.name);
     const auto file = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / log.path;
-    ASSERT_EQ(RunSistr({"import-carmen", file.string(), "--out", (dir / "rec").string()}).status, 0);
+    std::vector<std::string> import{"import-carmen", file.string(), "--out", (dir / "rec").string()};
+    if (log.clock_from != nullptr) {
+        import.push_back("--clock-from");
+        import.push_back((std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / log.clock_from).string());
+    }
+    ASSERT_EQ(RunSistr(import).status, 0);
     const auto result = RunSistr({"map-eval", (dir / "rec").string(), "--reference",
                                   (dir / "rec" / "carmen_poses.csv").string(), "--json", (dir / "eval.json").string()});
     ASSERT_EQ(result.status, 0) << result.err;
@@ -169,11 +176,8 @@ TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
         EXPECT_LT(mapped, std::string(set) == "one_step" ? log.one_step_max_m : log.within_max_m) << set;
         EXPECT_LT(mapped, log.of_odometry * r["odometry"]["abs_trans_m"][0].get<double>()) << set;
         EXPECT_LT(r["estimate"]["abs_rot_deg"][0].get<double>(), r["odometry"]["abs_rot_deg"][0].get<double>()) << set;
-        // Below the published scan-matching figure (their relations, not ours), except CSAIL
-        // <= 10 s: 0.125 m against 0.106 (docs/mapping.md says why).
-        if (std::string(log.name) != "Csail" || std::string(set) == "one_step") {
-            EXPECT_LT(mapped, log.published_m) << set;
-        }
+        // Below the published scan-matching figure (their relations, not ours).
+        EXPECT_LT(mapped, log.published_m) << set;
     }
 }
 

@@ -4,9 +4,11 @@
 // scans in the carriage's x-y plane. docs/carmen.md gives the beam mapping, the clock and the
 // poses; recording.json's extra key "carmen" states the choices made for each file.
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "sistr/core/gantry_sample.hpp"
+#include "sistr/recording/carmen_clock.hpp"
 #include "sistr/recording/carmen_log.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scans_csv.hpp"
@@ -24,6 +26,9 @@ struct CarmenImportOptions {
     double synthetic_period_s = 0.1;
     // Equal timestamps (6 significant digits repeat) are spread by this step in record order.
     double tie_step_s = 1e-6;
+    // A timed log of the same run to borrow the clock from (carmen_clock.hpp, `--clock-from`),
+    // for a log whose own clock is unusable; it replaces the synthetic one.
+    const CarmenLog* clock_from = nullptr;
 };
 
 struct ReferencePose {  // the log's corrected (FLASER) or graph (ROBOTLASER1) pose for a scan
@@ -37,10 +42,12 @@ struct CarmenRecording {
     ScanTable scans;                             // integer cm, 0 = no return
     std::vector<ReferencePose> reference_poses;  // one per scan, same times
     std::size_t no_return_beams = 0;
+    std::optional<ClockAnchors> clock;  // the borrowed clock, when options.clock_from was given
 };
 
 // Throws sistr::Error when the log has no laser record, its lasers disagree on the beam layout,
-// or it has fewer than two poses for gantry.csv.
+// it has fewer than two poses for gantry.csv, or options.clock_from is given for a log with a
+// clock or cannot give it one (MatchClockAnchors).
 CarmenRecording ConvertCarmenLog(const CarmenLog& log, const CarmenImportOptions& options = {});
 
 // Writes recording.json, gantry.csv, scans.csv and carmen_poses.csv into `dir`, which must not
