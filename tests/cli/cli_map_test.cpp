@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
     Logs, CliMapPublicLog,
     ::testing::Values(PublicLog{"Intel", "intel-lab/intel-corrected.log.gz", 909, 0.220, 0.035, 0.045, 0.5},
                       PublicLog{"Aces", "aces/aces-corrected.log.gz", 439, 0.173, 0.05, 0.065, 0.6},
-                      PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.10, 0.35,
+                      PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.09, 0.35,
                                 "mit-csail/mit-cscail.log"},
                       PublicLog{"Fr079", "fr079/freiburg-079-corrected.log.gz", 4790, 0.258, 0.03, 0.06, 0.9}),
     [](const ::testing::TestParamInfo<PublicLog>& info) { return std::string(info.param.name); });

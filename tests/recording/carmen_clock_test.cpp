@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "sistr/core/error.hpp"
 #include "sistr/recording/carmen_import.hpp"
 #include "temp_dir.hpp"
@@ -11,7 +13,7 @@
 namespace sistr::recording {
 namespace {
 
-std::filesystem::path Public(const std::string& file) {
+std::filesystem::path LmsPublicLog(const std::string& file) {
     return std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / file;
 }
 
@@ -34,7 +36,7 @@ std::string Odom(double x, const std::string& time) {
         .append("\n");
 }
 
-std::string ErrorOf(const std::function<void()>& run) {
+std::string ClockErrorOf(const std::function<void()>& run) {
     try {
         run();
     } catch (const Error& e) {
@@ -44,8 +46,8 @@ std::string ErrorOf(const std::function<void()>& run) {
 }
 
 TEST(CarmenClock, CsailCorrectedTakesTheTimesOfItsScansInFlirtsLog) {
-    const CarmenLog corrected = ReadCarmenLog(Public("mit-csail/csail-corrected.log.gz"));
-    const CarmenLog timed = ReadCarmenLog(Public("mit-csail/mit-cscail.log"));
+    const CarmenLog corrected = ReadCarmenLog(LmsPublicLog("mit-csail/csail-corrected.log.gz"));
+    const CarmenLog timed = ReadCarmenLog(LmsPublicLog("mit-csail/mit-cscail.log"));
     const CarmenRecording rec = ConvertCarmenLog(corrected, {.clock_from = &timed});
     ASSERT_TRUE(rec.clock);
     const ClockAnchors& clock = *rec.clock;
@@ -121,7 +123,7 @@ TEST(CarmenClock, LogsThatAreNotOneRunAreErrorsNamingFilesAndLines) {
         dir.Write("untimed.log", Flaser(1, 0, "0") + Flaser(2, 1, "0") + Flaser(3, 2, "0")));
     const CarmenLog one_match =
         ReadCarmenLog(dir.Write("one.log", Flaser(1, 0, "10") + Flaser(7, 0, "11")));
-    std::string error = ErrorOf([&] { MatchClockAnchors(untimed, one_match); });
+    std::string error = ClockErrorOf([&] { MatchClockAnchors(untimed, one_match); });
     EXPECT_NE(error.find("untimed.log: 1 of its 3 scans are identical to one scan of"),
               std::string::npos)
         << error;
@@ -129,7 +131,7 @@ TEST(CarmenClock, LogsThatAreNotOneRunAreErrorsNamingFilesAndLines) {
 
     const CarmenLog backwards =
         ReadCarmenLog(dir.Write("backwards.log", Flaser(3, 0, "10") + Flaser(1, 0, "11")));
-    error = ErrorOf([&] { MatchClockAnchors(untimed, backwards); });
+    error = ClockErrorOf([&] { MatchClockAnchors(untimed, backwards); });
     EXPECT_NE(error.find("untimed.log line 3 is the scan of"), std::string::npos) << error;
     EXPECT_NE(error.find("backwards.log line 1 (t = 10.000000 s), not later than line 1's (line 2"),
               std::string::npos)
@@ -140,7 +142,7 @@ TEST(CarmenClock, LogsThatAreNotOneRunAreErrorsNamingFilesAndLines) {
         dir.Write("own.log", Flaser(1, 0, "5") + Flaser(2, 1, "6") + Flaser(3, 2, "7")));
     const CarmenLog other =
         ReadCarmenLog(dir.Write("t.log", Flaser(1, 0, "10") + Flaser(3, 0, "12")));
-    error = ErrorOf([&] { ConvertCarmenLog(own, {.clock_from = &other}); });
+    error = ClockErrorOf([&] { ConvertCarmenLog(own, {.clock_from = &other}); });
     EXPECT_NE(error.find("own.log: has its own clock (3 distinct scan timestamps); a clock from "),
               std::string::npos)
         << error;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <utility>
 
+#include "point_information.hpp"
 #include "pose_math.hpp"
 
 namespace sistr::experiments::mapping {
@@ -15,8 +16,12 @@ constexpr double kInitialGateM = 1.0;  // first ICP gate: odometry's translation
 constexpr double kGateShrink = 0.7;    // per ICP iteration, down to eq. 3's sqrt(alpha) sd
 constexpr int kMaxIcpIterations = 20;
 constexpr int kMinPairs = 5;
-// Every start runs on every 4th return; the best two are refined and scored on all of them.
-constexpr int kCoarseStride = 4;
+// Every start runs three ICP iterations on every 8th return (enough to rank them); the best two
+// are refined to convergence and scored on all of them.
+constexpr int kCoarseStride = 8;
+constexpr int kCoarseIterations = 3;
+// The refinement goes on where the coarse ICP's gate schedule stopped.
+const double kRefineGateM = kInitialGateM * std::pow(kGateShrink, kCoarseIterations);
 constexpr std::size_t kRefinedStarts = 2;
 constexpr double kAcceptedInlierShare = 0.8;
 
@@ -25,14 +30,16 @@ class PairMatcher {
     PairMatcher(const ScanTree& tree, const std::vector<Eigen::Vector2d>& previous_points_s,
                 const std::vector<Eigen::Vector3d>& previous_points_c,
                 const std::vector<Eigen::Matrix2d>& previous_information,
-                const std::vector<Eigen::Vector3d>& current_points_c, const MountGeometry& mount)
+                const std::vector<Eigen::Vector3d>& current_points_c, const MountGeometry& mount,
+                double truncated_beyond_m2)
         : tree_(tree),
           previous_points_s_(previous_points_s),
           previous_points_c_(previous_points_c),
           previous_information_(previous_information),
           current_points_c_(current_points_c),
           R_sc_(mount.R_carriage_sensor.transpose()),
-          t_cs_(mount.t_carriage_sensor) {}
+          t_cs_(mount.t_carriage_sensor),
+          truncated_beyond_m2_(truncated_beyond_m2) {}
 
     // Current point i under motion m in the previous sensor frame's plane.
     Eigen::Vector2d InPreviousSensor(std::size_t i, const PlanarMotion& m) const {
@@ -43,16 +50,17 @@ class PairMatcher {
     }
 
     // Point-to-point ICP in the plane from m, the gate shrinking to final_gate_m.
-    PlanarMotion Refine(PlanarMotion m, double final_gate_m, int stride) const {
-        double gate = std::max(kInitialGateM, final_gate_m);
-        for (int iteration = 0; iteration < kMaxIcpIterations; ++iteration) {
+    PlanarMotion Refine(PlanarMotion m, double initial_gate_m, double final_gate_m, int stride,
+                        int max_iterations) const {
+        double gate = std::max(initial_gate_m, final_gate_m);
+        for (int iteration = 0; iteration < max_iterations; ++iteration) {
             Eigen::Vector2d mean_a = Eigen::Vector2d::Zero(), mean_b = Eigen::Vector2d::Zero();
             pairs_a_.clear();
             pairs_b_.clear();
             for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
                 double d2 = 0.0;
-                const std::size_t j = tree_.Nearest(InPreviousSensor(i, m), d2);
-                if (d2 > gate * gate) continue;
+                const std::size_t j = tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, d2);
+                if (j == ScanTree::kNone) continue;
                 pairs_a_.push_back(current_points_c_[i].head<2>());
                 pairs_b_.push_back(previous_points_c_[j].head<2>());
                 mean_a += pairs_a_.back();
@@ -74,8 +82,8 @@ class PairMatcher {
             const double c = std::cos(yaw), s = std::sin(yaw);
             const PlanarMotion next{mean_b.x() - (c * mean_a.x() - s * mean_a.y()),
                                     mean_b.y() - (s * mean_a.x() + c * mean_a.y()), yaw};
-            const bool still = std::hypot(next.x - m.x, next.y - m.y) < 1e-4 &&
-                               std::abs(WrapAngle(next.yaw - m.yaw)) < 1e-5;
+            const bool still = std::hypot(next.x - m.x, next.y - m.y) < 1e-3 &&
+                               std::abs(WrapAngle(next.yaw - m.yaw)) < 1e-4;
             m = next;
             if (still && gate <= final_gate_m) break;
             gate = std::max(final_gate_m, gate * kGateShrink);
@@ -95,12 +103,16 @@ class PairMatcher {
         for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
             const Eigen::Vector2d q = InPreviousSensor(i, m);
             double d2 = 0.0;
-            const std::size_t j = tree_.Nearest(q, d2);
+            const std::size_t j = tree_.NearestWithin(q, truncated_beyond_m2_, d2);
+            ++scored;
+            if (j == ScanTree::kNone) {  // farther than any B reaches: truncated
+                score.nll += alpha;
+                continue;
+            }
             const Eigen::Vector2d d = q - previous_points_s_[j];
             const double mahalanobis = d.dot(previous_information_[j] * d);
             score.nll += std::min(alpha, mahalanobis);
             inliers += mahalanobis < alpha ? 1 : 0;
-            ++scored;
         }
         score.inlier_share = scored > 0 ? static_cast<double>(inliers) / static_cast<double>(scored) : 0.0;
         return score;
@@ -114,6 +126,7 @@ class PairMatcher {
     const std::vector<Eigen::Vector3d>& current_points_c_;
     Eigen::Matrix3d R_sc_;
     Eigen::Vector3d t_cs_;
+    double truncated_beyond_m2_;  // alpha times the largest variance of any B
     mutable std::vector<Eigen::Vector2d> pairs_a_, pairs_b_;
 };
 
@@ -135,7 +148,8 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
                               const PlanarMotion& measured, const MountGeometry& mount,
                               const PairSearchSettings& settings) {
     const PairMatcher matcher(previous_tree, previous_points_s, previous_points_c, previous_information,
-                              current_points_c, mount);
+                              current_points_c, mount,
+                              settings.alpha * LargestPointVariance(settings.point_sd_m, settings.point_normal_sd_m));
     const double final_gate_m = std::sqrt(settings.alpha) * settings.point_sd_m;
     const int offsets = settings.step_rad > 0.0 ? static_cast<int>(std::floor(settings.search_rad / settings.step_rad + 1e-9)) : 0;
 
@@ -146,7 +160,7 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
         const int k = n % 2 == 1 ? (n + 1) / 2 : -(n / 2);
         PlanarMotion start = measured;
         start.yaw += k * settings.step_rad;
-        const PlanarMotion refined = matcher.Refine(start, final_gate_m, kCoarseStride);
+        const PlanarMotion refined = matcher.Refine(start, kInitialGateM, final_gate_m, kCoarseStride, kCoarseIterations);
         const auto score = matcher.ScanTerm(refined, settings.alpha, kCoarseStride);
         coarse.push_back({kCoarseStride * score.nll + DifferentialTerm(refined, measured, settings), refined});
         if (n == 0 && score.inlier_share >= kAcceptedInlierShare) break;
@@ -155,7 +169,7 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
     PlanarMotion best = measured;
     double best_nll = std::numeric_limits<double>::infinity();
     for (std::size_t c = 0; c < coarse.size() && c < kRefinedStarts; ++c) {
-        const PlanarMotion refined = matcher.Refine(coarse[c].second, final_gate_m, settings.point_stride);
+        const PlanarMotion refined = matcher.Refine(coarse[c].second, kRefineGateM, final_gate_m, settings.point_stride, kMaxIcpIterations);
         const double nll = matcher.ScanTerm(refined, settings.alpha, settings.point_stride).nll +
                            DifferentialTerm(refined, measured, settings);
         if (nll < best_nll) {

@@ -47,4 +47,9 @@ std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>
     return information;
 }
 
+double LargestPointVariance(double sd_m, double normal_sd_m) {
+    const double sd = normal_sd_m > 0.0 ? std::max(sd_m, normal_sd_m) : sd_m;
+    return sd * sd;
+}
+
 }  // namespace sistr::experiments::mapping

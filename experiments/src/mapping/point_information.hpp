@@ -15,4 +15,7 @@ namespace sistr::experiments::mapping {
 std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>& points_s, double sd_m,
                                               double normal_sd_m);
 
+// The largest variance (m^2) in any direction of any B that PointInformation gives for these sds.
+double LargestPointVariance(double sd_m, double normal_sd_m);
+
 }  // namespace sistr::experiments::mapping

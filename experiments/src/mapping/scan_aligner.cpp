@@ -130,9 +130,9 @@ std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& p
                                const mapping::MountGeometry& mount, const MappingConfig& config,
                                std::vector<PoseBlock>& poses) {
     const mapping::PairSearchSettings settings{config.pair_search_rad,     config.pair_search_step_rad,
-                                               config.point_sd_m,          config.alpha,
-                                               config.point_stride,        config.differential_sd_m,
-                                               config.differential_sd_rad};
+                                               config.point_sd_m,          config.point_normal_sd_m,
+                                               config.alpha,               config.point_stride,
+                                               config.differential_sd_m,   config.differential_sd_rad};
     std::size_t reoriented = 0;
     for (std::size_t s = 1; s < measured.size(); ++s) {
         const mapping::PlanarMotion measured_motion = PlanarMotionBetween(measured[s - 1], measured[s]);
@@ -197,7 +197,7 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             associations[s] = mapping::AssociatePair(
                 *prepared.trees[s - 1], input.points_s[s - 1], prepared.information[s - 1],
                 prepared.points_c[s], ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.alpha,
-                config.point_stride);
+                mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m), config.point_stride);
             stats.nll_scans += 0.5 * associations[s].nll_scans;
             stats.inliers += associations[s].inliers.size();
             stats.outliers += associations[s].outliers;

@@ -15,12 +15,24 @@ std::size_t ScanTree::Nearest(const Eigen::Vector2d& q_s, double& squared_distan
     return index;
 }
 
+std::size_t ScanTree::NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
+                                    double& squared_distance) const {
+    std::size_t index = kNone;
+    const double query[2] = {q_s.x(), q_s.y()};
+    nanoflann::KNNResultSet<double, std::size_t> result(1);
+    result.init(&index, &squared_distance);
+    squared_distance = max_squared_distance;  // the worst distance kept: farther points are not
+    index_->findNeighbors(result, query, nanoflann::SearchParams());
+    return result.size() > 0 ? index : kNone;
+}
+
 PairAssociation AssociatePair(const ScanTree& previous_tree,
                               const std::vector<Eigen::Vector2d>& previous_points_s,
                               const std::vector<Eigen::Matrix2d>& previous_information,
                               const std::vector<Eigen::Vector3d>& points_current_c,
                               const Pose& pose_previous, const Pose& pose_current,
-                              const MountGeometry& mount, double alpha, int point_stride) {
+                              const MountGeometry& mount, double alpha, double largest_variance_m2,
+                              int point_stride) {
     // Current carriage frame -> previous sensor frame.
     const Eigen::Isometry3d T_previous_current =
         pose_previous.Transform().inverse() * pose_current.Transform();
@@ -34,7 +46,12 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
     for (std::size_t i = 0; i < points_current_c.size(); i += static_cast<std::size_t>(point_stride)) {
         const Eigen::Vector3d q = R * points_current_c[i] + t;
         double squared_distance = 0.0;
-        const std::size_t j = previous_tree.Nearest(q.head<2>(), squared_distance);
+        const std::size_t j = previous_tree.NearestWithin(q.head<2>(), alpha * largest_variance_m2, squared_distance);
+        if (j == ScanTree::kNone) {
+            ++association.outliers;
+            association.nll_scans += alpha;
+            continue;
+        }
         const Eigen::Vector2d d = q.head<2>() - previous_points_s[j];
         const double mahalanobis = d.dot(previous_information[j] * d);
         if (mahalanobis < alpha) {

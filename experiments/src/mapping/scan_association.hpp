@@ -6,6 +6,8 @@
 #include <nanoflann.hpp>
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,8 +22,15 @@ class ScanTree {
     ScanTree(const ScanTree&) = delete;
     ScanTree& operator=(const ScanTree&) = delete;
 
+    static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
     // Index and squared distance (m^2) of the nearest point to q_s.
     std::size_t Nearest(const Eigen::Vector2d& q_s, double& squared_distance) const;
+    // The same, but kNone when no point is closer than sqrt(max_squared_distance): the search
+    // then prunes every branch farther than that, several times faster for the far points that
+    // eq. 3 truncates and the ICP's gate drops anyway.
+    std::size_t NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
+                              double& squared_distance) const;
 
     // nanoflann's dataset interface.
     std::size_t kdtree_get_point_count() const { return points_.size(); }
@@ -50,12 +59,15 @@ struct MountGeometry {
 
 // Associates every point_stride-th point of the current scan (points_current_c: carriage frame)
 // with the previous scan's tree, at the poses given. The nearest point is Euclidean; its B
-// (previous_information, point_information.hpp) scores the distance.
+// (previous_information, point_information.hpp) scores the distance. largest_variance_m2 bounds
+// every B (LargestPointVariance): a point farther than sqrt(alpha * it) from all previous points
+// is truncated whichever is nearest, so the search looks no farther.
 PairAssociation AssociatePair(const ScanTree& previous_tree,
                               const std::vector<Eigen::Vector2d>& previous_points_s,
                               const std::vector<Eigen::Matrix2d>& previous_information,
                               const std::vector<Eigen::Vector3d>& points_current_c,
                               const Pose& pose_previous, const Pose& pose_current,
-                              const MountGeometry& mount, double alpha, int point_stride);
+                              const MountGeometry& mount, double alpha, double largest_variance_m2,
+                              int point_stride);
 
 }  // namespace sistr::experiments::mapping
