@@ -61,7 +61,7 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
     command.add_option("--tolerance", o.tolerance, "Stop when eq. 5 changes by less than this fraction (6-DOF default 1e-3, planar 1e-4)")
         ->check(CLI::PositiveNumber);
     command.add_option("--pair-search-rad", o.pair_search_rad,
-                       "Planar: search each scan pair's initial yaw within +-this of the odometry, rad (default 0.8; 0: off)")
+                       "Planar: search each scan pair's initial yaw within +-this of the odometry, rad (default 0.8; 0: off; 6-DOF: a warning)")
         ->check(CLI::NonNegativeNumber);
 }
 

@@ -206,6 +206,26 @@ TEST(CliMap, APlanarLogStatesItsPairSearchAndPointToLineBInMapJson) {
     EXPECT_EQ(off["config"]["point_normal_sd_m"].get<double>(), 0.0);
 }
 
+TEST(CliMap, APairSearchAskedOfASixDofRecordingIsAWarning) {
+    TempDir dir("cli-map-6dof-search");
+    const auto result = RunSistr({"map", SweepRecording().string(), "--out", (dir / "map").string(),
+                                  "--pair-search-rad", "0.5", "--max-iterations", "1"});
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.err.find("warning: pair_search_rad (--pair-search-rad) 0.5 is for planar mapping"), std::string::npos)
+        << result.err;
+    const json map = ReadJson(dir / "map" / "map.json");
+    EXPECT_EQ(map["config"]["dof"], "6dof");
+    EXPECT_DOUBLE_EQ(map["config"]["pair_search_rad"].get<double>(), 0.0);
+    EXPECT_EQ(map["pairs_reoriented"].get<int>(), 0);
+    ASSERT_FALSE(map["warnings"].empty());
+    EXPECT_NE(map["warnings"].back().get<std::string>().find("is for planar mapping"), std::string::npos);
+    // Without the option there is no such warning.
+    const auto plain = RunSistr({"map", SweepRecording().string(), "--out", (dir / "plain").string(),
+                                 "--max-iterations", "1"});
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(plain.err.find("pair_search_rad"), std::string::npos) << plain.err;
+}
+
 TEST(CliMap, RefusesARecordingWhoseScansAreAllNoReturn) {
     TempDir dir("cli-map-empty");
     std::filesystem::copy(SweepRecording(), dir / "rec", std::filesystem::copy_options::recursive);

@@ -1,6 +1,7 @@
 #include "sistr/experiments/mapping_run.hpp"
 
 #include <chrono>
+#include <sstream>
 
 namespace sistr::experiments {
 
@@ -35,6 +36,13 @@ MappedRecording MapRecording(const std::filesystem::path& dir, const MappingOver
     mapped.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     mapped.result.warnings.insert(mapped.result.warnings.begin(), mapped.source.warnings.begin(),
                                   mapped.source.warnings.end());
+    if (overrides.pair_search_rad.value_or(0.0) > 0.0 && mapped.config.dof == MappingDof::kSixDof) {
+        std::ostringstream text;
+        text << "pair_search_rad (--pair-search-rad) " << *overrides.pair_search_rad
+             << " is for planar mapping; this recording was mapped 6-DOF, from its measured poses, "
+                "without a pair search";
+        mapped.result.warnings.push_back(text.str());
+    }
     return mapped;
 }
 
