@@ -4,9 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
-
-#include "sistr/core/error.hpp"
+#include "error_message.hpp"
 #include "sistr/recording/carmen_import.hpp"
 #include "temp_dir.hpp"
 
@@ -36,26 +34,21 @@ std::string Odom(double x, const std::string& time) {
         .append("\n");
 }
 
-std::string ClockErrorOf(const std::function<void()>& run) {
-    try {
-        run();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 TEST(CarmenClock, CsailCorrectedTakesTheTimesOfItsScansInFlirtsLog) {
     const CarmenLog corrected = ReadCarmenLog(LmsPublicLog("mit-csail/csail-corrected.log.gz"));
     const CarmenLog timed = ReadCarmenLog(LmsPublicLog("mit-csail/mit-cscail.log"));
     const CarmenRecording rec = ConvertCarmenLog(corrected, {.clock_from = &timed});
     ASSERT_TRUE(rec.clock);
     const ClockAnchors& clock = *rec.clock;
-    // 234 of the 406 scans (docs/mapping.md), the first and the last among them.
+    // 234 of the 406 scans, the first and the last among them, found by a separate Python match
+    // of the two files' texts (docs/mapping.md): their ipc_timestamps in mit-cscail.log.
     ASSERT_EQ(clock.anchors.size(), 234u);
     EXPECT_EQ(clock.ambiguous, 0u);
     EXPECT_EQ(clock.anchors.front().record, corrected.lasers.front().record);
     EXPECT_EQ(clock.anchors.back().record, corrected.lasers.back().record);
+    EXPECT_NEAR(clock.anchors.front().ipc_timestamp_s, 1134864642.914187, 1e-6);
+    EXPECT_NEAR(clock.anchors.back().ipc_timestamp_s, 1134865038.743188, 1e-6);
+    EXPECT_NEAR(clock.SecondsPerRecord(), 395.829001 / 2260.0, 1e-6);  // over records 62..2322
     // Table V of Kuemmerle et al. 2009: CSAIL is 424 s long; FLIRT's log spans 410 s.
     EXPECT_GT(rec.scans.t.back() - rec.scans.t.front(), 390.0);
     EXPECT_LT(rec.scans.t.back() - rec.scans.t.front(), 424.0);
@@ -123,7 +116,7 @@ TEST(CarmenClock, LogsThatAreNotOneRunAreErrorsNamingFilesAndLines) {
         dir.Write("untimed.log", Flaser(1, 0, "0") + Flaser(2, 1, "0") + Flaser(3, 2, "0")));
     const CarmenLog one_match =
         ReadCarmenLog(dir.Write("one.log", Flaser(1, 0, "10") + Flaser(7, 0, "11")));
-    std::string error = ClockErrorOf([&] { MatchClockAnchors(untimed, one_match); });
+    std::string error = testing::ErrorMessageOf([&] { MatchClockAnchors(untimed, one_match); });
     EXPECT_NE(error.find("untimed.log: 1 of its 3 scans are identical to one scan of"),
               std::string::npos)
         << error;
@@ -131,7 +124,7 @@ TEST(CarmenClock, LogsThatAreNotOneRunAreErrorsNamingFilesAndLines) {
 
     const CarmenLog backwards =
         ReadCarmenLog(dir.Write("backwards.log", Flaser(3, 0, "10") + Flaser(1, 0, "11")));
-    error = ClockErrorOf([&] { MatchClockAnchors(untimed, backwards); });
+    error = testing::ErrorMessageOf([&] { MatchClockAnchors(untimed, backwards); });
     EXPECT_NE(error.find("untimed.log line 3 is the scan of"), std::string::npos) << error;
     EXPECT_NE(error.find("backwards.log line 1 (t = 10.000000 s), not later than line 1's (line 2"),
               std::string::npos)
@@ -142,7 +135,7 @@ TEST(CarmenClock, LogsThatAreNotOneRunAreErrorsNamingFilesAndLines) {
         dir.Write("own.log", Flaser(1, 0, "5") + Flaser(2, 1, "6") + Flaser(3, 2, "7")));
     const CarmenLog other =
         ReadCarmenLog(dir.Write("t.log", Flaser(1, 0, "10") + Flaser(3, 0, "12")));
-    error = ClockErrorOf([&] { ConvertCarmenLog(own, {.clock_from = &other}); });
+    error = testing::ErrorMessageOf([&] { ConvertCarmenLog(own, {.clock_from = &other}); });
     EXPECT_NE(error.find("own.log: has its own clock (3 distinct scan timestamps); a clock from "),
               std::string::npos)
         << error;
