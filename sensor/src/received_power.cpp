@@ -19,6 +19,37 @@ struct Scatterers {
     std::vector<double> sum0, sum_cos, sum_sin;  // prefix sums, size n + 1
 };
 
+// cos(k r) and sin(k r) along the uniform grid r = r0 + i dr, one rotation by k dr a step: the
+// scatterer sums and the peak search need them at every cell, and calling sincos there was a
+// third of a smoke simulation. Taken exactly every kExactEvery steps, which keeps the rotation's
+// rounding below 1e-13.
+class GridPhasor {
+public:
+    GridPhasor(double k, double r0, double dr)
+        : k_(k), r0_(r0), dr_(dr), step_cos_(std::cos(k * dr)), step_sin_(std::sin(k * dr)) {
+        Exact();
+    }
+    double Cos() const { return cos_; }
+    double Sin() const { return sin_; }
+    void Next() {
+        if (++i_ % kExactEvery == 0) return Exact();
+        const double c = cos_ * step_cos_ - sin_ * step_sin_;
+        sin_ = sin_ * step_cos_ + cos_ * step_sin_;
+        cos_ = c;
+    }
+
+private:
+    static constexpr std::size_t kExactEvery = 256;
+    void Exact() {
+        const double r = r0_ + static_cast<double>(i_) * dr_;
+        cos_ = std::cos(k_ * r);
+        sin_ = std::sin(k_ * r);
+    }
+    double k_, r0_, dr_, step_cos_, step_sin_;
+    std::size_t i_ = 0;
+    double cos_ = 1.0, sin_ = 0.0;
+};
+
 Scatterers BuildScatterers(const ReceivedPowerModel& model, const ExtinctionProfile& profile,
                            double target_range_m) {
     const ReceivedPowerConfig& config = model.Config();
@@ -32,7 +63,9 @@ Scatterers BuildScatterers(const ReceivedPowerModel& model, const ExtinctionProf
     s.sum_sin.push_back(0.0);
     double tau = 0.0;
     const double dr = profile.step_m;
+    GridPhasor phase(k, profile.CellMidRangeM(0), dr);
     for (std::size_t i = 0; i < profile.extinction_per_m.size(); ++i) {
+        if (i > 0) phase.Next();
         const double alpha = profile.extinction_per_m[i];
         const double r = profile.CellMidRangeM(i);
         const double tau_mid = tau + 0.5 * alpha * dr;
@@ -43,8 +76,8 @@ Scatterers BuildScatterers(const ReceivedPowerModel& model, const ExtinctionProf
             beta_per_alpha * alpha * model.Overlap(r) * std::exp(-2.0 * tau_mid) / (r * r) * dr;
         s.range_m.push_back(r);
         s.sum0.push_back(s.sum0.back() + h);
-        s.sum_cos.push_back(s.sum_cos.back() + h * std::cos(k * r));
-        s.sum_sin.push_back(s.sum_sin.back() + h * std::sin(k * r));
+        s.sum_cos.push_back(s.sum_cos.back() + h * phase.Cos());
+        s.sum_sin.push_back(s.sum_sin.back() + h * phase.Sin());
     }
     return s;
 }
@@ -63,9 +96,12 @@ Window WindowAt(const Scatterers& s, double receive_range_m, double pulse_length
     return {s.sum0[hi] - s.sum0[lo], s.sum_cos[hi] - s.sum_cos[lo], s.sum_sin[hi] - s.sum_sin[lo]};
 }
 
-double PowerOf(const Window& w, double k, double receive_range_m) {
-    return 0.5 *
-           (w.s0 - std::cos(k * receive_range_m) * w.sc - std::sin(k * receive_range_m) * w.ss);
+double PowerOf(const Window& w, double cos_kr, double sin_kr) {
+    return 0.5 * (w.s0 - cos_kr * w.sc - sin_kr * w.ss);
+}
+
+double PowerAt(const Window& w, double k, double receive_range_m) {
+    return PowerOf(w, std::cos(k * receive_range_m), std::sin(k * receive_range_m));
 }
 
 }  // namespace
@@ -102,7 +138,7 @@ double ReceivedPowerModel::SoftPower(const ExtinctionProfile& profile, double ta
                                      double echo_range_m) const {
     const Scatterers s = BuildScatterers(*this, profile, target_range_m);
     const double receive_range_m = echo_range_m + 0.5 * PulseLengthM();
-    return PowerOf(WindowAt(s, receive_range_m, PulseLengthM()), 2.0 * M_PI / PulseLengthM(),
+    return PowerAt(WindowAt(s, receive_range_m, PulseLengthM()), 2.0 * M_PI / PulseLengthM(),
                    receive_range_m);
 }
 
@@ -120,13 +156,14 @@ EchoPeak ReceivedPowerModel::SoftPeak(const ExtinctionProfile& profile,
     double best_r = s.range_m.front();
     double best_p = -1.0;
     const auto steps = static_cast<std::size_t>((s.range_m.back() + length_m - best_r) / dr) + 1;
-    for (std::size_t j = 0; j <= steps; ++j) {
+    GridPhasor grid(k, s.range_m.front(), dr);
+    for (std::size_t j = 0; j <= steps; ++j, grid.Next()) {
         const double r = s.range_m.front() + static_cast<double>(j) * dr;
         while (hi < n && s.range_m[hi] <= r) ++hi;
         while (lo < hi && s.range_m[lo] < r - length_m) ++lo;
         const Window w{s.sum0[hi] - s.sum0[lo], s.sum_cos[hi] - s.sum_cos[lo],
                        s.sum_sin[hi] - s.sum_sin[lo]};
-        const double p = PowerOf(w, k, r);
+        const double p = PowerOf(w, grid.Cos(), grid.Sin());
         if (p > best_p) {
             best_p = p;
             best_r = r;
@@ -138,7 +175,7 @@ EchoPeak ReceivedPowerModel::SoftPeak(const ExtinctionProfile& profile,
     double vertex_r = phase / k;
     vertex_r += length_m * std::round((best_r - vertex_r) / length_m);
     vertex_r = std::clamp(vertex_r, best_r - dr, best_r + dr);
-    const double vertex_p = PowerOf(w, k, vertex_r);
+    const double vertex_p = PowerAt(w, k, vertex_r);
     if (vertex_p >= best_p) return {vertex_r - 0.5 * length_m, vertex_p};
     return {best_r - 0.5 * length_m, best_p};
 }
