@@ -16,6 +16,15 @@ constexpr double kAngleMarginRad = 1e-9;
 
 Eigen::Vector3d Inverse(const Eigen::Vector3d& d) { return d.cwiseInverse(); }
 
+// A solid lies inside its bound, so a ray that misses the bound, or enters it no nearer than
+// `best_m`, cannot hit it nearer: one slab test instead of a cylinder's or a capsule's.
+template <class Bound>
+bool MayHitBefore(const Bound& b, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                  const Eigen::Vector3d& inv_direction, double best_m) {
+    const RayInterval box = RayBox(origin, direction, inv_direction, b.min, b.max);
+    return !box.Empty() && box.t_out > kRayEpsilonM && box.t_in < best_m;
+}
+
 double WrapPi(double angle_rad) {
     if (angle_rad > M_PI) return angle_rad - 2.0 * M_PI;
     if (angle_rad <= -M_PI) return angle_rad + 2.0 * M_PI;
@@ -91,24 +100,66 @@ double SceneCaster::SolidReflectivity(Kind kind, std::uint32_t index) const {
     return kFoliageReflectivity;
 }
 
+void SceneCaster::Consider(const Bound& b, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                           const Eigen::Vector3d& inv, std::mt19937_64& rng, SurfaceHit& best) const {
+    if (b.kind == Kind::kFoliage) {
+        const Foliage& f = foliage_[b.index];
+        const RayInterval volume = RayBox(origin, direction, inv, f.min, f.max);
+        if (volume.Empty() || std::max(volume.t_in, 0.0) >= best.range_m) return;
+        const double t = FoliageHit(volume, ExponentialDraw(rng, f.hit_per_m));
+        if (t < best.range_m) best = {t, kFoliageReflectivity};
+        return;
+    }
+    if (b.kind != Kind::kBox && !MayHitBefore(b, origin, direction, inv, best.range_m)) return;
+    const double t = SolidCrossing(b.kind, b.index, origin, direction, inv);
+    if (t < best.range_m) best = {t, SolidReflectivity(b.kind, b.index)};
+}
+
 SurfaceHit SceneCaster::Cast(const Eigen::Vector3d& origin_w, const Eigen::Vector3d& direction_w,
                              double max_range_m, std::mt19937_64& rng) const {
     const Eigen::Vector3d inv = Inverse(direction_w);
     SurfaceHit best{RayFloor(origin_w, direction_w, floor_z_), kFloorReflectivity};
-    for (const Bound& b : bounds_) {
-        if (b.kind == Kind::kFoliage) {
-            const Foliage& f = foliage_[b.index];
-            const RayInterval volume = RayBox(origin_w, direction_w, inv, f.min, f.max);
-            if (volume.Empty() || std::max(volume.t_in, 0.0) >= best.range_m) continue;
-            const double t = FoliageHit(volume, ExponentialDraw(rng, f.hit_per_m));
-            if (t < best.range_m) best = {t, kFoliageReflectivity};
-            continue;
-        }
-        const double t = SolidCrossing(b.kind, b.index, origin_w, direction_w, inv);
-        if (t < best.range_m) best = {t, SolidReflectivity(b.kind, b.index)};
-    }
+    for (const Bound& b : bounds_) Consider(b, origin_w, direction_w, inv, rng, best);
     if (best.range_m > max_range_m) best = {};
     return best;
+}
+
+SurfaceHit SceneCaster::CastAmong(std::span<const std::uint32_t> candidates,
+                                  const Eigen::Vector3d& origin_w, const Eigen::Vector3d& direction_w,
+                                  double max_range_m, std::mt19937_64& rng) const {
+    const Eigen::Vector3d inv = Inverse(direction_w);
+    SurfaceHit best{RayFloor(origin_w, direction_w, floor_z_), kFloorReflectivity};
+    for (const std::uint32_t i : candidates) Consider(bounds_[i], origin_w, direction_w, inv, rng, best);
+    if (best.range_m > max_range_m) best = {};
+    return best;
+}
+
+std::vector<std::uint32_t> SceneCaster::BundleCandidates(const RayBundle& bundle,
+                                                         double max_range_m) const {
+    const Eigen::Vector3d& o = bundle.origin_w;
+    const Eigen::Vector3d& d = bundle.direction_w;
+    // A ray of the bundle has |d' - d| <= angle and d'_z <= d_z + angle; one starting at least
+    // kRayEpsilonM above the floor and going down meets it by (o_z + radius - floor) / -d'_z,
+    // and nothing beyond that distance (or the range limit) can be its answer.
+    const double angle = bundle.half_angle_rad;
+    double reach = max_range_m;
+    if (o.z() - bundle.origin_radius_m - floor_z_ > kRayEpsilonM && d.z() + angle < 0.0) {
+        reach = std::min(reach, (o.z() + bundle.origin_radius_m - floor_z_) / -(d.z() + angle));
+    }
+    // Where such a ray is at distance t <= reach it is within radius + t angle of the axis'
+    // point at t: a solid it meets by then has its bound, grown by that much, on the axis.
+    const double grow = bundle.origin_radius_m + reach * angle + kBoundPadM;
+    const Eigen::Vector3d inv = Inverse(d);
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < bounds_.size(); ++i) {
+        const Bound& b = bounds_[i];
+        if (b.kind != Kind::kFoliage) {
+            const RayInterval near = RayBox(o, d, inv, (b.min.array() - grow).matrix(), (b.max.array() + grow).matrix());
+            if (near.Empty() || near.t_out < 0.0 || near.t_in > reach) continue;
+        }
+        out.push_back(static_cast<std::uint32_t>(i));
+    }
+    return out;
 }
 
 bool SceneCaster::BeamSpan(const BeamFan& fan, const Bound& bound, double max_range_m, int& first,
@@ -198,7 +249,9 @@ void SceneCaster::CastFan(const BeamFan& fan, double max_range_m, std::mt19937_6
         const double reflectivity = SolidReflectivity(b.kind, b.index);
         for (int i = first; i <= last; ++i) {
             const Eigen::Vector3d& d = dirs[i];
-            const double t = SolidCrossing(b.kind, b.index, o, d, Inverse(d));
+            const Eigen::Vector3d inv = Inverse(d);
+            if (b.kind != Kind::kBox && !MayHitBefore(b, o, d, inv, hits[i].range_m)) continue;
+            const double t = SolidCrossing(b.kind, b.index, o, d, inv);
             if (t < hits[i].range_m) hits[i] = {t, reflectivity};
         }
     }

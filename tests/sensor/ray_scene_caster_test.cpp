@@ -164,6 +164,79 @@ TEST(SceneCaster, FanCastOfRaysWithinASpreadOfTheBeamsEqualsCast) {
     }
 }
 
+// The first solid along a ray by testing every primitive of the scene, no culling at all.
+SurfaceHit EveryPrimitiveFirstHit(const recording::Scene& scene, const Vector3d& o, const Vector3d& d,
+                                  double max_range_m) {
+    SurfaceHit best{RayFloor(o, d, scene.floor_z), kFloorReflectivity};
+    const auto consider = [&](const RayInterval& iv, double reflectivity) {
+        const double t = FirstCrossing(iv);
+        if (t < best.range_m) best = {t, reflectivity};
+    };
+    for (const recording::SceneBox& b : scene.boxes) {
+        consider(RayBox(o, d, d.cwiseInverse(), b.min, b.max), MaterialReflectivity(b.material));
+    }
+    for (const recording::SceneCylinder& c : scene.cylinders) {
+        consider(RayVerticalCylinder(o, d, c.base.x(), c.base.y(), c.radius, c.base.z(), c.base.z() + c.height),
+                 MaterialReflectivity(c.material));
+    }
+    for (const recording::SceneWire& w : scene.wires) {
+        const double length = (w.b - w.a).norm();
+        consider(RayCapsule(o, d, w.a, (w.b - w.a) / length, length, w.radius), kWireReflectivity);
+    }
+    if (best.range_m > max_range_m) best = {};
+    return best;
+}
+
+// Diagnose's mixed pixels under pose noise: rays from within a radius of one origin, within an
+// angle of one direction. Among the bundle's candidates every ray must find what a test of every
+// primitive finds, while the candidates are few (or the culling is not culling).
+TEST(SceneCaster, CastAmongABundlesCandidatesEqualsTestingEveryPrimitive) {
+    recording::Scene scene = MockUrbanScene();
+    scene.foliage.clear();
+    const SceneCaster caster(scene);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto random_unit = [&] {
+        Vector3d v;
+        do v = Vector3d(2 * u(rng) - 1, 2 * u(rng) - 1, 2 * u(rng) - 1); while (v.norm() > 1.0 || v.norm() < 0.1);
+        return Vector3d(v.normalized());
+    };
+    std::size_t candidates = 0, bundles = 0;
+    int objects_seen = 0, misses_seen = 0;
+    for (const double radius : {0.0, 0.003, 0.05}) {
+        for (const double angle : {0.0, 0.012, 0.06}) {
+            for (int n = 0; n < 400; ++n) {
+                // From 0.3 to 2.5 m up, looking anywhere but mostly down, as a rig's scanner does.
+                Vector3d axis = random_unit();
+                if (n % 4 != 0) axis.z() = -std::abs(axis.z());
+                const RayBundle bundle{Vector3d(5.79 * u(rng), 5.49 * u(rng), 0.3 + 2.2 * u(rng)), axis, radius, angle};
+                const std::vector<std::uint32_t> among = caster.BundleCandidates(bundle, 8.0);
+                candidates += among.size();
+                ++bundles;
+                for (int r = 0; r < 20; ++r) {
+                    // The bundle's edges most of all: the full radius and the full angle.
+                    const Vector3d o = bundle.origin_w + radius * (r % 2 ? 1.0 : u(rng)) * random_unit();
+                    const Vector3d turn_axis = axis.cross(random_unit()).normalized();
+                    const Vector3d d = Eigen::AngleAxisd(angle * (r % 3 ? 1.0 : u(rng)), turn_axis) * axis;
+                    const SurfaceHit expected = EveryPrimitiveFirstHit(scene, o, d, 8.0);
+                    const SurfaceHit among_hit = caster.CastAmong(among, o, d, 8.0, rng);
+                    const SurfaceHit all_hit = caster.Cast(o, d, 8.0, rng);
+                    ASSERT_EQ(among_hit.range_m, expected.range_m) << radius << " " << angle << " " << n << " " << r;
+                    ASSERT_EQ(among_hit.reflectivity, expected.reflectivity);
+                    ASSERT_EQ(all_hit.range_m, expected.range_m);
+                    ASSERT_EQ(all_hit.reflectivity, expected.reflectivity);
+                    objects_seen += expected.range_m != kNoHit && expected.reflectivity != kFloorReflectivity;
+                    misses_seen += expected.range_m == kNoHit;
+                }
+            }
+        }
+    }
+    EXPECT_GT(objects_seen, 3000);
+    EXPECT_GT(misses_seen, 100);  // upward rays: the range limit, no floor to bound the reach
+    const double mean = static_cast<double>(candidates) / static_cast<double>(bundles);
+    EXPECT_LT(mean, 0.25 * static_cast<double>(caster.PrimitiveCount())) << mean;
+}
+
 TEST(SceneCaster, EveryMockUrbanObjectIsInsideTheEnclosureAndBelowAScannerTwoMetresUp) {
     const recording::Scene scene = MockUrbanScene();
     const Vector3d lo(0.0, 0.0, 0.0);

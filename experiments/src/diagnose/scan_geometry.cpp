@@ -169,14 +169,18 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
         double sampling_sd = 0.0, near = 0.0, far = 0.0;
     };
     // `cast_ring`: the ring's ranges already cast (a whole scan's, by fans), else cast here.
+    // `cast_ring`: the ring's ranges already cast (a whole scan's, by fans), else cast here
+    // among the primitives `among` (SceneCaster::BundleCandidates).
     const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R, std::size_t b, double centre,
-                                     bool* mixed, FootprintSpread* spread_out, const std::array<double, kRing>* cast_ring) {
+                                     bool* mixed, FootprintSpread* spread_out, const std::array<double, kRing>* cast_ring,
+                                     const std::vector<std::uint32_t>* among) {
         std::array<double, kRing> ring{};
         double sum = std::isfinite(centre) ? centre : 0.0;
         int n = std::isfinite(centre) ? 1 : 0;
         for (std::size_t k = 0; k < kRing; ++k) {
-            ring[k] = cast_ring != nullptr ? (*cast_ring)[k]
-                                           : caster_.Cast(o, R * footprint[b * kRing + k], reach_m_, unused).range_m;
+            ring[k] = cast_ring != nullptr
+                          ? (*cast_ring)[k]
+                          : caster_.CastAmong(*among, o, R * footprint[b * kRing + k], reach_m_, unused).range_m;
             if (std::isfinite(ring[k])) {
                 sum += ring[k];
                 ++n;
@@ -206,14 +210,28 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
         return mean;
     };
     // A mixed pixel under one sd of each pose component, as PoseSensitivity does for thin beams.
+    // A rotation of the carriage by one sd turns every ray by that angle and moves the sensor by
+    // at most that angle times its lever arm, so the 84 rays form a narrow bundle: the primitives
+    // it may meet are culled once a pixel (the same ranges as casting among all of them).
+    double ring_angle = 0.0;  // the ring rays' largest angle off their beam
+    for (std::size_t k = 0; k < footprint.size() && k < kRing; ++k) {
+        ring_angle = std::max(ring_angle, std::acos(std::clamp(footprint[k].dot(beam_dirs_s_[0]), -1.0, 1.0)));
+    }
     const auto add_spread = [&](std::size_t sample, double a, const FootprintSpread& f, const Pose& carriage, std::size_t b) {
+        const Eigen::Isometry3d T0 = carriage.Transform() * T_cs;
+        const sensor::RayBundle bundle{
+            T0.translation(), T0.linear() * beam_dirs_s_[b],
+            std::max(spread->sd_m, spread->sd_rad * T_cs.translation().norm()) * (1.0 + 1e-6) + 1e-9,
+            (ring_angle + spread->sd_rad) * (1.0 + 1e-6) + 1e-9};
+        const std::vector<std::uint32_t> among = caster_.BundleCandidates(bundle, reach_m_);
         PoseSpread moves;
         for (int k = 0; k < 2 * kAxisCount; ++k) {
             Pose p = carriage;
             p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
             const Eigen::Isometry3d T = p.Transform() * T_cs;
-            const double centre = caster_.Cast(T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
-            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr, nullptr));
+            const double centre =
+                caster_.CastAmong(among, T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
+            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr, nullptr, &among));
         }
         spread->out->push_back({static_cast<std::uint32_t>(sample), moves.Sd(), static_cast<float>(moves.alt_m), moves.Share(),
                                 static_cast<float>(f.sampling_sd), static_cast<float>(f.near), static_cast<float>(f.far)});
@@ -244,7 +262,7 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
             for (std::size_t b = 0; b < beams; ++b) {
                 bool mixed = false;
                 FootprintSpread f;
-                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f, &ring_ranges[b]);
+                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f, &ring_ranges[b], nullptr);
                 row[b] = static_cast<float>(r);
                 if (mixed && spread != nullptr) add_spread(j * beams + b, r, f, CarriageAt(scans[j], params.latency_s), b);
             }

@@ -38,6 +38,15 @@ struct BeamFan {
     double spread_rad = 0.0;                        // small: a beam's divergence, not degrees
 };
 
+// A narrow bundle of rays: origins within origin_radius_m of origin_w, unit directions within
+// half_angle_rad of direction_w (a unit vector). A beam's footprint under small pose changes.
+struct RayBundle {
+    Eigen::Vector3d origin_w = Eigen::Vector3d::Zero();
+    Eigen::Vector3d direction_w = Eigen::Vector3d::UnitX();
+    double origin_radius_m = 0.0;
+    double half_angle_rad = 0.0;
+};
+
 class SceneCaster {
   public:
     explicit SceneCaster(const recording::Scene& scene);
@@ -51,6 +60,15 @@ class SceneCaster {
     // Cast's beam by beam; only the order of the foliage draws differs.
     void CastFan(const BeamFan& fan, double max_range_m, std::mt19937_64& rng,
                  std::span<SurfaceHit> hits) const;
+
+    // The primitives (indices for CastAmong, in Cast's order) a ray of the bundle may meet
+    // before the floor or max_range_m: every foliage volume, and every solid that comes within
+    // the bundle's reach of its axis before every ray of it has met the floor. So CastAmong on
+    // them gives each ray of the bundle Cast's answer, and the same foliage draws.
+    std::vector<std::uint32_t> BundleCandidates(const RayBundle& bundle, double max_range_m) const;
+    SurfaceHit CastAmong(std::span<const std::uint32_t> candidates, const Eigen::Vector3d& origin_w,
+                         const Eigen::Vector3d& direction_w, double max_range_m,
+                         std::mt19937_64& rng) const;
 
     std::size_t PrimitiveCount() const { return bounds_.size(); }
 
@@ -84,6 +102,9 @@ class SceneCaster {
                          const Eigen::Vector3d& direction,
                          const Eigen::Vector3d& inv_direction) const;
     double SolidReflectivity(Kind kind, std::uint32_t index) const;
+    // Cast's step for one primitive: `best` becomes its hit when that is nearer.
+    void Consider(const Bound& bound, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                  const Eigen::Vector3d& inv_direction, std::mt19937_64& rng, SurfaceHit& best) const;
 
     double floor_z_;
     std::vector<Box> boxes_;
