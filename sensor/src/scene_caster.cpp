@@ -136,6 +136,13 @@ SurfaceHit SceneCaster::CastAmong(std::span<const std::uint32_t> candidates,
 
 std::vector<std::uint32_t> SceneCaster::BundleCandidates(const RayBundle& bundle,
                                                          double max_range_m) const {
+    std::vector<std::uint32_t> out;
+    BundleCandidates(bundle, max_range_m, out);
+    return out;
+}
+
+void SceneCaster::BundleCandidates(const RayBundle& bundle, double max_range_m,
+                                   std::vector<std::uint32_t>& out) const {
     const Eigen::Vector3d& o = bundle.origin_w;
     const Eigen::Vector3d& d = bundle.direction_w;
     // A ray of the bundle has |d' - d| <= angle and d'_z <= d_z + angle; one starting at least
@@ -150,7 +157,7 @@ std::vector<std::uint32_t> SceneCaster::BundleCandidates(const RayBundle& bundle
     // point at t: a solid it meets by then has its bound, grown by that much, on the axis.
     const double grow = bundle.origin_radius_m + reach * angle + kBoundPadM;
     const Eigen::Vector3d inv = Inverse(d);
-    std::vector<std::uint32_t> out;
+    out.clear();
     for (std::size_t i = 0; i < bounds_.size(); ++i) {
         const Bound& b = bounds_[i];
         if (b.kind != Kind::kFoliage) {
@@ -159,7 +166,6 @@ std::vector<std::uint32_t> SceneCaster::BundleCandidates(const RayBundle& bundle
         }
         out.push_back(static_cast<std::uint32_t>(i));
     }
-    return out;
 }
 
 bool SceneCaster::BeamSpan(const BeamFan& fan, const Bound& bound, double max_range_m, int& first,

@@ -217,24 +217,35 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     for (std::size_t k = 0; k < footprint.size() && k < kRing; ++k) {
         ring_angle = std::max(ring_angle, std::acos(std::clamp(footprint[k].dot(beam_dirs_s_[0]), -1.0, 1.0)));
     }
-    const auto add_spread = [&](std::size_t sample, double a, const FootprintSpread& f, const Pose& carriage, std::size_t b) {
-        const Eigen::Isometry3d T0 = carriage.Transform() * T_cs;
+    // The sensor poses of one scan's carriage moved by one sd of each component, both signs:
+    // shared by all the scan's mixed pixels, made when the first of them needs them.
+    std::array<Eigen::Isometry3d, 2 * kAxisCount> moved;
+    std::size_t moved_for = std::numeric_limits<std::size_t>::max();
+    std::vector<std::uint32_t> among;
+    const auto add_spread = [&](std::size_t j, std::size_t b, double a, const FootprintSpread& f, const Eigen::Isometry3d& T0) {
+        if (moved_for != j) {
+            const Pose carriage = CarriageAt(scans[j], params.latency_s);
+            for (int k = 0; k < 2 * kAxisCount; ++k) {
+                Pose p = carriage;
+                p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
+                moved[static_cast<std::size_t>(k)] = p.Transform() * T_cs;
+            }
+            moved_for = j;
+        }
         const sensor::RayBundle bundle{
             T0.translation(), T0.linear() * beam_dirs_s_[b],
             std::max(spread->sd_m, spread->sd_rad * T_cs.translation().norm()) * (1.0 + 1e-6) + 1e-9,
             (ring_angle + spread->sd_rad) * (1.0 + 1e-6) + 1e-9};
-        const std::vector<std::uint32_t> among = caster_.BundleCandidates(bundle, reach_m_);
+        caster_.BundleCandidates(bundle, reach_m_, among);
         PoseSpread moves;
-        for (int k = 0; k < 2 * kAxisCount; ++k) {
-            Pose p = carriage;
-            p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
-            const Eigen::Isometry3d T = p.Transform() * T_cs;
+        for (const Eigen::Isometry3d& T : moved) {
             const double centre =
                 caster_.CastAmong(among, T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
             moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr, nullptr, &among));
         }
-        spread->out->push_back({static_cast<std::uint32_t>(sample), moves.Sd(), static_cast<float>(moves.alt_m), moves.Share(),
-                                static_cast<float>(f.sampling_sd), static_cast<float>(f.near), static_cast<float>(f.far)});
+        spread->out->push_back({static_cast<std::uint32_t>(j * beams + b), moves.Sd(), static_cast<float>(moves.alt_m),
+                                moves.Share(), static_cast<float>(f.sampling_sd), static_cast<float>(f.near),
+                                static_cast<float>(f.far)});
     };
     if (spread != nullptr) spread->out->clear();
     // The ring rays of every beam with the same ring index k form a fan within the ring's angle
@@ -264,7 +275,7 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
                 FootprintSpread f;
                 const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f, &ring_ranges[b], nullptr);
                 row[b] = static_cast<float>(r);
-                if (mixed && spread != nullptr) add_spread(j * beams + b, r, f, CarriageAt(scans[j], params.latency_s), b);
+                if (mixed && spread != nullptr) add_spread(j, b, r, f, T_ws);
             }
         }
         if (foliage != nullptr && !foliage_.empty()) {

@@ -66,6 +66,7 @@ class SceneCaster {
     // the bundle's reach of its axis before every ray of it has met the floor. So CastAmong on
     // them gives each ray of the bundle Cast's answer, and the same foliage draws.
     std::vector<std::uint32_t> BundleCandidates(const RayBundle& bundle, double max_range_m) const;
+    void BundleCandidates(const RayBundle& bundle, double max_range_m, std::vector<std::uint32_t>& out) const;
     SurfaceHit CastAmong(std::span<const std::uint32_t> candidates, const Eigen::Vector3d& origin_w,
                          const Eigen::Vector3d& direction_w, double max_range_m,
                          std::mt19937_64& rng) const;
