@@ -20,32 +20,43 @@ TEST(ScanTree, NearestWithinIsTheBruteForceNearestInsideTheBoundAndNoneOutside) 
     std::vector<Eigen::Vector2d> points(361);
     for (auto& p : points) p = {u(rng), u(rng)};
     const ScanTree tree(points);
-    int inside = 0, outside = 0;
+    int inside = 0, outside = 0, guessed_inside = 0;
     for (int q = 0; q < 2000; ++q) {
         const Eigen::Vector2d query(1.5 * u(rng), 1.5 * u(rng));
-        std::size_t best = 0;
-        double best_d2 = std::numeric_limits<double>::infinity();
+        std::size_t best = 0, second = 0;
+        double best_d2 = std::numeric_limits<double>::infinity(), second_d2 = best_d2;
         for (std::size_t j = 0; j < points.size(); ++j) {
             const double d2 = (points[j] - query).squaredNorm();
             if (d2 < best_d2) {
+                second = best;
+                second_d2 = best_d2;
                 best_d2 = d2;
                 best = j;
+            } else if (d2 < second_d2) {
+                second = j;
+                second_d2 = d2;
             }
         }
         const double bound = 0.09;  // (0.3 m)^2: about half the queries find a point inside it
-        double d2 = -1.0;
-        const std::size_t j = tree.NearestWithin(query, bound, d2);
-        if (best_d2 < bound) {
-            ++inside;
-            ASSERT_EQ(j, best) << "query " << q;
-            ASSERT_NEAR(d2, best_d2, 1e-12);
-        } else {
-            ++outside;
-            ASSERT_EQ(j, ScanTree::kNone) << "query " << q;
+        // Started from no guess, the nearest point itself, the second nearest or any point.
+        for (const std::size_t guess : {ScanTree::kNone, best, second, static_cast<std::size_t>(q) % points.size()}) {
+            double d2 = -1.0;
+            const std::size_t j = guess == ScanTree::kNone ? tree.NearestWithin(query, bound, d2)
+                                                           : tree.NearestWithin(query, bound, guess, d2);
+            if (best_d2 < bound) {
+                inside += guess == ScanTree::kNone;
+                guessed_inside += guess == second && second_d2 < bound;
+                ASSERT_EQ(j, best) << "query " << q << " guess " << guess;
+                ASSERT_NEAR(d2, best_d2, 1e-12);
+            } else {
+                outside += guess == ScanTree::kNone;
+                ASSERT_EQ(j, ScanTree::kNone) << "query " << q << " guess " << guess;
+            }
         }
     }
     EXPECT_GT(inside, 200);
     EXPECT_GT(outside, 200);
+    EXPECT_GT(guessed_inside, 100);  // guesses that bound the search but are not the answer
 }
 
 TEST(PointInformation, NoDirectionOfAnyBIsWiderThanLargestPointVariance) {

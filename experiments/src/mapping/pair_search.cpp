@@ -39,7 +39,8 @@ class PairMatcher {
           current_points_c_(current_points_c),
           R_sc_(mount.R_carriage_sensor.transpose()),
           t_cs_(mount.t_carriage_sensor),
-          truncated_beyond_m2_(truncated_beyond_m2) {}
+          truncated_beyond_m2_(truncated_beyond_m2),
+          guesses_(current_points_c.size(), ScanTree::kNone) {}
 
     // Current point i under motion m in the previous sensor frame's plane.
     Eigen::Vector2d InPreviousSensor(std::size_t i, const PlanarMotion& m) const {
@@ -59,8 +60,9 @@ class PairMatcher {
             pairs_b_.clear();
             for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
                 double d2 = 0.0;
-                const std::size_t j = tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, d2);
+                const std::size_t j = tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, guesses_[i], d2);
                 if (j == ScanTree::kNone) continue;
+                guesses_[i] = j;
                 pairs_a_.push_back(current_points_c_[i].head<2>());
                 pairs_b_.push_back(previous_points_c_[j].head<2>());
                 mean_a += pairs_a_.back();
@@ -103,8 +105,9 @@ class PairMatcher {
         for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
             const Eigen::Vector2d q = InPreviousSensor(i, m);
             double d2 = 0.0;
-            const std::size_t j = tree_.NearestWithin(q, truncated_beyond_m2_, d2);
+            const std::size_t j = tree_.NearestWithin(q, truncated_beyond_m2_, guesses_[i], d2);
             ++scored;
+            if (j != ScanTree::kNone) guesses_[i] = j;
             if (j == ScanTree::kNone) {  // farther than any B reaches: truncated
                 score.nll += alpha;
                 continue;
@@ -128,6 +131,9 @@ class PairMatcher {
     Eigen::Vector3d t_cs_;
     double truncated_beyond_m2_;  // alpha times the largest variance of any B
     mutable std::vector<Eigen::Vector2d> pairs_a_, pairs_b_;
+    // Each current point's nearest previous point at the last motion tried: every motion of the
+    // search is near the others, so it starts the next search (ScanTree::NearestWithin).
+    mutable std::vector<std::size_t> guesses_;
 };
 
 // Eq. 2 of the pair (without the 1/2): m against the measured motion, both in the previous frame.

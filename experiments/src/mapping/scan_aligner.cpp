@@ -187,6 +187,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     ceres::SubsetManifold planar_manifold(kPoseSize, {2, 3, 4});
 
     double previous_nll = 0.0;
+    // Each pair's nearest points of the last alternation start the next one's searches.
+    std::vector<std::vector<std::size_t>> guesses(n);
     for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
         // Association: eq. 3's min_j, and min[alpha, .] deciding the inliers.
         const auto association_start = Clock::now();
@@ -197,7 +199,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             associations[s] = mapping::AssociatePair(
                 *prepared.trees[s - 1], input.points_s[s - 1], prepared.information[s - 1],
                 prepared.points_c[s], ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.alpha,
-                mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m), config.point_stride);
+                mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m), config.point_stride,
+                guesses[s]);
             stats.nll_scans += 0.5 * associations[s].nll_scans;
             stats.inliers += associations[s].inliers.size();
             stats.outliers += associations[s].outliers;

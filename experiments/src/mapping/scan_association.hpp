@@ -31,6 +31,11 @@ class ScanTree {
     // eq. 3 truncates and the ICP's gate drops anyway.
     std::size_t NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
                               double& squared_distance) const;
+    // The same from a guess (an index, or kNone): the answer to an earlier query near this one.
+    // Its distance bounds the search, which then prunes almost every branch; the answer is the
+    // plain search's (on an exact tie, the guess).
+    std::size_t NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
+                              std::size_t guess, double& squared_distance) const;
 
     // nanoflann's dataset interface.
     std::size_t kdtree_get_point_count() const { return points_.size(); }
@@ -61,13 +66,14 @@ struct MountGeometry {
 // with the previous scan's tree, at the poses given. The nearest point is Euclidean; its B
 // (previous_information, point_information.hpp) scores the distance. largest_variance_m2 bounds
 // every B (LargestPointVariance): a point farther than sqrt(alpha * it) from all previous points
-// is truncated whichever is nearest, so the search looks no farther.
+// is truncated whichever is nearest, so the search looks no farther. `guesses` (one per current
+// point, kNone or an earlier alternation's nearest point) start the searches and are updated.
 PairAssociation AssociatePair(const ScanTree& previous_tree,
                               const std::vector<Eigen::Vector2d>& previous_points_s,
                               const std::vector<Eigen::Matrix2d>& previous_information,
                               const std::vector<Eigen::Vector3d>& points_current_c,
                               const Pose& pose_previous, const Pose& pose_current,
                               const MountGeometry& mount, double alpha, double largest_variance_m2,
-                              int point_stride);
+                              int point_stride, std::vector<std::size_t>& guesses);
 
 }  // namespace sistr::experiments::mapping
