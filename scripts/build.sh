@@ -5,7 +5,8 @@
 # `release` preset builds one file at a time, for quick incremental builds while developing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+t0=$(date +%s)
 cmake -S . -B build -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 \
     > build.log 2>&1 || { cat build.log; exit 1; }
 cmake --build build -j"$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
-echo "build: ok (log in build.log)"
+echo "build: ok in $(($(date +%s) - t0)) s (log in build.log)"

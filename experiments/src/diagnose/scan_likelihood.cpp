@@ -39,13 +39,14 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
     for (std::size_t j = 0; j < p.scans.size(); ++j) {
         const std::size_t scan = p.scans[j];
         const double t = obs.t[scan];
+        const double drift = m.Drift(t);
         const float* measured = obs.measured_m.data() + scan * beams;
         const float* truth = p.true_m.data() + j * beams;
         for (std::size_t b = 0; b < beams; ++b) {
             const std::size_t sample = j * beams + b;
             const double r = measured[b];
             const bool target = std::isfinite(truth[b]);
-            const double mu = target ? m.Mean(truth[b], t) : 0.0;
+            const double mu = target ? m.MeanWithDrift(truth[b], drift) : 0.0;
             const double pose_sd = p.pose_sd_m.empty() ? 0.0 : p.pose_sd_m[sample];
             const double sd = std::sqrt(m.sd_m * m.sd_m + pose_sd * pose_sd);
             // Foliage in front of the target: each crossing hits with rate per m (Poisson).
@@ -83,7 +84,7 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
                     target_density *= 1.0 - share;
                     if (alt_target) {
                         target_density += through * smoke.target * share *
-                                          QuantisedDensity(r, m.Mean(alt, t), std::max(sd, 0.01), obs.unit_m);
+                                          QuantisedDensity(r, m.MeanWithDrift(alt, drift), std::max(sd, 0.01), obs.unit_m);
                     }
                 }
                 const double smoke_density =

@@ -43,9 +43,10 @@ struct RangeModel {
         return obscurant && t >= t0 && t <= t1 && beam >= beam0 && beam <= beam1 &&
                !(clear_half_angle_deg >= 0.0 && std::abs(beam_angle_deg - 90.0) <= clear_half_angle_deg);
     }
-    double Mean(double true_m, double t) const {
-        return (1.0 + scale) * true_m + bias_m + drift_amplitude_m * std::exp(-t / drift_time_constant_s);
-    }
+    double Mean(double true_m, double t) const { return MeanWithDrift(true_m, Drift(t)); }
+    // Mean's warm-up drift at t, the same for every beam of a scan: one exp a scan, not a beam.
+    double Drift(double t) const { return drift_amplitude_m * std::exp(-t / drift_time_constant_s); }
+    double MeanWithDrift(double true_m, double drift_m) const { return (1.0 + scale) * true_m + bias_m + drift_m; }
 };
 
 // A set of scans (slots into `scans`) with their predicted true ranges and foliage crossings.
