@@ -7,14 +7,17 @@
 # public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
 # each without it). Left out (the Release run has it): the truth generator's catalogue test,
 # which diagnoses 33 recordings (12.6 min under ASan, half the CI budget); its stiction case runs
-# on its own after the second pass. docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest
-# regex) replaces what is left out: '^$' runs everything (the catalogue in the second pass).
+# alongside the fuzz targets after the second pass. Nor the truth generator's three other tests:
+# Python and numpy only, they run no code of ours that a sanitizer instruments (the Release run
+# has them). docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is
+# left out: '^$' runs everything (the catalogue in the second pass).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
 heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
-exclude="${SANITIZE_EXCLUDE:-^diagnose_concealed_effect_catalogue\$}"
+python_only='diagnose_truth_(recordings_are_valid_and_show_their_effects|checker_self_test|ray_caster_agrees_with_outside_recordings)'
+exclude="${SANITIZE_EXCLUDE:-^(diagnose_concealed_effect_catalogue|$python_only)\$}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }
@@ -31,14 +34,21 @@ LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
 t2b=$(date +%s)
 echo "sanitize: the end-to-end numerical runs passed under ASan + UBSan in $((t2b - t2)) s"
 # One case of the left-out catalogue: stiction, the one effect no other test's diagnosis fits.
+# It runs beside the fuzz targets (one core each), its output kept until both are done.
+catalogue_log=build-san/catalogue-sample.log
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     /usr/bin/python3 tests/diagnose/run_all.py --sistr build-san/sistr --work build-san/catalogue-sample \
-    --case c32-urban-xgraded --quiet
-t2c=$(date +%s)
-echo "sanitize: the catalogue's stiction case passed under ASan + UBSan in $((t2c - t2b)) s"
-t2=$t2c
-BUILD_DIR=build-san SECONDS_PER_TARGET="${FUZZ_SECONDS:-5}" fuzz/run.sh
+    --case c32-urban-xgraded --quiet > "$catalogue_log" 2>&1 &
+catalogue=$!
+fuzz_status=0
+BUILD_DIR=build-san SECONDS_PER_TARGET="${FUZZ_SECONDS:-5}" fuzz/run.sh || fuzz_status=$?
+catalogue_status=0
+wait "$catalogue" || catalogue_status=$?
+cat "$catalogue_log"
 t3=$(date +%s)
-echo "sanitize: fuzzing done in $((t3 - t2)) s; sanitizer steps $((t3 - t0)) s in all"
+[ "$catalogue_status" = 0 ] || { echo "sanitize: the catalogue's stiction case FAILED under ASan + UBSan"; exit 1; }
+echo "sanitize: the catalogue's stiction case passed under ASan + UBSan, beside the fuzz targets"
+[ "$fuzz_status" = 0 ] || exit "$fuzz_status"
+echo "sanitize: the stiction case and fuzzing done in $((t3 - t2b)) s; sanitizer steps $((t3 - t0)) s in all"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "library_normal.hpp"
 #include "sistr/core/error.hpp"
 
 namespace sistr::sensor {
@@ -29,7 +30,7 @@ void ApplySmokeFluctuation(const SmokeFluctuationConfig& config,
 
 void ApplySmokeFluctuation(const SmokeFluctuationConfig& config, std::mt19937_64& rng,
                            ExtinctionProfile& profile) {
-    std::normal_distribution<double> unit_normal(0.0, 1.0);
+    LibraryNormal unit_normal;
     std::vector<double> normals(profile.extinction_per_m.size());
     for (double& e : normals) e = unit_normal(rng);
     ApplySmokeFluctuation(config, normals, profile);

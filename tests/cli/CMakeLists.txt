@@ -15,3 +15,4 @@ find_package(OpenCVComponents REQUIRED COMPONENTS core imgcodecs)
 sistr_add_test(cli_diagnose_report_tests SOURCES cli_diagnose_report_test.cpp cli_support.cpp
     LIBS sistr::reports sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB OpenCV::core OpenCV::imgcodecs)
 add_dependencies(cli_diagnose_report_tests sistr)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PROJECT_SOURCE_DIR}/tests/test_costs.cmake)

@@ -36,4 +36,7 @@ sistr_add_test(sensor_obscurant_tests SOURCES
     smoke_plume_test.cpp
     smoke_characterisation_test.cpp
     calibration_fig6_test.cpp
+    library_normal_test.cpp
     LIBS sistr::sensor)
+target_include_directories(sensor_obscurant_tests PRIVATE ${PROJECT_SOURCE_DIR}/sensor/src)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PROJECT_SOURCE_DIR}/tests/test_costs.cmake)
