@@ -168,7 +168,6 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     struct FootprintSpread {
         double sampling_sd = 0.0, near = 0.0, far = 0.0;
     };
-    // `cast_ring`: the ring's ranges already cast (a whole scan's, by fans), else cast here.
     // `cast_ring`: the ring's ranges already cast (a whole scan's, by fans), else cast here
     // among the primitives `among` (SceneCaster::BundleCandidates).
     const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R, std::size_t b, double centre,
