@@ -6,8 +6,9 @@
 # nine end-to-end numerical runs (the downwash descent's diagnosis among them) and the four
 # public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
 # each without it). Left out (the Release run has it): the truth generator's catalogue test,
-# which diagnoses 33 recordings (12.6 min under ASan, half the CI budget); its stiction case runs
-# alongside the fuzz targets after the second pass. Nor the truth generator's three other tests:
+# which diagnoses 33 recordings (5 min under ASan with its two jobs, more than the CI budget has
+# left); its stiction case runs alongside the fuzz targets after the second pass. UBSan does not
+# instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says why). Nor the truth generator's three other tests:
 # Python and numpy only, they run no code of ours that a sanitizer instruments (the Release run
 # has them). docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is
 # left out: '^$' runs everything (the catalogue in the second pass).
