@@ -14,15 +14,20 @@ namespace {
 
 constexpr double kInitialGateM = 1.0;  // first ICP gate: odometry's translation error in a turn
 constexpr double kGateShrink = 0.7;    // per ICP iteration, down to eq. 3's sqrt(alpha) sd
-constexpr int kMaxIcpIterations = 20;
 constexpr int kMinPairs = 5;
-// Every start runs three ICP iterations on every 8th return (enough to rank them); the best two
-// are refined to convergence and scored on all of them.
+// Every start runs three point-to-point ICP iterations on every 8th return (enough to rank
+// them); the best two are refined on the pair's score (RefineOnScore) on every 4th, and the
+// better of those on all of them.
 constexpr int kCoarseStride = 8;
 constexpr int kCoarseIterations = 3;
-// The refinement goes on where the coarse ICP's gate schedule stopped.
-const double kRefineGateM = kInitialGateM * std::pow(kGateShrink, kCoarseIterations);
 constexpr std::size_t kRefinedStarts = 2;
+constexpr int kScreenStride = 4;
+constexpr int kMaxRefineIterations = 20;
+// The refinement stops once a step moves the pose less than this. Stopping at 3 mm and 3e-4 rad
+// instead made the search 10-20 % faster and the whole mapping slower: the alternation of eq. 5
+// then takes more rounds from the looser start.
+constexpr double kRefinedStepM = 1e-3;
+constexpr double kRefinedStepRad = 1e-4;
 constexpr double kAcceptedInlierShare = 0.8;
 
 class PairMatcher {
@@ -89,6 +94,53 @@ class PairMatcher {
             m = next;
             if (still && gate <= final_gate_m) break;
             gate = std::max(final_gate_m, gate * kGateShrink);
+        }
+        return m;
+    }
+
+    // Gauss-Newton from m on the pair's own score (what SearchPairMotion ranks by): eq. 3 over
+    // every stride-th current point, each against its nearest previous point under that point's
+    // B^-1 and truncated at alpha (no pull beyond it), plus eq. 2's pull towards the measured
+    // motion. B^-1 weighs mostly across the wall a point lies on, so this is point-to-line ICP:
+    // a few iterations where point-to-point slides along a corridor for twenty.
+    PlanarMotion RefineOnScore(PlanarMotion m, const PlanarMotion& measured, const PairSearchSettings& settings,
+                               int point_stride) const {
+        const Eigen::Matrix<double, 2, 3> R2 = R_sc_.topRows<2>();  // previous carriage -> sensor plane
+        const double w_m = 1.0 / (settings.differential_sd_m * settings.differential_sd_m);
+        const double w_rad = 1.0 / (settings.differential_sd_rad * settings.differential_sd_rad);
+        const auto stride = static_cast<std::size_t>(point_stride);
+        for (int iteration = 0; iteration < kMaxRefineIterations; ++iteration) {
+            const double c = std::cos(m.yaw), s = std::sin(m.yaw);
+            Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+            Eigen::Vector3d g = Eigen::Vector3d::Zero();
+            int used = 0;
+            for (std::size_t i = 0; i < current_points_c_.size(); i += stride) {
+                const Eigen::Vector2d q = InPreviousSensor(i, m);
+                double d2 = 0.0;
+                const std::size_t j = tree_.NearestWithin(q, truncated_beyond_m2_, guesses_[i], d2);
+                if (j == ScanTree::kNone) continue;
+                guesses_[i] = j;
+                const Eigen::Vector2d d = q - previous_points_s_[j];
+                const Eigen::Matrix2d& W = previous_information_[j];
+                const Eigen::Vector2d Wd = W * d;
+                if (d.dot(Wd) >= settings.alpha) continue;
+                const Eigen::Vector3d& p = current_points_c_[i];
+                Eigen::Matrix<double, 2, 3> J;  // dq / d(x, y, yaw)
+                J.col(0) = R2.col(0);
+                J.col(1) = R2.col(1);
+                J.col(2) = R2 * Eigen::Vector3d(-s * p.x() - c * p.y(), c * p.x() - s * p.y(), 0.0);
+                H.noalias() += J.transpose() * W * J;
+                g.noalias() += J.transpose() * Wd;
+                ++used;
+            }
+            if (used < kMinPairs) return m;
+            H.diagonal() += Eigen::Vector3d(w_m, w_m, w_rad);
+            g += Eigen::Vector3d(w_m * (m.x - measured.x), w_m * (m.y - measured.y),
+                                 w_rad * WrapAngle(m.yaw - measured.yaw));
+            const Eigen::Vector3d step = H.ldlt().solve(-g);
+            if (!step.allFinite()) return m;
+            m = {m.x + step.x(), m.y + step.y(), m.yaw + step.z()};
+            if (std::hypot(step.x(), step.y()) < kRefinedStepM && std::abs(step.z()) < kRefinedStepRad) break;
         }
         return m;
     }
@@ -172,17 +224,26 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
         if (n == 0 && score.inlier_share >= kAcceptedInlierShare) break;
     }
     std::sort(coarse.begin(), coarse.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    PlanarMotion best = measured;
-    double best_nll = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0; c < coarse.size() && c < kRefinedStarts; ++c) {
-        const PlanarMotion refined = matcher.Refine(coarse[c].second, kRefineGateM, final_gate_m, settings.point_stride, kMaxIcpIterations);
-        const double nll = matcher.ScanTerm(refined, settings.alpha, settings.point_stride).nll +
-                           DifferentialTerm(refined, measured, settings);
-        if (nll < best_nll) {
-            best_nll = nll;
-            best = refined;
+    // The best two are refined on every kScreenStride-th point, and only the better of them on all
+    // points: when the runner-up ends lower (a third of the CSAIL log's searched pairs), it is
+    // nearly always in the same basin, a centimetre or two away.
+    PlanarMotion winner = coarse.front().second;
+    if (coarse.size() > 1) {
+        const int screen_stride = kScreenStride * settings.point_stride;
+        double winner_nll = std::numeric_limits<double>::infinity();
+        for (std::size_t c = 0; c < coarse.size() && c < kRefinedStarts; ++c) {
+            const PlanarMotion refined = matcher.RefineOnScore(coarse[c].second, measured, settings, screen_stride);
+            const double nll = screen_stride * matcher.ScanTerm(refined, settings.alpha, screen_stride).nll +
+                               DifferentialTerm(refined, measured, settings);
+            if (nll < winner_nll) {
+                winner_nll = nll;
+                winner = refined;
+            }
         }
     }
+    PlanarMotion best = matcher.RefineOnScore(winner, measured, settings, settings.point_stride);
+    const double best_nll = matcher.ScanTerm(best, settings.alpha, settings.point_stride).nll +
+                            DifferentialTerm(best, measured, settings);
     // The measured motion itself keeps its place if nothing beats it (a pair without overlap).
     const double measured_nll = matcher.ScanTerm(measured, settings.alpha, settings.point_stride).nll;
     if (measured_nll <= best_nll) best = measured;

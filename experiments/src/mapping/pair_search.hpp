@@ -3,9 +3,10 @@
 // motion is searched globally in yaw. Eq. 5's alternation is local: nearest neighbours from a
 // pose some tens of degrees off (wheel odometry in a turn) pull towards a wrong minimum, and
 // eq. 3's truncation then keeps it there. So for each pair, 2-D point-to-point ICP is started
-// from the measured motion turned by every yaw offset within +-search_rad, and the start whose
-// result has the lowest eq. 2 + eq. 3 of that pair wins. The winners, chained, are the poses the
-// alternation starts from; the measurements y_t in eqs. 1-2 are not changed.
+// from the measured motion turned by every yaw offset within +-search_rad; the best results are
+// refined by Gauss-Newton on that pair's eq. 2 + eq. 3 (point-to-line under B), and the lowest
+// wins. The winners, chained, are the poses the alternation starts from; the measurements y_t
+// in eqs. 1-2 are not changed.
 #include <Eigen/Core>
 #include <vector>
 
