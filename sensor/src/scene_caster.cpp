@@ -134,13 +134,6 @@ SurfaceHit SceneCaster::CastAmong(std::span<const std::uint32_t> candidates,
     return best;
 }
 
-std::vector<std::uint32_t> SceneCaster::BundleCandidates(const RayBundle& bundle,
-                                                         double max_range_m) const {
-    std::vector<std::uint32_t> out;
-    BundleCandidates(bundle, max_range_m, out);
-    return out;
-}
-
 void SceneCaster::BundleCandidates(const RayBundle& bundle, double max_range_m,
                                    std::vector<std::uint32_t>& out) const {
     const Eigen::Vector3d& o = bundle.origin_w;

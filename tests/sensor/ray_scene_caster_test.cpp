@@ -203,6 +203,7 @@ TEST(SceneCaster, CastAmongABundlesCandidatesEqualsTestingEveryPrimitive) {
     };
     std::size_t candidates = 0, bundles = 0;
     int objects_seen = 0, misses_seen = 0;
+    std::vector<std::uint32_t> among;  // refilled by each bundle, as a diagnosis does
     for (const double radius : {0.0, 0.003, 0.05}) {
         for (const double angle : {0.0, 0.012, 0.06}) {
             for (int n = 0; n < 400; ++n) {
@@ -210,7 +211,7 @@ TEST(SceneCaster, CastAmongABundlesCandidatesEqualsTestingEveryPrimitive) {
                 Vector3d axis = random_unit();
                 if (n % 4 != 0) axis.z() = -std::abs(axis.z());
                 const RayBundle bundle{Vector3d(5.79 * u(rng), 5.49 * u(rng), 0.3 + 2.2 * u(rng)), axis, radius, angle};
-                const std::vector<std::uint32_t> among = caster.BundleCandidates(bundle, 8.0);
+                caster.BundleCandidates(bundle, 8.0, among);
                 candidates += among.size();
                 ++bundles;
                 for (int r = 0; r < 20; ++r) {

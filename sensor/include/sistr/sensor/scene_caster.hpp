@@ -64,8 +64,8 @@ class SceneCaster {
     // The primitives (indices for CastAmong, in Cast's order) a ray of the bundle may meet
     // before the floor or max_range_m: every foliage volume, and every solid that comes within
     // the bundle's reach of its axis before every ray of it has met the floor. So CastAmong on
-    // them gives each ray of the bundle Cast's answer, and the same foliage draws.
-    std::vector<std::uint32_t> BundleCandidates(const RayBundle& bundle, double max_range_m) const;
+    // them gives each ray of the bundle Cast's answer, and the same foliage draws. `out` is
+    // replaced (its capacity kept: a diagnosis asks once a straddling beam).
     void BundleCandidates(const RayBundle& bundle, double max_range_m, std::vector<std::uint32_t>& out) const;
     SurfaceHit CastAmong(std::span<const std::uint32_t> candidates, const Eigen::Vector3d& origin_w,
                          const Eigen::Vector3d& direction_w, double max_range_m,
