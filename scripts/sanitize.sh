@@ -7,10 +7,10 @@
 # public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
 # each without it). Left out (the Release run has it): the truth generator's catalogue test,
 # which diagnoses 33 recordings (5 min under ASan with its two jobs, more than the CI budget has
-# left); its stiction case runs alongside the fuzz targets after the second pass. UBSan does not
-# instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says why). Nor the truth generator's three other tests:
-# Python and numpy only, they run no code of ours that a sanitizer instruments (the Release run
-# has them). docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is
+# left); its stiction case runs alongside the fuzz targets after the second pass. Nor the truth
+# generator's three other tests: Python and numpy only, they run no code of ours that a
+# sanitizer instruments (the Release run has them). UBSan does not instrument Eigen's and Ceres'
+# headers (scripts/ubsan-ignore.txt says why). docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is
 # left out: '^$' runs everything (the catalogue in the second pass).
 set -euo pipefail
 cd "$(dirname "$0")/.."
