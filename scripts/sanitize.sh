@@ -10,8 +10,9 @@
 # left); its stiction case runs alongside the fuzz targets after the second pass. Nor the truth
 # generator's three other tests: Python and numpy only, they run no code of ours that a
 # sanitizer instruments (the Release run has them). UBSan does not instrument Eigen's and Ceres'
-# headers (scripts/ubsan-ignore.txt says why). docs/reliability.md has the times. SANITIZE_EXCLUDE (a ctest regex) replaces what is
-# left out: '^$' runs everything (the catalogue in the second pass).
+# headers (scripts/ubsan-ignore.txt says why). docs/reliability.md has the times.
+# SANITIZE_EXCLUDE (a ctest regex) replaces what is left out: '^$' runs everything (the
+# catalogue in the second pass).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'

@@ -108,31 +108,22 @@ class PairMatcher {
         const Eigen::Matrix<double, 2, 3> R2 = R_sc_.topRows<2>();  // previous carriage -> sensor plane
         const double w_m = 1.0 / (settings.differential_sd_m * settings.differential_sd_m);
         const double w_rad = 1.0 / (settings.differential_sd_rad * settings.differential_sd_rad);
-        const auto stride = static_cast<std::size_t>(point_stride);
         for (int iteration = 0; iteration < kMaxRefineIterations; ++iteration) {
             const double c = std::cos(m.yaw), s = std::sin(m.yaw);
             Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
             Eigen::Vector3d g = Eigen::Vector3d::Zero();
             int used = 0;
-            for (std::size_t i = 0; i < current_points_c_.size(); i += stride) {
-                const Eigen::Vector2d q = InPreviousSensor(i, m);
-                double d2 = 0.0;
-                const std::size_t j = tree_.NearestWithin(q, truncated_beyond_m2_, guesses_[i], d2);
-                if (j == ScanTree::kNone) continue;
-                guesses_[i] = j;
-                const Eigen::Vector2d d = q - previous_points_s_[j];
-                const Eigen::Matrix2d& W = previous_information_[j];
-                const Eigen::Vector2d Wd = W * d;
-                if (d.dot(Wd) >= settings.alpha) continue;
+            ForEachNearest(m, point_stride, [&](std::size_t i, const Nearest& n) {
+                if (n.j == ScanTree::kNone || n.mahalanobis >= settings.alpha) return;
                 const Eigen::Vector3d& p = current_points_c_[i];
                 Eigen::Matrix<double, 2, 3> J;  // dq / d(x, y, yaw)
                 J.col(0) = R2.col(0);
                 J.col(1) = R2.col(1);
                 J.col(2) = R2 * Eigen::Vector3d(-s * p.x() - c * p.y(), c * p.x() - s * p.y(), 0.0);
-                H.noalias() += J.transpose() * W * J;
-                g.noalias() += J.transpose() * Wd;
+                H.noalias() += J.transpose() * previous_information_[n.j] * J;
+                g.noalias() += J.transpose() * n.Wd;
                 ++used;
-            }
+            });
             if (used < kMinPairs) return m;
             H.diagonal() += Eigen::Vector3d(w_m, w_m, w_rad);
             g += Eigen::Vector3d(w_m * (m.x - measured.x), w_m * (m.y - measured.y),
@@ -154,26 +145,47 @@ class PairMatcher {
     ScanScore ScanTerm(const PlanarMotion& m, double alpha, int stride) const {
         ScanScore score;
         std::size_t inliers = 0, scored = 0;
-        for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
-            const Eigen::Vector2d q = InPreviousSensor(i, m);
-            double d2 = 0.0;
-            const std::size_t j = tree_.NearestWithin(q, truncated_beyond_m2_, guesses_[i], d2);
+        ForEachNearest(m, stride, [&](std::size_t, const Nearest& n) {
             ++scored;
-            if (j != ScanTree::kNone) guesses_[i] = j;
-            if (j == ScanTree::kNone) {  // farther than any B reaches: truncated
+            if (n.j == ScanTree::kNone) {  // farther than any B reaches: truncated
                 score.nll += alpha;
-                continue;
+                return;
             }
-            const Eigen::Vector2d d = q - previous_points_s_[j];
-            const double mahalanobis = d.dot(previous_information_[j] * d);
-            score.nll += std::min(alpha, mahalanobis);
-            inliers += mahalanobis < alpha ? 1 : 0;
-        }
+            score.nll += std::min(alpha, n.mahalanobis);
+            inliers += n.mahalanobis < alpha ? 1 : 0;
+        });
         score.inlier_share = scored > 0 ? static_cast<double>(inliers) / static_cast<double>(scored) : 0.0;
         return score;
     }
 
   private:
+    // A current point's nearest previous point within eq. 3's reach (j, or kNone beyond it), the
+    // offset d between them in the previous sensor frame, B^-1 d there, and d^T B^-1 d.
+    struct Nearest {
+        std::size_t j = ScanTree::kNone;
+        Eigen::Vector2d d = Eigen::Vector2d::Zero(), Wd = Eigen::Vector2d::Zero();
+        double mahalanobis = 0.0;
+    };
+
+    // Eq. 3's inner minimisation at motion m for every stride-th current point, in order:
+    // visit(i, nearest). Each answer is the next search's guess.
+    template <class Visit>
+    void ForEachNearest(const PlanarMotion& m, int stride, Visit&& visit) const {
+        for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
+            const Eigen::Vector2d q = InPreviousSensor(i, m);
+            double d2 = 0.0;
+            Nearest n;
+            n.j = tree_.NearestWithin(q, truncated_beyond_m2_, guesses_[i], d2);
+            if (n.j != ScanTree::kNone) {
+                guesses_[i] = n.j;
+                n.d = q - previous_points_s_[n.j];
+                n.Wd = previous_information_[n.j] * n.d;
+                n.mahalanobis = n.d.dot(n.Wd);
+            }
+            visit(i, n);
+        }
+    }
+
     const ScanTree& tree_;
     const std::vector<Eigen::Vector2d>& previous_points_s_;
     const std::vector<Eigen::Vector3d>& previous_points_c_;
