@@ -3,23 +3,21 @@
 # `sanitize` preset, build-san/), then every libFuzzer target for a short time (FUZZ_SECONDS
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
-# nine end-to-end numerical runs (the downwash descent's diagnosis among them) and the four
-# public logs' mapping with it off (ASan's default), which it makes twice as slow (15 s to 2.5 min
-# each without it). Left out (the Release run has it): the truth generator's catalogue test,
-# which diagnoses 33 recordings (5 min under ASan with its two jobs, more than the CI budget has
-# left); its stiction case runs alongside the fuzz targets after the second pass. Nor the truth
-# generator's three other tests: Python and numpy only, they run no code of ours that a
-# sanitizer instruments (the Release run has them). UBSan does not instrument Eigen's and Ceres'
-# headers (scripts/ubsan-ignore.txt says why). docs/reliability.md has the times.
-# SANITIZE_EXCLUDE (a ctest regex) replaces what is left out: '^$' runs everything (the
-# catalogue in the second pass).
+# the end-to-end numerical runs (the downwash descent's diagnosis and the truth generator's
+# catalogue, 33 diagnoses, among them) and the four public logs' mapping with it off (ASan's
+# default), which it makes twice as slow (15 s to 3 min each without it). Left out (the Release
+# run has them): the truth generator's three other tests, Python and numpy only, which run no
+# code of ours that a sanitizer instruments. UBSan does not instrument Eigen's and Ceres' headers
+# (scripts/ubsan-ignore.txt says why).
+# docs/reliability.md has the times.
+# SANITIZE_EXCLUDE (a ctest regex) replaces what is left out: '^$' runs everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
 heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
 python_only='diagnose_truth_(recordings_are_valid_and_show_their_effects|checker_self_test|ray_caster_agrees_with_outside_recordings)'
-exclude="${SANITIZE_EXCLUDE:-^(diagnose_concealed_effect_catalogue|$python_only)\$}"
+exclude="${SANITIZE_EXCLUDE:-^($python_only)\$}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }
@@ -35,22 +33,9 @@ LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     ctest --test-dir build-san --output-on-failure -j"$jobs" --timeout 900 -R "$heavy" -E "$exclude"
 t2b=$(date +%s)
 echo "sanitize: the end-to-end numerical runs passed under ASan + UBSan in $((t2b - t2)) s"
-# One case of the left-out catalogue: stiction, the one effect no other test's diagnosis fits.
-# It runs beside the fuzz targets (one core each), its output kept until both are done.
-catalogue_log=build-san/catalogue-sample.log
-ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0" \
-UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
-    /usr/bin/python3 tests/diagnose/run_all.py --sistr build-san/sistr --work build-san/catalogue-sample \
-    --case c32-urban-xgraded --quiet > "$catalogue_log" 2>&1 &
-catalogue=$!
+# The fuzz targets two at a time (one core each).
 fuzz_status=0
-BUILD_DIR=build-san SECONDS_PER_TARGET="${FUZZ_SECONDS:-5}" fuzz/run.sh || fuzz_status=$?
-catalogue_status=0
-wait "$catalogue" || catalogue_status=$?
-cat "$catalogue_log"
+BUILD_DIR=build-san JOBS=2 SECONDS_PER_TARGET="${FUZZ_SECONDS:-5}" fuzz/run.sh || fuzz_status=$?
 t3=$(date +%s)
-[ "$catalogue_status" = 0 ] || { echo "sanitize: the catalogue's stiction case FAILED under ASan + UBSan"; exit 1; }
-echo "sanitize: the catalogue's stiction case passed under ASan + UBSan, beside the fuzz targets"
 [ "$fuzz_status" = 0 ] || exit "$fuzz_status"
-echo "sanitize: the stiction case and fuzzing done in $((t3 - t2b)) s; sanitizer steps $((t3 - t0)) s in all"
+echo "sanitize: fuzzing done in $((t3 - t2b)) s; sanitizer steps $((t3 - t0)) s in all"

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,14 @@ namespace sistr::experiments::diagnose {
 namespace {
 
 constexpr double kDifferenceStep = 1e-3;  // in units of each parameter's step
+// The ray-cast likelihoods are step-like at the difference step's scale (each beam that crosses
+// an edge jumps), so their gradients are noisy and the Wolfe search's curvature test keeps
+// failing: past five trials the step it ends with is no better (c17's mount fit: 400-700
+// evaluations with Ceres' default of 20, 220-340 with 5; the catalogue's results unchanged).
+constexpr int kLineSearchTrials = 5;
+// An iteration that lowers the full data's NLL by less than this ends the fit: a BIC change of
+// 1, a hundredth of the smallest effect reported (diagnose.min_delta_bic, -100 by default).
+constexpr double kNllTolerance = 0.5;
 
 // The likelihood in scaled coordinates u (x = x0 + step * u), its gradient by central differences.
 class ScaledNll final : public ceres::FirstOrderFunction {
@@ -55,9 +64,12 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     auto* function = new ScaledNll(nll, x0, step);
     ceres::GradientProblem problem(function);  // takes ownership
     std::vector<double> u(x0.size(), 0.0);
+    const double nll0 = function->At(u.data());
     ceres::GradientProblemSolver::Options options;
     options.max_num_iterations = 20;
-    options.function_tolerance = 1e-8;
+    options.max_num_line_search_step_size_iterations = kLineSearchTrials;
+    // Ceres' tolerance is relative to the cost: the absolute one above, in the subset's units.
+    options.function_tolerance = std::min(1e-3, kNllTolerance / (information_scale * std::max(std::abs(nll0), 1.0)));
     options.gradient_tolerance = 1e-8;
     options.logging_type = ceres::SILENT;
     ceres::GradientProblemSolver::Summary summary;
@@ -72,6 +84,7 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     Eigen::MatrixXd H(n, n);
     std::vector<double> w = u;
     auto at = [&](int i, double di, int j, double dj) {
+        if (i == j && di == -dj) return fit.nll;  // the centre: the diagonal's middle term, twice
         w = u;
         w[i] += di;
         w[j] += dj;

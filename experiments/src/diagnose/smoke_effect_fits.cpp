@@ -29,6 +29,8 @@ const ScanRegionStats* SmokeRegion(const std::vector<ScanRegionStats>& regions) 
 // where the smoke leaves no echo to measure that by, from where this physics puts the volume return.
 // `near_current`: r's visibility is a fit on nearly the same smoke; look within a factor 1.65 of
 // it first (a quarter of the evaluations), and over the whole range when the optimum is not there.
+// The golden-section searches stop with log(V) to within 1e-3 (V to 0.1 %), a small fraction of
+// any standard error of V the catalogue's smoke yields (several per cent).
 void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& r, double* stderr_v,
                    bool near_current = false) {
     auto nll_v = [&](double log_v) {
@@ -39,7 +41,7 @@ void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& 
     double lv = NAN;
     if (near_current) {
         const double lo = std::log(r.visibility_m) - 0.5, hi = std::log(r.visibility_m) + 0.5;
-        lv = MinimiseOnInterval(nll_v, lo, hi, 20);
+        lv = MinimiseOnInterval(nll_v, lo, hi, 15);  // 0.618^15 of 1.0
         if (lv - lo < 0.05 || hi - lv < 0.05) lv = NAN;  // at the bracket's end: not inside it
     }
     if (!std::isfinite(lv)) {
@@ -51,7 +53,7 @@ void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& 
                 best = g;
             }
         }
-        lv = MinimiseOnInterval(nll_v, best - 0.25, best + 0.25, 25);
+        lv = MinimiseOnInterval(nll_v, best - 0.25, best + 0.25, 14);  // 0.618^14 of 0.5
     }
     r.visibility_m = std::exp(lv);
     if (stderr_v) {
