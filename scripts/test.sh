@@ -4,7 +4,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+if [ "${SISTR_SKIP_SANITIZE:-0}" = 1 ]; then
+    ctest --test-dir build --output-on-failure -j"$(nproc)"
+    exit 0
+fi
+# The 33-case diagnose catalogue runs once, under the sanitizers (its second pass): its diagnoses
+# come out the same there, to the last digit or next to it (docs/reliability.md), and running it
+# twice would take the CI budget's last two minutes.
+ctest --test-dir build --output-on-failure -j"$(nproc)" -E '^diagnose_concealed_effect_catalogue$'
 # Then the same suite under ASan + UBSan and a short run of each fuzz target
-# (docs/reliability.md); SISTR_SKIP_SANITIZE=1 stops after the Release tests.
-[ "${SISTR_SKIP_SANITIZE:-0}" = 1 ] || scripts/sanitize.sh
+# (docs/reliability.md); SISTR_SKIP_SANITIZE=1 stops after the Release tests, the catalogue with them.
+scripts/sanitize.sh

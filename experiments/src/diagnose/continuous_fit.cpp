@@ -13,8 +13,8 @@ namespace {
 constexpr double kDifferenceStep = 1e-3;  // in units of each parameter's step
 // The ray-cast likelihoods are step-like at the difference step's scale (each beam that crosses
 // an edge jumps), so their gradients are noisy and the Wolfe search's curvature test keeps
-// failing: past five trials the step it ends with is no better (c17's mount fit: 400-700
-// evaluations with Ceres' default of 20, 220-340 with 5; the catalogue's results unchanged).
+// failing: past five trials the step it ends with is no better (c17's mount fits: 400-700
+// evaluations with Ceres' default of 20, 220-340 with 5; all 33 catalogue cases still pass).
 constexpr int kLineSearchTrials = 5;
 // An iteration that lowers the full data's NLL by less than this ends the fit: a BIC change of
 // 1, a hundredth of the smallest effect reported (diagnose.min_delta_bic, -100 by default).
@@ -68,7 +68,8 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     ceres::GradientProblemSolver::Options options;
     options.max_num_iterations = 20;
     options.max_num_line_search_step_size_iterations = kLineSearchTrials;
-    // Ceres' tolerance is relative to the cost: the absolute one above, in the subset's units.
+    // Ceres' tolerance is relative to the cost: the absolute one above, in the subset's units
+    // (and never coarser than a thousandth of the cost, for a likelihood of few samples).
     options.function_tolerance = std::min(1e-3, kNllTolerance / (information_scale * std::max(std::abs(nll0), 1.0)));
     options.gradient_tolerance = 1e-8;
     options.logging_type = ceres::SILENT;

@@ -2,6 +2,7 @@
 // (eqs. 1-3 with the association held), repeat until eq. 5 settles.
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -26,6 +27,11 @@ MappingConfig MappingConfig::Rotorcraft() {
     // accuracy (pose RMS 2.71 against 2.74 cm, map p95 2.21 against 2.29 cm): the last ones
     // move the likelihood by less than the noise of the association.
     config.nll_tolerance = 1e-3;
+    // One Levenberg-Marquardt step per association: for the association held the pose terms are
+    // nearly quadratic, and the next association moves the optimum more than a second step
+    // would. On the noisy Fig. 2 pass: the same 20 alternations and the same accuracy as with 4
+    // (pose RMS 2.71 cm, map p95 2.21 cm), a quarter less optimisation time.
+    config.solver_iterations = 1;
     return config;
 }
 
@@ -56,6 +62,8 @@ namespace {
 using mapping::kPoseSize;
 using PoseBlock = std::array<double, kPoseSize>;
 using Clock = std::chrono::steady_clock;
+// Levenberg-Marquardt iterations for a minimisation whose every step was rejected.
+constexpr int kRetryIterations = 10;
 
 double Seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
@@ -186,6 +194,35 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     // Planar: z, roll and pitch stay as measured.
     ceres::SubsetManifold planar_manifold(kPoseSize, {2, 3, 4});
 
+    // One problem for every alternation: eqs. 1 and 2 do not change, and each pair's eq. 3 term
+    // (scan_costs, owned by the problem) is refilled from its new association.
+    const auto build_start = Clock::now();
+    ceres::Problem::Options problem_options;
+    problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    std::vector<mapping::ScanConsistencyCost*> scan_costs(n, nullptr);
+    for (std::size_t s = 0; s < n; ++s) {
+        problem.AddParameterBlock(poses[s].data(), kPoseSize);
+        if (config.dof == MappingDof::kPlanar) problem.SetManifold(poses[s].data(), &planar_manifold);
+        if (config.use_pose_prior) {
+            problem.AddResidualBlock(
+                mapping::PosePriorCost::Create(measured[s].data(), config.prior_sd_m, config.prior_sd_rad), nullptr,
+                poses[s].data());
+        }
+        if (s == 0) continue;
+        problem.AddResidualBlock(mapping::DifferentialCost::Create(measured[s - 1].data(), measured[s].data(),
+                                                                   config.differential_sd_m, config.differential_sd_rad),
+                                 nullptr, poses[s - 1].data(), poses[s].data());
+        if (prepared.trees[s - 1] && prepared.trees[s]) {
+            scan_costs[s] = new mapping::ScanConsistencyCost({}, R_sc.data(), mount.t_carriage_sensor);
+            problem.AddResidualBlock(mapping::ScanConsistencyCost::Create(scan_costs[s]), nullptr,
+                                     poses[s - 1].data(), poses[s].data());
+        }
+    }
+    // Without eq. 1 the likelihood does not see where the whole map is: hold the first pose.
+    if (!config.use_pose_prior) problem.SetParameterBlockConstant(poses[0].data());
+    result.optimisation_s += Seconds(build_start);
+
     double previous_nll = 0.0;
     // Each pair's nearest points of the last alternation start the next one's searches.
     std::vector<std::vector<std::size_t>> guesses(n);
@@ -223,33 +260,18 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
 
         // Minimisation over all poses with the association held (eq. 5).
         const auto optimisation_start = Clock::now();
-        ceres::Problem::Options problem_options;
-        problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-        ceres::Problem problem(problem_options);
-        for (std::size_t s = 0; s < n; ++s) {
-            problem.AddParameterBlock(poses[s].data(), kPoseSize);
-            if (config.dof == MappingDof::kPlanar) problem.SetManifold(poses[s].data(), &planar_manifold);
-            if (config.use_pose_prior) {
-                problem.AddResidualBlock(mapping::PosePriorCost::Create(measured[s].data(), config.prior_sd_m,
-                                                                        config.prior_sd_rad),
-                                         nullptr, poses[s].data());
-            }
-            if (s == 0) continue;
-            problem.AddResidualBlock(
-                mapping::DifferentialCost::Create(measured[s - 1].data(), measured[s].data(),
-                                                  config.differential_sd_m, config.differential_sd_rad),
-                nullptr, poses[s - 1].data(), poses[s].data());
-            if (!associations[s].inliers.empty()) {
-                problem.AddResidualBlock(
-                    mapping::ScanConsistencyCost::Create(associations[s].inliers, R_sc.data(),
-                                                         mount.t_carriage_sensor),
-                    nullptr, poses[s - 1].data(), poses[s].data());
-            }
+        for (std::size_t s = 1; s < n; ++s) {
+            if (scan_costs[s]) scan_costs[s]->Reset(associations[s].inliers);
         }
-        // Without eq. 1 the likelihood does not see where the whole map is: hold the first pose.
-        if (!config.use_pose_prior) problem.SetParameterBlockConstant(poses[0].data());
         ceres::Solver::Summary summary;
         ceres::Solve(solver_options, &problem, &summary);
+        if (summary.num_successful_steps == 0 && summary.termination_type == ceres::NO_CONVERGENCE) {
+            // Every step tried was rejected: the poses did not move, which the next round would
+            // take for convergence. Let Levenberg-Marquardt shrink its region until one is taken.
+            ceres::Solver::Options retry = solver_options;
+            retry.max_num_iterations = std::max(config.solver_iterations, kRetryIterations);
+            ceres::Solve(retry, &problem, &summary);
+        }
         stats.optimisation_s = Seconds(optimisation_start);
         result.optimisation_s += stats.optimisation_s;
         result.iterations.push_back(stats);

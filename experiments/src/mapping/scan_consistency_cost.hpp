@@ -42,12 +42,18 @@ class ScanConsistencyCost {
                         const Eigen::Vector3d& t_carriage_sensor)
         : t_cs_(t_carriage_sensor) {
         for (int k = 0; k < 6; ++k) M_[k] = R_sensor_carriage[k];  // the scan plane's two rows
+        Reset(pairs);
+    }
+
+    // The pair's term for another association (no pairs: a term of 0). Lets one Ceres problem
+    // serve every alternation of eq. 5.
+    void Reset(const std::vector<PointPair>& pairs) {
         F_.setZero();
         g_.setZero();
         separable_ = !pairs.empty() && Isotropic(pairs);
         if (separable_) {
             FactorIsotropic(pairs);
-        } else {
+        } else if (!pairs.empty()) {
             FactorGeneral(pairs);
         }
     }
@@ -83,10 +89,9 @@ class ScanConsistencyCost {
         return true;
     }
 
-    static ceres::CostFunction* Create(const std::vector<PointPair>& pairs, const double* R_sensor_carriage,
-                                       const Eigen::Vector3d& t_carriage_sensor) {
-        return new ceres::AutoDiffCostFunction<ScanConsistencyCost, kResiduals, kPoseSize, kPoseSize>(
-            new ScanConsistencyCost(pairs, R_sensor_carriage, t_carriage_sensor));
+    // The Ceres cost owning `functor` (kept by the caller to Reset it).
+    static ceres::CostFunction* Create(ScanConsistencyCost* functor) {
+        return new ceres::AutoDiffCostFunction<ScanConsistencyCost, kResiduals, kPoseSize, kPoseSize>(functor);
     }
 
   private:

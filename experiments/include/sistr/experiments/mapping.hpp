@@ -48,7 +48,7 @@ struct MappingConfig {
     // Alternation: stop when eq. 5 changes by less than nll_tolerance * |eq. 5|.
     int max_iterations = 30;
     double nll_tolerance = 1e-4;
-    int solver_iterations = 4;  // Ceres iterations per minimisation step
+    int solver_iterations = 4;  // Ceres iterations per minimisation step (Rotorcraft: 1)
     int min_points = 5;         // fewer returns: the scan gets no eq. 3 term (warned)
     // A scan whose point directions are all within this ratio of one line (smallest over largest
     // eigenvalue of its tangent tensor) is featureless along that line: warned.
