@@ -5,19 +5,17 @@
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
 # the end-to-end numerical runs (the downwash descent's diagnosis and the truth generator's
 # catalogue, 33 diagnoses, among them) and the four public logs' mapping with it off (ASan's
-# default), which it makes twice as slow (15 s to 3 min each without it). Left out (the Release
-# run has them): the truth generator's three other tests, Python and numpy only, which run no
-# code of ours that a sanitizer instruments. UBSan does not instrument Eigen's and Ceres' headers
-# (scripts/ubsan-ignore.txt says why).
-# docs/reliability.md has the times.
-# SANITIZE_EXCLUDE (a ctest regex) replaces what is left out: '^$' runs everything.
+# default), which it makes twice as slow (15 s to 3 min each without it). Every test runs, the
+# truth generator's three Python-only ones too (they run no code a sanitizer instruments, 45 s of
+# a core). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says
+# why). docs/reliability.md has the times.
+# SANITIZE_EXCLUDE (a ctest regex) leaves tests out, e.g. for a quicker run by hand.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
 heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
-python_only='diagnose_truth_(recordings_are_valid_and_show_their_effects|checker_self_test|ray_caster_agrees_with_outside_recordings)'
-exclude="${SANITIZE_EXCLUDE:-^($python_only)\$}"
+exclude="${SANITIZE_EXCLUDE:-^\$}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }
