@@ -1,6 +1,7 @@
 // The mapper's private pieces of eq. 3 against direct computations: the factored quadratic form
 // of a scan pair (ScanConsistencyCost) equals sum_i d_i^T B_i^-1 d_i up to a constant at any
-// poses, for isotropic and for point-to-line B; PointInformation puts B's thin axis across a line.
+// poses, for isotropic and for point-to-line B, and again after Reset to another association;
+// PointInformation puts B's thin axis across a line.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -48,9 +49,12 @@ double DirectSum(const std::vector<PointPair>& pairs, const Pose& previous, cons
     return sum;
 }
 
-double FactoredSum(const std::vector<PointPair>& pairs, const Pose& previous, const Pose& current) {
+ScanConsistencyCost CostOf(const std::vector<PointPair>& pairs) {
     const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_sc = kMount.Rotation().transpose();
-    const ScanConsistencyCost cost(pairs, R_sc.data(), kMount.Translation());
+    return ScanConsistencyCost(pairs, R_sc.data(), kMount.Translation());
+}
+
+double FactoredSum(const ScanConsistencyCost& cost, const Pose& previous, const Pose& current) {
     double r[ScanConsistencyCost::kResiduals];
     EXPECT_TRUE(cost(previous.values.data(), current.values.data(), r));
     double sum = 0.0;
@@ -71,11 +75,34 @@ TEST_P(ScanConsistencyCostB, EqualsThePointSumUpToAConstantAtAnyPoses) {
         const Pose previous = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
         const Pose current = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
         const double direct = DirectSum(pairs, previous, current);
-        const double difference = direct - FactoredSum(pairs, previous, current);
+        const double difference = direct - FactoredSum(CostOf(pairs), previous, current);
         if (trial == 0) offset = difference;
         // The poses move the sum by thousands; the constant must not move.
         EXPECT_NEAR(difference, offset, 1e-6 * direct) << "trial " << trial;
     }
+}
+
+// The aligner keeps one cost per scan pair and refills it each alternation: after Reset the
+// cost is the new association's alone (nothing of the old one left), and no pairs is no term.
+TEST(ScanConsistencyCost, ResetLeavesTheNewAssociationsPointSumAndNothingOfTheOld) {
+    std::mt19937_64 rng(8);
+    const std::vector<PointPair> old_pairs = RandomPairs(rng, false);
+    const std::vector<PointPair> new_pairs = RandomPairs(rng, true);
+    ScanConsistencyCost cost = CostOf(old_pairs);
+    cost.Reset(new_pairs);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double offset = NAN;
+    for (int trial = 0; trial < 6; ++trial) {
+        const Pose previous = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
+        const Pose current = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
+        const double direct = DirectSum(new_pairs, previous, current);
+        const double difference = direct - FactoredSum(cost, previous, current);
+        if (trial == 0) offset = difference;
+        EXPECT_NEAR(difference, offset, 1e-6 * direct) << "trial " << trial;
+    }
+    cost.Reset({});
+    const Pose pose = Pose::FromXyzRpy(0.3, -0.2, 2.1, 0.05, -0.04, 0.7);
+    EXPECT_EQ(FactoredSum(cost, pose, Pose::FromXyzRpy(0.5, 0.1, 1.9, 0.0, 0.02, 0.2)), 0.0);
 }
 
 TEST(PointInformation, IsThinAcrossALineAndIsotropicAtACornerAndOnRepeatedPoints) {
