@@ -63,11 +63,12 @@ class PairMatcher {
             Eigen::Vector2d mean_a = Eigen::Vector2d::Zero(), mean_b = Eigen::Vector2d::Zero();
             pairs_a_.clear();
             pairs_b_.clear();
+            std::size_t last = ScanTree::kNone;
             for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
                 double d2 = 0.0;
-                const std::size_t j = tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, guesses_[i], d2);
+                const std::size_t j = tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, GuessFor(i, last), d2);
                 if (j == ScanTree::kNone) continue;
-                guesses_[i] = j;
+                guesses_[i] = last = j;
                 pairs_a_.push_back(current_points_c_[i].head<2>());
                 pairs_b_.push_back(previous_points_c_[j].head<2>());
                 mean_a += pairs_a_.back();
@@ -171,19 +172,26 @@ class PairMatcher {
     // visit(i, nearest). Each answer is the next search's guess.
     template <class Visit>
     void ForEachNearest(const PlanarMotion& m, int stride, Visit&& visit) const {
+        std::size_t last = ScanTree::kNone;
         for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
             const Eigen::Vector2d q = InPreviousSensor(i, m);
             double d2 = 0.0;
             Nearest n;
-            n.j = tree_.NearestWithin(q, truncated_beyond_m2_, guesses_[i], d2);
+            n.j = tree_.NearestWithin(q, truncated_beyond_m2_, GuessFor(i, last), d2);
             if (n.j != ScanTree::kNone) {
-                guesses_[i] = n.j;
+                guesses_[i] = last = n.j;
                 n.d = q - previous_points_s_[n.j];
                 n.Wd = previous_information_[n.j] * n.d;
                 n.mahalanobis = n.d.dot(n.Wd);
             }
             visit(i, n);
         }
+    }
+
+    // Point i's own last answer, or else the last answer to the point before it: neighbouring
+    // beams of the current scan have neighbouring nearest points, so a walk from it is short.
+    std::size_t GuessFor(std::size_t i, std::size_t last) const {
+        return guesses_[i] != ScanTree::kNone ? guesses_[i] : last;
     }
 
     const ScanTree& tree_;

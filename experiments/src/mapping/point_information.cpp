@@ -9,6 +9,7 @@ namespace {
 
 constexpr int kHalfWindow = 2;            // neighbours each side in beam order
 constexpr double kNeighbourRadiusM = 0.25;  // farther ones are another surface
+constexpr double kNeighbourRadius2 = kNeighbourRadiusM * kNeighbourRadiusM;
 constexpr double kLineRatio = 0.1;        // smallest / largest spread of a line-like neighbourhood
 
 }  // namespace
@@ -24,7 +25,7 @@ std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>
         int count = 0;
         const int first = std::max(0, j - kHalfWindow), last = std::min(n - 1, j + kHalfWindow);
         for (int k = first; k <= last; ++k) {
-            if ((points_s[k] - points_s[j]).norm() > kNeighbourRadiusM) continue;
+            if ((points_s[k] - points_s[j]).squaredNorm() > kNeighbourRadius2) continue;
             mean += points_s[k];
             ++count;
         }
@@ -32,11 +33,12 @@ std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>
         mean /= count;
         Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
         for (int k = first; k <= last; ++k) {
-            if ((points_s[k] - points_s[j]).norm() > kNeighbourRadiusM) continue;
+            if ((points_s[k] - points_s[j]).squaredNorm() > kNeighbourRadius2) continue;
             const Eigen::Vector2d d = points_s[k] - mean;
             scatter.noalias() += d * d.transpose();
         }
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen;
+        eigen.computeDirect(scatter);  // closed form: a 2x2 needs no iterations
         // No spread (repeated points) or no line: no surface direction to trust.
         if (eigen.eigenvalues()[1] <= 0.0 || eigen.eigenvalues()[0] > kLineRatio * eigen.eigenvalues()[1]) continue;
         const Eigen::Vector2d normal = eigen.eigenvectors().col(0);

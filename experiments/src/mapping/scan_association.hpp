@@ -32,10 +32,14 @@ class ScanTree {
     std::size_t NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
                               double& squared_distance) const;
     // The same from a guess (an index, or kNone): the answer to an earlier query near this one.
-    // Its distance bounds the search, which then prunes almost every branch; the answer is the
-    // plain search's (on an exact tie, the guess).
+    // Its distance bounds the search; the answer is the plain search's (on an exact tie, the
+    // guess). In a scan in beam order (InBeamOrder) the search walks out from the guess along
+    // the scan instead of descending the tree: a few points instead of a tree's worth of boxes.
     std::size_t NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
                               std::size_t guess, double& squared_distance) const;
+    // Whether the points' bearings rise strictly with their index and span at most half a turn
+    // (a scanner's returns in beam order, as the mapper builds them): what the walk needs.
+    bool InBeamOrder() const { return in_beam_order_; }
 
     // nanoflann's dataset interface.
     std::size_t kdtree_get_point_count() const { return points_.size(); }
@@ -44,9 +48,14 @@ class ScanTree {
     bool kdtree_get_bbox(Box&) const { return false; }
 
   private:
+    std::size_t NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t guess, double guess_squared,
+                                 double& squared_distance) const;
+
     using Index = nanoflann::KDTreeSingleIndexAdaptor<
         nanoflann::L2_Simple_Adaptor<double, ScanTree>, ScanTree, 2, std::size_t>;
     const std::vector<Eigen::Vector2d>& points_;
+    std::vector<Eigen::Vector2d> directions_;  // unit bearing of each point (beam order only)
+    bool in_beam_order_ = false;
     std::unique_ptr<Index> index_;
 };
 
