@@ -78,21 +78,23 @@ std::size_t ScanTree::NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t g
                                        double& squared_distance) const {
     std::size_t best = guess;
     squared_distance = guess_squared;
-    double reach = std::sqrt(guess_squared) * (1.0 + kReachSlack);
+    double reach2 = guess_squared * (1.0 + kReachSlack);  // (q x u)^2 beyond it: past the wedge
     const auto visit = [&](std::size_t k) {
         const double d2 = (q_s - points_[k]).squaredNorm();
         if (d2 >= squared_distance) return;
         best = k;
         squared_distance = d2;
-        reach = std::sqrt(d2) * (1.0 + kReachSlack);
+        reach2 = d2 * (1.0 + kReachSlack);
     };
     const auto across = [&](std::size_t k) { return q_s.x() * directions_[k].y() - q_s.y() * directions_[k].x(); };
     for (std::size_t k = guess + 1; k < points_.size(); ++k) {
-        if (q_s.dot(directions_[k]) <= 0.0 || across(k) >= reach) break;
+        const double a = across(k);
+        if (q_s.dot(directions_[k]) <= 0.0 || (a > 0.0 && a * a >= reach2)) break;
         visit(k);
     }
     for (std::size_t k = guess; k-- > 0;) {
-        if (q_s.dot(directions_[k]) <= 0.0 || across(k) <= -reach) break;
+        const double a = across(k);
+        if (q_s.dot(directions_[k]) <= 0.0 || (a < 0.0 && a * a >= reach2)) break;
         visit(k);
     }
     return best;
