@@ -16,7 +16,7 @@
 #include "sistr/experiments/landing_pass.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/reports/landing_figures.hpp"
-#include "sistr/reports/landing_report.hpp"
+#include "sistr/reports/section_page.hpp"
 
 namespace sistr::cli {
 namespace {
@@ -81,7 +81,7 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
 }
 
 // The six panels, landing_zone.json and the section of the page for one map.
-reports::LandingReportSection WriteZone(const LandingZone& zone,
+reports::PageSection WriteZone(const LandingZone& zone,
                                         const std::vector<Eigen::Vector3d>& points,
                                         const std::string& title, const fs::path& dir,
                                         const fs::path& page_dir, const std::string& cell_rule,
@@ -104,7 +104,7 @@ reports::LandingReportSection WriteZone(const LandingZone& zone,
     if (!extra.is_null()) j.update(extra);
     std::ofstream(dir / "landing_zone.json") << j.dump(2) << '\n';
 
-    reports::LandingReportSection section;
+    reports::PageSection section;
     section.heading = title;
     const experiments::LandingSite& s = zone.site;
     section.facts = {
@@ -165,7 +165,7 @@ Json FlatnessJson(const LandingPass& pass) {
 }
 
 void WriteFlatness(const LandingPass& pass, const fs::path& dir, const fs::path& page_dir,
-                   double half_width_m, reports::LandingReportSection& section) {
+                   double half_width_m, reports::PageSection& section) {
     std::ofstream csv(dir / "scan_flatness.csv");
     csv << "t,sensor_x,sensor_y,sensor_z,flat,returns_beneath,slope_deg,max_residual_m\n";
     reports::FlatnessStrip strip{pass.label + ": per-scan flatness", {}, {}};
@@ -282,7 +282,7 @@ Command AddLzCommand(CLI::App& app) {
                     ply = input;
                 else if (fs::is_directory(input) && fs::exists(input / "map.ply"))
                     ply = input / "map.ply";
-                std::vector<reports::LandingReportSection> sections;
+                std::vector<reports::PageSection> sections;
                 Json summary;
                 if (!ply.empty()) {
                     const std::vector<Eigen::Vector3d> points = experiments::ReadPlyPoints(ply);
@@ -357,9 +357,8 @@ Command AddLzCommand(CLI::App& app) {
                                   << ", right: " << SideText(pass.hover_right) << '\n';
                     }
                 }
-                reports::WriteLandingReportHtml(out / "landing_zone.html",
-                                                "Safe landing zone: " + input.filename().string(),
-                                                sections);
+                reports::WriteSectionPage(out / "landing_zone.html", "Safe landing zone: " + input.filename().string(),
+                                          sections, "landing-zone report");
                 std::cout << "wrote " << (out / "landing_zone.json").string() << " and "
                           << (out / "landing_zone.html").string() << '\n';
                 return kExitOk;

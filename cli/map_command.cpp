@@ -1,6 +1,7 @@
 // sistr map RECORDING --out DIR: the scan alignment of the seed paper's eqs. 1-5 on a
 // recording's encoder poses and scans (experiments/include/sistr/experiments/mapping_run.hpp);
-// writes DIR/poses.csv, map.ply, elevation.png, elevation.tiff and map.json (docs/mapping.md).
+// writes DIR/poses.csv, map.ply, elevation.png, elevation.tiff, map.json and the page map.html
+// with its two figures (docs/mapping.md).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "sistr/experiments/mapping_outputs.hpp"
 #include "sistr/experiments/mapping_run.hpp"
 #include "sistr/recording/scene.hpp"
+#include "sistr/reports/map_report.hpp"
 
 namespace sistr::cli {
 namespace {
@@ -44,7 +46,7 @@ std::optional<recording::Scene> SceneForEvaluation(const recording::Recording& r
 }
 
 json Evaluation(const MappedRecording& mapped, const experiments::PositionNoise& noise,
-                const std::vector<Eigen::Vector3d>& map_after) {
+                const std::vector<Eigen::Vector3d>& map_before, const std::vector<Eigen::Vector3d>& map_after) {
     json evaluation = json::object();
     if (noise.sigma_m > 0.0) {
         evaluation["pose_error_vs_encoders"] = {
@@ -52,7 +54,6 @@ json Evaluation(const MappedRecording& mapped, const experiments::PositionNoise&
             {"after", PoseErrorJson(experiments::ComparePoses(mapped.result.poses, mapped.clean_encoder))}};
     }
     if (const auto scene = SceneForEvaluation(mapped.recording)) {
-        const auto map_before = experiments::WorldPoints(mapped.source.input, mapped.source.input.measured);
         evaluation["map_error_vs_scene"] = {{"before", MapErrorJson(experiments::CompareToScene(map_before, *scene))},
                                             {"after", MapErrorJson(experiments::CompareToScene(map_after, *scene))}};
     }
@@ -74,6 +75,17 @@ json ConfigJson(const experiments::MappingConfig& c) {
             {"nll_tolerance", c.nll_tolerance},
             {"pair_search_rad", c.dof == experiments::MappingDof::kPlanar ? c.pair_search_rad : 0.0},
             {"pair_search_step_rad", c.pair_search_step_rad}};
+}
+
+// The report's raster (row 0 the smallest y) of an elevation image (row 0 the largest y).
+reports::LandingRaster Raster(const experiments::ElevationMap& map) {
+    reports::LandingRaster raster{map.rows, map.cols, map.cell_m, map.origin_x + 0.5 * map.cols * map.cell_m,
+                                  map.origin_y + 0.5 * map.rows * map.cell_m, {}};
+    raster.values.reserve(map.z.size());
+    for (int r = map.rows - 1; r >= 0; --r) {
+        for (int c = 0; c < map.cols; ++c) raster.values.push_back(map.At(r, c));
+    }
+    return raster;
 }
 
 }  // namespace
@@ -127,6 +139,7 @@ Command AddMapCommand(CLI::App& app) {
                 const std::filesystem::path out = args->out;
                 std::filesystem::create_directories(out);
                 const auto points = experiments::WorldPoints(mapped.source.input, mapped.result.poses);
+                const auto points_before = experiments::WorldPoints(mapped.source.input, mapped.source.input.measured);
                 experiments::WritePosesCsv(out / "poses.csv", mapped.source.input.t, mapped.result.poses);
                 experiments::WritePly(out / "map.ply", points);
                 const bool planar = mapped.config.dof == experiments::MappingDof::kPlanar;
@@ -140,8 +153,11 @@ Command AddMapCommand(CLI::App& app) {
                 summary["format"] = "sistr-map/1";
                 summary["recording"] = source.Dir().string();
                 summary["points"] = points.size();
+                const reports::MapReportFiles report_files;
                 summary["files"] = {{"poses", "poses.csv"}, {"cloud", "map.ply"},
-                                    {"elevation_png", "elevation.png"}, {"elevation_tiff", "elevation.tiff"}};
+                                    {"elevation_png", "elevation.png"}, {"elevation_tiff", "elevation.tiff"},
+                                    {"report", report_files.page}, {"report_before_png", report_files.before},
+                                    {"report_after_png", report_files.after}};
                 summary["elevation"] = {{"cell_m", elevation.cell_m}, {"cols", elevation.cols},
                                         {"rows", elevation.rows}, {"origin_x_m", elevation.origin_x},
                                         {"origin_y_m", elevation.origin_y}, {"z_min_m", z_min},
@@ -152,8 +168,11 @@ Command AddMapCommand(CLI::App& app) {
                     summary["added_position_noise"] = {
                         {"sigma_m", noise.sigma_m}, {"tau_s", noise.tau_s}, {"seed", noise.seed}};
                 }
-                summary["evaluation"] = Evaluation(mapped, noise, points);
+                summary["evaluation"] = Evaluation(mapped, noise, points_before, points);
                 WriteJsonFile(out / "map.json", summary);
+                const experiments::ElevationMap elevation_before =
+                    experiments::ComputeElevation(points_before, elevation.cell_m);
+                reports::WriteMapReport(out, summary, Raster(elevation_before), Raster(elevation));
 
                 for (const std::string& warning : mapped.result.warnings) std::cerr << "warning: " << warning << "\n";
                 std::printf("%zu scans aligned in %.2f s (%.0f scans/s; pair search %.2f s, association %.2f s, "
@@ -175,7 +194,7 @@ Command AddMapCommand(CLI::App& app) {
                                 e["before"]["rms_m"].get<double>(), e["before"]["p95_m"].get<double>(),
                                 e["after"]["rms_m"].get<double>(), e["after"]["p95_m"].get<double>());
                 }
-                std::cout << "map: " << out.string() << "\n";
+                std::cout << "map: " << out.string() << " (report: " << (out / report_files.page).string() << ")\n";
                 return kExitOk;
             }};
 }

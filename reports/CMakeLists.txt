@@ -14,6 +14,7 @@ sistr_add_library(reports SOURCES
     src/diagnosis_report.cpp
     src/diagnosis_figures.cpp src/diagnosis_gantry_figure.cpp
     src/landing_figures.cpp
-    src/landing_report.cpp)
+    src/section_page.cpp
+    src/map_report.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::experiments
-    PRIVATE nlohmann_json::nlohmann_json PkgConfig::PLplot)
+    nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLplot)

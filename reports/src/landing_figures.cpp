@@ -99,13 +99,14 @@ void MarkSite(plstream& pls, const LandingSiteMark& site) {
 }
 
 void WriteRaster(const LandingRaster& raster, const std::string& title, const std::string& label,
-                 const std::optional<LandingSiteMark>& site, const std::filesystem::path& png) {
+                 const std::optional<LandingSiteMark>& site, const std::filesystem::path& png,
+                 const std::optional<std::pair<double, double>>& colour_range = std::nullopt) {
     if (raster.rows <= 0 || raster.cols <= 0 ||
         raster.values.size() !=
             static_cast<std::size_t>(raster.rows) * static_cast<std::size_t>(raster.cols)) {
         throw Error(png.string() + ": an empty or inconsistent raster to draw");
     }
-    const auto [lo, hi] = ColourRange(raster.values);
+    const auto [lo, hi] = colour_range ? *colour_range : ColourRange(raster.values);
     // PLplot indexes data[x][y]; unknown cells fall below the drawn range and show the grey fill.
     std::vector<PLFLT> cells(raster.values.size());
     std::vector<PLFLT*> columns(static_cast<std::size_t>(raster.cols));
@@ -177,6 +178,13 @@ void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png)
 }
 
 }  // namespace
+
+std::pair<double, double> RasterColourRange(const LandingRaster& raster) { return ColourRange(raster.values); }
+
+void WriteRasterFigure(const LandingRaster& raster, const std::string& title, const std::string& label,
+                       const std::filesystem::path& png, const std::pair<double, double>& colour_range) {
+    WriteRaster(raster, title, label, std::nullopt, png, colour_range);
+}
 
 LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,
                                      const std::filesystem::path& out_dir) {

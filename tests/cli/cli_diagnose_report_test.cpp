@@ -21,11 +21,6 @@ namespace {
 using experiments::Diagnosis;
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The base64 payloads of the page's data: URIs, in order.
 std::vector<std::string> EmbeddedPngs(const std::string& html) {
     const std::string prefix = "src=\"data:image/png;base64,";

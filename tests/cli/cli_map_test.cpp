@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -13,13 +14,22 @@
 
 #include "cli_support.hpp"
 #include "sistr/experiments/mapping_evaluation.hpp"
+#include "sistr/core/error.hpp"
 #include "sistr/experiments/mapping_run.hpp"
+#include "sistr/reports/map_report.hpp"
 #include "temp_dir.hpp"
 
 namespace sistr::testing {
 namespace {
 
 using nlohmann::json;
+
+// As the report formats its figures (reports' FormatFixed).
+std::string Fixed(double value, int digits) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return text;
+}
 
 json ReadJson(const std::filesystem::path& file) {
     std::ifstream in(file);
@@ -77,6 +87,43 @@ TEST(CliMap, Fig2NoisyPassIsReconstructedWithSmallerPoseAndMapError) {
     EXPECT_EQ(PngSize(out / "map" / "elevation.png").first, map["elevation"]["cols"].get<int>());
     EXPECT_TRUE(std::filesystem::file_size(out / "map" / "elevation.tiff") >
                 4u * map["elevation"]["cols"].get<std::size_t>() * map["elevation"]["rows"].get<std::size_t>());
+
+    // The report: map.json's before/after table, and the elevation before and after on one grid.
+    const std::string page = ReadText(out / "map" / map["files"]["report"].get<std::string>());
+    const auto row = [](const std::string& label, double before, double after) {
+        return "<tr><th>" + label + "</th><td class=\"n\">" + Fixed(before, 4) + "</td><td class=\"n\">" +
+               Fixed(after, 4) + "</td></tr>";
+    };
+    const std::string pose_row = row("pose error RMS, translation (m)",
+                                     pose["before"]["rms_translation_m"].get<double>(),
+                                     pose["after"]["rms_translation_m"].get<double>());
+    const std::string p95_row = row("map error, 95th percentile (m)", cloud["before"]["p95_m"].get<double>(),
+                                    cloud["after"]["p95_m"].get<double>());
+    EXPECT_NE(page.find(pose_row), std::string::npos) << pose_row;
+    EXPECT_NE(page.find(p95_row), std::string::npos) << p95_row;
+    EXPECT_NE(page.find("<tr><th>" + std::to_string(map["iterations"].size()) + "</th>"), std::string::npos);
+    std::size_t embedded = 0;
+    for (std::size_t at = page.find("data:image/png;base64,"); at != std::string::npos;
+         at = page.find("data:image/png;base64,", at + 1)) {
+        ++embedded;
+    }
+    EXPECT_EQ(embedded, 2u);
+    const auto before_png = PngSize(out / "map" / map["files"]["report_before_png"].get<std::string>());
+    EXPECT_GT(before_png.first, 500);
+    EXPECT_EQ(before_png, PngSize(out / "map" / map["files"]["report_after_png"].get<std::string>()));
+}
+
+TEST(CliMap, TheReportNamesAMissingSummaryField) {
+    TempDir out("cli-map-report-field");
+    const reports::LandingRaster raster{2, 2, 0.1, 0.0, 0.0, {0.0, 0.1, 0.2, 0.3}};
+    json summary = {{"recording", "r"}, {"scans", 2}, {"points", 4}, {"config", {{"dof", "6dof"}}},
+                    {"iterations", json::array()}, {"converged", true}};
+    try {
+        reports::WriteMapReport(out.Path(), summary, raster, raster);
+        FAIL() << "a summary without timing was drawn";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("map.json.timing: missing"), std::string::npos) << e.what();
+    }
 }
 
 // RMS over 2 cm cells of the mat ridge (x 1.25-1.45, y 0.35-1.45, top 24 mm) of the cell's mean z
@@ -196,6 +243,12 @@ TEST(CliMap, APlanarLogStatesItsPairSearchAndPointToLineBInMapJson) {
     EXPECT_LT(on["pairs_reoriented"].get<int>(), on["scans"].get<int>() / 2);
     EXPECT_GT(on["timing"]["pair_search_s"].get<double>(), 0.0);
     EXPECT_NE(searched.out.find("pair search"), std::string::npos) << searched.out;
+    // A log without a scene or added noise has nothing to compare with: the report says so.
+    const std::string page = ReadText(dir / "searched" / "map.html");
+    EXPECT_NE(page.find("No evaluation: the recording has no scene"), std::string::npos);
+    const std::string reoriented = "<tr><th>pairs re-oriented by the yaw search</th><td>" +
+                                   on["pairs_reoriented"].dump() + "</td>";
+    EXPECT_NE(page.find(reoriented), std::string::npos) << reoriented;
 
     const auto local = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "local").string(),
                                  "--pair-search-rad", "0", "--point-normal-sd-m", "0"});

@@ -34,6 +34,9 @@ std::string RunField(const std::filesystem::path& recording_dir, const std::stri
 
 std::size_t GantryRows(const std::filesystem::path& recording_dir);
 
+// A file's whole content; empty when it cannot be read.
+std::string ReadText(const std::filesystem::path& file);
+
 // Width and height from a PNG's IHDR chunk; (0, 0) when the file is not a PNG.
 std::pair<int, int> PngSize(const std::filesystem::path& file);
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sistr::reports {
@@ -50,6 +51,15 @@ struct LandingPanelFiles {
 // Writes the six PNGs into out_dir (which must exist). Throws sistr::Error on an empty raster.
 LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,
                                      const std::filesystem::path& out_dir);
+
+// One raster overhead, metres equal on both axes, coloured over colour_range (values outside it
+// clamped, unknown cells grey) with its colour bar labelled `label`: two rasters drawn over one
+// range compare cell by cell (`sistr map`'s elevation before and after alignment).
+void WriteRasterFigure(const LandingRaster& raster, const std::string& title, const std::string& label,
+                       const std::filesystem::path& png, const std::pair<double, double>& colour_range);
+// The range the panels colour a raster over: its least known value to its 98th percentile, at
+// least 0.01 wide.
+std::pair<double, double> RasterColourRange(const LandingRaster& raster);
 
 // One scan across the track (Fig. 8): returns as (s, z), green where they lie on the ground
 // line, red where above it (an obstacle, or smoke); the span judged beneath the aircraft
