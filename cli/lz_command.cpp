@@ -81,11 +81,9 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
 }
 
 // The six panels, landing_zone.json and the section of the page for one map.
-reports::PageSection WriteZone(const LandingZone& zone,
-                                        const std::vector<Eigen::Vector3d>& points,
-                                        const std::string& title, const fs::path& dir,
-                                        const fs::path& page_dir, const std::string& cell_rule,
-                                        Json extra) {
+reports::PageSection WriteZone(const LandingZone& zone, const std::vector<Eigen::Vector3d>& points,
+                               const std::string& title, const fs::path& dir, const fs::path& page_dir,
+                               const std::string& cell_rule, Json extra) {
     fs::create_directories(dir);
     reports::LandingPanels panels;
     panels.title = title;
