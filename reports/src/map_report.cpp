@@ -12,72 +12,61 @@ namespace {
 
 using nlohmann::json;
 
-std::string FieldName(std::initializer_list<const char*> path) {
-    std::string name = "map.json";
-    for (const char* key : path) name += std::string(".") + key;
-    return name;
+// summary at a JSON pointer ("/timing/total_s"); an Error naming it when it is missing.
+const json& Field(const json& summary, const std::string& pointer) {
+    const json::json_pointer at(pointer);
+    if (!summary.contains(at))
+        throw Error("map.json" + pointer + ": missing from the mapping summary");
+    return summary[at];
 }
 
-// summary[path...], an Error naming the path when a field is missing.
-const json& Field(const json& summary, std::initializer_list<const char*> path) {
-    const json* node = &summary;
-    for (const char* key : path) {
-        if (!node->is_object() || !node->contains(key))
-            throw Error(FieldName(path) + ": missing from the mapping summary");
-        node = &(*node)[key];
-    }
-    return *node;
-}
-
-double Number(const json& summary, std::initializer_list<const char*> path) {
-    const json& value = Field(summary, path);
+double Number(const json& summary, const std::string& pointer) {
+    const json& value = Field(summary, pointer);
     if (!value.is_number())
-        throw Error(FieldName(path) + ": expected a number, got " + value.dump());
+        throw Error("map.json" + pointer + ": expected a number, got " + value.dump());
     return value.get<double>();
 }
 
 PageSection Alignment(const json& s) {
     PageSection section;
     section.heading = "Alignment (eqs. 1-5)";
-    const bool planar = Field(s, {"config", "dof"}) == "planar";
-    const json& timing = Field(s, {"timing"});
+    const bool planar = Field(s, "/config/dof") == "planar";
     section.facts = {
-        {"recording", Field(s, {"recording"}).get<std::string>()},
-        {"scans, map points", std::to_string(Field(s, {"scans"}).get<std::size_t>()) + ", " +
-                                  std::to_string(Field(s, {"points"}).get<std::size_t>())},
+        {"recording", Field(s, "/recording").get<std::string>()},
+        {"scans, map points", std::to_string(Field(s, "/scans").get<std::size_t>()) + ", " +
+                                  std::to_string(Field(s, "/points").get<std::size_t>())},
         {"poses", planar ? "planar: x, y, yaw" : "6-DOF: x, y, z, roll, pitch, yaw"},
         {"eq. 5 alternation",
-         std::to_string(Field(s, {"iterations"}).size()) + " iterations, " +
-             (Field(s, {"converged"}).get<bool>() ? "converged"
-                                                  : "not converged (max iterations)")},
-        {"time", FormatFixed(Number(timing, {"total_s"}), 2) + " s, " +
-                     FormatFixed(Number(timing, {"scans_per_s"}), 0) + " scans/s (pair search " +
-                     FormatFixed(Number(timing, {"pair_search_s"}), 2) + " s, association " +
-                     FormatFixed(Number(timing, {"association_s"}), 2) + " s, optimisation " +
-                     FormatFixed(Number(timing, {"optimisation_s"}), 2) + " s)"}};
+         std::to_string(Field(s, "/iterations").size()) + " iterations, " +
+             (Field(s, "/converged").get<bool>() ? "converged" : "not converged (max iterations)")},
+        {"time", FormatFixed(Number(s, "/timing/total_s"), 2) + " s, " +
+                     FormatFixed(Number(s, "/timing/scans_per_s"), 0) + " scans/s (pair search " +
+                     FormatFixed(Number(s, "/timing/pair_search_s"), 2) + " s, association " +
+                     FormatFixed(Number(s, "/timing/association_s"), 2) + " s, optimisation " +
+                     FormatFixed(Number(s, "/timing/optimisation_s"), 2) + " s)"}};
     if (planar)
-        section.facts.push_back(
-            {"pairs re-oriented by the yaw search",
-             std::to_string(Field(s, {"pairs_reoriented"}).get<std::size_t>())});
+        section.facts.push_back({"pairs re-oriented by the yaw search",
+                                 std::to_string(Field(s, "/pairs_reoriented").get<std::size_t>())});
     if (s.contains("added_position_noise")) {
-        section.facts.push_back(
-            {"noise added to the encoder positions",
-             "Gaussian, sigma " + FormatFixed(Number(s, {"added_position_noise", "sigma_m"}), 4) +
-                 " m, seed " + Field(s, {"added_position_noise", "seed"}).dump()});
+        section.facts.push_back({"noise added to the encoder positions",
+                                 "Gaussian, sigma " +
+                                     FormatFixed(Number(s, "/added_position_noise/sigma_m"), 4) +
+                                     " m, seed " + Field(s, "/added_position_noise/seed").dump()});
     }
     return section;
 }
 
-std::vector<std::string> Row(const std::string& label, const json& before, const json& after,
-                             const char* key, double scale, int digits) {
-    return {label, FormatFixed(scale * Number(before, {key}), digits),
-            FormatFixed(scale * Number(after, {key}), digits)};
+// A before/after row of the evaluation's `group` ("/evaluation/map_error_vs_scene").
+std::vector<std::string> Row(const std::string& label, const json& s, const std::string& group,
+                             const std::string& key, double scale, int digits) {
+    return {label, FormatFixed(scale * Number(s, group + "/before/" + key), digits),
+            FormatFixed(scale * Number(s, group + "/after/" + key), digits)};
 }
 
 PageSection Accuracy(const json& s) {
     PageSection section;
     section.heading = "Accuracy before and after alignment (Fig. 2)";
-    const json& evaluation = Field(s, {"evaluation"});
+    const json& evaluation = Field(s, "/evaluation");
     if (evaluation.empty()) {
         section.notes.push_back(
             "No evaluation: the recording has no scene and no noise was added to its poses. "
@@ -86,24 +75,22 @@ PageSection Accuracy(const json& s) {
     }
     PageTable table{{"", "before (measured poses)", "after (aligned)"}, {}};
     if (evaluation.contains("pose_error_vs_encoders")) {
-        const json& before = Field(evaluation, {"pose_error_vs_encoders", "before"});
-        const json& after = Field(evaluation, {"pose_error_vs_encoders", "after"});
+        const std::string pose = "/evaluation/pose_error_vs_encoders";
         table.rows.push_back(
-            Row("pose error RMS, translation (m)", before, after, "rms_translation_m", 1.0, 4));
-        table.rows.push_back(Row("pose error RMS, x (m)", before, after, "rms_x_m", 1.0, 4));
-        table.rows.push_back(Row("pose error RMS, y (m)", before, after, "rms_y_m", 1.0, 4));
-        table.rows.push_back(Row("pose error RMS, z (m)", before, after, "rms_z_m", 1.0, 4));
+            Row("pose error RMS, translation (m)", s, pose, "rms_translation_m", 1.0, 4));
+        table.rows.push_back(Row("pose error RMS, x (m)", s, pose, "rms_x_m", 1.0, 4));
+        table.rows.push_back(Row("pose error RMS, y (m)", s, pose, "rms_y_m", 1.0, 4));
+        table.rows.push_back(Row("pose error RMS, z (m)", s, pose, "rms_z_m", 1.0, 4));
         table.rows.push_back(
-            Row("pose error RMS, rotation (mrad)", before, after, "rms_rotation_rad", 1e3, 2));
+            Row("pose error RMS, rotation (mrad)", s, pose, "rms_rotation_rad", 1e3, 2));
         section.notes.push_back(
             "Pose error: against the recording's encoder poses without the added noise.");
     }
     if (evaluation.contains("map_error_vs_scene")) {
-        const json& before = Field(evaluation, {"map_error_vs_scene", "before"});
-        const json& after = Field(evaluation, {"map_error_vs_scene", "after"});
-        table.rows.push_back(Row("map error RMS (m)", before, after, "rms_m", 1.0, 4));
-        table.rows.push_back(Row("map error, 95th percentile (m)", before, after, "p95_m", 1.0, 4));
-        table.rows.push_back(Row("map error, mean (m)", before, after, "mean_m", 1.0, 4));
+        const std::string map = "/evaluation/map_error_vs_scene";
+        table.rows.push_back(Row("map error RMS (m)", s, map, "rms_m", 1.0, 4));
+        table.rows.push_back(Row("map error, 95th percentile (m)", s, map, "p95_m", 1.0, 4));
+        table.rows.push_back(Row("map error, mean (m)", s, map, "mean_m", 1.0, 4));
         section.notes.push_back(
             "Map error: each map point's distance to the nearest surface of the recording's "
             "scene, read for this evaluation only (the mapper never sees it).");
@@ -118,15 +105,16 @@ PageSection Iterations(const json& s) {
     PageTable table{{"iteration", "eq. 5", "eq. 1 (prior)", "eq. 2 (differential)", "eq. 3 (scans)",
                      "inliers", "outliers", "association (s)", "optimisation (s)"},
                     {}};
-    int k = 0;
-    for (const json& it : Field(s, {"iterations"})) {
-        table.rows.push_back({std::to_string(++k), FormatFixed(Number(it, {"nll"}), 1),
-                              FormatFixed(Number(it, {"nll_prior"}), 1),
-                              FormatFixed(Number(it, {"nll_differential"}), 1),
-                              FormatFixed(Number(it, {"nll_scans"}), 1),
-                              Field(it, {"inliers"}).dump(), Field(it, {"outliers"}).dump(),
-                              FormatFixed(Number(it, {"association_s"}), 3),
-                              FormatFixed(Number(it, {"optimisation_s"}), 3)});
+    const std::size_t iterations = Field(s, "/iterations").size();
+    for (std::size_t k = 0; k < iterations; ++k) {
+        const std::string it = "/iterations/" + std::to_string(k) + "/";
+        table.rows.push_back({std::to_string(k + 1), FormatFixed(Number(s, it + "nll"), 1),
+                              FormatFixed(Number(s, it + "nll_prior"), 1),
+                              FormatFixed(Number(s, it + "nll_differential"), 1),
+                              FormatFixed(Number(s, it + "nll_scans"), 1),
+                              Field(s, it + "inliers").dump(), Field(s, it + "outliers").dump(),
+                              FormatFixed(Number(s, it + "association_s"), 3),
+                              FormatFixed(Number(s, it + "optimisation_s"), 3)});
     }
     section.tables.push_back(std::move(table));
     section.notes.push_back(
@@ -138,7 +126,7 @@ PageSection Iterations(const json& s) {
 PageSection Configuration(const json& s) {
     PageSection section;
     section.heading = "Configuration";
-    for (const auto& [key, value] : Field(s, {"config"}).items())
+    for (const auto& [key, value] : Field(s, "/config").items())
         section.facts.push_back({key, value.dump()});
     return section;
 }
@@ -164,7 +152,7 @@ MapReportFiles WriteMapReport(const std::filesystem::path& out_dir, const json& 
     sections.push_back(std::move(maps));
 
     sections.push_back(Iterations(summary));
-    const json& warnings = Field(summary, {"warnings"});
+    const json& warnings = Field(summary, "/warnings");
     if (!warnings.empty()) {
         PageSection section;
         section.heading = "Warnings";
@@ -173,7 +161,7 @@ MapReportFiles WriteMapReport(const std::filesystem::path& out_dir, const json& 
     }
     sections.push_back(Configuration(summary));
     WriteSectionPage(out_dir / files.page,
-                     "Map: " + Field(summary, {"recording"}).get<std::string>(), sections,
+                     "Map: " + Field(summary, "/recording").get<std::string>(), sections,
                      "map report");
     return files;
 }

@@ -122,7 +122,9 @@ TEST(CliMap, TheReportNamesAMissingSummaryField) {
         reports::WriteMapReport(out.Path(), summary, raster, raster);
         FAIL() << "a summary without timing was drawn";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("map.json.timing: missing"), std::string::npos) << e.what();
+        const std::string message = e.what();
+        EXPECT_NE(message.find("map.json/timing/total_s: missing from the mapping summary"), std::string::npos)
+            << message;
     }
 }
 
