@@ -123,8 +123,9 @@ TEST(CliMap, TheReportNamesAMissingSummaryField) {
         FAIL() << "a summary without timing was drawn";
     } catch (const Error& e) {
         const std::string message = e.what();
-        EXPECT_NE(message.find("map.json/timing/total_s: missing from the mapping summary"), std::string::npos)
-            << message;
+        // One of timing's fields, named in full (which one the report reads first is not fixed).
+        EXPECT_EQ(message.rfind("map.json/timing/", 0), 0u) << message;
+        EXPECT_NE(message.find("_s: missing from the mapping summary"), std::string::npos) << message;
     }
 }
 
