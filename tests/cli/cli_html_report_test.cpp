@@ -255,6 +255,15 @@ TEST_F(HtmlReport, ChromiumRendersThePageWithoutConsoleMessagesAndWithEveryImage
     EXPECT_EQ(LoadedImages(Out() / "report.html"), expected + "/" + expected);
 }
 
+// `sistr map`'s page (the section page `sistr lz` shares) passes the same browser check.
+TEST_F(HtmlReport, ChromiumLoadsBothFiguresOfTheMapPage) {
+    SkipWithoutChromium();
+    const auto map = dir_->Path() / "map";
+    const CommandResult r = RunSistr({"map", IndependentExample("null-boxes-x").string(), "--out", map.string()});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_EQ(LoadedImages(map / "map.html"), "2/2");
+}
+
 TEST_F(HtmlReport, TheBrowserCheckCatchesAConsoleErrorAndAMissingImage) {
     SkipWithoutChromium();
     const auto bad = dir_->Write("bad.html",
