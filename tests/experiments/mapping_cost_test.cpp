@@ -62,6 +62,22 @@ double FactoredSum(const ScanConsistencyCost& cost, const Pose& previous, const 
     return sum;
 }
 
+// At six random pose pairs, the factored cost differs from eq. 3 written out point by point over
+// `pairs` by one constant: the poses move the sum by thousands, the constant must not move.
+void ExpectPointSumUpToAConstant(const ScanConsistencyCost& cost, const std::vector<PointPair>& pairs,
+                                 std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double offset = NAN;
+    for (int trial = 0; trial < 6; ++trial) {
+        const Pose previous = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
+        const Pose current = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
+        const double direct = DirectSum(pairs, previous, current);
+        const double difference = direct - FactoredSum(cost, previous, current);
+        if (trial == 0) offset = difference;
+        EXPECT_NEAR(difference, offset, 1e-6 * direct) << "trial " << trial;
+    }
+}
+
 class ScanConsistencyCostB : public ::testing::TestWithParam<bool> {};
 
 INSTANTIATE_TEST_SUITE_P(IsotropicAndPointToLine, ScanConsistencyCostB, ::testing::Values(false, true));
@@ -69,17 +85,7 @@ INSTANTIATE_TEST_SUITE_P(IsotropicAndPointToLine, ScanConsistencyCostB, ::testin
 TEST_P(ScanConsistencyCostB, EqualsThePointSumUpToAConstantAtAnyPoses) {
     std::mt19937_64 rng(5);
     const std::vector<PointPair> pairs = RandomPairs(rng, GetParam());
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    double offset = NAN;
-    for (int trial = 0; trial < 6; ++trial) {
-        const Pose previous = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
-        const Pose current = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
-        const double direct = DirectSum(pairs, previous, current);
-        const double difference = direct - FactoredSum(CostOf(pairs), previous, current);
-        if (trial == 0) offset = difference;
-        // The poses move the sum by thousands; the constant must not move.
-        EXPECT_NEAR(difference, offset, 1e-6 * direct) << "trial " << trial;
-    }
+    ExpectPointSumUpToAConstant(CostOf(pairs), pairs, rng);
 }
 
 // The aligner keeps one cost per scan pair and refills it each alternation: after Reset the
@@ -90,16 +96,7 @@ TEST(ScanConsistencyCost, ResetLeavesTheNewAssociationsPointSumAndNothingOfTheOl
     const std::vector<PointPair> new_pairs = RandomPairs(rng, true);
     ScanConsistencyCost cost = CostOf(old_pairs);
     cost.Reset(new_pairs);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    double offset = NAN;
-    for (int trial = 0; trial < 6; ++trial) {
-        const Pose previous = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
-        const Pose current = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
-        const double direct = DirectSum(new_pairs, previous, current);
-        const double difference = direct - FactoredSum(cost, previous, current);
-        if (trial == 0) offset = difference;
-        EXPECT_NEAR(difference, offset, 1e-6 * direct) << "trial " << trial;
-    }
+    ExpectPointSumUpToAConstant(cost, new_pairs, rng);
     cost.Reset({});
     const Pose pose = Pose::FromXyzRpy(0.3, -0.2, 2.1, 0.05, -0.04, 0.7);
     EXPECT_EQ(FactoredSum(cost, pose, Pose::FromXyzRpy(0.5, 0.1, 1.9, 0.0, 0.02, 0.2)), 0.0);
