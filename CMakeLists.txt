@@ -26,8 +26,10 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Ceres REQUIRED)
 
-# ../shared holds the contract, the paper's reference material and public data the tests read.
-set(SISTR_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder")
+# ../shared is the team's contract material: the independent recording checker and recordings
+# written by an independent implementation of the spec. Only the conformance tests read it; where
+# it is absent they show in ctest as skipped, with the reason. Nothing else needs it.
+set(SISTR_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The team's shared/ folder (optional)")
 
 add_subdirectory(core)
 add_subdirectory(recording)
@@ -41,13 +43,13 @@ add_subdirectory(cli)
 
 if(SISTR_BUILD_TESTS)
     enable_testing()
-    if(NOT EXISTS "${SISTR_SHARED_DIR}/spec/recording-format.md")
-        message(FATAL_ERROR "The tests read ../shared (the recording contract, its checker and the "
-            "public data); it is not at ${SISTR_SHARED_DIR}. Pass -DSISTR_SHARED_DIR=PATH.")
+    if(NOT EXISTS "${SISTR_SHARED_DIR}/tools/check-recording.py")
+        message(STATUS "No ../shared at ${SISTR_SHARED_DIR}: the conformance tests against its "
+            "independent checker and recordings will show as skipped (-DSISTR_SHARED_DIR=PATH runs them)")
     endif()
     find_package(GTest REQUIRED)
     include(GoogleTest)
-    # Debian's own Python runs the shared checker and the stock Modbus client (pymodbus).
+    # Debian's own Python runs the independent checker, the truth generator and the stock Modbus client (pymodbus).
     find_program(SISTR_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
     add_subdirectory(tests)
 endif()

@@ -24,11 +24,24 @@ function(sistr_add_test name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
         SISTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        SISTR_SHARED_DIR="${SISTR_SHARED_DIR}"
         SISTR_PYTHON="${SISTR_PYTHON}")
     if(TARGET sistr)
         target_compile_definitions(${name} PRIVATE SISTR_CLI_PATH="$<TARGET_FILE:sistr>")
     endif()
     sistr_set_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# sistr_add_conformance_test(NAME name NEEDS relative/path COMMAND ...): a test against the team's
+# ../shared material (SISTR_SHARED_DIR). Where SISTR_SHARED_DIR/relative/path is absent it is
+# still registered, and shows in ctest as skipped, saying why.
+function(sistr_add_conformance_test)
+    cmake_parse_arguments(ARG "" "NAME;NEEDS" "COMMAND" ${ARGN})
+    if(EXISTS "${SISTR_SHARED_DIR}/${ARG_NEEDS}")
+        add_test(NAME ${ARG_NAME} COMMAND ${ARG_COMMAND})
+    else()
+        add_test(NAME ${ARG_NAME} COMMAND ${SISTR_PYTHON} -c
+            "print('conformance test against ../shared/${ARG_NEEDS}: not found at ${SISTR_SHARED_DIR}/${ARG_NEEDS}; configure with -DSISTR_SHARED_DIR=PATH to run it'); raise SystemExit(77)")
+        set_tests_properties(${ARG_NAME} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
 endfunction()

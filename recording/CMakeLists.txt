@@ -1,4 +1,4 @@
-# The interchange contract of ../shared/spec/recording-format.md: recording.json, gantry.csv
+# The interchange contract (docs/recording-format.md): recording.json, gantry.csv
 # (and, with the sensor, scans.csv and scenes). Shared by experiments (writes) and reports (reads).
 sistr_add_library(recording SOURCES
     src/sensor_info.cpp

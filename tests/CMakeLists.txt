@@ -9,3 +9,7 @@ add_subdirectory(cli)
 add_subdirectory(store)
 add_subdirectory(diagnose)
 add_subdirectory(reliability)
+
+# The public logs the tests read are byte-exact copies of their upstream files (PROVENANCE.md).
+add_test(NAME test_data_lms_public_checksums COMMAND sha256sum --check --quiet SHA256SUMS
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/lms-public)

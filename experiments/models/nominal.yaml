@@ -1,4 +1,4 @@
-# The nominal model of ../shared/spec/recording-format.md section 5: what `sistr diagnose`
+# The nominal model of the interchange contract, section 5 (docs/recording-format.md): what `sistr diagnose`
 # compares a recording against unless `--model FILE` names another file of this form.
 # Every key is optional; a missing key keeps the value shown here (the spec's).
 range:

@@ -43,7 +43,7 @@ TEST(CliCampaign, EveryRunIsRecordedInItsOwnFolderWithAnIndex) {
     ASSERT_EQ(index["runs"].size(), 4u);
     for (const auto& r : index["runs"]) {
         const auto rec = out / r["recording"].get<std::string>();
-        EXPECT_EQ(CheckRecording(rec, /*need_scans=*/true).status, 0) << rec;
+        EXPECT_EQ(RecordingError(rec, /*need_scans=*/true), "") << rec;
         EXPECT_EQ(r["exit_status"], 0);
     }
     // The sweep reached the sensor: the third run records centimetres.

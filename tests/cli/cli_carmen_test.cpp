@@ -1,5 +1,7 @@
-// `sistr import-carmen` on the public LMS logs: the shared checker accepts what it writes, and
-// the no-return beams are the LMS codes counted here by a plain scan of the log's text.
+// `sistr import-carmen` on the public LMS logs (tests/data/lms-public): recording/'s reader takes
+// what it writes whole, with the scans and beams and the no-return beams (the LMS codes) counted
+// here by a plain scan of the log's text. The independent checker reads one such import in
+// cli_conformance_test.cpp.
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -10,13 +12,14 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "sistr/recording/recording.hpp"
 #include "temp_dir.hpp"
 
 namespace sistr::testing {
 namespace {
 
 std::filesystem::path Public(const std::string& file) {
-    return std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / file;
+    return TestData("lms-public/" + file);
 }
 
 std::string Decompressed(const std::filesystem::path& file) {
@@ -84,12 +87,11 @@ void ExpectImportMatchesTheText(const std::string& file) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "import-carmen " << file << ": " << seconds << " s\n";
     ASSERT_EQ(import.status, 0) << import.err;
-    const CommandResult check = CheckRecording(dir / "rec", true);
-    EXPECT_EQ(check.status, 0) << check.out;
+    EXPECT_EQ(RecordingError(dir / "rec", true), "");
     const CodeCount expected = CountCodes(Decompressed(Public(file)));
-    const std::string summary =
-        std::to_string(expected.scans) + " scans of " + std::to_string(expected.beams) + " beams";
-    EXPECT_NE(check.out.find(summary), std::string::npos) << check.out << " vs " << summary;
+    const recording::Recording rec = recording::ReadRecording(dir / "rec", {.need_scans = true});
+    EXPECT_EQ(rec.scans.Scans(), expected.scans);
+    EXPECT_EQ(static_cast<std::size_t>(rec.metadata.sensor.BeamCount()), expected.beams);
     EXPECT_EQ(ZerosInScans(dir / "rec/scans.csv"), expected.codes);
     EXPECT_TRUE(std::filesystem::exists(dir / "rec/carmen_poses.csv"));
 }
@@ -117,7 +119,7 @@ TEST(CliCarmen, AcesClippedRangesBecomeNoReturn) {
         RunSistr({"import-carmen", Public("aces/aces-corrected.log.gz").string(), "--out",
                   (dir / "rec").string()});
     ASSERT_EQ(import.status, 0) << import.err;
-    EXPECT_EQ(CheckRecording(dir / "rec", true).status, 0);
+    EXPECT_EQ(RecordingError(dir / "rec", true), "");
     // PROVENANCE: 620 readings are exactly 50.00, printed "50".
     const std::size_t clipped =
         CountCodes(Decompressed(Public("aces/aces-corrected.log.gz")), {"50", "50.00"}).codes;
@@ -134,7 +136,7 @@ TEST(CliCarmen, CsailCorrectedTakesItsClockFromFlirtsLogOfTheSameRun) {
     EXPECT_NE(import.out.find("clock: 234 of 406 scans found in mit-cscail.log (0 ambiguous)"),
               std::string::npos)
         << import.out;
-    EXPECT_EQ(CheckRecording(dir / "rec", true).status, 0);
+    EXPECT_EQ(RecordingError(dir / "rec", true), "");
     std::ifstream json(dir / "rec/recording.json");
     const std::string text((std::istreambuf_iterator<char>(json)), {});
     EXPECT_NE(text.find("\"time_source\": \"anchored:"), std::string::npos) << text;

@@ -32,7 +32,7 @@ Statistics RunCharacterisation(const std::string& example, int seed) {
     const auto rec = dir / "rec";
     const CommandResult run = RunSistr({"run", file.string(), "--out", rec.string()});
     EXPECT_EQ(run.status, 0) << run.out << run.err;
-    EXPECT_EQ(CheckRecording(rec, /*need_scans=*/true).status, 0);
+    EXPECT_EQ(RecordingError(rec, /*need_scans=*/true), "");
     const CommandResult report = RunSistr({"report", rec.string(), "--out", (dir / "report").string(), "--beams", "180"});
     EXPECT_EQ(report.status, 0) << report.out << report.err;
     std::ifstream stats_file(dir / "report/range_statistics.json");

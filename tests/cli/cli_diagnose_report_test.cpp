@@ -188,9 +188,10 @@ TEST(CliDiagnoseReport, AResidualImageOfTheWrongSizeIsAnErrorNamingTheFigure) {
     }
 }
 
-TEST(CliDiagnoseReport, TheRealBinaryWritesTheReportOfAnOutsideRecording) {
+// `sistr diagnose --report` on a recording that follows the nominal model: the page, its four
+// embedded figures and the JSON beside it.
+void ExpectTheReportOfANullRecording(const fs::path& recording) {
     const TempDir dir("diagnose-report-cli");
-    const fs::path recording = fs::path(SISTR_SHARED_DIR) / "examples/independent/null-characterisation-3m";
     const fs::path report = dir / "report";
     const CommandResult run =
         RunSistr({"diagnose", recording.string(), "--json", (dir / "d.json").string(), "--report", report.string()});
@@ -205,6 +206,18 @@ TEST(CliDiagnoseReport, TheRealBinaryWritesTheReportOfAnOutsideRecording) {
     }
     EXPECT_EQ(PngSize(report / "gantry_residuals.png").first, 1200);
     EXPECT_EQ(EmbeddedPngs(html).size(), 4u);
+}
+
+TEST(CliDiagnoseReport, TheRealBinaryWritesTheReportOfTheClearAirCharacterisation) {
+    const TempDir dir("diagnose-report-clear");
+    ASSERT_EQ(RecordClearCharacterisation(dir / "rec").status, 0);
+    ExpectTheReportOfANullRecording(dir / "rec");
+}
+
+// Conformance: a recording an independent implementation of the spec wrote.
+TEST(CliDiagnoseReport, TheRealBinaryWritesTheReportOfAnOutsideRecording) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-characterisation-3m");
+    ExpectTheReportOfANullRecording(IndependentExample("null-characterisation-3m"));
 }
 
 }  // namespace

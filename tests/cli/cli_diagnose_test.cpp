@@ -1,5 +1,6 @@
-// sistr diagnose through the real binary: recordings written outside the project that follow the
-// nominal model come out without a mismatch; the seed paper's smoke characterisation, diagnosed
+// sistr diagnose through the real binary: recordings that follow the nominal model (the project's
+// clear-air characterisation, and as a conformance test those written outside the project) come
+// out without a mismatch; the seed paper's smoke characterisation, diagnosed
 // against the clear-air nominal model, names the obscurant and estimates its visibility; bad
 // input is an error naming the file. (The concealed-effect catalogue is tests/diagnose/.)
 #include <gtest/gtest.h>
@@ -18,28 +19,40 @@ nlohmann::json ReadJson(const std::filesystem::path& file) {
     return nlohmann::json::parse(in);
 }
 
-TEST(CliDiagnose, OutsideRecordingsThatFollowTheNominalModelHaveNoMismatch) {
+void ExpectNoMismatch(const std::filesystem::path& recording) {
+    SCOPED_TRACE(recording.string());
     const TempDir dir("diagnose-null");
-    for (const char* name : {"null-boxes-x", "null-characterisation-3m"}) {
-        const auto out = dir / (std::string(name) + ".json");
-        const CommandResult run = RunSistr({"diagnose", IndependentExample(name).string(), "--json", out.string()});
-        ASSERT_EQ(run.status, 0) << run.err;
-        const auto d = ReadJson(out);
-        EXPECT_EQ(d["format"], "sistr-diagnosis/1");
-        EXPECT_FALSE(d["mismatch"].get<bool>()) << name << ": " << run.out;
-        EXPECT_TRUE(d["effects"].empty()) << name;
-        EXPECT_TRUE(d["regions"].empty()) << name;
-        // The range noise, plus what the encoders' noise does at grazing beams (boxes-x).
-        EXPECT_GT(d["baseline"]["scans"]["rms_m"].get<double>(), 0.010) << name;
-        EXPECT_LT(d["baseline"]["scans"]["rms_m"].get<double>(), 0.020) << name;
-    }
+    const auto out = dir / "d.json";
+    const CommandResult run = RunSistr({"diagnose", recording.string(), "--json", out.string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto d = ReadJson(out);
+    EXPECT_EQ(d["format"], "sistr-diagnosis/1");
+    EXPECT_FALSE(d["mismatch"].get<bool>()) << run.out;
+    EXPECT_TRUE(d["effects"].empty());
+    EXPECT_TRUE(d["regions"].empty());
+    // The range noise, plus what the encoders' noise does at grazing beams (boxes-x).
+    EXPECT_GT(d["baseline"]["scans"]["rms_m"].get<double>(), 0.010);
+    EXPECT_LT(d["baseline"]["scans"]["rms_m"].get<double>(), 0.020);
+}
+
+TEST(CliDiagnose, TheClearAirCharacterisationThatFollowsTheNominalModelHasNoMismatch) {
+    const TempDir dir("diagnose-clear");
+    ASSERT_EQ(RecordClearCharacterisation(dir / "rec").status, 0);
+    ExpectNoMismatch(dir / "rec");
+}
+
+// Conformance: recordings an independent implementation of the spec wrote.
+TEST(CliDiagnose, OutsideRecordingsThatFollowTheNominalModelHaveNoMismatch) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent");
+    for (const char* name : {"null-boxes-x", "null-characterisation-3m"}) ExpectNoMismatch(IndependentExample(name));
 }
 
 // --try-all-effects fits every effect although no region departs; a null recording still has no
 // mismatch (nothing clears the BIC margin). Without the flag nothing is fitted.
 TEST(CliDiagnose, TryAllEffectsFitsEveryEffectOnANullRecordingAndStillFindsNoMismatch) {
     const TempDir dir("diagnose-try-all");
-    const std::string rec = IndependentExample("null-characterisation-3m").string();
+    ASSERT_EQ(RecordClearCharacterisation(dir / "rec").status, 0);
+    const std::string rec = (dir / "rec").string();
     const auto out = dir / "d.json";
     const CommandResult plain = RunSistr({"diagnose", rec, "--json", out.string(), "--verbose"});
     ASSERT_EQ(plain.status, 0) << plain.err;
@@ -99,8 +112,10 @@ TEST(CliDiagnose, ADescentThroughSmokeClearedByDownwashNamesBoth) {
 
 TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     const TempDir dir("diagnose-bad");
+    const auto clear = dir / "clear";
+    ASSERT_EQ(RecordClearCharacterisation(clear).status, 0);
     const auto copy = dir / "rec";
-    std::filesystem::copy(IndependentExample("null-characterisation-3m"), copy);
+    std::filesystem::copy(clear, copy);
     // A recording without a scene has nothing to predict its scans from.
     std::ifstream in(copy / "recording.json");
     auto meta = nlohmann::json::parse(in);
@@ -112,7 +127,7 @@ TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     EXPECT_NE(run.err.find("recording.json: field 'scene'"), std::string::npos) << run.err;
     // NaN in gantry.csv.
     const auto nan = dir / "nan";
-    std::filesystem::copy(IndependentExample("null-characterisation-3m"), nan);
+    std::filesystem::copy(clear, nan);
     {
         std::ifstream g(nan / "gantry.csv");
         std::string header, first, rest, line;
@@ -128,7 +143,7 @@ TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     EXPECT_NE(run.err.find("line 2"), std::string::npos) << run.err;
     // Too short to decide.
     const auto short_rec = dir / "short";
-    std::filesystem::copy(IndependentExample("null-characterisation-3m"), short_rec);
+    std::filesystem::copy(clear, short_rec);
     {
         std::ifstream s(short_rec / "scans.csv");
         std::string line, kept;

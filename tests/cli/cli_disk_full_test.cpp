@@ -48,8 +48,7 @@ TEST(CliDiskFull, AFullDiskStopsTheRunNamingTheFileAndKeepsWholeRows) {
     EXPECT_TRUE(run.err.find("controlled stop") != std::string::npos ||
                 run.err.find("recording failed after the motion") != std::string::npos)
         << run.err;
-    const CommandResult check = CheckRecording(out, /*need_scans=*/true);
-    EXPECT_EQ(check.status, 0) << check.out << check.err;
+    EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
     EXPECT_EQ(RunField(out, "status"), "recording_failed");
     EXPECT_GT(GantryRows(out), 100u);
 }
@@ -66,7 +65,7 @@ TEST(CliDiskFull, AStoreThatCannotGrowFailsTheRunAndOpensCleanlyAfterwards) {
     EXPECT_EQ(run.status, 3) << run.out << run.err;
     EXPECT_NE(run.err.find("store: "), std::string::npos) << run.err;
     EXPECT_NE(run.err.find(store_file.string()), std::string::npos) << run.err;
-    EXPECT_EQ(CheckRecording(out, /*need_scans=*/true).status, 0);
+    EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
     const store::RunStore store(store_file, store::OpenMode::kExistingOnly);  // quick_check passes
     ASSERT_EQ(store.ListRuns().size(), 1u);
     EXPECT_EQ(store.ListRuns().front().status, "recording");  // never finished: it says so

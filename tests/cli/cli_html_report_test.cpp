@@ -19,8 +19,8 @@ namespace sistr::testing {
 namespace {
 
 constexpr const char* kChromium = "/usr/bin/chromium";
-const std::vector<std::string> kRuns = {"independent-null-characterisation-3m",
-                                        "independent-null-boxes-x"};
+// The project's stored rig logs (tests/regression): a characterisation and a pass over the scene.
+const std::vector<std::string> kRuns = {"regress-clear", "regress-sweep"};
 
 std::string Slurp(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -54,13 +54,13 @@ std::string DecodeBase64(const std::string& text) {
     return out;
 }
 
-// One report of both independent recordings, written once for the tests of this file.
+// One report of both recordings, written once for the tests of this file.
 class HtmlReport : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         dir_ = new TempDir("html-report");
-        const CommandResult r = RunSistr({"report", IndependentExample("null-characterisation-3m").string(),
-                                          IndependentExample("null-boxes-x").string(), "--out", Out().string()});
+        const CommandResult r =
+            RunSistr({"report", StoredLog("clear").string(), StoredLog("sweep").string(), "--out", Out().string()});
         ASSERT_EQ(r.status, 0) << r.out << r.err;
     }
     static void TearDownTestSuite() { delete dir_; }
@@ -203,7 +203,7 @@ TEST_F(HtmlReport, TheStatisticsCsvAgreesWithTheJson) {
 
 TEST_F(HtmlReport, TheTrackingCsvHoldsTheRmsOfEncoderMinusCommandedInMillimetres) {
     // Recomputed here from gantry.csv: columns 1-6 commanded, 7-12 encoder.
-    std::ifstream gantry(IndependentExample("null-characterisation-3m") / "gantry.csv");
+    std::ifstream gantry(StoredLog("clear") / "gantry.csv");
     std::string line;
     std::getline(gantry, line);
     std::array<double, 6> sum_sq{};
@@ -213,7 +213,7 @@ TEST_F(HtmlReport, TheTrackingCsvHoldsTheRmsOfEncoderMinusCommandedInMillimetres
         for (std::size_t a = 0; a < 6; ++a)
             sum_sq[a] += std::pow(std::stod(f[7 + a]) - std::stod(f[1 + a]), 2);
     }
-    std::ifstream csv(Out() / "tracking_independent-null-characterisation-3m.csv");
+    std::ifstream csv(Out() / "tracking_regress-clear.csv");
     std::getline(csv, line);
     EXPECT_EQ(line, "axis,unit,mean,rms,max_abs");
     const std::array<const char*, 6> names = {"x", "y", "z", "roll", "pitch", "yaw"};
@@ -259,7 +259,7 @@ TEST_F(HtmlReport, ChromiumRendersThePageWithoutConsoleMessagesAndWithEveryImage
 TEST_F(HtmlReport, ChromiumLoadsBothFiguresOfTheMapPage) {
     SkipWithoutChromium();
     const auto map = dir_->Path() / "map";
-    const CommandResult r = RunSistr({"map", IndependentExample("null-boxes-x").string(), "--out", map.string()});
+    const CommandResult r = RunSistr({"map", StoredLog("sweep").string(), "--out", map.string()});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_EQ(LoadedImages(map / "map.html"), "2/2");
 }

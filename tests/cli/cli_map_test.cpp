@@ -179,11 +179,11 @@ TEST(CliMap, Fig2KeepsTheLedgeTruckCinderBlocksAndMatRidge) {
 }
 
 // A public log, what published scan matching reached on it (Kuemmerle et al. 2009 on the
-// benchmark's relations: REFERENCE_ACCURACY.md table B) and what we measured on relations built
+// benchmark's relations: tests/data/lms-public/PROVENANCE.md) and what we measured on relations built
 // from its GMapping poses (docs/mapping.md), with a margin: a regression bound on stored logs.
 struct PublicLog {
     const char* name;
-    const char* path;  // under ../shared/data/lms-public
+    const char* path;  // under tests/data/lms-public
     int relations;     // one_step
     double published_m;
     double one_step_max_m;
@@ -208,11 +208,11 @@ INSTANTIATE_TEST_SUITE_P(
 TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
     const PublicLog& log = GetParam();
     TempDir dir(std::string("cli-map-") + log.name);
-    const auto file = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / log.path;
+    const auto file = TestData(std::string("lms-public/") + log.path);
     std::vector<std::string> import{"import-carmen", file.string(), "--out", (dir / "rec").string()};
     if (log.clock_from != nullptr) {
         import.push_back("--clock-from");
-        import.push_back((std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / log.clock_from).string());
+        import.push_back(TestData(std::string("lms-public/") + log.clock_from).string());
     }
     ASSERT_EQ(RunSistr(import).status, 0);
     const auto result = RunSistr({"map-eval", (dir / "rec").string(), "--reference",
@@ -233,7 +233,7 @@ TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
 
 TEST(CliMap, APlanarLogStatesItsPairSearchAndPointToLineBInMapJson) {
     TempDir dir("cli-map-planar-json");
-    const auto log = std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public/aces/aces-corrected.log.gz";
+    const auto log = TestData("lms-public/aces/aces-corrected.log.gz");
     ASSERT_EQ(RunSistr({"import-carmen", log.string(), "--out", (dir / "rec").string()}).status, 0);
     const auto searched = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "searched").string()});
     ASSERT_EQ(searched.status, 0) << searched.err;

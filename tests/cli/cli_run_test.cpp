@@ -1,5 +1,6 @@
 // `sistr run` end to end: the real binary, the gantry emulator in-process or in another process,
-// the recording checked by the shared independent checker.
+// the recording read back whole by recording/'s reader (the independent checker reads the same
+// kinds of recording in cli_conformance_test.cpp).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -31,15 +32,14 @@ path:
     - {xyz: [1.3, 1.0, 2.0], speed: 0.4}
 )";
 
-TEST(CliRun, TheRigSweepExampleRecordsARecordingTheSharedCheckerAccepts) {
+TEST(CliRun, TheRigSweepExampleRecordsACompleteRecording) {
     const TempDir dir("run-sweep");
     const auto out = dir / "rec";
     const CommandResult run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out", out.string()});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     EXPECT_NE(run.out.find("recording: " + out.string()), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("report: "), std::string::npos) << run.out;
-    const CommandResult check = CheckRecording(out, /*need_scans=*/true);
-    EXPECT_EQ(check.status, 0) << check.out;
+    EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
     EXPECT_EQ(RunField(out, "status"), "completed");
 
     // Encoders follow the setpoints with the nominal encoder noise (sd 1 mm) and no lag.
@@ -58,7 +58,7 @@ TEST(CliRun, TheFlightExampleRecordsTheAircraftsGeodeticTrack) {
     const auto out = dir / "rec";
     const CommandResult run = RunSistr({"run", ExamplePath("flight_urban.yaml").string(), "--out", out.string()});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
-    EXPECT_EQ(CheckRecording(out).status, 0);
+    EXPECT_EQ(RecordingError(out), "");
     // The clipped setpoints are flyable: the drives follow them to within the encoder noise
     // (6 sd of 1 mm / 1 mrad) on every axis, holds and minimum-speed catch-ups included.
     for (const auto& s : recording::ReadGantryCsv(out / "gantry.csv")) {
@@ -163,8 +163,7 @@ TEST(CliRun, LinkLostMidRunKeepsEverySampleReceivedAndExitsNonZero) {
     ASSERT_TRUE(status.has_value());
     EXPECT_EQ(*status, 3) << run.DrainStdout() << run.DrainStderr();
     EXPECT_EQ(RunField(out, "status"), "connection_lost");
-    const CommandResult check = CheckRecording(out);
-    EXPECT_EQ(check.status, 0) << check.out;
+    EXPECT_EQ(RecordingError(out), "");
     EXPECT_EQ(RunField(out, "cycles"), std::to_string(GantryRows(out)));
 }
 
@@ -183,7 +182,7 @@ TEST(CliRun, CtrlCStopsTheRigInAControlledWayAndKeepsTheDataMarkedInterrupted) {
     ASSERT_TRUE(status.has_value());
     EXPECT_EQ(*status, 4) << run.DrainStdout() << run.DrainStderr();
     EXPECT_EQ(RunField(out, "status"), "interrupted");
-    EXPECT_EQ(CheckRecording(out, /*need_scans=*/true).status, 0);
+    EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
     EXPECT_LT(GantryRows(out), 1000u);  // stopped long before the 10 s sweep's end
 }
 

@@ -33,7 +33,7 @@ TEST(CliStoreRun, ARunIsStoredBesideItsDirectoryAndExportsToTheSameFiles) {
     ASSERT_EQ(RunSistr({"export", "1", "--store", store.string(), "--out", exported.string()}).status, 0);
     EXPECT_EQ(Text(exported / "gantry.csv"), Text(out / "gantry.csv"));
     EXPECT_EQ(Text(exported / "scans.csv"), Text(out / "scans.csv"));
-    EXPECT_EQ(CheckRecording(exported, /*need_scans=*/true).status, 0);
+    EXPECT_EQ(RecordingError(exported, /*need_scans=*/true), "");
 
     // An analysis takes the stored run by its id or name as it takes a directory.
     const CommandResult by_id = RunSistr({"report", "1", "--store", store.string(), "--out", (dir / "r1").string()});
@@ -78,7 +78,7 @@ TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommit
     const std::size_t stored = GantryRows(exported);
     EXPECT_GE(stored + 20, GantryRows(out));
     EXPECT_GE(stored, 80u);
-    EXPECT_EQ(CheckRecording(exported).status, 0);
+    EXPECT_EQ(RecordingError(exported), "");
 }
 
 }  // namespace

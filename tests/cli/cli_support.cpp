@@ -8,6 +8,9 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "sistr/core/error.hpp"
+#include "sistr/recording/recording.hpp"
+
 namespace sistr::testing {
 
 CommandResult RunSistr(const std::vector<std::string>& args) {
@@ -16,16 +19,31 @@ CommandResult RunSistr(const std::vector<std::string>& args) {
     return RunCommand(argv);
 }
 
+std::string RecordingError(const std::filesystem::path& dir, bool need_scans) {
+    try {
+        recording::ReadRecording(dir, {.need_scans = need_scans});
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
 CommandResult CheckRecording(const std::filesystem::path& dir, bool need_scans) {
-    std::vector<std::string> argv{SISTR_PYTHON,
-                                  std::string(SISTR_SHARED_DIR) + "/tools/check-recording.py",
-                                  dir.string()};
+    std::vector<std::string> argv{SISTR_PYTHON, SharedPath(kChecker).string(), dir.string()};
     if (need_scans) argv.push_back("--need-scans");
     return RunCommand(argv);
 }
 
 std::filesystem::path IndependentExample(const std::string& name) {
-    return std::filesystem::path(SISTR_SHARED_DIR) / "examples/independent" / name;
+    return SharedPath("examples/independent/" + name);
+}
+
+CommandResult RecordClearCharacterisation(const std::filesystem::path& out) {
+    return RunSistr({"run", ExamplePath("characterisation_clear.yaml").string(), "--out", out.string(), "--no-store"});
+}
+
+std::filesystem::path StoredLog(const std::string& name) {
+    return std::filesystem::path(SISTR_SOURCE_DIR) / "tests/regression" / name;
 }
 
 std::filesystem::path ExamplePath(const std::string& name) {

@@ -1,12 +1,13 @@
 #pragma once
-// Running the real `sistr` binary from tests, and checking what it wrote with the shared,
-// independent recording checker (../shared/tools/check-recording.py).
+// Running the real `sistr` binary from tests, and checking what it wrote: with the project's own
+// complete reader, and (conformance tests) with the independent recording checker of ../shared.
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "child_process.hpp"
+#include "shared_material.hpp"
 
 namespace sistr::testing {
 
@@ -22,11 +23,23 @@ path:
 // `sistr ARGS...` to completion.
 CommandResult RunSistr(const std::vector<std::string>& args);
 
-// The checker's one line; status 0 when the directory is a recording per the spec.
+// Empty when recording/'s reader takes the whole directory (recording.json, gantry.csv, the
+// scene, scans.csv when `need_scans`), else its error, which names file, line and column.
+std::string RecordingError(const std::filesystem::path& dir, bool need_scans = false);
+
+// Conformance: ../shared/tools/check-recording.py's one line; status 0 when the directory is a
+// recording per the spec. A test calling it starts with SISTR_SKIP_WITHOUT_SHARED(kChecker).
+inline constexpr const char* kChecker = "tools/check-recording.py";
 CommandResult CheckRecording(const std::filesystem::path& dir, bool need_scans = false);
 
 std::filesystem::path ExamplePath(const std::string& name);  // experiments/examples/NAME
-// ../shared/examples/independent/NAME: recordings written by an independent implementation.
+// tests/regression/NAME: small recordings `sistr run` made on the built-in emulators.
+std::filesystem::path StoredLog(const std::string& name);
+// `sistr run experiments/examples/characterisation_clear.yaml --out OUT --no-store` (0.5 s): the
+// seed paper's clear-air characterisation, 500 scans of a sheet 3 m ahead, the nominal model.
+CommandResult RecordClearCharacterisation(const std::filesystem::path& out);
+// ../shared/examples/independent/NAME: recordings written by an independent implementation
+// (conformance tests only: SISTR_SKIP_WITHOUT_SHARED first).
 std::filesystem::path IndependentExample(const std::string& name);
 
 // recording.json's "run" object, as text of its field `key`.

@@ -1,18 +1,26 @@
 # The independent truth generator for `sistr diagnose` (README.md here): tests of the generator
 # and the checker, and `sistr diagnose` on the whole concealed-effect catalogue. Cases listed in
-# known_failures.txt are reported but do not fail it; any other failing case does.
+# known_failures.txt are reported but do not fail it; any other failing case does. Two tests are
+# conformance tests against ../shared (its recording checker, its independent recordings).
 add_test(NAME diagnose_truth_checker_self_test
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/self_test.py
             ${CMAKE_CURRENT_BINARY_DIR}/self_test)
 add_test(NAME diagnose_truth_recordings_are_valid_and_show_their_effects
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.py
-            --out ${CMAKE_CURRENT_BINARY_DIR}/truth
+            --out ${CMAKE_CURRENT_BINARY_DIR}/truth)
+set_tests_properties(diagnose_truth_recordings_are_valid_and_show_their_effects
+    PROPERTIES TIMEOUT 600 FIXTURES_SETUP truth_recordings)
+sistr_add_conformance_test(NAME diagnose_truth_recordings_pass_the_independent_checker
+    NEEDS tools/check-recording.py
+    COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.py
+            --out ${CMAKE_CURRENT_BINARY_DIR}/truth --only-checker
             --checker ${SISTR_SHARED_DIR}/tools/check-recording.py)
-add_test(NAME diagnose_truth_ray_caster_agrees_with_outside_recordings
+set_tests_properties(diagnose_truth_recordings_pass_the_independent_checker
+    PROPERTIES FIXTURES_REQUIRED truth_recordings)
+sistr_add_conformance_test(NAME diagnose_truth_ray_caster_agrees_with_outside_recordings
+    NEEDS examples/independent
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cross_check_examples.py
             ${SISTR_SHARED_DIR}/examples/independent)
-set_tests_properties(diagnose_truth_recordings_are_valid_and_show_their_effects
-    PROPERTIES TIMEOUT 600)
 add_test(NAME diagnose_concealed_effect_catalogue
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_all.py --sistr $<TARGET_FILE:sistr>
             --work ${CMAKE_CURRENT_BINARY_DIR}/catalogue --jobs 2 --quiet

@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""Generates the whole catalogue and checks it: every recording passes the shared
-check-recording.py --need-scans; the catalogue covers the vocabulary (every effect at least
+"""Generates the whole catalogue and checks it: the catalogue covers the vocabulary (every effect at least
 twice with different values, at least 5 pairs, at least 4 null cases); and each recording shows
 what its answer says, seen the way a diagnoser sees it (ranges against the nominal prediction
 from the encoder poses, encoders against setpoints):
@@ -18,8 +17,11 @@ from the encoder poses, encoders against setpoints):
   others within 6 mm.
 The prediction uses the generator's ray caster, which cross_check_examples.py validates against
 recordings from outside the project. Beams crossing foliage are left out (random by nature).
+With --checker (the independent check-recording.py of the team's shared folder) every recording
+must also pass it with --need-scans; --only-checker runs that conformance check alone on a
+catalogue already generated.
 
-Usage: check_generated.py --out DIR --checker PATH/check-recording.py [--no-generate]
+Usage: check_generated.py --out DIR [--checker PATH/check-recording.py [--only-checker]] [--no-generate]
 """
 import argparse
 import json
@@ -169,26 +171,33 @@ def coverage(answers):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--out", required=True)
-    parser.add_argument("--checker", required=True, help="shared/tools/check-recording.py")
+    parser.add_argument("--checker", help="the independent tools/check-recording.py")
+    parser.add_argument("--only-checker", action="store_true",
+                        help="only the checker, on recordings already generated")
     parser.add_argument("--no-generate", action="store_true")
     args = parser.parse_args()
-    if not args.no_generate:
+    if args.only_checker and not args.checker:
+        parser.error("--only-checker needs --checker")
+    if not args.no_generate and not args.only_checker:
         subprocess.run([sys.executable, os.path.join(HERE, "truth_generator.py"), "--out",
                         args.out, "--all"], check=True)
     answers_dir = os.path.join(args.out, "answers")
     answers = [json.load(open(os.path.join(answers_dir, f)))
                for f in sorted(os.listdir(answers_dir))]
     failures = 0
-    for what, ok in coverage(answers):
+    for what, ok in ([] if args.only_checker else coverage(answers)):
         failures += not ok
         print(f"{'ok  ' if ok else 'FAIL'} catalogue: {what}")
     for answer in answers:
         directory = os.path.join(args.out, answer["recording"])
-        result = subprocess.run([sys.executable, args.checker, directory, "--need-scans"],
-                                capture_output=True, text=True)
-        checks = [(f"check-recording: {result.stdout.strip() or result.stderr.strip()}",
-                   result.returncode == 0)]
-        checks += signatures(answer, Residuals(directory))
+        checks = []
+        if args.checker:
+            result = subprocess.run([sys.executable, args.checker, directory, "--need-scans"],
+                                    capture_output=True, text=True)
+            checks.append((f"check-recording: {result.stdout.strip() or result.stderr.strip()}",
+                           result.returncode == 0))
+        if not args.only_checker:
+            checks += signatures(answer, Residuals(directory))
         for what, ok in checks:
             failures += not ok
             print(f"{'ok  ' if ok else 'FAIL'} {answer['case']}: {what}")

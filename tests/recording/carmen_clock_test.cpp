@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "error_message.hpp"
+#include "shared_material.hpp"
 #include "sistr/recording/carmen_import.hpp"
 #include "temp_dir.hpp"
 
@@ -12,7 +13,7 @@ namespace sistr::recording {
 namespace {
 
 std::filesystem::path LmsPublicLog(const std::string& file) {
-    return std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / file;
+    return sistr::testing::TestData("lms-public/" + file);
 }
 
 // A 180-beam FLASER line whose ranges are base + i / 100 m, at pose (x, 0, 0), logged at `time`.

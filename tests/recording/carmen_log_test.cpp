@@ -1,10 +1,12 @@
-// The CARMEN reader against the public LMS logs of ../shared/data/lms-public: record counts and
-// no-return counts from each folder's PROVENANCE.md, read independently of this code.
+// The CARMEN reader against the public LMS logs of tests/data/lms-public: record counts and
+// no-return counts as their upstream provenance gives them (PROVENANCE.md there), counted
+// independently of this code.
 #include "sistr/recording/carmen_log.hpp"
 
 #include <gtest/gtest.h>
 
 #include "sistr/core/error.hpp"
+#include "shared_material.hpp"
 #include "sistr/recording/carmen_import.hpp"
 #include "temp_dir.hpp"
 
@@ -12,7 +14,7 @@ namespace sistr::recording {
 namespace {
 
 std::filesystem::path Public(const std::string& file) {
-    return std::filesystem::path(SISTR_SHARED_DIR) / "data/lms-public" / file;
+    return sistr::testing::TestData("lms-public/" + file);
 }
 
 struct PublicLog {

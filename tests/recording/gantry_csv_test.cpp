@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "shared_material.hpp"
 #include "sistr/core/error.hpp"
 
 namespace sistr::recording {
@@ -30,9 +31,10 @@ std::string GantryCsvErrorOf(const std::string& content) {
     return "";
 }
 
+// Conformance: a gantry log that an independent implementation of the spec wrote.
 TEST(GantryCsv, ReadsTheIndependentImplementationsGantryLog) {
-    const auto samples = ReadGantryCsv(fs::path(SISTR_SHARED_DIR) /
-                                       "examples/independent/null-boxes-x/gantry.csv");
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-boxes-x/gantry.csv");
+    const auto samples = ReadGantryCsv(sistr::testing::SharedPath("examples/independent/null-boxes-x/gantry.csv"));
     ASSERT_EQ(samples.size(), 3201u);
     EXPECT_DOUBLE_EQ(samples[0].commanded[Axis::kX], 0.4127);
     EXPECT_DOUBLE_EQ(samples[0].encoder[Axis::kY], 2.51895);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "shared_material.hpp"
 #include "sistr/core/error.hpp"
 
 namespace sistr::recording {
@@ -19,9 +20,11 @@ fs::path TempDir(const std::string& name) {
     return dir;
 }
 
+// Conformance: recording.json as an independent implementation of the spec wrote it.
 TEST(RecordingMetadata, ReadsTheIndependentImplementationsRecording) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-boxes-x/recording.json");
     const RecordingMetadata meta =
-        ReadRecordingMetadata(fs::path(SISTR_SHARED_DIR) / "examples/independent/null-boxes-x");
+        ReadRecordingMetadata(sistr::testing::SharedPath("examples/independent/null-boxes-x"));
     EXPECT_EQ(meta.name, "independent-null-boxes-x");
     EXPECT_EQ(meta.sensor.BeamCount(), 361);
     EXPECT_EQ(meta.sensor.units, RangeUnit::kMillimetre);

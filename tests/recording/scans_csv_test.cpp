@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "shared_material.hpp"
 #include "sistr/core/error.hpp"
 #include "temp_dir.hpp"
 
@@ -27,9 +28,11 @@ std::string ErrorOf(const std::string& content, int beams) {
     return "";
 }
 
+// Conformance: scans that an independent implementation of the spec wrote.
 TEST(ScansCsv, ReadsTheIndependentImplementationsScans) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-characterisation-3m/scans.csv");
     const ScanTable table = ReadScansCsv(
-        std::filesystem::path(SISTR_SHARED_DIR) / "examples/independent/null-characterisation-3m/scans.csv", 361);
+        sistr::testing::SharedPath("examples/independent/null-characterisation-3m/scans.csv"), 361);
     ASSERT_EQ(table.Scans(), 500u);
     // The board 3 m ahead of the middle beam reads about 3000 mm.
     EXPECT_NEAR(table.Row(0)[180], 3000, 60);

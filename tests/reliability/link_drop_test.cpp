@@ -100,7 +100,7 @@ TEST(LinkDrop, AResetMidRunIsNoticedAtOnceTheWatchdogStopsTheRigAndTheRunIsMarke
     EXPECT_EQ(RunField(out, "cycles"), std::to_string(rows));
     EXPECT_NE(RunField(out, "message").find("cycle " + std::to_string(rows) + " "), std::string::npos)
         << RunField(out, "message");
-    EXPECT_EQ(CheckRecording(out).status, 0);
+    EXPECT_EQ(RecordingError(out), "");
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ sistr_add_test(sensor_tests SOURCES
     measurement_model_noise_test.cpp
     measurement_model_independent_test.cpp
     scene_reader_test.cpp
-    LIBS sistr::sensor)
+    LIBS sistr::sensor sistr_test_support)
 
 # sensor: the LMS200 codec and emulated device (lms_*_test.cpp).
 sistr_add_test(sensor_protocol_tests

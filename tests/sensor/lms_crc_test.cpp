@@ -1,5 +1,5 @@
-// The LMS CRC-16 and the frame against the reference's captured telegrams
-// (/work/shared/reference/lms200-protocol.md, "CRC-16" and "Measured values").
+// The LMS CRC-16 and the frame against the captured telegrams of the team's LMS200 protocol
+// notes ("CRC-16" and "Measured values"), copied here as test vectors.
 #include <gtest/gtest.h>
 
 #include <vector>

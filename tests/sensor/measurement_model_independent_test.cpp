@@ -1,5 +1,6 @@
 // Agreement with recordings written by an independent implementation of the recording format
-// (../shared/examples/independent): the same nominal model, so the prediction from the encoder
+// (../shared/examples/independent; conformance tests, skipped where ../shared is absent): the
+// same nominal model, so the prediction from the encoder
 // pose must match the recorded scans within the range noise and the encoders' 1 mm / 1 mrad.
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "shared_material.hpp"
 #include "sistr/recording/csv_fields.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/recording_metadata.hpp"
@@ -70,7 +72,7 @@ struct Recording {
 };
 
 Recording ReadIndependent(const std::string& name) {
-    const fs::path dir = fs::path(SISTR_SHARED_DIR) / "examples/independent" / name;
+    const fs::path dir = sistr::testing::SharedPath("examples/independent/" + name);
     Recording r;
     r.metadata = recording::ReadRecordingMetadata(dir);
     r.scene = recording::ReadScene(dir / r.metadata.scene_path);
@@ -85,6 +87,7 @@ double Median(std::vector<double> v) {
 }
 
 TEST(MeasurementModelIndependent, NullBoxesRecordingAgreesBeamByBeamWithinTheNoise) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-boxes-x");
     const Recording rec = ReadIndependent("null-boxes-x");
     const MeasurementModel model(rec.scene, rec.metadata.sensor, nullptr,
                                  {.range_noise_sd_m = 0.0});
@@ -128,6 +131,7 @@ TEST(MeasurementModelIndependent, NullBoxesRecordingAgreesBeamByBeamWithinTheNoi
 }
 
 TEST(MeasurementModelIndependent, CharacterisationBoardReadsThreeMetresWithTheSeedPapersSpread) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-characterisation-3m");
     const Recording rec = ReadIndependent("null-characterisation-3m");
     const MeasurementModel model(rec.scene, rec.metadata.sensor);
     const MeasurementModel noiseless(rec.scene, rec.metadata.sensor, nullptr,

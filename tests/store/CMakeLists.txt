@@ -1,7 +1,7 @@
 find_package(SQLite3 REQUIRED)
 add_library(sistr_store_test_support STATIC store_test_support.cpp)
-target_link_libraries(sistr_store_test_support PUBLIC sistr::recording)
-target_compile_definitions(sistr_store_test_support PRIVATE SISTR_SHARED_DIR="${SISTR_SHARED_DIR}")
+target_link_libraries(sistr_store_test_support PUBLIC sistr::recording sistr_test_support)
+target_compile_definitions(sistr_store_test_support PRIVATE SISTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sistr_set_warnings(sistr_store_test_support)
 
 # Records into a store until SIGKILLed (store_kill_test.cpp).

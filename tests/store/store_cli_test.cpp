@@ -1,5 +1,6 @@
-// sistr import, export and runs through the real binary, checked by the shared independent
-// recording checker.
+// sistr import, export and runs through the real binary, on the project's stored rig logs; the
+// conformance test takes a recording an independent implementation wrote through the same
+// commands and checks the export with the independent checker.
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
@@ -12,26 +13,45 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(StoreCli, ImportPrintsTheRunIdAndExportWritesADirectoryTheCheckerAccepts) {
-    TempDir tmp("store-cli");
-    const fs::path original = CopyIndependentRecording("null-boxes-x", tmp.Path());
+// Imports `original`, lists it, exports it by `name` to tmp/out and returns `sistr runs`' text.
+std::string ImportListAndExport(const TempDir& tmp, const fs::path& original, const std::string& name) {
     const std::string store = (tmp / "runs.sqlite").string();
     const auto imported = RunSistr({"import", original.string(), "--store", store});
-    ASSERT_EQ(imported.status, 0) << imported.err;
+    EXPECT_EQ(imported.status, 0) << imported.err;
     EXPECT_EQ(imported.out, "1\n");
+    const auto exported = RunSistr({"export", name, "--out", (tmp / "out").string(), "--store", store});
+    EXPECT_EQ(exported.status, 0) << exported.err;
+    EXPECT_EQ(FileBytes(original / "scene.json"), FileBytes(tmp / "out/scene.json"));
+    const auto runs = RunSistr({"runs", "--store", store});
+    EXPECT_EQ(runs.status, 0) << runs.err;
+    return runs.out;
+}
 
-    const auto exported = RunSistr(
-        {"export", "independent-null-boxes-x", "--out", (tmp / "out").string(), "--store", store});
-    ASSERT_EQ(exported.status, 0) << exported.err;
+TEST(StoreCli, ImportPrintsTheRunIdAndExportWritesTheRecordingBackByteForByte) {
+    TempDir tmp("store-cli");
+    const fs::path original = CopyStoredLog("sweep", tmp.Path());
+    const std::string runs = ImportListAndExport(tmp, original, "regress-sweep");
+    EXPECT_EQ(RecordingError(tmp / "out", true), "");
+    for (const char* file : {"recording.json", "gantry.csv", "scans.csv", "experiment.yaml"}) {
+        EXPECT_EQ(FileBytes(original / file), FileBytes(tmp / "out" / file)) << file;
+    }
+    EXPECT_NE(runs.find("regress-sweep"), std::string::npos) << runs;
+    EXPECT_NE(runs.find("381"), std::string::npos) << runs;  // gantry samples
+    EXPECT_NE(runs.find("142"), std::string::npos) << runs;  // scans
+}
+
+// Conformance: another implementation's recording through import and export.
+TEST(StoreCli, ImportAndExportOfAnIndependentRecordingWritesADirectoryTheCheckerAccepts) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-boxes-x");
+    SISTR_SKIP_WITHOUT_SHARED(kChecker);
+    TempDir tmp("store-cli-independent");
+    const fs::path original = CopyIndependentRecording("null-boxes-x", tmp.Path());
+    const std::string runs = ImportListAndExport(tmp, original, "independent-null-boxes-x");
     const auto check = CheckRecording(tmp / "out", true);
     EXPECT_EQ(check.status, 0) << check.out;
-    EXPECT_EQ(FileBytes(original / "scene.json"), FileBytes(tmp / "out/scene.json"));
-
-    const auto runs = RunSistr({"runs", "--store", store});
-    ASSERT_EQ(runs.status, 0) << runs.err;
-    EXPECT_NE(runs.out.find("independent-null-boxes-x"), std::string::npos) << runs.out;
-    EXPECT_NE(runs.out.find("3201"), std::string::npos) << runs.out;  // gantry samples
-    EXPECT_NE(runs.out.find("1199"), std::string::npos) << runs.out;  // scans
+    EXPECT_NE(runs.find("independent-null-boxes-x"), std::string::npos) << runs;
+    EXPECT_NE(runs.find("3201"), std::string::npos) << runs;  // gantry samples
+    EXPECT_NE(runs.find("1199"), std::string::npos) << runs;  // scans
 }
 
 TEST(StoreCli, ImportOfABrokenDirectoryFailsNamingTheFileAndAddsNoRun) {
@@ -70,7 +90,7 @@ TEST(StoreCli, MergeCopiesRunsBitForBitAndRefusesACorruptShardLeavingTheStoreAsI
     const std::string shard = (tmp / "shard.sqlite").string();
     ASSERT_EQ(RunSistr({"import", original.string(), "--store", shard}).status, 0);
     const std::string target = (tmp / "all.sqlite").string();
-    ASSERT_EQ(RunSistr({"import", CopyIndependentRecording("null-boxes-x", tmp.Path()).string(), "--store", target})
+    ASSERT_EQ(RunSistr({"import", CopyStoredLog("sweep", tmp.Path()).string(), "--store", target})
                   .status,
               0);
     const auto merged = RunSistr({"merge", shard, "--store", target});

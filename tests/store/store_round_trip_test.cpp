@@ -12,6 +12,7 @@
 #include "sistr/store/interchange.hpp"
 #include "sistr/store/run_store.hpp"
 #include "sistr/store/run_writer.hpp"
+#include "shared_material.hpp"
 #include "store_test_support.hpp"
 #include "temp_dir.hpp"
 
@@ -53,9 +54,11 @@ void ExpectSameValues(const fs::path& original, const fs::path& exported) {
     EXPECT_EQ(JsonOf(original / "scene.json"), JsonOf(exported / "scene.json"));
 }
 
+// Conformance: recordings an independent implementation of the spec wrote.
 class IndependentRecording : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IndependentRecording, ComesBackWithEveryValueExactlyAndThenByteForByte) {
+    SISTR_SKIP_WITHOUT_SHARED("examples/independent/" + GetParam());
     TempDir tmp("store-independent");
     const fs::path original = testing::CopyIndependentRecording(GetParam(), tmp.Path());
     RunStore store(tmp / "runs.sqlite");

@@ -9,6 +9,7 @@
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scans_csv.hpp"
+#include "shared_material.hpp"
 #include "sistr/recording/scene.hpp"
 
 namespace sistr::testing {
@@ -16,9 +17,15 @@ namespace sistr::testing {
 namespace fs = std::filesystem;
 
 fs::path CopyIndependentRecording(const std::string& name, const fs::path& dir) {
-    const fs::path from = fs::path(SISTR_SHARED_DIR) / "examples/independent" / name;
     const fs::path to = dir / name;
-    fs::copy(from, to, fs::copy_options::recursive);
+    fs::copy(SharedPath("examples/independent/" + name), to, fs::copy_options::recursive);
+    return to;
+}
+
+fs::path CopyStoredLog(const std::string& name, const fs::path& dir) {
+    const fs::path to = dir / name;
+    fs::copy(fs::path(SISTR_SOURCE_DIR) / "tests/regression" / name, to, fs::copy_options::recursive);
+    fs::remove(to / "expected.json");  // sistr regress's, not part of the recording
     return to;
 }
 

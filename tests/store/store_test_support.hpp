@@ -1,14 +1,20 @@
 #pragma once
-// Recordings for the store's tests: the shared independent examples copied to a temporary
-// directory, and recordings written by the project's own writers from a seeded generator.
+// Recordings for the store's tests: the project's stored rig logs and the shared independent
+// examples (conformance tests only) copied to a temporary directory, and recordings written by
+// the project's own writers from a seeded generator.
 #include <filesystem>
 #include <string>
 
 namespace sistr::testing {
 
-// Copies ../shared/examples/independent/NAME into `dir` and returns the copy.
+// Copies ../shared/examples/independent/NAME into `dir` and returns the copy; a conformance
+// test skips first where ../shared is absent (shared_material.hpp).
 std::filesystem::path CopyIndependentRecording(const std::string& name,
                                                const std::filesystem::path& dir);
+
+// Copies tests/regression/NAME (a recording `sistr run` made on the built-in emulators) into
+// `dir` and returns the copy.
+std::filesystem::path CopyStoredLog(const std::string& name, const std::filesystem::path& dir);
 
 // Writes a recording with recording/'s writers: recording.json with unknown keys (top level,
 // run, sensor), scene.json, experiment.yaml, `gantry_rows` gantry samples and `scans` scans of

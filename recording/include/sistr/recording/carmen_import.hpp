@@ -1,5 +1,5 @@
 #pragma once
-// A CARMEN log (carmen_log.hpp) as a recording of ../shared/spec/recording-format.md, planar:
+// A CARMEN log (carmen_log.hpp) as a recording (docs/recording-format.md), planar:
 // the carriage pose is the robot's (x, y, 0, 0, 0, theta) in the log's world frame, the sensor
 // scans in the carriage's x-y plane. docs/carmen.md gives the beam mapping, the clock and the
 // poses; recording.json's extra key "carmen" states the choices made for each file.

@@ -1,5 +1,5 @@
 #pragma once
-// CARMEN robot logs (the public SICK LMS data sets of ../shared/data/lms-public, README there):
+// CARMEN robot logs (the public SICK LMS data sets of tests/data/lms-public, PROVENANCE.md there):
 // FLASER and ROBOTLASER1 laser records and ODOM odometry, parsed into typed records. Angles in
 // radians, lengths in metres, times in seconds as the log prints them (no clock repair here:
 // carmen_import.hpp decides the recording's clock).

@@ -1,8 +1,8 @@
 #pragma once
 // The LMS200 requests and replies the emulator and the logger exchange, as typed values with
 // Encode (-> telegram payload) and Decode (payload -> value or a typed MessageError). Codes and
-// layouts: /work/shared/reference/lms200-protocol.md ("reference") and sicktoolbox's
-// SickLMS2xx.cc, whose byte offsets are cited where the reference is silent. A payload is the
+// layouts: SICK's LMS2xx telegram listing as the team's protocol notes quote it ("reference") and
+// sicktoolbox's SickLMS2xx.cc, whose byte offsets are cited where the reference is silent. A payload is the
 // telegram's LEN bytes: command code, data, and (replies) the trailing status byte.
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Between the store and the interchange directory of ../shared/spec/recording-format.md
+// Between the store and the interchange directory (docs/recording-format.md)
 // (recording.json, gantry.csv, scans.csv, the scene file, and the experiment file when the
 // project wrote one). Export goes through recording/'s writers, so a directory the project
 // wrote comes back byte for byte; recording.json keeps the keys this build does not know.
