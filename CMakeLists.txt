@@ -30,6 +30,7 @@ find_package(Ceres REQUIRED)
 set(SISTR_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder")
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(recording)
 add_subdirectory(store)
 add_subdirectory(aircraft_model)

@@ -1,7 +1,6 @@
 # The mapper's elevation image (PNG, 32-bit TIFF).
 find_package(OpenCVComponents REQUIRED COMPONENTS core imgproc imgcodecs)
 sistr_add_library(experiments SOURCES
-    src/yaml_fields.cpp
     src/experiment_loader.cpp
     src/campaign_loader.cpp
     src/rig_section.cpp
@@ -54,5 +53,5 @@ sistr_add_library(experiments SOURCES
     src/landing/landing_pass.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
-    PRIVATE sistr::store yaml-cpp nlohmann_json::nlohmann_json
+    PRIVATE sistr::config sistr::store yaml-cpp nlohmann_json::nlohmann_json
     Ceres::ceres OpenCV::core OpenCV::imgcodecs)

@@ -8,7 +8,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         "(clang++-14, Debian's clang-14 and libclang-rt-14-dev)")
 endif()
 
-foreach(library sistr_core sistr_recording sistr_rig)
+foreach(library sistr_core sistr_config sistr_recording sistr_rig)
     target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 # In the sensor and experiments libraries only the parsers' own sources: the rest of them is the
@@ -17,7 +17,7 @@ endforeach()
 set(sensor_parsers lms_telegram lms_stream lms_messages lms_crc lms_config_messages)
 list(TRANSFORM sensor_parsers PREPEND ${PROJECT_SOURCE_DIR}/sensor/src/)
 list(TRANSFORM sensor_parsers APPEND .cpp)
-set(experiment_parsers yaml_fields experiment_loader campaign_loader rig_section sensor_section sweep_section
+set(experiment_parsers experiment_loader campaign_loader rig_section sensor_section sweep_section
     flight_section planned_run obscurant_factory)
 list(TRANSFORM experiment_parsers PREPEND ${PROJECT_SOURCE_DIR}/experiments/src/)
 list(TRANSFORM experiment_parsers APPEND .cpp)

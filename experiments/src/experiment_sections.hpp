@@ -1,10 +1,12 @@
 #pragma once
 // The sections of an experiment file, each read by its own function (experiment_loader.cpp
 // reads the top level, the rig and the sweep path).
+#include "sistr/config/yaml_fields.hpp"
 #include "sistr/experiments/experiment.hpp"
-#include "yaml_fields.hpp"
 
 namespace sistr::experiments {
+
+using config::YamlFields;
 
 // The whole experiment from its parsed top level (LoadExperiment reads the file first; a
 // campaign passes each run's node, the base file's with the sweep's values set in it).

@@ -1,9 +1,11 @@
 #include "sistr/experiments/nominal_model.hpp"
 
-#include "../yaml_fields.hpp"
+#include "sistr/config/yaml_fields.hpp"
 
 namespace sistr::experiments {
 namespace {
+
+using config::YamlFields;
 
 void ReadAxes(const YamlFields& y, const YAML::Node& node, const std::string& at, std::array<double, 3>& out) {
     y.ExpectMap(node, at, {"x", "y", "z"});

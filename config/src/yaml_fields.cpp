@@ -1,4 +1,4 @@
-#include "yaml_fields.hpp"
+#include "sistr/config/yaml_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::config {
 namespace {
 
 std::string Shown(const YAML::Node& node) {
@@ -171,4 +171,4 @@ Pose YamlFields::PoseOf(const YAML::Node& node, const std::string& key_path,
     return Pose::FromXyzRpy(xyz.x(), xyz.y(), xyz.z(), rpy.x(), rpy.y(), rpy.z());
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::config

@@ -11,7 +11,7 @@
 
 #include "sistr/core/pose.hpp"
 
-namespace sistr::experiments {
+namespace sistr::config {
 
 class YamlFields {
 public:
@@ -57,4 +57,4 @@ private:
     std::filesystem::path file_;
 };
 
-}  // namespace sistr::experiments
+}  // namespace sistr::config
