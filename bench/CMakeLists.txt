@@ -31,7 +31,7 @@ sistr_set_warnings(sistr_bench_store)
 # sistr_bench_mapping RECORDING...: scans aligned per second by `sistr map`'s mapper, single core,
 # against the 1000 scans/s goal, with association and optimisation time per scan.
 add_executable(sistr_bench_mapping mapping_bench.cpp)
-target_link_libraries(sistr_bench_mapping PRIVATE sistr::experiments benchmark::benchmark)
+target_link_libraries(sistr_bench_mapping PRIVATE sistr::mapping benchmark::benchmark)
 sistr_set_warnings(sistr_bench_mapping)
 # sistr_bench_landing: the full-resolution landing-zone cost map of a 1024 x 1024 grid (2 m rotor
 # at 1 cm cells) against the 100 ms goal, and the naive per-window fit's ratio (goal >= 100x).

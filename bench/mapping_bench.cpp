@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 
 namespace {
 
 void MapRecording(benchmark::State& state, std::string dir) {
-    sistr::experiments::MappingOverrides overrides;
-    sistr::experiments::PositionNoise noise;
+    sistr::mapping::MappingOverrides overrides;
+    sistr::mapping::PositionNoise noise;
     if (const char* fig2 = std::getenv("SISTR_BENCH_NOISE"); fig2 && std::string(fig2) == "1") {
         noise.sigma_m = 0.03;
         overrides.prior_sd_m = 0.03;
@@ -24,7 +24,7 @@ void MapRecording(benchmark::State& state, std::string dir) {
     }
     double scans = 0, total = 0, pair_search = 0, association = 0, optimisation = 0, beams = 0;
     for (auto _ : state) {
-        const auto mapped = sistr::experiments::MapRecording(dir, overrides, noise);
+        const auto mapped = sistr::mapping::MapRecording(dir, overrides, noise);
         scans += static_cast<double>(mapped.result.poses.size());
         total += mapped.total_s;
         pair_search += mapped.result.pair_search_s;

@@ -1,5 +1,5 @@
 // sistr map RECORDING --out DIR: the scan alignment of the seed paper's eqs. 1-5 on a
-// recording's encoder poses and scans (experiments/include/sistr/experiments/mapping_run.hpp);
+// recording's encoder poses and scans (mapping/include/sistr/mapping/mapping_run.hpp);
 // writes DIR/poses.csv, map.ply, elevation.png, elevation.tiff, map.json and the page map.html
 // with its two figures (docs/mapping.md).
 #include <cstdio>
@@ -11,19 +11,19 @@
 #include "map_options.hpp"
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/mapping_evaluation.hpp"
-#include "sistr/experiments/mapping_outputs.hpp"
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_evaluation.hpp"
+#include "sistr/mapping/mapping_outputs.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 #include "sistr/recording/scene.hpp"
 #include "sistr/reports/map_report.hpp"
 
 namespace sistr::cli {
 namespace {
 
-using experiments::MappedRecording;
+using mapping::MappedRecording;
 using nlohmann::json;
 
-json PoseErrorJson(const experiments::PoseError& e) {
+json PoseErrorJson(const mapping::PoseError& e) {
     return {{"rms_translation_m", e.rms_translation_m},
             {"rms_x_m", e.rms_xyz_m[0]},
             {"rms_y_m", e.rms_xyz_m[1]},
@@ -31,7 +31,7 @@ json PoseErrorJson(const experiments::PoseError& e) {
             {"rms_rotation_rad", e.rms_rotation_rad}};
 }
 
-json MapErrorJson(const experiments::MapError& e) {
+json MapErrorJson(const mapping::MapError& e) {
     return {{"points", e.points}, {"rms_m", e.rms_m}, {"p95_m", e.p95_m}, {"mean_m", e.mean_m}};
 }
 
@@ -45,23 +45,23 @@ std::optional<recording::Scene> SceneForEvaluation(const recording::Recording& r
     return std::nullopt;
 }
 
-json Evaluation(const MappedRecording& mapped, const experiments::PositionNoise& noise,
+json Evaluation(const MappedRecording& mapped, const mapping::PositionNoise& noise,
                 const std::vector<Eigen::Vector3d>& map_before, const std::vector<Eigen::Vector3d>& map_after) {
     json evaluation = json::object();
     if (noise.sigma_m > 0.0) {
         evaluation["pose_error_vs_encoders"] = {
-            {"before", PoseErrorJson(experiments::ComparePoses(mapped.source.input.measured, mapped.clean_encoder))},
-            {"after", PoseErrorJson(experiments::ComparePoses(mapped.result.poses, mapped.clean_encoder))}};
+            {"before", PoseErrorJson(mapping::ComparePoses(mapped.source.input.measured, mapped.clean_encoder))},
+            {"after", PoseErrorJson(mapping::ComparePoses(mapped.result.poses, mapped.clean_encoder))}};
     }
     if (const auto scene = SceneForEvaluation(mapped.recording)) {
-        evaluation["map_error_vs_scene"] = {{"before", MapErrorJson(experiments::CompareToScene(map_before, *scene))},
-                                            {"after", MapErrorJson(experiments::CompareToScene(map_after, *scene))}};
+        evaluation["map_error_vs_scene"] = {{"before", MapErrorJson(mapping::CompareToScene(map_before, *scene))},
+                                            {"after", MapErrorJson(mapping::CompareToScene(map_after, *scene))}};
     }
     return evaluation;
 }
 
-json ConfigJson(const experiments::MappingConfig& c) {
-    return {{"dof", c.dof == experiments::MappingDof::kPlanar ? "planar" : "6dof"},
+json ConfigJson(const mapping::MappingConfig& c) {
+    return {{"dof", c.dof == mapping::MappingDof::kPlanar ? "planar" : "6dof"},
             {"pose_prior", c.use_pose_prior},
             {"prior_sd_m", c.prior_sd_m},
             {"prior_sd_rad", c.prior_sd_rad},
@@ -73,12 +73,12 @@ json ConfigJson(const experiments::MappingConfig& c) {
             {"point_stride", c.point_stride},
             {"max_iterations", c.max_iterations},
             {"nll_tolerance", c.nll_tolerance},
-            {"pair_search_rad", c.dof == experiments::MappingDof::kPlanar ? c.pair_search_rad : 0.0},
+            {"pair_search_rad", c.dof == mapping::MappingDof::kPlanar ? c.pair_search_rad : 0.0},
             {"pair_search_step_rad", c.pair_search_step_rad}};
 }
 
 // The report's raster (row 0 the smallest y) of an elevation image (row 0 the largest y).
-reports::LandingRaster Raster(const experiments::ElevationMap& map) {
+reports::LandingRaster Raster(const mapping::ElevationMap& map) {
     reports::LandingRaster raster{map.rows, map.cols, map.cell_m, map.origin_x + 0.5 * map.cols * map.cell_m,
                                   map.origin_y + 0.5 * map.rows * map.cell_m, {}};
     raster.values.reserve(map.z.size());
@@ -91,7 +91,7 @@ reports::LandingRaster Raster(const experiments::ElevationMap& map) {
 }  // namespace
 
 json MappingSummaryJson(const MappedRecording& mapped) {
-    const experiments::MappingResult& r = mapped.result;
+    const mapping::MappingResult& r = mapped.result;
     json iterations = json::array();
     for (const auto& it : r.iterations) {
         iterations.push_back({{"nll", it.nll},
@@ -133,21 +133,21 @@ Command AddMapCommand(CLI::App& app) {
     AddMapOptions(*command, args->map);
     return {command, [args]() {
                 RunSource source(args->run, args->store);
-                const experiments::PositionNoise noise = args->map.Noise();
+                const mapping::PositionNoise noise = args->map.Noise();
                 const MappedRecording mapped =
-                    experiments::MapRecording(source.Dir(), args->map.Overrides(), noise);
+                    mapping::MapRecording(source.Dir(), args->map.Overrides(), noise);
                 const std::filesystem::path out = args->out;
                 std::filesystem::create_directories(out);
-                const auto points = experiments::WorldPoints(mapped.source.input, mapped.result.poses);
-                const auto points_before = experiments::WorldPoints(mapped.source.input, mapped.source.input.measured);
-                experiments::WritePosesCsv(out / "poses.csv", mapped.source.input.t, mapped.result.poses);
-                experiments::WritePly(out / "map.ply", points);
-                const bool planar = mapped.config.dof == experiments::MappingDof::kPlanar;
+                const auto points = mapping::WorldPoints(mapped.source.input, mapped.result.poses);
+                const auto points_before = mapping::WorldPoints(mapped.source.input, mapped.source.input.measured);
+                mapping::WritePosesCsv(out / "poses.csv", mapped.source.input.t, mapped.result.poses);
+                mapping::WritePly(out / "map.ply", points);
+                const bool planar = mapped.config.dof == mapping::MappingDof::kPlanar;
                 const double cell = args->cell_m > 0.0 ? args->cell_m : (planar ? 0.05 : 0.02);
-                const experiments::ElevationMap elevation = experiments::ComputeElevation(points, cell);
+                const mapping::ElevationMap elevation = mapping::ComputeElevation(points, cell);
                 double z_min = 0.0, z_max = 0.0;
-                experiments::WriteElevationImages(elevation, out / "elevation.png", out / "elevation.tiff", z_min,
-                                                  z_max);
+                mapping::WriteElevationImages(elevation, out / "elevation.png", out / "elevation.tiff", z_min,
+                                              z_max);
 
                 json summary = MappingSummaryJson(mapped);
                 summary["format"] = "sistr-map/1";
@@ -170,8 +170,8 @@ Command AddMapCommand(CLI::App& app) {
                 }
                 summary["evaluation"] = Evaluation(mapped, noise, points_before, points);
                 WriteJsonFile(out / "map.json", summary);
-                const experiments::ElevationMap elevation_before =
-                    experiments::ComputeElevation(points_before, elevation.cell_m);
+                const mapping::ElevationMap elevation_before =
+                    mapping::ComputeElevation(points_before, elevation.cell_m);
                 reports::WriteMapReport(out, summary, Raster(elevation_before), Raster(elevation));
 
                 for (const std::string& warning : mapped.result.warnings) std::cerr << "warning: " << warning << "\n";

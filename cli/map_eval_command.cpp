@@ -12,9 +12,9 @@
 #include "map_options.hpp"
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/mapping_evaluation.hpp"
-#include "sistr/experiments/mapping_outputs.hpp"
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_evaluation.hpp"
+#include "sistr/mapping/mapping_outputs.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 
 namespace sistr::cli {
 namespace {
@@ -29,7 +29,7 @@ void ReadReferencePoses(const std::filesystem::path& file, std::vector<double>& 
     std::getline(in, header);
     if (header == "t,x,y,z,roll,pitch,yaw") {
         in.close();
-        experiments::ReadPosesCsv(file, t, poses);
+        mapping::ReadPosesCsv(file, t, poses);
         return;
     }
     if (header != "t,x,y,theta") {
@@ -50,7 +50,7 @@ void ReadReferencePoses(const std::filesystem::path& file, std::vector<double>& 
     }
 }
 
-json ErrorJson(const experiments::RelationError& e) {
+json ErrorJson(const mapping::RelationError& e) {
     return {{"relations", e.relations},
             {"abs_trans_m", {e.abs_trans_mean_m, e.abs_trans_sd_m}},
             {"sq_trans_m2", {e.sq_trans_mean_m2, e.sq_trans_sd_m2}},
@@ -91,13 +91,13 @@ Command AddMapEvalCommand(CLI::App& app) {
                 std::vector<double> t;
                 std::vector<Pose> estimate, odometry;
                 if (!args->poses.empty()) {
-                    experiments::ReadPosesCsv(args->poses, t, estimate);
+                    mapping::ReadPosesCsv(args->poses, t, estimate);
                     const auto recording = recording::ReadRecording(source.Dir(), {.read_scene = false});
-                    odometry = experiments::EncoderPosesAt(recording.gantry, t);
+                    odometry = mapping::EncoderPosesAt(recording.gantry, t);
                     out["estimate"] = args->poses;
                 } else {
                     const auto mapped =
-                        experiments::MapRecording(source.Dir(), args->map.Overrides(), args->map.Noise());
+                        mapping::MapRecording(source.Dir(), args->map.Overrides(), args->map.Noise());
                     t = mapped.source.input.t;
                     estimate = mapped.result.poses;
                     odometry = mapped.source.input.measured;
@@ -105,22 +105,22 @@ Command AddMapEvalCommand(CLI::App& app) {
                     out["mapping"] = MappingSummaryJson(mapped);
                 }
 
-                std::vector<std::pair<std::string, std::vector<experiments::Relation>>> sets;
+                std::vector<std::pair<std::string, std::vector<mapping::Relation>>> sets;
                 const std::filesystem::path reference = args->reference;
                 if (reference.extension() == ".relations") {
-                    sets.emplace_back("relations_file", experiments::ReadRelations(reference));
+                    sets.emplace_back("relations_file", mapping::ReadRelations(reference));
                 } else {
                     std::vector<double> t_ref;
                     std::vector<Pose> poses_ref;
                     ReadReferencePoses(reference, t_ref, poses_ref);
-                    sets.emplace_back("one_step", experiments::RelationsFromPoses(t_ref, poses_ref, 0.0));
-                    sets.emplace_back("within_max_dt", experiments::RelationsFromPoses(t_ref, poses_ref, args->max_dt_s));
+                    sets.emplace_back("one_step", mapping::RelationsFromPoses(t_ref, poses_ref, 0.0));
+                    sets.emplace_back("within_max_dt", mapping::RelationsFromPoses(t_ref, poses_ref, args->max_dt_s));
                     out["max_dt_s"] = args->max_dt_s;
                 }
                 json results = json::object();
                 for (const auto& [name, relations] : sets) {
-                    const auto mapped_error = experiments::EvaluateRelations(relations, t, estimate);
-                    const auto odometry_error = experiments::EvaluateRelations(relations, t, odometry);
+                    const auto mapped_error = mapping::EvaluateRelations(relations, t, estimate);
+                    const auto odometry_error = mapping::EvaluateRelations(relations, t, odometry);
                     results[name] = {{"estimate", ErrorJson(mapped_error)}, {"odometry", ErrorJson(odometry_error)}};
                     std::printf("%-15s %7zu relations: abs trans %.4f +- %.4f m, abs rot %.3f +- %.3f deg "
                                 "(odometry %.4f m, %.3f deg)\n",

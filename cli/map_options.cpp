@@ -6,10 +6,10 @@
 
 namespace sistr::cli {
 
-experiments::MappingOverrides MapOptions::Overrides() const {
-    experiments::MappingOverrides o;
-    if (dof == "6dof") o.dof = experiments::MappingDof::kSixDof;
-    if (dof == "planar") o.dof = experiments::MappingDof::kPlanar;
+mapping::MappingOverrides MapOptions::Overrides() const {
+    mapping::MappingOverrides o;
+    if (dof == "6dof") o.dof = mapping::MappingDof::kSixDof;
+    if (dof == "planar") o.dof = mapping::MappingDof::kPlanar;
     if (no_prior) o.use_pose_prior = false;
     if (prior_sd_m || prior_sd_rad) o.use_pose_prior = !no_prior;
     o.prior_sd_m = prior_sd_m;

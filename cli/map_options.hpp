@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 
 namespace sistr::cli {
 
@@ -20,14 +20,14 @@ struct MapOptions {
     double noise_tau_s = 0.0;
     std::uint64_t noise_seed = 1;
 
-    experiments::MappingOverrides Overrides() const;
-    experiments::PositionNoise Noise() const { return {noise_sigma_m, noise_tau_s, noise_seed}; }
+    mapping::MappingOverrides Overrides() const;
+    mapping::PositionNoise Noise() const { return {noise_sigma_m, noise_tau_s, noise_seed}; }
 };
 
 void AddMapOptions(CLI::App& command, MapOptions& options);
 
 // The mapping block of map.json (config, iterations, timing, warnings).
-nlohmann::json MappingSummaryJson(const experiments::MappedRecording& mapped);
+nlohmann::json MappingSummaryJson(const mapping::MappedRecording& mapped);
 void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json);
 
 }  // namespace sistr::cli

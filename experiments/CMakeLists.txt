@@ -1,5 +1,3 @@
-# The mapper's elevation image (PNG, 32-bit TIFF).
-find_package(OpenCVComponents REQUIRED COMPONENTS core imgproc imgcodecs)
 sistr_add_library(experiments SOURCES
     src/experiment_loader.cpp
     src/campaign_loader.cpp
@@ -15,15 +13,6 @@ sistr_add_library(experiments SOURCES
     src/obscurant_factory.cpp
     src/sensor_session.cpp
     src/store_recorder.cpp
-    src/mapping/mapping_checks.cpp
-    src/mapping/mapping_evaluation.cpp
-    src/mapping/mapping_outputs.cpp
-    src/mapping/mapping_recording.cpp
-    src/mapping/mapping_run.cpp
-    src/mapping/pair_search.cpp
-    src/mapping/point_information.cpp
-    src/mapping/scan_association.cpp
-    src/mapping/scan_aligner.cpp
     src/diagnose/nominal_model.cpp
     src/diagnose/scan_geometry.cpp
     src/diagnose/smoke_table.cpp
@@ -53,5 +42,5 @@ sistr_add_library(experiments SOURCES
     src/landing/landing_pass.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
-    PRIVATE sistr::config sistr::store yaml-cpp nlohmann_json::nlohmann_json
-    Ceres::ceres OpenCV::core OpenCV::imgcodecs)
+    PRIVATE sistr::config sistr::mapping sistr::store yaml-cpp nlohmann_json::nlohmann_json
+    Ceres::ceres)

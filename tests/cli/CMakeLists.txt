@@ -6,7 +6,7 @@ sistr_add_test(cli_tests SOURCES cli_run_test.cpp cli_check_test.cpp stock_modbu
     LIBS sistr::recording sistr::store sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(cli_tests sistr)
 sistr_add_test(cli_map_tests SOURCES cli_map_test.cpp cli_support.cpp
-    LIBS sistr::experiments sistr::reports sistr_test_support nlohmann_json::nlohmann_json)
+    LIBS sistr::mapping sistr::reports sistr_test_support nlohmann_json::nlohmann_json)
 add_dependencies(cli_map_tests sistr)
 sistr_add_test(cli_lz_tests SOURCES cli_lz_test.cpp cli_support.cpp
     LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)

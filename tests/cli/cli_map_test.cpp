@@ -13,9 +13,9 @@
 #include <string>
 
 #include "cli_support.hpp"
-#include "sistr/experiments/mapping_evaluation.hpp"
+#include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 #include "sistr/reports/map_report.hpp"
 #include "temp_dir.hpp"
 
@@ -153,16 +153,16 @@ double P95Inside(const std::vector<Eigen::Vector3d>& points, const recording::Sc
         if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) inside.push_back(p);
     }
     EXPECT_GT(inside.size(), 500u);
-    return experiments::CompareToScene(inside, scene).p95_m;
+    return mapping::CompareToScene(inside, scene).p95_m;
 }
 
 TEST(CliMap, Fig2KeepsTheLedgeTruckCinderBlocksAndMatRidge) {
-    experiments::MappingOverrides overrides;
+    mapping::MappingOverrides overrides;
     overrides.prior_sd_m = 0.03;
     overrides.differential_sd_m = 0.05;
-    const auto mapped = experiments::MapRecording(SweepRecording(), overrides, {0.03, 0.0, 1});
-    const auto before = experiments::WorldPoints(mapped.source.input, mapped.source.input.measured);
-    const auto after = experiments::WorldPoints(mapped.source.input, mapped.result.poses);
+    const auto mapped = mapping::MapRecording(SweepRecording(), overrides, {0.03, 0.0, 1});
+    const auto before = mapping::WorldPoints(mapped.source.input, mapped.source.input.measured);
+    const auto after = mapping::WorldPoints(mapped.source.input, mapped.result.poses);
     const recording::Scene scene = recording::ReadScene(SweepRecording() / "scene.json");
 
     // The ridge of the overlapping mats: height error under 1 cm.

@@ -1,5 +1,5 @@
 // The recording -> point cloud step of `sistr lz RECORDING`: the recording is mapped first (the
-// scan alignment of eqs. 1-5, experiments/src/mapping/), and each scan is placed at its corrected
+// scan alignment of eqs. 1-5, mapping/src/), and each scan is placed at its corrected
 // pose; a scan the mapper has no pose for falls back to its interpolated encoder pose.
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <map>
 
 #include "sistr/experiments/landing_point_cloud.hpp"
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 #include "sistr/recording/recording.hpp"
 
 namespace sistr::experiments {
@@ -46,7 +46,7 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
     // The mapper's corrected carriage pose per scan time (it never reads the scene either).
     std::map<double, Pose> corrected;
     if (poses == ScanPoses::kMapped) {
-        const MappedRecording mapped = MapRecording(recording_dir);
+        const mapping::MappedRecording mapped = mapping::MapRecording(recording_dir);
         for (std::size_t i = 0; i < mapped.result.poses.size() && i < mapped.source.input.t.size(); ++i) {
             corrected.emplace(mapped.source.input.t[i], mapped.result.poses[i]);
         }

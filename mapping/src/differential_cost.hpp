@@ -9,7 +9,7 @@
 
 #include "pose_math.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 class DifferentialCost {
   public:
@@ -61,4 +61,4 @@ class DifferentialCost {
     double inv_sd_rad_;
 };
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

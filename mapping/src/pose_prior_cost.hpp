@@ -7,7 +7,7 @@
 
 #include "pose_math.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 class PosePriorCost {
   public:
@@ -40,4 +40,4 @@ class PosePriorCost {
     double inv_sd_rad_;
 };
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -3,7 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 namespace {
 
@@ -54,4 +54,4 @@ double LargestPointVariance(double sd_m, double normal_sd_m) {
     return sd * sd;
 }
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -7,7 +7,7 @@
 
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 namespace {
 
 std::string ScanName(std::size_t s, const std::vector<double>& t) {
@@ -186,4 +186,4 @@ void CheckFinitePoses(const double* poses, std::size_t scans, const std::vector<
     }
 }
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -7,9 +7,9 @@
 #include <random>
 
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/mapping.hpp"
+#include "sistr/mapping/mapping.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 namespace {
 
 // Ranges from (x, y, yaw) to the walls of an L-shaped room (segments), 361 beams over 180 deg:
@@ -211,4 +211,4 @@ TEST(MappingAlignment, WorldPointsPlaceAReturnThroughPoseAndMount) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

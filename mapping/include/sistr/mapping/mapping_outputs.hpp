@@ -9,7 +9,7 @@
 
 #include "sistr/core/pose.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 // poses.csv: header `t,x,y,z,roll,pitch,yaw`, one row per scan, angles in (-pi, pi].
 void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>& t,
@@ -44,4 +44,4 @@ ElevationMap ComputeElevation(const std::vector<Eigen::Vector3d>& points_w, doub
 void WriteElevationImages(const ElevationMap& map, const std::filesystem::path& png,
                           const std::filesystem::path& tiff, double& z_min, double& z_max);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

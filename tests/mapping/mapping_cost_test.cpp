@@ -14,7 +14,7 @@
 #include "scan_consistency_cost.hpp"
 #include "sistr/core/pose.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 namespace {
 
 // The downward mount of the spec's default (scan plane vertical), offset from the carriage.
@@ -125,4 +125,4 @@ TEST(PointInformation, IsThinAcrossALineAndIsotropicAtACornerAndOnRepeatedPoints
 }
 
 }  // namespace
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -1,9 +1,9 @@
-#include "sistr/experiments/mapping_run.hpp"
+#include "sistr/mapping/mapping_run.hpp"
 
 #include <chrono>
 #include <sstream>
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
     MappingConfig c = dof == MappingDof::kPlanar ? MappingConfig::PlanarOdometry() : MappingConfig::Rotorcraft();
@@ -46,4 +46,4 @@ MappedRecording MapRecording(const std::filesystem::path& dir, const MappingOver
     return mapped;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

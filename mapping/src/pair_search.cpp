@@ -8,7 +8,7 @@
 #include "point_information.hpp"
 #include "pose_math.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 namespace {
 
@@ -270,4 +270,4 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
     return best;
 }
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -1,4 +1,4 @@
-#include "sistr/experiments/mapping_recording.hpp"
+#include "sistr/mapping/mapping_recording.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 namespace {
 
 std::vector<double> UnwrappedYaw(const std::vector<GantrySample>& gantry) {
@@ -131,4 +131,4 @@ void AddPositionNoise(std::vector<GantrySample>& gantry, double sigma_m, double 
     }
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "sistr/core/gantry_sample.hpp"
-#include "sistr/experiments/mapping.hpp"
+#include "sistr/mapping/mapping.hpp"
 #include "sistr/recording/recording.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 struct RecordingMappingInput {
     MappingInput input;
@@ -32,4 +32,4 @@ std::vector<Pose> EncoderPosesAt(const std::vector<GantrySample>& gantry, const 
 // premise of eq. 2 (differential measurements more accurate than absolute ones).
 void AddPositionNoise(std::vector<GantrySample>& gantry, double sigma_m, double tau_s, std::uint64_t seed);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -12,7 +12,7 @@
 
 #include "scan_association.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 // Motion of the current carriage in the previous carriage's frame, in the plane.
 struct PlanarMotion {
@@ -43,4 +43,4 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
                               const PlanarMotion& measured, const MountGeometry& mount,
                               const PairSearchSettings& settings);
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

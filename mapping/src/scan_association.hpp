@@ -14,7 +14,7 @@
 #include "scan_consistency_cost.hpp"
 #include "sistr/core/pose.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 class ScanTree {
   public:
@@ -85,4 +85,4 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
                               const MountGeometry& mount, double alpha, double largest_variance_m2,
                               int point_stride, std::vector<std::size_t>& guesses);
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 namespace {
 
@@ -144,4 +144,4 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
     return association;
 }
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -17,9 +17,9 @@
 #include "scan_association.hpp"
 #include "scan_consistency_cost.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/mapping.hpp"
+#include "sistr/mapping/mapping.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 MappingConfig MappingConfig::Rotorcraft() {
     MappingConfig config;
@@ -297,4 +297,4 @@ std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input, const std::v
     return points;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -4,9 +4,9 @@
 
 #include <numbers>
 
-#include "sistr/experiments/mapping_evaluation.hpp"
+#include "sistr/mapping/mapping_evaluation.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 namespace {
 
 TEST(MappingEvaluation, DistanceToSceneIsToTheNearestSurface) {
@@ -49,4 +49,4 @@ TEST(MappingEvaluation, ComparePosesReportsPerAxisRms) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -12,7 +12,7 @@
 #include "pair_search.hpp"
 #include "point_information.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 namespace {
 
 struct PairSearchTestWall {
@@ -81,4 +81,4 @@ TEST(PairSearch, RecoversTheConstructedMotionFromAQuarterRadianAndCentimetresOff
 }
 
 }  // namespace
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

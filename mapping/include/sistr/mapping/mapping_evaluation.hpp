@@ -10,7 +10,7 @@
 #include "sistr/core/pose.hpp"
 #include "sistr/recording/scene.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 struct PoseError {
     double rms_translation_m = 0.0;  // sqrt(mean |p - p_ref|^2)
@@ -61,4 +61,4 @@ struct RelationError {
 RelationError EvaluateRelations(const std::vector<Relation>& relations, const std::vector<double>& t,
                                 const std::vector<Pose>& estimate, double tolerance_s = 1e-3);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -1,4 +1,4 @@
-#include "sistr/experiments/mapping_evaluation.hpp"
+#include "sistr/mapping/mapping_evaluation.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -9,7 +9,7 @@
 
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 namespace {
 
 double RotationAngle(const Eigen::Matrix3d& R) {
@@ -174,4 +174,4 @@ RelationError EvaluateRelations(const std::vector<Relation>& relations, const st
     return out;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

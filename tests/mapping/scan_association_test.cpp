@@ -14,7 +14,7 @@
 #include "point_information.hpp"
 #include "scan_association.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 namespace {
 
 TEST(ScanTree, NearestWithinIsTheBruteForceNearestInsideTheBoundAndNoneOutside) {
@@ -168,4 +168,4 @@ TEST(PointInformation, NoDirectionOfAnyBIsWiderThanLargestPointVariance) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -1,4 +1,4 @@
-#include "sistr/experiments/mapping_outputs.hpp"
+#include "sistr/mapping/mapping_outputs.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -15,7 +15,7 @@
 #include "pose_math.hpp"
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>& t,
                    const std::vector<Pose>& poses) {
@@ -153,4 +153,4 @@ void WriteElevationImages(const ElevationMap& map, const std::filesystem::path& 
     if (!cv::imwrite(tiff.string(), metres)) throw Error(tiff.string() + ": OpenCV could not write the TIFF");
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 // One matrix per point of points_s (a scan's returns in beam order, sensor frame), m^-2.
 // normal_sd_m <= 0: isotropic for all. Points without a line-like neighbourhood stay isotropic.
@@ -18,4 +18,4 @@ std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>
 // The largest variance (m^2) in any direction of any B that PointInformation gives for these sds.
 double LargestPointVariance(double sd_m, double normal_sd_m);
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

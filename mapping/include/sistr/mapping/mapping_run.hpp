@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <optional>
 
-#include "sistr/experiments/mapping.hpp"
-#include "sistr/experiments/mapping_recording.hpp"
+#include "sistr/mapping/mapping.hpp"
+#include "sistr/mapping/mapping_recording.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 // Command-line overrides of the configuration's defaults (MappingConfig::Rotorcraft() for 6-DOF,
 // PlanarOdometry() for planar); unset keeps the default.
@@ -47,4 +47,4 @@ MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& overrides);
 MappedRecording MapRecording(const std::filesystem::path& dir, const MappingOverrides& overrides = {},
                              const PositionNoise& noise = {});
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

@@ -18,7 +18,7 @@
 
 #include "pose_math.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 struct PointPair {
     Eigen::Vector3d p_current_c;   // z_t^i in the current carriage frame
@@ -159,4 +159,4 @@ class ScanConsistencyCost {
     bool separable_ = false;
 };
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "sistr/experiments/mapping.hpp"
+#include "sistr/mapping/mapping.hpp"
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 // Throws sistr::Error naming the scan (index and time) and the field for sizes that disagree,
 // times that are not finite or do not increase, non-finite measured poses or mount, a
@@ -24,4 +24,4 @@ void CheckFinitePoses(const double* poses, std::size_t scans, const std::vector<
 // 1 for returns spread over directions, 0 for returns on a line; 1 when there are too few.
 double TangentSpread(const std::vector<Eigen::Vector2d>& points_s);
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping

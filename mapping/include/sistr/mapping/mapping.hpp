@@ -16,7 +16,7 @@
 
 #include "sistr/core/pose.hpp"
 
-namespace sistr::experiments {
+namespace sistr::mapping {
 
 enum class MappingDof {
     kSixDof,  // x y z roll pitch yaw: the downward-looking 3-D case
@@ -104,4 +104,4 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
 // The map: every return of every scan at its corrected pose, in W (p_W = T_WC T_CS p_S).
 std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input, const std::vector<Pose>& poses);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::mapping

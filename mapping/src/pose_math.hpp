@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace sistr::experiments::mapping {
+namespace sistr::mapping {
 
 inline constexpr int kPoseSize = 6;
 
@@ -48,4 +48,4 @@ void RotationVector(const T* R, T* angle_axis) {
     ceres::RotationMatrixToAngleAxis(ceres::RowMajorAdapter3x3(R), angle_axis);
 }
 
-}  // namespace sistr::experiments::mapping
+}  // namespace sistr::mapping
