@@ -36,7 +36,7 @@ sistr_set_warnings(sistr_bench_mapping)
 # sistr_bench_landing: the full-resolution landing-zone cost map of a 1024 x 1024 grid (2 m rotor
 # at 1 cm cells) against the 100 ms goal, and the naive per-window fit's ratio (goal >= 100x).
 add_executable(sistr_bench_landing landing_bench.cpp)
-target_link_libraries(sistr_bench_landing PRIVATE sistr::experiments)
+target_link_libraries(sistr_bench_landing PRIVATE sistr::landing)
 sistr_set_warnings(sistr_bench_landing)
 # sistr_bench_diagnose [RECORDING]: diagnose of a 10-minute recording, time per stage, goal < 60 s.
 add_executable(sistr_bench_diagnose diagnose_bench.cpp)

@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include "sistr/experiments/landing_plane_fit.hpp"
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_plane_fit.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
 namespace {
 
@@ -26,7 +26,7 @@ double Since(std::chrono::steady_clock::time_point start) {
 }
 
 // Rolling ground, blocks, noise and a few unseen patches (seeded).
-sistr::experiments::ElevationGrid Terrain() {
+sistr::landing::ElevationGrid Terrain() {
     std::mt19937 rng(2009);
     std::normal_distribution<double> noise(0.0, 0.01);
     std::vector<double> z(static_cast<std::size_t>(kCells) * kCells);
@@ -39,13 +39,13 @@ sistr::experiments::ElevationGrid Terrain() {
             z[static_cast<std::size_t>(r) * kCells + c] = unseen ? NAN : h;
         }
     }
-    return sistr::experiments::GridFromHeights(kCells, kCells, kCellM, std::move(z));
+    return sistr::landing::GridFromHeights(kCells, kCells, kCellM, std::move(z));
 }
 
 }  // namespace
 
 int main() {
-    using namespace sistr::experiments;
+    using namespace sistr::landing;
     const ElevationGrid grid = Terrain();
     LandingZoneConfig config;
     config.cell_m = kCellM;

@@ -19,7 +19,7 @@ add_executable(sistr
     map_eval_command.cpp
     diagnose_command.cpp
     lz_command.cpp)
-target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::mapping sistr::reports sistr::rig
+target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::mapping sistr::landing sistr::reports sistr::rig
     sistr::sensor sistr::store CLI11::CLI11 nlohmann_json::nlohmann_json)
 sistr_set_warnings(sistr)
 # build/sistr, where the README's commands find it.

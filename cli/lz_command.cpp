@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/landing_pass.hpp"
+#include "sistr/landing/landing_pass.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/reports/landing_figures.hpp"
 #include "sistr/reports/section_page.hpp"
@@ -23,8 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-using experiments::LandingPass;
-using experiments::LandingZone;
+using landing::LandingPass;
+using landing::LandingZone;
 
 std::string Fixed(double value, int digits) {
     char text[64];
@@ -32,14 +32,14 @@ std::string Fixed(double value, int digits) {
     return text;
 }
 
-reports::LandingRaster Raster(const experiments::ElevationGrid& grid,
+reports::LandingRaster Raster(const landing::ElevationGrid& grid,
                               const std::vector<double>& values) {
     return {grid.rows, grid.cols, grid.cell_m, grid.x_mid_m, grid.y_mid_m, values};
 }
 
 Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
-    const experiments::LandingSite& s = zone.site;
-    const experiments::LandingPlatform& p = zone.config.platform;
+    const landing::LandingSite& s = zone.site;
+    const landing::LandingPlatform& p = zone.config.platform;
     Json j{{"format", "sistr-landing-zone/1"}, {"found", s.found}};
     if (s.found) {
         j.update({{"x", s.x_m},
@@ -66,7 +66,7 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
                      {"roughness_weight", p.roughness_weight},
                      {"clearance_weight", p.clearance_weight}};
     j["grid"] = {{"cell_height",
-                  zone.config.cell_height == experiments::CellHeight::kMedian ? "median" : "mean"},
+                  zone.config.cell_height == landing::CellHeight::kMedian ? "median" : "mean"},
                  {"rows", zone.grid.rows},
                  {"cols", zone.grid.cols},
                  {"cell_m", zone.grid.cell_m},
@@ -104,7 +104,7 @@ reports::PageSection WriteZone(const LandingZone& zone, const std::vector<Eigen:
 
     reports::PageSection section;
     section.heading = title;
-    const experiments::LandingSite& s = zone.site;
+    const landing::LandingSite& s = zone.site;
     section.facts = {
         {"points", std::to_string(points.size())},
         {"grid", std::to_string(zone.grid.rows) + " x " + std::to_string(zone.grid.cols) +
@@ -146,7 +146,7 @@ std::string SideText(const LandingPass::SideObstacles& side) {
 }
 
 Json FlatnessJson(const LandingPass& pass) {
-    const experiments::ScanFlatness& hover = pass.flatness[pass.hover_scan];
+    const landing::ScanFlatness& hover = pass.flatness[pass.hover_scan];
     return {{"scans", pass.flatness.size()},
             {"flat_scans", pass.FlatScans()},
             {"hover",
@@ -207,7 +207,7 @@ Command AddLzCommand(CLI::App& app) {
         "lz", "Safe landing zone from a map or a recording (seed paper Fig. 3 and Fig. 8)");
     struct Arguments {
         std::string input, out, store;
-        experiments::LandingZoneConfig config;
+        landing::LandingZoneConfig config;
         double cell_m = 0.0;
         std::vector<double> split_at;
         bool split_at_events = false;
@@ -253,9 +253,9 @@ Command AddLzCommand(CLI::App& app) {
         ->add_option("--cell-height", args->config.cell_height,
                      "What a cell of several points holds: mean (default) or median (ignores stray "
                      "smoke returns)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, experiments::CellHeight>{
-            {"mean", experiments::CellHeight::kMean},
-            {"median", experiments::CellHeight::kMedian}}));
+        ->transform(CLI::CheckedTransformer(std::map<std::string, landing::CellHeight>{
+            {"mean", landing::CellHeight::kMean},
+            {"median", landing::CellHeight::kMedian}}));
     command->add_flag("--paper-stride", args->config.paper_stride,
                       "Fit planes every 1/8 rotor diameter, not every cell");
     command->add_option("--split-at", args->split_at,
@@ -266,7 +266,7 @@ Command AddLzCommand(CLI::App& app) {
     command->add_option("--store", args->store,
                         "Store to find runs in (default: $SISTR_STORE, else runs.sqlite)");
     return {command, [args]() {
-                experiments::LandingZoneConfig config = args->config;
+                landing::LandingZoneConfig config = args->config;
                 if (!(config.platform.rotor_diameter_m > 0.0)) {
                     throw Error("--rotor-diameter: must be > 0 m, got " +
                                 std::to_string(config.platform.rotor_diameter_m));
@@ -283,12 +283,12 @@ Command AddLzCommand(CLI::App& app) {
                 std::vector<reports::PageSection> sections;
                 Json summary;
                 if (!ply.empty()) {
-                    const std::vector<Eigen::Vector3d> points = experiments::ReadPlyPoints(ply);
+                    const std::vector<Eigen::Vector3d> points = landing::ReadPlyPoints(ply);
                     std::string rule = "given";
                     if (!config.cell_m)
                         config.cell_m = config.platform.rotor_diameter_m / 40.0,
                         rule = "rotor / 40";
-                    const LandingZone zone = experiments::FindLandingZone(points, config);
+                    const LandingZone zone = landing::FindLandingZone(points, config);
                     sections.push_back(WriteZone(zone, points, ply.filename().string(), out, out,
                                                  rule, {{"source", ply.string()}}));
                     summary = zone.site.found ? Json{{"x", zone.site.x_m}, {"y", zone.site.y_m}}
@@ -303,9 +303,9 @@ Command AddLzCommand(CLI::App& app) {
                               << '\n';
                 } else {
                     const RunSource source(args->input, args->store);
-                    const experiments::RecordingPointCloud cloud =
-                        experiments::ReadRecordingPointCloud(source.Dir());
-                    experiments::ScanFlatnessConfig flatness;
+                    const landing::RecordingPointCloud cloud =
+                        landing::ReadRecordingPointCloud(source.Dir());
+                    landing::ScanFlatnessConfig flatness;
                     flatness.half_width_m = 0.5 * config.platform.rotor_diameter_m;
                     flatness.max_slope_deg = config.platform.max_slope_deg;
                     flatness.max_residual_m = config.platform.max_roughness_m;
@@ -314,19 +314,19 @@ Command AddLzCommand(CLI::App& app) {
                     const std::string name = recording::ReadRecordingMetadata(source.Dir()).name;
                     std::vector<double> splits = args->split_at;
                     if (args->split_at_events) {
-                        for (double t : experiments::ObscurantEventTimes(source.Dir()))
+                        for (double t : landing::ObscurantEventTimes(source.Dir()))
                             splits.push_back(t);
                     }
                     // The whole recording at the top of DIR, then each pass in DIR/pass-N/.
                     std::vector<std::pair<LandingPass, fs::path>> runs;
                     runs.emplace_back(
-                        experiments::AnalyseLandingPass(cloud, config, flatness, name), out);
+                        landing::AnalyseLandingPass(cloud, config, flatness, name), out);
                     if (!splits.empty()) {
-                        const auto passes = experiments::SplitAtTimes(cloud, splits);
+                        const auto passes = landing::SplitAtTimes(cloud, splits);
                         for (std::size_t k = 0; k < passes.size(); ++k) {
                             const std::string label = name + " pass " + std::to_string(k + 1);
                             runs.emplace_back(
-                                experiments::AnalyseLandingPass(passes[k], config, flatness, label),
+                                landing::AnalyseLandingPass(passes[k], config, flatness, label),
                                 out / ("pass-" + std::to_string(k + 1)));
                         }
                     }

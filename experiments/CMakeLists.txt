@@ -29,18 +29,8 @@ sistr_add_library(experiments SOURCES
     src/diagnose/gantry_effect_fits.cpp
     src/diagnose/explain.cpp
     src/diagnose/diagnose.cpp
-    src/diagnose/diagnosis_json.cpp
-    src/landing/landing_grid.cpp
-    src/landing/landing_plane_fit.cpp
-    src/landing/landing_costs.cpp
-    src/landing/hazard_clearance.cpp
-    src/landing/landing_site_selection.cpp
-    src/landing/landing_zone.cpp
-    src/landing/ply_points.cpp
-    src/landing/recording_point_cloud.cpp
-    src/landing/landing_scan_flatness.cpp
-    src/landing/landing_pass.cpp)
+    src/diagnose/diagnosis_json.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
-    PRIVATE sistr::config sistr::mapping sistr::store yaml-cpp nlohmann_json::nlohmann_json
+    PRIVATE sistr::config sistr::store yaml-cpp nlohmann_json::nlohmann_json
     Ceres::ceres)

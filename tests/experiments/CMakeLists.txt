@@ -1,7 +1,2 @@
 sistr_add_test(experiments_tests SOURCES experiment_loader_test.cpp planned_run_test.cpp campaign_test.cpp
     LIBS sistr::experiments sistr_test_support)
-sistr_add_test(landing_tests SOURCES landing_plane_fit_test.cpp landing_zone_test.cpp landing_point_cloud_test.cpp
-    landing_hazard_clearance_test.cpp
-    LIBS sistr::experiments sistr_test_support)
-# The distance transform is private to the landing-zone code; its test reads the private header.
-target_include_directories(landing_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/landing)

@@ -1,6 +1,6 @@
 // The summed-area plane fits against an independent per-window least squares (Eigen's QR on the
 // design matrix [x y 1]), and eqs. (10)-(13) against their closed forms.
-#include "sistr/experiments/landing_plane_fit.hpp"
+#include "sistr/landing/landing_plane_fit.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 constexpr double kTolerance = 1e-9;
@@ -149,4 +149,4 @@ TEST(LandingPlaneFit, RefusesAWindowSmallerThanOneCell) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 // Reads the vertices' x, y, z of a PLY file (format ascii 1.0, binary_little_endian 1.0 or
 // binary_big_endian 1.0; other elements and properties are skipped). Throws sistr::Error naming
@@ -51,4 +51,4 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
                                             const RecordingWindow& window = {},
                                             ScanPoses poses = ScanPoses::kMapped);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -1,4 +1,4 @@
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
 #include <cmath>
 #include <string>
@@ -7,7 +7,7 @@
 #include "landing_site_selection.hpp"
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 void CheckPlatform(const LandingPlatform& p) {
@@ -99,4 +99,4 @@ void UpdateLandingCostMap(const ElevationGrid& grid, const LandingZoneConfig& co
     zone.site.reason = "no site chosen (cost map only)";
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "sistr/experiments/landing_point_cloud.hpp"
+#include "sistr/landing/landing_point_cloud.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 struct ScanFlatnessConfig {
     double half_width_m = 1.0;  // the rotor's radius (SR100: 2 m rotor)
@@ -39,4 +39,4 @@ struct ScanFlatness {
 
 ScanFlatness CheckScanFlatness(const ProjectedScan& scan, const ScanFlatnessConfig& config = {});
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 
 template <int K>
 class SummedAreaTable {
@@ -61,4 +61,4 @@ class SummedAreaTable {
     std::vector<double>& sums_;
 };
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

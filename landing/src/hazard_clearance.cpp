@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 namespace {
 
 // Large but finite, so that the parabola intersections stay defined (the paper's "infinity").
@@ -81,4 +81,4 @@ std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMa
     return clearance;
 }
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

@@ -11,7 +11,7 @@
 #include "hazard_clearance.hpp"
 #include "landing_costs.hpp"
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -189,4 +189,4 @@ LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& pla
     return none;
 }
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

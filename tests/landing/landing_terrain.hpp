@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace sistr::experiments::test {
+namespace sistr::landing::test {
 
 struct TerrainSampling {
     double x0 = 0.0, y0 = 0.0, x1 = 8.0, y1 = 8.0;  // m
@@ -54,4 +54,4 @@ inline bool Contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
-}  // namespace sistr::experiments::test
+}  // namespace sistr::landing::test

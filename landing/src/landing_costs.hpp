@@ -1,8 +1,8 @@
 #pragma once
 // The cost maps of Fig. 3 (d-f) and the per-site cost the selection ranks by.
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 
 // Into `costs`, reusing its buffers.
 void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes,
@@ -11,4 +11,4 @@ void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes,
 // The cost of a site on this plane (NaN unless the window is whole).
 double SiteCost(const WindowPlane& plane, const LandingPlatform& platform);
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

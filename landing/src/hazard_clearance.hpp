@@ -4,9 +4,9 @@
 // Computing 8, 2012): two passes of a 1-D lower envelope of parabolas, O(cells).
 #include <vector>
 
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 
 // Hazard cells: unknown, without a plane, rougher than the platform's limit (eq. 13) or on a
 // plane steeper than its limit; beyond the grid's edge counts as hazard too. Distances in m
@@ -18,4 +18,4 @@ std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMa
 std::vector<double> SquaredDistanceToHazard(int rows, int cols,
                                             const std::vector<unsigned char>& hazard);
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

@@ -1,7 +1,7 @@
 // Where the landing-zone analysis gets its points: PLY maps (ASCII, binary, either byte order,
 // with other properties and elements), recordings projected per spec sections 1-2 without their
 // scene, and the per-scan flatness check of the field test.
-#include "sistr/experiments/landing_point_cloud.hpp"
+#include "sistr/landing/landing_point_cloud.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 
 #include "landing_terrain.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/landing_scan_flatness.hpp"
+#include "sistr/landing/landing_scan_flatness.hpp"
 #include "temp_dir.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 using sistr::testing::TempDir;
@@ -177,4 +177,4 @@ TEST(LandingScanFlatness, ABoxOrASlopeBeneathIsNotFlat) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "sistr/experiments/landing_grid.hpp"
-#include "sistr/experiments/landing_plane_fit.hpp"
+#include "sistr/landing/landing_grid.hpp"
+#include "sistr/landing/landing_plane_fit.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 // What a platform tolerates. Weights make roughness dominant (the paper: obstacle-rich areas
 // are avoided first, then steep ones).
@@ -105,4 +105,4 @@ double LandingCellSize(const LandingZoneConfig& config);
 // Half window h: the (2 h + 1)-cell square nearest the rotor diameter (at least 1).
 int RotorHalfWindowCells(double rotor_diameter_m, double cell_m);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -1,4 +1,4 @@
-#include "sistr/experiments/landing_plane_fit.hpp"
+#include "sistr/landing/landing_plane_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "summed_area_table.hpp"
 #include "window_moments.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
@@ -80,8 +80,6 @@ void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
 
 }  // namespace
 
-namespace landing {
-
 WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_ref_m,
                              double cell_m, int window_area, double min_known_fraction) {
     WindowPlane plane;
@@ -108,8 +106,6 @@ WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_
     plane.valid = true;
     return plane;
 }
-
-}  // namespace landing
 
 int PaperStrideCells(double rotor_diameter_m, double cell_m) {
     return std::max(1, static_cast<int>(std::lround(rotor_diameter_m / 8.0 / cell_m)));
@@ -216,4 +212,4 @@ PlaneFitMaps FitPlanesDirect(const ElevationGrid& grid, const PlaneFitConfig& co
     return maps;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -5,7 +5,7 @@
 
 #include "hazard_clearance.hpp"
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 namespace {
 
 TEST(LandingHazardClearance, SquaredDistancesEqualBruteForceOnRandomMasks) {
@@ -34,4 +34,4 @@ TEST(LandingHazardClearance, SquaredDistancesEqualBruteForceOnRandomMasks) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

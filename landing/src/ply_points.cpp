@@ -7,9 +7,9 @@
 #include <string>
 
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/landing_point_cloud.hpp"
+#include "sistr/landing/landing_point_cloud.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
@@ -215,4 +215,4 @@ void WritePlyPoints(const std::filesystem::path& ply, const std::vector<Eigen::V
     if (!out) Fail(ply, "writing failed");
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -5,9 +5,9 @@
 // are formed.
 #include <array>
 
-#include "sistr/experiments/landing_plane_fit.hpp"
+#include "sistr/landing/landing_plane_fit.hpp"
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 
 // Sums over a window's known cells of 1, u, v, uu, uv, vv, z, uz, vz, zz.
 enum Moment { kN, kU, kV, kUU, kUV, kVV, kZ, kUZ, kVZ, kZZ, kMomentCount };
@@ -23,4 +23,4 @@ inline void CellMoments(double u, double v, double z, Moments& m) {
 WindowPlane PlaneFromMoments(const Moments& s, double u_c, double v_c, double z_ref_m,
                              double cell_m, int window_area, double min_known_fraction);
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

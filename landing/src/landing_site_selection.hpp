@@ -2,9 +2,9 @@
 // Choosing the site: the lowest-cost window whose whole rotor disc is safe.
 #include <string>
 
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 
 // Candidates are the lattice windows that are whole (no unknown cell, inside the grid), no
 // steeper than the platform allows and with an RMS residual within its roughness limit; in
@@ -25,4 +25,4 @@ double DiscMaxResidual(const ElevationGrid& grid, const WindowPlane& plane, int 
 double HazardMargin(const ElevationGrid& grid, const WindowPlane& plane, int r, int c,
                     double radius_m, double max_residual_m, std::string& what);
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

@@ -1,9 +1,9 @@
-#include "sistr/experiments/landing_scan_flatness.hpp"
+#include "sistr/landing/landing_scan_flatness.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 ScanFlatness CheckScanFlatness(const ProjectedScan& scan, const ScanFlatnessConfig& config) {
     ScanFlatness result;
@@ -55,4 +55,4 @@ ScanFlatness CheckScanFlatness(const ProjectedScan& scan, const ScanFlatnessConf
     return result;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

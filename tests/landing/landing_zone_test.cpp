@@ -1,6 +1,6 @@
 // Landing zones on terrains whose answer is known: tilted planes, a pad among blocks, pads just
 // wider and narrower than the rotor, unknown ground, and bad input.
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "landing_terrain.hpp"
 #include "sistr/core/error.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 using test::Contains;
@@ -226,4 +226,4 @@ TEST(LandingZoneInput, ARotorDiameterOfZeroOrLessIsAnError) {
 }
 
 }  // namespace
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

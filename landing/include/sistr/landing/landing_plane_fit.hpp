@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "sistr/experiments/landing_grid.hpp"
+#include "sistr/landing/landing_grid.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 struct PlaneFitConfig {
     int half_window_cells = 1;  // h >= 1: the window's side is 2 h + 1 cells
@@ -81,4 +81,4 @@ PlaneFitMaps FitPlanesDirect(const ElevationGrid& grid, const PlaneFitConfig& co
 WindowPlane FitWindowDirect(const ElevationGrid& grid, int r, int c, int half_window_cells,
                             double min_known_fraction = 0.5);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -1,4 +1,4 @@
-#include "sistr/experiments/landing_pass.hpp"
+#include "sistr/landing/landing_pass.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -6,7 +6,7 @@
 #include "sistr/core/error.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 constexpr double kHoverSpanS = 0.25;
@@ -108,4 +108,4 @@ std::vector<double> ObscurantEventTimes(const std::filesystem::path& recording_d
     return times;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace sistr::experiments::landing {
+namespace sistr::landing {
 namespace {
 constexpr double kNoCost = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadPerDeg = M_PI / 180.0;
@@ -35,4 +35,4 @@ void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes,
     }
 }
 
-}  // namespace sistr::experiments::landing
+}  // namespace sistr::landing

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 // Equation (6): C_w = 2 R tan(theta / 2), the footprint of one beam step at the mean range.
 // angular_resolution_rad in (0, pi), mean_range_m > 0; throws sistr::Error otherwise.
@@ -78,4 +78,4 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
 ElevationGrid GridFromHeights(int rows, int cols, double cell_m, std::vector<double> z_m,
                               double x_mid_m = 0.0, double y_mid_m = 0.0);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

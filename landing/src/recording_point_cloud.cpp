@@ -7,11 +7,11 @@
 #include "sistr/core/error.hpp"
 #include <map>
 
-#include "sistr/experiments/landing_point_cloud.hpp"
+#include "sistr/landing/landing_point_cloud.hpp"
 #include "sistr/mapping/mapping_run.hpp"
 #include "sistr/recording/recording.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 std::size_t RecordingPointCloud::Points() const {
     std::size_t n = 0;
@@ -93,4 +93,4 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
     return cloud;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

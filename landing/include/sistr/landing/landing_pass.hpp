@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "sistr/experiments/landing_point_cloud.hpp"
-#include "sistr/experiments/landing_scan_flatness.hpp"
-#include "sistr/experiments/landing_zone.hpp"
+#include "sistr/landing/landing_point_cloud.hpp"
+#include "sistr/landing/landing_scan_flatness.hpp"
+#include "sistr/landing/landing_zone.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 
 struct LandingPass {
     std::string label;
@@ -46,4 +46,4 @@ LandingPass AnalyseLandingPass(RecordingPointCloud cloud, LandingZoneConfig conf
 // air changes), sorted; none for a recording from elsewhere.
 std::vector<double> ObscurantEventTimes(const std::filesystem::path& recording_dir);
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

@@ -1,4 +1,4 @@
-#include "sistr/experiments/landing_grid.hpp"
+#include "sistr/landing/landing_grid.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -7,7 +7,7 @@
 #include "sistr/core/error.hpp"
 #include "summed_area_table.hpp"
 
-namespace sistr::experiments {
+namespace sistr::landing {
 namespace {
 
 constexpr double kEmptyCell = std::numeric_limits<double>::quiet_NaN();
@@ -170,4 +170,4 @@ ElevationGrid GridFromHeights(int rows, int cols, double cell_m, std::vector<dou
     return grid;
 }
 
-}  // namespace sistr::experiments
+}  // namespace sistr::landing

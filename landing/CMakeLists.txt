@@ -1,0 +1,16 @@
+# Safe landing zones (seed paper Fig. 3, the field test's Fig. 8): elevation grids, rotor-sized
+# plane fits, costs and the chosen site, from a PLY map or a recording (mapped first).
+sistr_add_library(landing SOURCES
+    src/landing_grid.cpp
+    src/landing_plane_fit.cpp
+    src/landing_costs.cpp
+    src/hazard_clearance.cpp
+    src/landing_site_selection.cpp
+    src/landing_zone.cpp
+    src/ply_points.cpp
+    src/recording_point_cloud.cpp
+    src/landing_scan_flatness.cpp
+    src/landing_pass.cpp)
+target_link_libraries(sistr_landing
+    PUBLIC Eigen3::Eigen
+    PRIVATE sistr::core sistr::recording sistr::mapping nlohmann_json::nlohmann_json)
