@@ -40,7 +40,7 @@ target_link_libraries(sistr_bench_landing PRIVATE sistr::landing)
 sistr_set_warnings(sistr_bench_landing)
 # sistr_bench_diagnose [RECORDING]: diagnose of a 10-minute recording, time per stage, goal < 60 s.
 add_executable(sistr_bench_diagnose diagnose_bench.cpp)
-target_link_libraries(sistr_bench_diagnose PRIVATE sistr::experiments)
+target_link_libraries(sistr_bench_diagnose PRIVATE sistr::diagnose)
 sistr_set_warnings(sistr_bench_diagnose)
 
 # sistr_bench_load [SECONDS [CLIENTS [POLL_HZ]]]: 8 Modbus clients polling the drive emulator at

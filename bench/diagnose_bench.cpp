@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/diagnosis.hpp"
+#include "sistr/diagnose/diagnosis.hpp"
 
 int main(int argc, char** argv) {
     const std::string dir = argc > 1 ? argv[1] : "/tmp/diagnose-10min";
@@ -17,9 +17,9 @@ int main(int argc, char** argv) {
         const auto start = std::chrono::steady_clock::now();
         const sistr::recording::Recording recording = sistr::recording::ReadRecording(dir);
         const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        sistr::experiments::DiagnoseOptions options;
+        sistr::diagnose::DiagnoseOptions options;
         options.always_try_effects = true;  // all twelve effects fitted, as the goal asks
-        const sistr::experiments::Diagnosis d = sistr::experiments::Diagnose(recording, options);
+        const sistr::diagnose::Diagnosis d = sistr::diagnose::Diagnose(recording, options);
         const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::printf("recording %s: %zu scans x %d beams = %zu ranges, %zu gantry samples\n", dir.c_str(),
                     recording.scans.Scans(), recording.scans.beams, recording.scans.ranges.size(),

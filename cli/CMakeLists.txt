@@ -19,8 +19,9 @@ add_executable(sistr
     map_eval_command.cpp
     diagnose_command.cpp
     lz_command.cpp)
-target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::mapping sistr::landing sistr::reports sistr::rig
-    sistr::sensor sistr::store CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::mapping
+    sistr::landing sistr::diagnose sistr::reports sistr::rig sistr::sensor sistr::store CLI11::CLI11
+    nlohmann_json::nlohmann_json)
 sistr_set_warnings(sistr)
 # build/sistr, where the README's commands find it.
 set_target_properties(sistr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

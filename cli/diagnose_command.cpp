@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/experiments/diagnosis.hpp"
+#include "sistr/diagnose/diagnosis.hpp"
 #include "sistr/reports/diagnosis_report.hpp"
 
 namespace sistr::cli {
@@ -36,17 +36,17 @@ Command AddDiagnoseCommand(CLI::App& app) {
     command->add_flag("--try-all-effects", args->try_all,
                       "Fit every effect even where no region departs from the nominal model");
     return {command, [args]() {
-                experiments::DiagnoseOptions options;
-                if (!args->model.empty()) options.model = experiments::LoadNominalModel(args->model);
+                diagnose::DiagnoseOptions options;
+                if (!args->model.empty()) options.model = diagnose::LoadNominalModel(args->model);
                 options.always_try_effects = args->try_all;
                 if (args->verbose) options.log = [](const std::string& line) { std::cerr << line << '\n'; };
                 const RunSource source(args->run, args->store);
                 const recording::Recording recording = recording::ReadRecording(source.Dir());
-                const experiments::Diagnosis diagnosis = experiments::Diagnose(recording, options);
+                const diagnose::Diagnosis diagnosis = diagnose::Diagnose(recording, options);
                 std::ofstream out(args->json);
-                out << experiments::DiagnosisJson(diagnosis);
+                out << diagnose::DiagnosisJson(diagnosis);
                 if (!out.flush()) throw Error(args->json + ": cannot write");
-                std::cout << experiments::FormatDiagnosis(diagnosis);
+                std::cout << diagnose::FormatDiagnosis(diagnosis);
                 if (!args->report.empty()) {
                     const auto page = reports::WriteDiagnosisReport(diagnosis, recording.metadata.name, args->report);
                     std::cout << "report: " << page.string() << '\n';

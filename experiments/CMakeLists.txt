@@ -12,25 +12,7 @@ sistr_add_library(experiments SOURCES
     src/simulated_scan_source.cpp
     src/obscurant_factory.cpp
     src/sensor_session.cpp
-    src/store_recorder.cpp
-    src/diagnose/nominal_model.cpp
-    src/diagnose/scan_geometry.cpp
-    src/diagnose/smoke_table.cpp
-    src/diagnose/scan_likelihood.cpp
-    src/diagnose/gantry_model.cpp
-    src/diagnose/continuous_fit.cpp
-    src/diagnose/locate.cpp
-    src/diagnose/diagnose_state.cpp
-    src/diagnose/effect_fits.cpp
-    src/diagnose/effect_fit_support.cpp
-    src/diagnose/range_effect_fits.cpp
-    src/diagnose/geometry_effect_fits.cpp
-    src/diagnose/smoke_effect_fits.cpp
-    src/diagnose/gantry_effect_fits.cpp
-    src/diagnose/explain.cpp
-    src/diagnose/diagnose.cpp
-    src/diagnose/diagnosis_json.cpp)
+    src/store_recorder.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
-    PRIVATE sistr::config sistr::store yaml-cpp nlohmann_json::nlohmann_json
-    Ceres::ceres)
+    PRIVATE sistr::config sistr::store yaml-cpp nlohmann_json::nlohmann_json)

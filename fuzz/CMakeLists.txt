@@ -11,9 +11,10 @@ endif()
 foreach(library sistr_core sistr_config sistr_recording sistr_rig)
     target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
-# In the sensor and experiments libraries only the parsers' own sources: the rest of them is the
-# numerical code (ray casting, the calibration, diagnose, mapping) whose every comparison the
-# coverage would otherwise trace in the sanitizer test run (1.5x slower for nothing fuzzed).
+# In the sensor and experiments libraries only the parsers' own sources, and nothing of the
+# diagnose, mapping and landing libraries: the rest is the numerical code (ray casting, the
+# calibration, diagnose, mapping) whose every comparison the coverage would otherwise trace in the
+# sanitizer test run (1.5x slower for nothing fuzzed).
 set(sensor_parsers lms_telegram lms_stream lms_messages lms_crc lms_config_messages)
 list(TRANSFORM sensor_parsers PREPEND ${PROJECT_SOURCE_DIR}/sensor/src/)
 list(TRANSFORM sensor_parsers APPEND .cpp)

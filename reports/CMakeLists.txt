@@ -16,5 +16,5 @@ sistr_add_library(reports SOURCES
     src/landing_figures.cpp
     src/section_page.cpp
     src/map_report.cpp)
-target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::experiments
+target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::diagnose
     nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLplot)

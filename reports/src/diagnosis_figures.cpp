@@ -105,7 +105,7 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
 
 }  // namespace
 
-void WriteResidualImage(const experiments::ResidualImage& image, const std::string& title,
+void WriteResidualImage(const diagnose::ResidualImage& image, const std::string& title,
                         const std::filesystem::path& png) {
     if (image.rows < 1 || image.cols < 1 ||
         image.values.size() != static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols)) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sistr/experiments/diagnosis.hpp"
+#include "sistr/diagnose/diagnosis.hpp"
 
 namespace sistr::reports {
 
@@ -21,7 +21,7 @@ inline constexpr double kResidualClampSigma = 5.0;
 // Beams across, time up, colour the residual (reading minus model) over the model's range sd on
 // a diverging map clamped at +-kResidualClampSigma, cells without a value in grey. `image` must
 // have rows * cols values and at least one row.
-void WriteResidualImage(const experiments::ResidualImage& image, const std::string& title,
+void WriteResidualImage(const diagnose::ResidualImage& image, const std::string& title,
                         const std::filesystem::path& png);
 
 // The scan residuals (m, shown in cm) before and after, overlaid on a log count axis, with the
@@ -34,12 +34,12 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
 
 // The axes with a nonzero residual before or after (the only ones drawn), in the diagnosis'
 // order.
-std::vector<std::string> GantryAxesWithResiduals(const experiments::Diagnosis& diagnosis);
+std::vector<std::string> GantryAxesWithResiduals(const diagnose::Diagnosis& diagnosis);
 
 // Encoder minus predicted against time, one panel per axis of GantryAxesWithResiduals (mm or
 // mrad), before and after; the height is kGantryResidualPanelHeightPx per panel plus 60 px.
 // Throws sistr::Error when no axis has a residual or a series' length is not gantry_t's.
-void WriteGantryResiduals(const experiments::Diagnosis& diagnosis,
+void WriteGantryResiduals(const diagnose::Diagnosis& diagnosis,
                           const std::filesystem::path& png);
 
 }  // namespace sistr::reports

@@ -54,14 +54,14 @@ double Rms(const std::vector<float>& v) {
     return n == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(n));
 }
 
-std::size_t AxisIndex(const experiments::Diagnosis& d, const std::string& name) {
+std::size_t AxisIndex(const diagnose::Diagnosis& d, const std::string& name) {
     return static_cast<std::size_t>(std::find(d.gantry_axes.begin(), d.gantry_axes.end(), name) -
                                     d.gantry_axes.begin());
 }
 
 }  // namespace
 
-std::vector<std::string> GantryAxesWithResiduals(const experiments::Diagnosis& d) {
+std::vector<std::string> GantryAxesWithResiduals(const diagnose::Diagnosis& d) {
     std::vector<std::string> axes;
     for (std::size_t a = 0; a < d.gantry_axes.size(); ++a) {
         const bool before = a < d.gantry_residual_before.size() && AnyNonzero(d.gantry_residual_before[a]);
@@ -71,7 +71,7 @@ std::vector<std::string> GantryAxesWithResiduals(const experiments::Diagnosis& d
     return axes;
 }
 
-void WriteGantryResiduals(const experiments::Diagnosis& d, const std::filesystem::path& png) {
+void WriteGantryResiduals(const diagnose::Diagnosis& d, const std::filesystem::path& png) {
     const std::vector<std::string> axes = GantryAxesWithResiduals(d);
     if (axes.empty() || d.gantry_t.empty()) throw Error(png.string() + ": no gantry residual to draw");
     for (const std::string& name : axes) {

@@ -15,7 +15,7 @@
 namespace sistr::reports {
 namespace {
 
-using experiments::Diagnosis;
+using diagnose::Diagnosis;
 
 const std::string kDiagnosisStyle = std::string(kReportStyle) + "p.verdict{font-size:1.2em;font-weight:bold}";
 
@@ -33,7 +33,7 @@ std::string Fixed(const char* format, double v) {
 // noise_level effect was accepted, and then the spec's nominal (NominalModel's default) is drawn.
 double NominalRangeSd(const Diagnosis& d) {
     for (const auto& e : d.effects)
-        if (e.name == "noise_level") return experiments::NominalModel{}.range_sd_m;
+        if (e.name == "noise_level") return diagnose::NominalModel{}.range_sd_m;
     return d.fitted_range_sd_m;
 }
 
@@ -43,14 +43,14 @@ void WriteText(const std::filesystem::path& file, const std::string& text) {
     if (!out.flush()) throw Error(file.string() + ": cannot write the diagnosis report");
 }
 
-std::string Where(const experiments::DiagnosisRegion& r) {
+std::string Where(const diagnose::DiagnosisRegion& r) {
     std::string where = Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
     if (r.beam0 && r.beam1) where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
     if (r.axis) where += ", axis " + *r.axis;
     return where;
 }
 
-void FitRows(std::ostream& html, const std::string& label, const experiments::ModelFit& f) {
+void FitRows(std::ostream& html, const std::string& label, const diagnose::ModelFit& f) {
     if (f.has_scans) {
         html << "<tr><td>" << EscapeHtml(label) << "</td><td>scans</td><td class=\"n\">" << f.scans.n
              << "</td><td class=\"n\">" << Fixed("%.4f", f.scans.rms_m) << "</td><td class=\"n\">"
@@ -84,7 +84,7 @@ void Regions(std::ostream& html, const Diagnosis& d) {
     html << "</tbody></table>\n";
 }
 
-std::string Parameters(const experiments::DiagnosedEffect& e) {
+std::string Parameters(const diagnose::DiagnosedEffect& e) {
     std::string text = e.axis ? "axis = " + *e.axis : "";
     for (const auto& [key, value] : e.params) {
         if (!text.empty()) text += "; ";
@@ -98,7 +98,7 @@ std::string Parameters(const experiments::DiagnosedEffect& e) {
     return text;
 }
 
-std::string After(const experiments::ChannelFit& c, const char* rms_format) {
+std::string After(const diagnose::ChannelFit& c, const char* rms_format) {
     return Fixed(rms_format, c.rms_m) + " / " + Fixed("%.3f", c.nll_per_sample);
 }
 
@@ -173,7 +173,7 @@ void Figures(std::ostream& html, const std::filesystem::path& dir, const std::ve
 std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string& name,
                                            const std::filesystem::path& out_dir) {
     std::filesystem::create_directories(out_dir);
-    WriteText(out_dir / "diagnosis.json", experiments::DiagnosisJson(d));
+    WriteText(out_dir / "diagnosis.json", diagnose::DiagnosisJson(d));
 
     std::vector<FigureFile> figures;
     std::vector<std::string> notes;

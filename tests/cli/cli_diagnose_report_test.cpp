@@ -18,7 +18,7 @@
 namespace sistr::testing {
 namespace {
 
-using experiments::Diagnosis;
+using diagnose::Diagnosis;
 namespace fs = std::filesystem;
 
 // The base64 payloads of the page's data: URIs, in order.
@@ -34,8 +34,8 @@ std::vector<std::string> EmbeddedPngs(const std::string& html) {
 
 // Residuals in sigma: three column blocks (+8, +5, -8 sigma) over 20 time bins, the first five
 // empty; after the effects, zero with the same empty bins.
-experiments::ResidualImage Image(bool before) {
-    experiments::ResidualImage img;
+diagnose::ResidualImage Image(bool before) {
+    diagnose::ResidualImage img;
     img.rows = 20, img.cols = 30, img.t0 = 0.0, img.t1 = 10.0;
     for (int r = 0; r < img.rows; ++r) {
         for (int c = 0; c < img.cols; ++c) {
@@ -53,7 +53,7 @@ Diagnosis HandMadeDiagnosis() {
     d.baseline.scans = {6000, 0.0342, 3.91};
     d.baseline.gantry = {6006, 0.00211, 1.27};
     d.regions.push_back({"gantry", 1.0, 9.0, std::nullopt, std::nullopt, "x", "the x encoder trails its command"});
-    experiments::DiagnosedEffect lag;
+    diagnose::DiagnosedEffect lag;
     lag.name = "servo_lag";
     lag.axis = "x";
     lag.params["tau_s"] = 0.123;

@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <string>
 
-#include "sistr/experiments/diagnosis.hpp"
+#include "sistr/diagnose/diagnosis.hpp"
 
 namespace sistr::reports {
 
 // Writes into `out_dir` (created); returns the HTML page's path. Throws sistr::Error when a file
 // cannot be written.
-std::filesystem::path WriteDiagnosisReport(const experiments::Diagnosis& diagnosis, const std::string& recording_name,
+std::filesystem::path WriteDiagnosisReport(const diagnose::Diagnosis& diagnosis, const std::string& recording_name,
                                            const std::filesystem::path& out_dir);
 
 }  // namespace sistr::reports

@@ -1,0 +1,24 @@
+# Diagnosis (spec sections 5 and 6): a recording predicted with the nominal model, where it
+# departs located, and the effects that explain it chosen by BIC. Reads recordings only; the
+# scene caster and obscurant physics are the sensor's.
+sistr_add_library(diagnose SOURCES
+    src/nominal_model.cpp
+    src/scan_geometry.cpp
+    src/smoke_table.cpp
+    src/scan_likelihood.cpp
+    src/gantry_model.cpp
+    src/continuous_fit.cpp
+    src/locate.cpp
+    src/diagnose_state.cpp
+    src/effect_fits.cpp
+    src/effect_fit_support.cpp
+    src/range_effect_fits.cpp
+    src/geometry_effect_fits.cpp
+    src/smoke_effect_fits.cpp
+    src/gantry_effect_fits.cpp
+    src/explain.cpp
+    src/diagnose.cpp
+    src/diagnosis_json.cpp)
+target_link_libraries(sistr_diagnose
+    PUBLIC sistr::recording
+    PRIVATE sistr::core sistr::config sistr::sensor Ceres::ceres nlohmann_json::nlohmann_json)

@@ -1,0 +1,99 @@
+#pragma once
+// sistr diagnose: predict a recording with the nominal model, compare per channel as a
+// likelihood, locate where it departs, explain the departure with the effects of spec section 6
+// chosen greedily by BIC, and say what is left unexplained. The result is the JSON of spec
+// section 6 (DiagnosisJson) plus what the report draws (residual images before and after).
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sistr/diagnose/nominal_model.hpp"
+#include "sistr/recording/recording.hpp"
+
+namespace sistr::diagnose {
+
+struct ChannelFit {
+    std::size_t n = 0;
+    double rms_m = 0.0;
+    double nll_per_sample = 0.0;
+};
+
+struct ModelFit {
+    ChannelFit scans;
+    ChannelFit gantry;
+    bool has_scans = false;
+};
+
+struct DiagnosisRegion {
+    std::string channel;  // "scans" or "gantry"
+    double t0 = 0.0, t1 = 0.0;
+    std::optional<int> beam0, beam1;  // scans
+    std::optional<std::string> axis;  // gantry
+    std::string what;
+};
+
+struct DiagnosedEffect {
+    std::string name;
+    std::map<std::string, double> params;  // numeric parameters
+    std::optional<std::string> axis;       // servo_lag, velocity_limit, stiction
+    std::map<std::string, double> stderr_;
+    std::optional<int> region;
+    double delta_bic = 0.0;
+    ModelFit after;
+    std::string explanation;
+};
+
+struct UnexplainedRegion {
+    DiagnosisRegion region;
+    std::map<std::string, double> correlations;  // with range, beam angle, speed, time
+    std::string what;
+};
+
+// Time x beam images of the residual in sigma units (clamped), before and after the effects:
+// rows = time bins, columns = beams; NaN where neither model nor reading has a return.
+struct ResidualImage {
+    int rows = 0, cols = 0;
+    double t0 = 0.0, t1 = 0.0;
+    std::vector<float> values;
+};
+
+struct StageTime {
+    std::string stage;
+    double seconds = 0.0;
+};
+
+struct Diagnosis {
+    bool mismatch = false;
+    ModelFit baseline;
+    std::vector<DiagnosisRegion> regions;
+    std::vector<DiagnosedEffect> effects;
+    std::vector<UnexplainedRegion> unexplained;
+    std::vector<StageTime> timings;
+    // For the report: residuals before and after, as images and as samples for histograms.
+    ResidualImage residual_before, residual_after;
+    std::vector<float> scan_residuals_before, scan_residuals_after;  // m, returns only (subsample)
+    std::vector<std::string> gantry_axes;                            // per axis, residual series
+    std::vector<std::vector<float>> gantry_residual_before, gantry_residual_after;  // m or rad
+    std::vector<double> gantry_t;
+    double fitted_range_sd_m = 0.0111;
+};
+
+struct DiagnoseOptions {
+    NominalModel model;
+    std::function<void(const std::string&)> log;  // progress lines; may be empty
+    // Fit every effect even when nothing departs from the nominal model (the benchmark's
+    // worst case; the result is the same, only slower).
+    bool always_try_effects = false;
+};
+
+// Throws sistr::Error when the recording cannot be diagnosed: no scene while it has scans
+// (nothing to predict from), too short to decide (fewer than 2 s or 20 scans).
+Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions& options);
+
+std::string DiagnosisJson(const Diagnosis& diagnosis);  // spec section 6
+// The terminal summary: a short table, one sentence per effect, the unexplained.
+std::string FormatDiagnosis(const Diagnosis& diagnosis);
+
+}  // namespace sistr::diagnose

@@ -1,0 +1,384 @@
+// The diagnosis pipeline: predict, compare, locate, explain (greedy BIC), say, and the figures'
+// data. The stages and their reasons are in docs/diagnose.md.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "diagnose_state.hpp"
+#include "effect_fits.hpp"
+#include "explain.hpp"
+#include "locate.hpp"
+#include "sistr/diagnose/diagnosis.hpp"
+
+namespace sistr::diagnose {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kImageRows = 300;
+constexpr std::size_t kHistogramSamples = 200000;
+
+struct Located {
+    std::vector<ScanRegionStats> scans;
+    std::vector<DiagnosisRegion> gantry;
+    std::vector<float> sample_nll, residual_m;
+    std::vector<std::vector<float>> axis_residuals;
+    Evaluation evaluation;
+};
+
+Located Locate(DiagnoseState& s, const FullModel& model) {
+    Located l;
+    l.evaluation = s.Evaluate(model, &l.sample_nll, &l.residual_m);
+    if (s.HasScans()) {
+        l.scans = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), l.sample_nll, l.residual_m,
+                                    model.range.sd_m);
+    }
+    l.axis_residuals.resize(kAxisCount);
+    for (int a = 0; a < kAxisCount; ++a) {
+        ScoreAxis(s.Gantry(), a, model.axes[a], s.AxisSd(a), &l.axis_residuals[a]);
+        for (DiagnosisRegion& r : LocateGantryRegions(s.Gantry(), a, l.axis_residuals[a], s.AxisSd(a))) {
+            l.gantry.push_back(r);
+        }
+    }
+    return l;
+}
+
+double Overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
+
+std::optional<int> RegionOf(const Candidate& c, const std::vector<DiagnosisRegion>& regions) {
+    std::optional<int> best;
+    double best_score = 0.0;
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+        const DiagnosisRegion& r = regions[i];
+        double score = 0.0;
+        if (c.axis) {
+            if (r.channel == "gantry" && r.axis == AxisName(*c.axis)) score = r.t1 - r.t0 + 1e-3;
+        } else if (r.channel == "scans") {
+            const double beams = r.beam1 ? *r.beam1 - *r.beam0 + 1 : 1;
+            if (c.name == "obscurant" || c.name == "downwash_clearing") {
+                const auto& p = c.params;
+                const double t0 = c.name == "obscurant" ? p.at("t0") : c.model.range.t0;
+                const double t1 = c.name == "obscurant" ? p.at("t1") : c.model.range.t1;
+                const double b0 = c.model.range.beam0, b1 = c.model.range.beam1;
+                score = Overlap(t0, t1, r.t0, r.t1) * Overlap(b0, b1 + 1, *r.beam0, *r.beam1 + 1);
+            } else {
+                score = (r.t1 - r.t0 + 1e-3) * beams;
+            }
+        }
+        if (score > best_score) {
+            best_score = score;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+// An effect is named only when it is larger than the smallest a lab would act on (the nominal
+// model file's diagnose.min_effect): a BIC gain from a 1 ms latency is model detail, not physics.
+bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel& n) {
+    const auto& p = c.params;
+    const auto& e = n.min_effect;
+    if (c.name == "range_bias") return std::abs(p.at("bias_m") - n.range_bias_m) >= e.bias_m;
+    if (c.name == "range_scale") return std::abs(p.at("scale")) >= e.scale;
+    if (c.name == "warmup_drift") {
+        // A time constant of half the recording or more is a constant offset: range_bias's.
+        const double duration = s.HasScans() ? s.Observations().t.back() - s.Observations().t.front() : 0.0;
+        return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m && p.at("time_constant_s") < 0.5 * duration;
+    }
+    if (c.name == "noise_level") return std::abs(p.at("sd_m") / n.range_sd_m - 1.0) >= e.noise_ratio;
+    if (c.name == "pose_latency") return std::abs(p.at("latency_s")) >= e.latency_s;
+    if (c.name == "mount_misalignment") {
+        return std::max({std::abs(p.at("roll")), std::abs(p.at("pitch")), std::abs(p.at("yaw"))}) >= e.misalignment_rad;
+    }
+    if (c.name == "mixed_pixels") return p.at("beam_divergence_rad") >= e.divergence_rad;
+    if (c.name == "servo_lag") return p.at("time_constant_s") >= e.lag_time_constant_s;
+    if (c.name == "velocity_limit") return p.at("v_max") <= (1.0 - e.speed_ratio) * s.Gantry().max_commanded_speed[*c.axis];
+    if (c.name == "stiction") {
+        const double nominal = *c.axis < 3 ? n.min_speed_mps[static_cast<std::size_t>(*c.axis)] : 0.0;
+        return p.at("v_min") >= nominal * (1.0 + e.speed_ratio) + 1e-3;
+    }
+    if (c.name == "downwash_clearing") return p.at("half_angle_deg") >= e.half_angle_deg;
+    return true;
+}
+
+std::string Taken(const Candidate& c) { return c.axis ? c.name + ":" + AxisName(*c.axis) : c.name; }
+
+// Pearson correlation of a region's residuals with what they might depend on.
+std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& model, const Located& l,
+                                           const DiagnosisRegion& r) {
+    std::map<std::string, double> out;
+    if (r.channel != "scans") return out;
+    const ScanObservations& obs = s.Observations();
+    const ScanPrediction& p = s.FullPrediction(model.geometry);
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    std::vector<std::array<double, 4>> x;
+    std::vector<double> y;
+    for (std::size_t j = 0; j < p.scans.size(); ++j) {
+        const double t = obs.t[p.scans[j]];
+        if (t < r.t0 || t > r.t1) continue;
+        const Pose a = s.Geometry().CarriageAt(p.scans[j], 0.0);
+        const Pose b = s.Geometry().CarriageAt(std::min(p.scans[j] + 1, static_cast<std::uint32_t>(p.scans.size() - 1)), 0.0);
+        const double dt = j + 1 < p.scans.size() ? obs.t[p.scans[j + 1]] - t : 1.0;
+        const double speed = (b.Translation() - a.Translation()).norm() / std::max(dt, 1e-6);
+        for (std::size_t bb = static_cast<std::size_t>(*r.beam0); bb <= static_cast<std::size_t>(*r.beam1); ++bb) {
+            const float e = l.residual_m[j * beams + bb];
+            if (!std::isfinite(e)) continue;
+            x.push_back({p.true_m[j * beams + bb], obs.beam_angle_deg[bb], speed, t});
+            y.push_back(e);
+        }
+    }
+    const char* names[] = {"range", "beam_angle", "speed", "time"};
+    for (int k = 0; k < 4; ++k) {
+        double mx = 0, my = 0;
+        for (std::size_t i = 0; i < y.size(); ++i) {
+            mx += x[i][k];
+            my += y[i];
+        }
+        if (y.size() < 3) break;
+        mx /= static_cast<double>(y.size());
+        my /= static_cast<double>(y.size());
+        double sxy = 0, sxx = 0, syy = 0;
+        for (std::size_t i = 0; i < y.size(); ++i) {
+            sxy += (x[i][k] - mx) * (y[i] - my);
+            sxx += (x[i][k] - mx) * (x[i][k] - mx);
+            syy += (y[i] - my) * (y[i] - my);
+        }
+        out[names[k]] = sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+    }
+    return out;
+}
+
+ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m, const std::vector<float>& sample_nll,
+                    double sd) {
+    ResidualImage img;
+    if (!s.HasScans()) return img;
+    const ScanObservations& obs = s.Observations();
+    const std::size_t scans = obs.t.size();
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    img.rows = static_cast<int>(std::min<std::size_t>(kImageRows, scans));
+    img.cols = obs.beams;
+    img.t0 = obs.t.front();
+    img.t1 = obs.t.back();
+    img.values.assign(static_cast<std::size_t>(img.rows) * beams, NAN);
+    std::vector<double> sum(img.values.size(), 0.0);
+    std::vector<int> n(img.values.size(), 0);
+    for (std::size_t j = 0; j < scans; ++j) {
+        const std::size_t row = j * static_cast<std::size_t>(img.rows) / scans;
+        for (std::size_t b = 0; b < beams; ++b) {
+            const float e = residual_m[j * beams + b];
+            // An improbable outcome without a residual (a lost or unexpected return) shows as the clamp.
+            const double z = std::isfinite(e) ? e / sd : (sample_nll[j * beams + b] > 6.5 ? -10.0 : NAN);
+            if (!std::isfinite(z)) continue;
+            sum[row * beams + b] += std::clamp(z, -10.0, 10.0);
+            ++n[row * beams + b];
+        }
+    }
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+        if (n[i] > 0) img.values[i] = static_cast<float>(sum[i] / n[i]);
+    }
+    return img;
+}
+
+std::vector<float> Sampled(const std::vector<float>& residual_m) {
+    std::vector<float> out;
+    const std::size_t stride = std::max<std::size_t>(1, residual_m.size() / kHistogramSamples);
+    for (std::size_t i = 0; i < residual_m.size(); i += stride) {
+        if (std::isfinite(residual_m[i])) out.push_back(residual_m[i]);
+    }
+    return out;
+}
+
+struct Refitted {
+    std::size_t effect = 0;  // index into the diagnosis's effects
+    Candidate fit;
+};
+
+// `m` with every effect of `d` but the one at `except` fitted again in turn (those RefitEffect
+// takes): a later effect may have been fitted around the one being dropped (a fast drift on top
+// of a bias, where the truth is a slow drift alone), and only refitted does it show what it
+// explains by itself.
+FullModel RefitOtherEffects(DiagnoseState& s, FullModel m, const Diagnosis& d, std::size_t except,
+                            std::vector<Refitted>& refitted) {
+    for (std::size_t k = 0; k < d.effects.size(); ++k) {
+        if (k == except) continue;
+        std::optional<Candidate> c = RefitEffect(s, m, d.effects[k].name);
+        if (!c) continue;
+        m = c->model;
+        refitted.push_back({k, std::move(*c)});
+    }
+    return m;
+}
+
+// Stepwise: once an effect joins, the range and continuous geometry effects named before it are
+// fitted again (one that absorbed part of the newcomer is corrected), and one that no longer earns
+// its place by the BIC margin, against the model without it and the others refitted, or has
+// shrunk below the smallest effect reported, is dropped.
+void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& current, std::set<std::string>& taken,
+             double log_n, const DiagnoseOptions& options) {
+    for (std::size_t i = 0; i + 1 < d.effects.size();) {
+        DiagnosedEffect& e = d.effects[i];
+        const std::optional<Candidate> refit = RefitEffect(s, model, e.name);
+        if (!refit) {
+            ++i;
+            continue;
+        }
+        const Evaluation with_it = s.Evaluate(refit->model);
+        FullModel without = WithoutEffect(s, refit->model, e.name);
+        Evaluation without_it = s.Evaluate(without);
+        std::vector<Refitted> refitted;
+        const FullModel others_refitted = RefitOtherEffects(s, without, d, i, refitted);
+        const Evaluation others_refitted_it = s.Evaluate(others_refitted);
+        const bool use_refitted = !refitted.empty() && others_refitted_it.Nll() < without_it.Nll();
+        if (use_refitted) {
+            without = others_refitted;
+            without_it = others_refitted_it;
+        }
+        const double keep_gain = 2 * (with_it.Nll() - without_it.Nll()) + refit->parameters * log_n;
+        if (keep_gain > options.model.min_delta_bic || !LargeEnough(*refit, s, options.model)) {
+            if (options.log) options.log("dropped " + e.name + ": no longer needed (delta BIC " + std::to_string(keep_gain) + ")");
+            if (use_refitted) {
+                for (const Refitted& r : refitted) {
+                    d.effects[r.effect].params = r.fit.params;
+                    d.effects[r.effect].stderr_ = r.fit.stderr_;
+                }
+            }
+            taken.erase(e.name);
+            d.effects.erase(d.effects.begin() + static_cast<std::ptrdiff_t>(i));
+            model = without;
+            current = without_it;
+            continue;
+        }
+        e.params = refit->params;
+        e.stderr_ = refit->stderr_;
+        model = refit->model;
+        current = with_it;
+        ++i;
+    }
+    if (!d.effects.empty()) d.effects.back().after = current.fit;
+}
+
+}  // namespace
+
+Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions& options) {
+    Diagnosis d;
+    auto log = [&](const std::string& line) {
+        if (options.log) options.log(line);
+    };
+    auto stage_start = Clock::now();
+    auto stage = [&](const std::string& name) {
+        const auto now = Clock::now();
+        d.timings.push_back({name, std::chrono::duration<double>(now - stage_start).count()});
+        stage_start = now;
+        log(name + ": " + std::to_string(d.timings.back().seconds) + " s");
+    };
+
+    DiagnoseState s(recording, options.model);
+    FullModel model = s.NominalModelState();
+    Located base = Locate(s, model);
+    stage("predict and compare");
+    d.baseline = base.evaluation.fit;
+    for (const ScanRegionStats& r : base.scans) d.regions.push_back(r.region);
+    for (const DiagnosisRegion& r : base.gantry) d.regions.push_back(r);
+    stage("locate");
+
+    const double log_n = std::log(static_cast<double>(s.SampleCount()));
+    Evaluation current = base.evaluation;
+    std::vector<ScanRegionStats> scan_regions = base.scans;
+    std::set<std::string> taken;
+    const bool anything_located = !d.regions.empty() || options.always_try_effects;
+    for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
+        std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
+        std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
+            return 2 * a.delta_nll + a.parameters * log_n < 2 * b.delta_nll + b.parameters * log_n;
+        });
+        if (options.log) {
+            for (const Candidate& c : candidates) {
+                char took[32];
+                std::snprintf(took, sizeof took, " (%.2f s)", c.seconds);
+                log("  fitted " + Taken(c) + ": estimated delta BIC " + std::to_string(2 * c.delta_nll + c.parameters * log_n) + took);
+            }
+        }
+        bool accepted = false;
+        for (std::size_t i = 0; i < std::min<std::size_t>(3, candidates.size()) && !accepted; ++i) {
+            Candidate& c = candidates[i];
+            if (2 * c.delta_nll + c.parameters * log_n > options.model.min_delta_bic) break;
+            if (!LargeEnough(c, s, options.model)) {
+                log("candidate " + Taken(c) + ": below the smallest effect reported");
+                continue;
+            }
+            if (!c.veto.empty()) {
+                log("candidate " + Taken(c) + ": not this effect: " + c.veto);
+                continue;
+            }
+            const Evaluation after = s.Evaluate(c.model);
+            const double delta_bic = 2 * (after.Nll() - current.Nll()) + c.parameters * log_n;
+            log("candidate " + Taken(c) + ": delta BIC " + std::to_string(delta_bic));
+            if (delta_bic > options.model.min_delta_bic) continue;
+            DiagnosedEffect e;
+            e.name = c.name;
+            e.params = c.params;
+            if (c.axis) e.axis = AxisName(*c.axis);
+            e.stderr_ = c.stderr_;
+            e.region = RegionOf(c, d.regions);
+            e.delta_bic = delta_bic;
+            e.after = after.fit;
+            if (c.name == "downwash_clearing") {
+                // The obscurant's visibility was refitted with the sector cleared.
+                for (DiagnosedEffect& o : d.effects) {
+                    if (o.name == "obscurant") o.params["visibility_m"] = c.model.range.visibility_m;
+                }
+            }
+            d.effects.push_back(e);
+            taken.insert(Taken(c));
+            model = c.model;
+            current = after;
+            accepted = true;
+            Revisit(s, d, model, current, taken, log_n, options);
+        }
+        if (!accepted) break;
+        if (s.HasScans()) {
+            std::vector<float> nll, residual;
+            s.Evaluate(model, &nll, &residual);
+            scan_regions = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), nll, residual, model.range.sd_m);
+        }
+    }
+    // Said last, from the final parameters (the stepwise refits may have moved them), each
+    // improvement counted from the effect before it.
+    for (std::size_t i = 0; i < d.effects.size(); ++i) {
+        DiagnosedEffect& e = d.effects[i];
+        e.explanation = Explain(e, i == 0 ? d.baseline : d.effects[i - 1].after,
+                                e.region ? &d.regions[static_cast<std::size_t>(*e.region)] : nullptr);
+    }
+    stage("explain");
+
+    // What is left: regions that the final model still does not account for.
+    Located final_state = Locate(s, model);
+    for (const ScanRegionStats& r : final_state.scans) {
+        UnexplainedRegion u;
+        u.region = r.region;
+        u.what = r.region.what;
+        u.correlations = Correlations(s, model, final_state, r.region);
+        d.unexplained.push_back(u);
+    }
+    for (const DiagnosisRegion& r : final_state.gantry) d.unexplained.push_back({r, {}, r.what});
+    d.mismatch = !d.effects.empty() || !d.unexplained.empty();
+    d.fitted_range_sd_m = model.range.sd_m;
+    if (s.HasScans()) {
+        d.residual_before = Image(s, base.residual_m, base.sample_nll, options.model.range_sd_m);
+        d.residual_after = Image(s, final_state.residual_m, final_state.sample_nll, model.range.sd_m);
+        d.scan_residuals_before = Sampled(base.residual_m);
+        d.scan_residuals_after = Sampled(final_state.residual_m);
+    }
+    d.gantry_t = s.Gantry().t;
+    for (int a = 0; a < kAxisCount; ++a) {
+        d.gantry_axes.push_back(AxisName(a));
+        d.gantry_residual_before.push_back(base.axis_residuals[a]);
+        d.gantry_residual_after.push_back(final_state.axis_residuals[a]);
+    }
+    stage("unexplained and figures");
+    return d;
+}
+
+}  // namespace sistr::diagnose

@@ -1,0 +1,133 @@
+// The diagnosis as spec section 6's JSON, and as the terminal summary.
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "sistr/diagnose/diagnosis.hpp"
+
+namespace sistr::diagnose {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json Channel(const ChannelFit& c) {
+    return Json{{"n", c.n}, {"rms_m", Number(c.rms_m)}, {"nll_per_sample", Number(c.nll_per_sample)}};
+}
+
+Json Fit(const ModelFit& f) {
+    Json j = Json::object();
+    if (f.has_scans) j["scans"] = Channel(f.scans);
+    j["gantry"] = Channel(f.gantry);
+    return j;
+}
+
+Json Region(const DiagnosisRegion& r) {
+    return Json{{"channel", r.channel},
+                {"t0", r.t0},
+                {"t1", r.t1},
+                {"beam0", r.beam0 ? Json(*r.beam0) : Json(nullptr)},
+                {"beam1", r.beam1 ? Json(*r.beam1) : Json(nullptr)},
+                {"axis", r.axis ? Json(*r.axis) : Json(nullptr)},
+                {"what", r.what}};
+}
+
+// Integer-valued parameters (beams) are written as integers.
+Json Param(const std::string& key, double v) {
+    if (key == "beam0" || key == "beam1") return Json(static_cast<long long>(std::llround(v)));
+    return Number(v);
+}
+
+std::string Fixed(const char* format, double v) {
+    char text[64];
+    std::snprintf(text, sizeof(text), format, v);
+    return text;
+}
+
+}  // namespace
+
+std::string DiagnosisJson(const Diagnosis& d) {
+    Json j;
+    j["format"] = "sistr-diagnosis/1";
+    j["mismatch"] = d.mismatch;
+    j["baseline"] = Fit(d.baseline);
+    j["regions"] = Json::array();
+    for (const DiagnosisRegion& r : d.regions) j["regions"].push_back(Region(r));
+    j["effects"] = Json::array();
+    for (const DiagnosedEffect& e : d.effects) {
+        Json params = Json::object();
+        if (e.axis) params["axis"] = *e.axis;
+        for (const auto& [k, v] : e.params) params[k] = Param(k, v);
+        Json err = Json::object();
+        for (const auto& [k, v] : e.stderr_) err[k] = Number(v);
+        j["effects"].push_back(Json{{"name", e.name},
+                                    {"params", params},
+                                    {"stderr", err},
+                                    {"region", e.region ? Json(*e.region) : Json(nullptr)},
+                                    {"delta_bic", Number(e.delta_bic)},
+                                    {"after", Fit(e.after)},
+                                    {"explanation", e.explanation}});
+    }
+    j["unexplained"] = Json::array();
+    for (const UnexplainedRegion& u : d.unexplained) {
+        Json entry = Region(u.region);
+        Json corr = Json::object();
+        for (const auto& [k, v] : u.correlations) corr[k] = Number(v);
+        entry["correlations"] = corr;
+        j["unexplained"].push_back(entry);
+    }
+    Json timing = Json::object();
+    for (const StageTime& t : d.timings) timing[t.stage] = t.seconds;
+    j["timing_s"] = timing;
+    return j.dump(2) + "\n";
+}
+
+std::string FormatDiagnosis(const Diagnosis& d) {
+    std::string out;
+    auto line = [&](const std::string& s) { out += s + "\n"; };
+    line(std::string("mismatch: ") + (d.mismatch ? "yes" : "no"));
+    line("                      n      rms (m)   nll/sample");
+    if (d.baseline.has_scans) {
+        line("  scans (nominal) " + Fixed("%9.0f", static_cast<double>(d.baseline.scans.n)) + Fixed("  %10.4f", d.baseline.scans.rms_m) +
+             Fixed("  %10.3f", d.baseline.scans.nll_per_sample));
+    }
+    line("  gantry (nominal)" + Fixed("%9.0f", static_cast<double>(d.baseline.gantry.n)) +
+         Fixed("  %10.5f", d.baseline.gantry.rms_m) + Fixed("  %10.3f", d.baseline.gantry.nll_per_sample));
+    if (!d.regions.empty()) {
+        line("regions where the recording departs from the nominal model:");
+        for (const DiagnosisRegion& r : d.regions) {
+            std::string where = "  " + r.channel + " " + Fixed("%.1f", r.t0) +
+                                "-" + Fixed("%.1f", r.t1) + " s";
+            if (r.beam0) where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
+            if (r.axis) where += ", axis " + *r.axis;
+            line(where + ": " + r.what);
+        }
+    }
+    if (!d.effects.empty()) {
+        line("effects (most important first):       delta BIC   nll/sample after (scans, gantry)");
+        for (const DiagnosedEffect& e : d.effects) {
+            std::string name = e.name + (e.axis ? " (" + *e.axis + ")" : "");
+            name.resize(std::max<std::size_t>(name.size(), 36), ' ');
+            line("  " + name + Fixed("%12.0f", e.delta_bic) + "   " +
+                 (e.after.has_scans ? Fixed("%.3f", e.after.scans.nll_per_sample) : std::string("-")) + ", " +
+                 Fixed("%.3f", e.after.gantry.nll_per_sample));
+        }
+        for (const DiagnosedEffect& e : d.effects) line("- " + e.explanation);
+    }
+    for (const UnexplainedRegion& u : d.unexplained) {
+        std::string where = "unexplained: " + u.region.channel + " " + Fixed("%.1f", u.region.t0) + "-" +
+                            Fixed("%.1f", u.region.t1) + " s";
+        if (u.region.beam0) where += ", beams " + std::to_string(*u.region.beam0) + "-" + std::to_string(*u.region.beam1);
+        if (u.region.axis) where += ", axis " + *u.region.axis;
+        where += ": " + u.what;
+        for (const auto& [k, v] : u.correlations) where += ", r(" + k + ")=" + Fixed("%.2f", v);
+        line(where);
+    }
+    std::string timing = "time per stage:";
+    for (const StageTime& t : d.timings) timing += " " + t.stage + " " + Fixed("%.2f", t.seconds) + " s;";
+    line(timing);
+    return out;
+}
+
+}  // namespace sistr::diagnose

@@ -1,0 +1,104 @@
+// Part of the effect fits (effect_fits.hpp): the gantry effects (servo lag, velocity limit, stiction), per axis.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "continuous_fit.hpp"
+#include "effect_fit_parts.hpp"
+
+namespace sistr::diagnose {
+
+
+namespace {
+
+double AxisNll(const DiagnoseState& s, int axis, const AxisModel& m) {
+    return ScoreAxis(s.Gantry(), axis, m, s.AxisSd(axis)).nll;
+}
+
+}  // namespace
+
+std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis, const std::set<std::string>& taken) {
+    std::vector<Candidate> out;
+    const GantrySeries& g = s.Gantry();
+    const double vmax_cmd = g.max_commanded_speed[axis];
+    if (!(vmax_cmd > 0)) return out;
+    const AxisModel now = cur.axes[axis];
+    const double base = AxisNll(s, axis, now);
+    const std::string an = AxisName(axis);
+    if (!taken.count("servo_lag:" + an)) {
+        auto nll = [&](double log_tau) {
+            AxisModel m = now;
+            m.lag_time_constant_s = std::exp(log_tau);
+            return AxisNll(s, axis, m);
+        };
+        double start = MinimiseOnInterval(nll, std::log(0.003), std::log(5.0), 40);
+        const auto fit = FitContinuous([&](std::span<const double> x) { return nll(x[0]); }, {start}, {0.02});
+        FullModel m = cur;
+        m.axes[axis].lag_time_constant_s = std::exp(fit.x[0]);
+        Candidate c = Make("servo_lag", m, fit.nll - base, 2);
+        c.axis = axis;
+        c.params["time_constant_s"] = m.axes[axis].lag_time_constant_s;
+        c.stderr_["time_constant_s"] = fit.stderr_[0] * m.axes[axis].lag_time_constant_s;
+        out.push_back(c);
+    }
+    if (!taken.count("velocity_limit:" + an)) {
+        auto nll = [&](double v) {
+            AxisModel m = now;
+            m.v_max = v;
+            return AxisNll(s, axis, m);
+        };
+        const double v = MinimiseOnInterval(nll, 0.002, vmax_cmd * 1.05, 50);
+        const double f = nll(v), h = std::max(1e-4, 0.002 * v);
+        const double curvature = (nll(v - h) - 2 * f + nll(v + h)) / (h * h);
+        FullModel m = cur;
+        m.axes[axis].v_max = v;
+        Candidate c = Make("velocity_limit", m, f - base, 2);
+        c.axis = axis;
+        c.params["v_max"] = v;
+        c.stderr_["v_max"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
+        out.push_back(c);
+    }
+    if (!taken.count("stiction:" + an)) {
+        // The threshold can only be told apart between commanded speeds that occur: try each gap.
+        std::vector<double> speeds;
+        for (std::size_t k = 1; k < g.t.size(); ++k) {
+            const double v = std::abs(g.cmd[axis][k] - g.cmd[axis][k - 1]) / (g.t[k] - g.t[k - 1]);
+            if (v > 1e-6) speeds.push_back(std::round(v * 1e5) / 1e5);
+        }
+        std::sort(speeds.begin(), speeds.end());
+        speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+        if (speeds.size() > 300) {  // many distinct speeds (ramps): quantiles are enough
+            std::vector<double> q;
+            for (int i = 0; i < 300; ++i) q.push_back(speeds[speeds.size() * i / 300]);
+            q.push_back(speeds.back());
+            speeds = q;
+        }
+        double best = now.v_min, best_nll = base, lo = 0.0, hi = 0.0;
+        for (std::size_t i = 0; i < speeds.size(); ++i) {
+            if (speeds[i] <= now.v_min) continue;
+            const double below = i > 0 ? speeds[i - 1] : 0.0;
+            AxisModel m = now;
+            m.v_min = 0.5 * (below + speeds[i]) + 1e-9;
+            m.v_min = std::max(m.v_min, now.v_min);
+            const double v = AxisNll(s, axis, m);
+            if (v < best_nll) {
+                best_nll = v;
+                best = m.v_min;
+                lo = below;
+                hi = speeds[i];
+            }
+        }
+        if (best > now.v_min) {
+            FullModel m = cur;
+            m.axes[axis].v_min = best;
+            Candidate c = Make("stiction", m, best_nll - base, 2);
+            c.axis = axis;
+            c.params["v_min"] = best;
+            c.stderr_["v_min"] = (hi - lo) / std::sqrt(12.0);
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+}  // namespace sistr::diagnose

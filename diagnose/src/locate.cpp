@@ -1,0 +1,221 @@
+#include "locate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sistr::diagnose {
+namespace {
+
+constexpr int kBeamsPerBlock = 8;
+constexpr double kBlockSeconds = 1.0;
+constexpr int kMinScansPerBlock = 8;
+constexpr double kImprobableNll = 6.5;     // -log density beyond ~4.5 sigma of the noise
+constexpr double kNominalImprobable = 3e-4;  // the rate of such readings the model allows
+constexpr double kSigmas = 6.0;
+constexpr double kSpreadRatio = 2.5;
+constexpr std::size_t kMinBlocks = 3;
+
+struct Block {
+    std::size_t n = 0, improbable = 0, n_z = 0;
+    double sum_z = 0.0, sum_z2 = 0.0;
+    // The variance of sum_z: independent range noise plus, per scan, the encoders' noise that all
+    // of that scan's beams share (it moves them together).
+    double var_sum_z = 0.0;
+    bool flagged = false;
+};
+
+std::string Metres(double v) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.3g m", v);
+    return text;
+}
+
+}  // namespace
+
+std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, const ScanPrediction& p,
+                                               const std::vector<float>& sample_nll,
+                                               const std::vector<float>& residual_m, double sd) {
+    const std::size_t scans = p.scans.size();
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    if (scans == 0) return {};
+    const double duration = obs.t[p.scans.back()] - obs.t[p.scans.front()];
+    const double rate = duration > 0 ? static_cast<double>(scans - 1) / duration : 1.0;
+    const std::size_t scans_per_block =
+        std::max<std::size_t>(kMinScansPerBlock, static_cast<std::size_t>(std::lround(kBlockSeconds * rate)));
+    const std::size_t rows = (scans + scans_per_block - 1) / scans_per_block;
+    const std::size_t cols = (beams + kBeamsPerBlock - 1) / kBeamsPerBlock;
+    std::vector<Block> blocks(rows * cols);
+    std::vector<double> shared(cols);
+    for (std::size_t j = 0; j < scans; ++j) {
+        std::fill(shared.begin(), shared.end(), 0.0);
+        for (std::size_t b = 0; b < beams; ++b) {
+            Block& k = blocks[(j / scans_per_block) * cols + b / kBeamsPerBlock];
+            const std::size_t s = j * beams + b;
+            ++k.n;
+            if (sample_nll[s] > kImprobableNll) ++k.improbable;
+            const float e = residual_m[s];
+            if (std::isfinite(e) && std::abs(e) < 4.5 * sd) {
+                const double z = e / sd;
+                k.sum_z += z;
+                k.sum_z2 += z * z;
+                ++k.n_z;
+                const double pose = p.pose_sd_m.empty() ? 0.0 : p.pose_sd_m[s];
+                const double total2 = sd * sd + pose * pose;
+                k.var_sum_z += sd * sd / total2;
+                shared[b / kBeamsPerBlock] += pose / std::sqrt(total2);
+            }
+        }
+        for (std::size_t c = 0; c < cols; ++c) blocks[(j / scans_per_block) * cols + c].var_sum_z += shared[c] * shared[c];
+    }
+    for (Block& k : blocks) {
+        const double expected = static_cast<double>(k.n) * kNominalImprobable;
+        const bool many_improbable =
+            k.improbable >= 4 && static_cast<double>(k.improbable) > expected + kSigmas * std::sqrt(expected + 1.0) + 2.0;
+        bool shifted = false, spread = false;
+        if (k.n_z >= 16) {
+            const double mean = k.sum_z / static_cast<double>(k.n_z);
+            // The spread test uses the truncated normal's variance (|z| < 4.5: 0.9997).
+            const double var = k.sum_z2 / static_cast<double>(k.n_z) - mean * mean;
+            shifted = std::abs(k.sum_z) > kSigmas * std::sqrt(k.var_sum_z);
+            // Only a clearly wider spread: the pose part of the model's spread is approximate (a
+            // linearisation), so up to 2.5 times the variance is model detail, not noise.
+            spread = var > kSpreadRatio && var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
+        }
+        k.flagged = many_improbable || shifted || spread;
+    }
+    // Connected components (8-neighbourhood) of flagged blocks.
+    std::vector<int> label(blocks.size(), -1);
+    std::vector<ScanRegionStats> regions;
+    for (std::size_t start = 0; start < blocks.size(); ++start) {
+        if (!blocks[start].flagged || label[start] >= 0) continue;
+        const int id = static_cast<int>(regions.size());
+        std::vector<std::size_t> stack{start}, members;
+        label[start] = id;
+        while (!stack.empty()) {
+            const std::size_t cur = stack.back();
+            stack.pop_back();
+            members.push_back(cur);
+            const long r = static_cast<long>(cur / cols), c = static_cast<long>(cur % cols);
+            for (long dr = -1; dr <= 1; ++dr) {
+                for (long dc = -1; dc <= 1; ++dc) {
+                    const long rr = r + dr, cc = c + dc;
+                    if (rr < 0 || cc < 0 || rr >= static_cast<long>(rows) || cc >= static_cast<long>(cols)) continue;
+                    const std::size_t nb = static_cast<std::size_t>(rr) * cols + static_cast<std::size_t>(cc);
+                    if (blocks[nb].flagged && label[nb] < 0) {
+                        label[nb] = id;
+                        stack.push_back(nb);
+                    }
+                }
+            }
+        }
+        // A physical effect covers many blocks; one or two flagged blocks are a local oddity of
+        // the scene's geometry (a wire or an edge within the encoders' noise) unless most of
+        // their readings are improbable.
+        const bool overwhelming = std::any_of(members.begin(), members.end(), [&](std::size_t m) {
+            return blocks[m].improbable * 3 >= blocks[m].n;
+        });
+        if (members.size() < kMinBlocks && !overwhelming) {
+            label[start] = -2;  // isolated outliers: not a region
+            continue;
+        }
+        std::size_t r0 = rows, r1 = 0, c0 = cols, c1 = 0;
+        for (std::size_t m : members) {
+            r0 = std::min(r0, m / cols);
+            r1 = std::max(r1, m / cols);
+            c0 = std::min(c0, m % cols);
+            c1 = std::max(c1, m % cols);
+        }
+        ScanRegionStats stats;
+        const std::size_t j0 = r0 * scans_per_block, j1 = std::min(scans - 1, (r1 + 1) * scans_per_block - 1);
+        const std::size_t b0 = c0 * kBeamsPerBlock, b1 = std::min(beams - 1, (c1 + 1) * kBeamsPerBlock - 1);
+        stats.region.channel = "scans";
+        stats.region.t0 = obs.t[p.scans[j0]];
+        stats.region.t1 = obs.t[p.scans[j1]];
+        stats.region.beam0 = static_cast<int>(b0);
+        stats.region.beam1 = static_cast<int>(b1);
+        double sum_e = 0.0;
+        std::size_t n_e = 0, lost = 0, expected_return = 0;
+        std::vector<float> shorts;
+        for (std::size_t j = j0; j <= j1; ++j) {
+            const float* measured = obs.measured_m.data() + p.scans[j] * beams;
+            for (std::size_t b = b0; b <= b1; ++b) {
+                const std::size_t s = j * beams + b;
+                const bool target = std::isfinite(p.true_m[s]) && p.true_m[s] < obs.max_range_m;
+                if (!target) continue;
+                ++expected_return;
+                if (measured[b] == 0.0f) {
+                    ++lost;
+                } else if (std::isfinite(residual_m[s])) {
+                    sum_e += residual_m[s];
+                    ++n_e;
+                    if (residual_m[s] < -5 * sd) shorts.push_back(measured[b]);
+                }
+            }
+        }
+        stats.mean_residual_m = n_e ? sum_e / static_cast<double>(n_e) : 0.0;
+        stats.lost_fraction = expected_return ? static_cast<double>(lost) / static_cast<double>(expected_return) : 0.0;
+        stats.short_fraction = expected_return ? static_cast<double>(shorts.size()) / static_cast<double>(expected_return) : 0.0;
+        if (!shorts.empty()) {
+            std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
+            stats.median_short_m = shorts[shorts.size() / 2];
+            for (float& v : shorts) v = std::abs(v - static_cast<float>(stats.median_short_m));
+            std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
+            stats.mad_short_m = 1.4826 * shorts[shorts.size() / 2];
+        }
+        stats.area = (stats.region.t1 - stats.region.t0 + 1.0 / rate) * static_cast<double>(b1 - b0 + 1);
+        if (stats.short_fraction + stats.lost_fraction > 0.2) {
+            stats.region.what = "readings short (" + std::to_string(static_cast<int>(100 * stats.short_fraction)) +
+                                " %, around " + Metres(stats.median_short_m) + ") or lost (" +
+                                std::to_string(static_cast<int>(100 * stats.lost_fraction)) + " %)";
+        } else {
+            stats.region.what = "ranges off by " + Metres(stats.mean_residual_m) + " on average";
+        }
+        regions.push_back(stats);
+    }
+    std::sort(regions.begin(), regions.end(), [](const auto& a, const auto& b) { return a.area > b.area; });
+    return regions;
+}
+
+std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis, const std::vector<float>& e,
+                                                 double sd) {
+    std::vector<DiagnosisRegion> out;
+    const std::size_t n = g.t.size();
+    if (n < 2) return out;
+    const double window = 0.5;
+    std::size_t start = 0;
+    double open_t0 = -1.0, open_t1 = -1.0, worst = 0.0;
+    auto close = [&]() {
+        if (open_t0 < 0) return;
+        DiagnosisRegion r;
+        r.channel = "gantry";
+        r.axis = AxisName(axis);
+        r.t0 = open_t0;
+        r.t1 = open_t1;
+        r.what = "encoder off its setpoint by up to " + Metres(worst) + (axis >= 3 ? " (rad)" : "");
+        out.push_back(r);
+        open_t0 = -1.0;
+        worst = 0.0;
+    };
+    while (start < n) {
+        std::size_t end = start;
+        while (end < n && g.t[end] < g.t[start] + window) ++end;
+        std::size_t beyond = 0;
+        double w = 0.0;
+        for (std::size_t k = start; k < end; ++k) {
+            if (std::abs(e[k]) > 5 * sd) ++beyond;
+            w = std::max(w, static_cast<double>(std::abs(e[k])));
+        }
+        if (beyond >= 3) {
+            if (open_t0 >= 0 && g.t[start] - open_t1 > 1.0) close();
+            if (open_t0 < 0) open_t0 = g.t[start];
+            open_t1 = g.t[end - 1];
+            worst = std::max(worst, w);
+        }
+        start = end;
+    }
+    close();
+    return out;
+}
+
+}  // namespace sistr::diagnose
