@@ -1,7 +1,4 @@
-# The mapper's elevation image (PNG, 32-bit TIFF).
-find_package(OpenCVComponents REQUIRED COMPONENTS core imgproc imgcodecs)
 sistr_add_library(experiments SOURCES
-    src/yaml_fields.cpp
     src/experiment_loader.cpp
     src/campaign_loader.cpp
     src/rig_section.cpp
@@ -15,44 +12,7 @@ sistr_add_library(experiments SOURCES
     src/simulated_scan_source.cpp
     src/obscurant_factory.cpp
     src/sensor_session.cpp
-    src/store_recorder.cpp
-    src/mapping/mapping_checks.cpp
-    src/mapping/mapping_evaluation.cpp
-    src/mapping/mapping_outputs.cpp
-    src/mapping/mapping_recording.cpp
-    src/mapping/mapping_run.cpp
-    src/mapping/pair_search.cpp
-    src/mapping/point_information.cpp
-    src/mapping/scan_association.cpp
-    src/mapping/scan_aligner.cpp
-    src/diagnose/nominal_model.cpp
-    src/diagnose/scan_geometry.cpp
-    src/diagnose/smoke_table.cpp
-    src/diagnose/scan_likelihood.cpp
-    src/diagnose/gantry_model.cpp
-    src/diagnose/continuous_fit.cpp
-    src/diagnose/locate.cpp
-    src/diagnose/diagnose_state.cpp
-    src/diagnose/effect_fits.cpp
-    src/diagnose/effect_fit_support.cpp
-    src/diagnose/range_effect_fits.cpp
-    src/diagnose/geometry_effect_fits.cpp
-    src/diagnose/smoke_effect_fits.cpp
-    src/diagnose/gantry_effect_fits.cpp
-    src/diagnose/explain.cpp
-    src/diagnose/diagnose.cpp
-    src/diagnose/diagnosis_json.cpp
-    src/landing/landing_grid.cpp
-    src/landing/landing_plane_fit.cpp
-    src/landing/landing_costs.cpp
-    src/landing/hazard_clearance.cpp
-    src/landing/landing_site_selection.cpp
-    src/landing/landing_zone.cpp
-    src/landing/ply_points.cpp
-    src/landing/recording_point_cloud.cpp
-    src/landing/landing_scan_flatness.cpp
-    src/landing/landing_pass.cpp)
+    src/store_recorder.cpp)
 target_link_libraries(sistr_experiments
     PUBLIC sistr::core sistr::recording sistr::rig sistr::sensor sistr::aircraft_model
-    PRIVATE sistr::store yaml-cpp nlohmann_json::nlohmann_json
-    Ceres::ceres OpenCV::core OpenCV::imgcodecs)
+    PRIVATE sistr::config sistr::store yaml-cpp nlohmann_json::nlohmann_json)
