@@ -16,18 +16,24 @@ int main(int argc, char** argv) {
     try {
         const auto start = std::chrono::steady_clock::now();
         const sistr::recording::Recording recording = sistr::recording::ReadRecording(dir);
-        const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double read_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         sistr::diagnose::DiagnoseOptions options;
         options.always_try_effects = true;  // all twelve effects fitted, as the goal asks
         const sistr::diagnose::Diagnosis d = sistr::diagnose::Diagnose(recording, options);
-        const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::printf("recording %s: %zu scans x %d beams = %zu ranges, %zu gantry samples\n", dir.c_str(),
-                    recording.scans.Scans(), recording.scans.beams, recording.scans.ranges.size(),
-                    recording.gantry.size());
+        const double total_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::printf("recording %s: %zu scans x %d beams = %zu ranges, %zu gantry samples\n",
+                    dir.c_str(), recording.scans.Scans(), recording.scans.beams,
+                    recording.scans.ranges.size(), recording.gantry.size());
         std::printf("  read and validate              %7.2f s\n", read_s);
-        for (const auto& stage : d.timings) std::printf("  %-30s %7.2f s\n", stage.stage.c_str(), stage.seconds);
-        std::printf("  total                          %7.2f s (goal < 60 s: %s); mismatch %s, %zu effects\n", total_s,
-                    total_s < 60.0 ? "met" : "NOT met", d.mismatch ? "yes" : "no", d.effects.size());
+        for (const auto& stage : d.timings)
+            std::printf("  %-30s %7.2f s\n", stage.stage.c_str(), stage.seconds);
+        std::printf(
+            "  total                          %7.2f s (goal < 60 s: %s); mismatch %s, %zu "
+            "effects\n",
+            total_s, total_s < 60.0 ? "met" : "NOT met", d.mismatch ? "yes" : "no",
+            d.effects.size());
         return total_s < 60.0 ? 0 : 1;
     } catch (const sistr::Error& e) {
         std::fprintf(stderr, "sistr_bench_diagnose: %s\n", e.what());

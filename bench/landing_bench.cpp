@@ -105,7 +105,9 @@ int main() {
         "%.1f s (checksum %.3g)\n",
         naive_per_window_s * 1e6, kNaiveWindows, windows, naive_s, checksum);
     std::printf("ratio naive / summed-area: %.0fx (goal >= 100x)\n", naive_s / best_s);
-    std::printf("at the paper's stride of 1/8 rotor (planes every %d cells, maps still per cell): %.1f ms\n",
-                strided_zone.planes.stride_cells, strided_s * 1e3);
+    std::printf(
+        "at the paper's stride of 1/8 rotor (planes every %d cells, maps still per cell): %.1f "
+        "ms\n",
+        strided_zone.planes.stride_cells, strided_s * 1e3);
     return best_s < 0.1 && naive_s / best_s >= 100.0 ? 0 : 1;
 }

@@ -43,7 +43,8 @@ int main() {
         elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     std::printf("lms decode: %.1f MB/s (%llu telegrams of %zu bytes in %.2f s, checksum %llu)\n",
-                static_cast<double>(bytes) / elapsed_s / 1e6, static_cast<unsigned long long>(decoded),
-                stream.size() / kTelegrams, elapsed_s, static_cast<unsigned long long>(checksum));
+                static_cast<double>(bytes) / elapsed_s / 1e6,
+                static_cast<unsigned long long>(decoded), stream.size() / kTelegrams, elapsed_s,
+                static_cast<unsigned long long>(checksum));
     return decoded > 0 ? 0 : 1;
 }

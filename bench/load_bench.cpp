@@ -44,7 +44,7 @@ struct LoopFigures {
     std::size_t cycles = 0;
     double seconds = 0.0;
     double rate_hz = 0.0;
-    double p50_us = 0.0;   // interval between consecutive cycles
+    double p50_us = 0.0;  // interval between consecutive cycles
     double p99_us = 0.0;
     double max_us = 0.0;
     std::size_t late = 0;  // intervals longer than two periods (wall clock only)
@@ -62,8 +62,9 @@ LoopFigures RunController(int port, ClockMode clock, double rate_hz, double seco
     const sistr::Pose home = DriveEmulatorConfig{}.home;
     std::vector<Clock::time_point> stamps;
     stamps.reserve(static_cast<std::size_t>(rate_hz * seconds) + 2);
-    const auto outcome = controller.Run({{0.0, home}, {seconds, home}},
-                                        [&](const GantrySample&) { stamps.push_back(Clock::now()); });
+    const auto outcome = controller.Run({{0.0, home}, {seconds, home}}, [&](const GantrySample&) {
+        stamps.push_back(Clock::now());
+    });
     if (outcome.status != RunStatus::kCompleted) {
         throw std::runtime_error("controller run failed: " + outcome.message);
     }
@@ -73,7 +74,8 @@ LoopFigures RunController(int port, ClockMode clock, double rate_hz, double seco
     f.rate_hz = static_cast<double>(f.cycles - 1) / f.seconds;
     std::vector<double> intervals;
     for (std::size_t k = 1; k < stamps.size(); ++k) {
-        intervals.push_back(std::chrono::duration<double, std::micro>(stamps[k] - stamps[k - 1]).count());
+        intervals.push_back(
+            std::chrono::duration<double, std::micro>(stamps[k] - stamps[k - 1]).count());
     }
     f.p50_us = Percentile(intervals, 0.5);
     f.p99_us = Percentile(intervals, 0.99);
@@ -103,14 +105,16 @@ void Poll(int port, double hz, const std::atomic<bool>& stop, PollerFigures& fig
     modbus_set_response_timeout(ctx, 1, 0);
     const sistr::rig::RegisterLayout offsets;
     std::uint16_t status[sistr::rig::regs::kStatusCount];
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
     auto next = Clock::now();
     while (!stop.load()) {
         const auto start = Clock::now();
-        if (modbus_read_registers(ctx, offsets.status_base, sistr::rig::regs::kStatusCount, status) ==
-            sistr::rig::regs::kStatusCount) {
+        if (modbus_read_registers(ctx, offsets.status_base, sistr::rig::regs::kStatusCount,
+                                  status) == sistr::rig::regs::kStatusCount) {
             ++figures.polls;
-            figures.latency_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+            figures.latency_us.push_back(
+                std::chrono::duration<double, std::micro>(Clock::now() - start).count());
         } else {
             ++figures.errors;
         }
@@ -122,8 +126,9 @@ void Poll(int port, double hz, const std::atomic<bool>& stop, PollerFigures& fig
 }
 
 void PrintLoop(const char* what, const LoopFigures& f) {
-    std::printf("  %-34s %8zu cycles %7.2f s %9.1f Hz  interval p50 %7.1f us p99 %7.1f us max %8.1f us",
-                what, f.cycles, f.seconds, f.rate_hz, f.p50_us, f.p99_us, f.max_us);
+    std::printf(
+        "  %-34s %8zu cycles %7.2f s %9.1f Hz  interval p50 %7.1f us p99 %7.1f us max %8.1f us",
+        what, f.cycles, f.seconds, f.rate_hz, f.p50_us, f.p99_us, f.max_us);
     if (f.late > 0 || std::string(what).find("1 kHz") != std::string::npos) {
         std::printf("  late %zu", f.late);
     }
@@ -146,8 +151,10 @@ int main(int argc, char** argv) {
         DriveEmulatorServer server(config);
         server.Start();
         const int port = server.Port();
-        std::printf("drive emulator on 127.0.0.1:%d; %d clients polling the status block at %.0f Hz "
-                    "for %.0f s\n", port, clients, poll_hz, seconds);
+        std::printf(
+            "drive emulator on 127.0.0.1:%d; %d clients polling the status block at %.0f Hz "
+            "for %.0f s\n",
+            port, clients, poll_hz, seconds);
         std::fflush(stdout);
 
         const double unloaded_s = std::min(seconds, 10.0);
@@ -164,7 +171,8 @@ int main(int argc, char** argv) {
         LoopFigures wall_loaded, fast_loaded;
         try {
             wall_loaded = RunController(port, ClockMode::kWall, kLoopHz, seconds);
-            fast_loaded = RunController(port, ClockMode::kAccelerated, kLoopHz, kFastCycles / kLoopHz);
+            fast_loaded =
+                RunController(port, ClockMode::kAccelerated, kLoopHz, kFastCycles / kLoopHz);
         } catch (...) {
             stop.store(true);
             for (auto& t : threads) t.join();
@@ -174,7 +182,8 @@ int main(int argc, char** argv) {
         for (auto& t : threads) t.join();
         const double load_s = std::chrono::duration<double>(Clock::now() - load_start).count();
 
-        std::printf("\ncontroller loop (one transaction per cycle: function 23, 15 written, 29 read)\n");
+        std::printf(
+            "\ncontroller loop (one transaction per cycle: function 23, 15 written, 29 read)\n");
         PrintLoop("unloaded, wall clock 1 kHz", wall_alone);
         PrintLoop("loaded, wall clock 1 kHz", wall_loaded);
         PrintLoop("unloaded, accelerated", fast_alone);
@@ -188,18 +197,23 @@ int main(int argc, char** argv) {
             polls += p.polls;
             errors += p.errors;
             latency.insert(latency.end(), p.latency_us.begin(), p.latency_us.end());
-            std::printf("  client %zu: %8zu polls = %7.1f Hz, %zu errors, latency p50 %6.1f us p99 %7.1f us\n",
-                        i + 1, p.polls, static_cast<double>(p.polls) / load_s, p.errors,
-                        Percentile(p.latency_us, 0.5), Percentile(p.latency_us, 0.99));
+            std::printf(
+                "  client %zu: %8zu polls = %7.1f Hz, %zu errors, latency p50 %6.1f us p99 %7.1f "
+                "us\n",
+                i + 1, p.polls, static_cast<double>(p.polls) / load_s, p.errors,
+                Percentile(p.latency_us, 0.5), Percentile(p.latency_us, 0.99));
         }
-        std::printf("  all: %zu polls = %.0f requests/s, %zu errors, latency p50 %.1f us p99 %.1f us\n",
-                    polls, static_cast<double>(polls) / load_s, errors, Percentile(latency, 0.5),
-                    Percentile(latency, 0.99));
+        std::printf(
+            "  all: %zu polls = %.0f requests/s, %zu errors, latency p50 %.1f us p99 %.1f us\n",
+            polls, static_cast<double>(polls) / load_s, errors, Percentile(latency, 0.5),
+            Percentile(latency, 0.99));
 
         const double wall_ratio = wall_loaded.rate_hz / wall_alone.rate_hz;
         const double fast_ratio = fast_loaded.rate_hz / fast_alone.rate_hz;
-        std::printf("\nloaded / unloaded loop rate: 1 kHz wall clock %.3f (goal >= 0.9), "
-                    "accelerated %.3f\n", wall_ratio, fast_ratio);
+        std::printf(
+            "\nloaded / unloaded loop rate: 1 kHz wall clock %.3f (goal >= 0.9), "
+            "accelerated %.3f\n",
+            wall_ratio, fast_ratio);
         return wall_ratio >= 0.9 && errors == 0 ? 0 : 2;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "sistr_bench_load: %s\n", error.what());

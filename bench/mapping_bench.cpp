@@ -1,7 +1,7 @@
 // sistr_bench_mapping RECORDING...: scans aligned per second by the mapper of eqs. 1-5, single
 // core, against the goal of 1000 scans/s (13x the LMS200's 75 Hz), with the time per stage
-// (planar pair search, association, optimisation). Each recording is mapped as `sistr map` maps it (defaults; a
-// recording whose scans carry 361 beams is the goal's case); the Fig. 2 noise with
+// (planar pair search, association, optimisation). Each recording is mapped as `sistr map` maps it
+// (defaults; a recording whose scans carry 361 beams is the goal's case); the Fig. 2 noise with
 // SISTR_BENCH_NOISE=1. Build the Fig. 2 recording with
 //   sistr run experiments/examples/rig_sweep.yaml --out /tmp/sweep --no-store
 #include <benchmark/benchmark.h>
@@ -45,7 +45,8 @@ void MapRecording(benchmark::State& state, std::string dir) {
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     for (int k = 1; k < argc; ++k) {
-        benchmark::RegisterBenchmark(("map/" + std::string(argv[k])).c_str(), MapRecording, std::string(argv[k]))
+        benchmark::RegisterBenchmark(("map/" + std::string(argv[k])).c_str(), MapRecording,
+                                     std::string(argv[k]))
             ->Unit(benchmark::kSecond)
             ->Iterations(3);
     }

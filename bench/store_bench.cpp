@@ -6,11 +6,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sistr/rig/loop_benchmark.hpp"
@@ -87,7 +87,8 @@ int main() {
         sistr::store::RunWriter writer(store, {kMetadata, "", ""});
         const auto start = std::chrono::steady_clock::now();
         for (std::size_t n = 0; !stop.load(); ++n) {
-            writer.AppendScan(static_cast<double>(n) / kLmsScanRateHz, rows[n % rows.size()], telegram);
+            writer.AppendScan(static_cast<double>(n) / kLmsScanRateHz, rows[n % rows.size()],
+                              telegram);
         }
         writer.Close("completed");
         concurrent_scans = writer.CommittedScans();
@@ -107,12 +108,20 @@ int main() {
     std::printf("store gantry: %.0f samples/s = %.0fx a 1 kHz gantry loop (store file %.1f MB)\n",
                 gantry_per_s, gantry_per_s / 1000.0, static_cast<double>(bytes) / 1e6);
     std::printf(
-        "rig loop at 1 kHz (wall clock, 3 s): alone %.1f Hz, %zu missed deadlines, p99 jitter %.0f us; "
-        "with the store recording meanwhile %.1f Hz, %zu missed, p99 jitter %.0f us (rate ratio %.3f)\n",
-        alone.wall.achieved_hz, alone.wall.missed_deadlines, alone.wall.p99_jitter_us, loaded.wall.achieved_hz,
-        loaded.wall.missed_deadlines, loaded.wall.p99_jitter_us, loaded.wall.achieved_hz / alone.wall.achieved_hz);
-    std::printf("store scans while the loop runs: %.0f scans/s = %.0fx the LMS200's %.0f Hz (goal >= 100x)\n",
-                concurrent_per_s, concurrent_per_s / kLmsScanRateHz, kLmsScanRateHz);
+        "rig loop at 1 kHz (wall clock, 3 s): alone %.1f Hz, %zu missed deadlines, p99 jitter %.0f "
+        "us; "
+        "with the store recording meanwhile %.1f Hz, %zu missed, p99 jitter %.0f us (rate ratio "
+        "%.3f)\n",
+        alone.wall.achieved_hz, alone.wall.missed_deadlines, alone.wall.p99_jitter_us,
+        loaded.wall.achieved_hz, loaded.wall.missed_deadlines, loaded.wall.p99_jitter_us,
+        loaded.wall.achieved_hz / alone.wall.achieved_hz);
+    std::printf(
+        "store scans while the loop runs: %.0f scans/s = %.0fx the LMS200's %.0f Hz (goal >= "
+        "100x)\n",
+        concurrent_per_s, concurrent_per_s / kLmsScanRateHz, kLmsScanRateHz);
     const bool loop_kept = loaded.wall.achieved_hz >= 0.99 * alone.wall.achieved_hz;
-    return scans_per_s >= 100.0 * kLmsScanRateHz && concurrent_per_s >= 100.0 * kLmsScanRateHz && loop_kept ? 0 : 1;
+    return scans_per_s >= 100.0 * kLmsScanRateHz && concurrent_per_s >= 100.0 * kLmsScanRateHz &&
+                   loop_kept
+               ? 0
+               : 1;
 }

@@ -24,11 +24,11 @@ Command AddBenchCommand(CLI::App& app) {
     loop->add_option("--wall-rate", args->wall_rate_hz, "Rate of the wall-clock loop, Hz")
         ->check(CLI::Range(1.0, 10000.0));
     return {command, [args]() {
-        const rig::LoopBenchmarkReport report =
-            rig::RunLoopBenchmark(args->transactions, args->wall_seconds, args->wall_rate_hz);
-        std::cout << rig::FormatLoopBenchmark(report);
-        return kExitOk;
-    }};
+                const rig::LoopBenchmarkReport report = rig::RunLoopBenchmark(
+                    args->transactions, args->wall_seconds, args->wall_rate_hz);
+                std::cout << rig::FormatLoopBenchmark(report);
+                return kExitOk;
+            }};
 }
 
 }  // namespace sistr::cli

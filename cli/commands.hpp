@@ -8,9 +8,10 @@ namespace sistr::cli {
 
 enum ExitCode : int {
     kExitOk = 0,
-    kExitError = 1,       // bad input, a trajectory that cannot be flown, a file that cannot be written
-    kExitIncomplete = 3,  // the run started but did not finish: rig unreachable, link lost, fault, e-stop
-    kExitInterrupted = 4, // stopped by SIGINT; the data so far is kept
+    kExitError = 1,  // bad input, a trajectory that cannot be flown, a file that cannot be written
+    kExitIncomplete =
+        3,  // the run started but did not finish: rig unreachable, link lost, fault, e-stop
+    kExitInterrupted = 4,  // stopped by SIGINT; the data so far is kept
 };
 
 // A subcommand and its body, run after parsing when the subcommand was chosen.

@@ -21,12 +21,15 @@ sensor::LmsVariant ParseLmsVariant(const std::string& fov_res, const std::string
     try {
         if (slash == std::string::npos) throw std::invalid_argument("no slash");
         v.fov_deg = std::stoi(fov_res.substr(0, slash));
-        v.resolution_cdeg = static_cast<int>(std::lround(std::stod(fov_res.substr(slash + 1)) * 100.0));
+        v.resolution_cdeg =
+            static_cast<int>(std::lround(std::stod(fov_res.substr(slash + 1)) * 100.0));
     } catch (const std::exception&) {
         throw Error("--variant: expected FOV/RESOLUTION such as 180/0.5, got '" + fov_res + "'");
     }
     v.millimetres = units == "mm";
-    if (!v.Valid()) throw Error("--variant " + fov_res + ": the LMS200 has 180/0.5, 180/1, 100/0.25, 100/0.5, 100/1");
+    if (!v.Valid())
+        throw Error("--variant " + fov_res +
+                    ": the LMS200 has 180/0.5, 180/1, 100/0.25, 100/0.5, 100/1");
     return v;
 }
 
@@ -35,7 +38,8 @@ void WaitForStopRequest() {
 }
 
 Command AddLmsLogCommand(CLI::App& app) {
-    auto* command = app.add_subcommand("lms-log", "Log scans from a SICK LMS200 (serial device or TCP)");
+    auto* command =
+        app.add_subcommand("lms-log", "Log scans from a SICK LMS200 (serial device or TCP)");
     struct Arguments {
         std::string tcp;
         std::string device;
@@ -46,57 +50,69 @@ Command AddLmsLogCommand(CLI::App& app) {
         std::string units = "mm";
     };
     auto args = std::make_shared<Arguments>();
-    auto* tcp = command->add_option("--tcp", args->tcp, "HOST:PORT of a serial-to-Ethernet converter or emulator");
-    command->add_option("--device", args->device, "Serial device path, e.g. /dev/ttyUSB0")->excludes(tcp);
+    auto* tcp = command->add_option("--tcp", args->tcp,
+                                    "HOST:PORT of a serial-to-Ethernet converter or emulator");
+    command->add_option("--device", args->device, "Serial device path, e.g. /dev/ttyUSB0")
+        ->excludes(tcp);
     command->add_option("--scans", args->scans, "Number of scans to log (0: until Ctrl-C)");
     command->add_option("--out", args->out, "scans.csv to write (header t,r0,...)");
-    command->add_option("--baud", args->baud, "Session baud rate")->check(CLI::IsMember({9600, 19200, 38400, 500000}));
+    command->add_option("--baud", args->baud, "Session baud rate")
+        ->check(CLI::IsMember({9600, 19200, 38400, 500000}));
     command->add_option("--variant", args->variant, "FOV/RESOLUTION, e.g. 180/0.5");
     command->add_option("--units", args->units, "mm or cm")->check(CLI::IsMember({"mm", "cm"}));
     return {command, [args]() {
-        if (args->tcp.empty() == args->device.empty()) throw Error("lms-log: give one of --tcp HOST:PORT or --device PATH");
-        sensor::LmsLoggerConfig config;
-        config.endpoint = args->tcp.empty() ? sensor::LmsEndpoint::Serial(args->device)
-                                            : sensor::LmsEndpoint::Tcp(args->tcp);
-        config.baud = args->baud;
-        config.variant = ParseLmsVariant(args->variant, args->units);
-        config.anchor = sensor::LmsAnchor::AtFirstArrival();
-        std::ofstream csv;
-        if (!args->out.empty()) {
-            csv.open(args->out);
-            if (!csv) throw Error("lms-log: cannot write " + args->out);
-            csv << 't';
-            for (int i = 0; i < config.variant.BeamCount(); ++i) csv << ",r" << i;
-            csv << '\n';
-        }
-        sensor::LmsLogger logger(config);
-        static sensor::LmsLogger* g_logger = nullptr;
-        g_logger = &logger;
-        InstallStopHandlers([] { if (g_logger != nullptr) g_logger->Stop(); });
-        try {
-            const auto& handshake = logger.Handshake();
-            std::cout << "lms-log: " << handshake.type << " at " << handshake.baud << " baud on "
-                      << config.endpoint.Name() << (handshake.real_time_indices ? ", real-time indices on" : "")
-                      << std::endl;
-            const auto end = logger.Run([&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo&) {
-                if (!csv.is_open()) return;
-                csv << recording::FormatNumber(scan.t_s);
-                for (const std::uint16_t v : scan.values) csv << ',' << sensor::RecordedRange(v);
-                csv << '\n';
-            }, args->scans, 5.0);
-            if (end == sensor::LmsRunEnd::kSilent) std::cerr << "lms-log: the unit went silent\n";
-        } catch (const sensor::LmsError& e) {
-            g_logger = nullptr;
-            std::cerr << "sistr lms-log: " << e.what() << '\n';
-            return kExitIncomplete;
-        }
-        g_logger = nullptr;
-        const auto c = logger.Counters();
-        std::cout << "lms-log: " << c.scans << " scans, " << c.dropped_scans << " dropped, "
-                  << c.stream.crc_failures << " CRC failures, " << c.stream.bad_lengths << " bad lengths, "
-                  << c.stream.garbage_bytes << " garbage bytes, " << c.malformed_scans << " malformed" << std::endl;
-        return kExitOk;
-    }};
+                if (args->tcp.empty() == args->device.empty())
+                    throw Error("lms-log: give one of --tcp HOST:PORT or --device PATH");
+                sensor::LmsLoggerConfig config;
+                config.endpoint = args->tcp.empty() ? sensor::LmsEndpoint::Serial(args->device)
+                                                    : sensor::LmsEndpoint::Tcp(args->tcp);
+                config.baud = args->baud;
+                config.variant = ParseLmsVariant(args->variant, args->units);
+                config.anchor = sensor::LmsAnchor::AtFirstArrival();
+                std::ofstream csv;
+                if (!args->out.empty()) {
+                    csv.open(args->out);
+                    if (!csv) throw Error("lms-log: cannot write " + args->out);
+                    csv << 't';
+                    for (int i = 0; i < config.variant.BeamCount(); ++i) csv << ",r" << i;
+                    csv << '\n';
+                }
+                sensor::LmsLogger logger(config);
+                static sensor::LmsLogger* g_logger = nullptr;
+                g_logger = &logger;
+                InstallStopHandlers([] {
+                    if (g_logger != nullptr) g_logger->Stop();
+                });
+                try {
+                    const auto& handshake = logger.Handshake();
+                    std::cout << "lms-log: " << handshake.type << " at " << handshake.baud
+                              << " baud on " << config.endpoint.Name()
+                              << (handshake.real_time_indices ? ", real-time indices on" : "")
+                              << std::endl;
+                    const auto end = logger.Run(
+                        [&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo&) {
+                            if (!csv.is_open()) return;
+                            csv << recording::FormatNumber(scan.t_s);
+                            for (const std::uint16_t v : scan.values)
+                                csv << ',' << sensor::RecordedRange(v);
+                            csv << '\n';
+                        },
+                        args->scans, 5.0);
+                    if (end == sensor::LmsRunEnd::kSilent)
+                        std::cerr << "lms-log: the unit went silent\n";
+                } catch (const sensor::LmsError& e) {
+                    g_logger = nullptr;
+                    std::cerr << "sistr lms-log: " << e.what() << '\n';
+                    return kExitIncomplete;
+                }
+                g_logger = nullptr;
+                const auto c = logger.Counters();
+                std::cout << "lms-log: " << c.scans << " scans, " << c.dropped_scans << " dropped, "
+                          << c.stream.crc_failures << " CRC failures, " << c.stream.bad_lengths
+                          << " bad lengths, " << c.stream.garbage_bytes << " garbage bytes, "
+                          << c.malformed_scans << " malformed" << std::endl;
+                return kExitOk;
+            }};
 }
 
 }  // namespace sistr::cli

@@ -82,8 +82,8 @@ Json SiteJson(const LandingZone& zone, const std::string& cell_rule) {
 
 // The six panels, landing_zone.json and the section of the page for one map.
 reports::PageSection WriteZone(const LandingZone& zone, const std::vector<Eigen::Vector3d>& points,
-                               const std::string& title, const fs::path& dir, const fs::path& page_dir,
-                               const std::string& cell_rule, Json extra) {
+                               const std::string& title, const fs::path& dir,
+                               const fs::path& page_dir, const std::string& cell_rule, Json extra) {
     fs::create_directories(dir);
     reports::LandingPanels panels;
     panels.title = title;
@@ -254,8 +254,7 @@ Command AddLzCommand(CLI::App& app) {
                      "What a cell of several points holds: mean (default) or median (ignores stray "
                      "smoke returns)")
         ->transform(CLI::CheckedTransformer(std::map<std::string, landing::CellHeight>{
-            {"mean", landing::CellHeight::kMean},
-            {"median", landing::CellHeight::kMedian}}));
+            {"mean", landing::CellHeight::kMean}, {"median", landing::CellHeight::kMedian}}));
     command->add_flag("--paper-stride", args->config.paper_stride,
                       "Fit planes every 1/8 rotor diameter, not every cell");
     command->add_option("--split-at", args->split_at,
@@ -265,102 +264,101 @@ Command AddLzCommand(CLI::App& app) {
                       "run's obscurant steps)");
     command->add_option("--store", args->store,
                         "Store to find runs in (default: $SISTR_STORE, else runs.sqlite)");
-    return {command, [args]() {
-                landing::LandingZoneConfig config = args->config;
-                if (!(config.platform.rotor_diameter_m > 0.0)) {
-                    throw Error("--rotor-diameter: must be > 0 m, got " +
-                                std::to_string(config.platform.rotor_diameter_m));
+    return {
+        command, [args]() {
+            landing::LandingZoneConfig config = args->config;
+            if (!(config.platform.rotor_diameter_m > 0.0)) {
+                throw Error("--rotor-diameter: must be > 0 m, got " +
+                            std::to_string(config.platform.rotor_diameter_m));
+            }
+            if (args->cell_m != 0.0) config.cell_m = args->cell_m;
+            const fs::path out = args->out;
+            fs::create_directories(out);
+            fs::path input = args->input;
+            fs::path ply;
+            if (fs::is_regular_file(input))
+                ply = input;
+            else if (fs::is_directory(input) && fs::exists(input / "map.ply"))
+                ply = input / "map.ply";
+            std::vector<reports::PageSection> sections;
+            Json summary;
+            if (!ply.empty()) {
+                const std::vector<Eigen::Vector3d> points = landing::ReadPlyPoints(ply);
+                std::string rule = "given";
+                if (!config.cell_m)
+                    config.cell_m = config.platform.rotor_diameter_m / 40.0, rule = "rotor / 40";
+                const LandingZone zone = landing::FindLandingZone(points, config);
+                sections.push_back(WriteZone(zone, points, ply.filename().string(), out, out, rule,
+                                             {{"source", ply.string()}}));
+                summary = zone.site.found ? Json{{"x", zone.site.x_m}, {"y", zone.site.y_m}}
+                                          : Json{{"found", false}};
+                std::cout << (zone.site.found
+                                  ? "landing site at " + Fixed(zone.site.x_m, 3) + ", " +
+                                        Fixed(zone.site.y_m, 3) + " m: slope " +
+                                        Fixed(zone.site.slope_deg, 2) + " deg, roughness " +
+                                        Fixed(zone.site.roughness_m * 100, 1) + " cm, margin " +
+                                        Fixed(zone.site.margin_m, 2) + " m"
+                                  : zone.site.reason)
+                          << '\n';
+            } else {
+                const RunSource source(args->input, args->store);
+                const landing::RecordingPointCloud cloud =
+                    landing::ReadRecordingPointCloud(source.Dir());
+                landing::ScanFlatnessConfig flatness;
+                flatness.half_width_m = 0.5 * config.platform.rotor_diameter_m;
+                flatness.max_slope_deg = config.platform.max_slope_deg;
+                flatness.max_residual_m = config.platform.max_roughness_m;
+                const std::string rule = config.cell_m ? "given" : "eq. (6)";
+                // The run's own name (a store run is exported to a temporary directory).
+                const std::string name = recording::ReadRecordingMetadata(source.Dir()).name;
+                std::vector<double> splits = args->split_at;
+                if (args->split_at_events) {
+                    for (double t : landing::ObscurantEventTimes(source.Dir())) splits.push_back(t);
                 }
-                if (args->cell_m != 0.0) config.cell_m = args->cell_m;
-                const fs::path out = args->out;
-                fs::create_directories(out);
-                fs::path input = args->input;
-                fs::path ply;
-                if (fs::is_regular_file(input))
-                    ply = input;
-                else if (fs::is_directory(input) && fs::exists(input / "map.ply"))
-                    ply = input / "map.ply";
-                std::vector<reports::PageSection> sections;
-                Json summary;
-                if (!ply.empty()) {
-                    const std::vector<Eigen::Vector3d> points = landing::ReadPlyPoints(ply);
-                    std::string rule = "given";
-                    if (!config.cell_m)
-                        config.cell_m = config.platform.rotor_diameter_m / 40.0,
-                        rule = "rotor / 40";
-                    const LandingZone zone = landing::FindLandingZone(points, config);
-                    sections.push_back(WriteZone(zone, points, ply.filename().string(), out, out,
-                                                 rule, {{"source", ply.string()}}));
-                    summary = zone.site.found ? Json{{"x", zone.site.x_m}, {"y", zone.site.y_m}}
-                                              : Json{{"found", false}};
-                    std::cout << (zone.site.found
-                                      ? "landing site at " + Fixed(zone.site.x_m, 3) + ", " +
-                                            Fixed(zone.site.y_m, 3) + " m: slope " +
-                                            Fixed(zone.site.slope_deg, 2) + " deg, roughness " +
-                                            Fixed(zone.site.roughness_m * 100, 1) + " cm, margin " +
-                                            Fixed(zone.site.margin_m, 2) + " m"
-                                      : zone.site.reason)
-                              << '\n';
-                } else {
-                    const RunSource source(args->input, args->store);
-                    const landing::RecordingPointCloud cloud =
-                        landing::ReadRecordingPointCloud(source.Dir());
-                    landing::ScanFlatnessConfig flatness;
-                    flatness.half_width_m = 0.5 * config.platform.rotor_diameter_m;
-                    flatness.max_slope_deg = config.platform.max_slope_deg;
-                    flatness.max_residual_m = config.platform.max_roughness_m;
-                    const std::string rule = config.cell_m ? "given" : "eq. (6)";
-                    // The run's own name (a store run is exported to a temporary directory).
-                    const std::string name = recording::ReadRecordingMetadata(source.Dir()).name;
-                    std::vector<double> splits = args->split_at;
-                    if (args->split_at_events) {
-                        for (double t : landing::ObscurantEventTimes(source.Dir()))
-                            splits.push_back(t);
-                    }
-                    // The whole recording at the top of DIR, then each pass in DIR/pass-N/.
-                    std::vector<std::pair<LandingPass, fs::path>> runs;
-                    runs.emplace_back(
-                        landing::AnalyseLandingPass(cloud, config, flatness, name), out);
-                    if (!splits.empty()) {
-                        const auto passes = landing::SplitAtTimes(cloud, splits);
-                        for (std::size_t k = 0; k < passes.size(); ++k) {
-                            const std::string label = name + " pass " + std::to_string(k + 1);
-                            runs.emplace_back(
-                                landing::AnalyseLandingPass(passes[k], config, flatness, label),
-                                out / ("pass-" + std::to_string(k + 1)));
-                        }
-                    }
-                    for (const auto& [pass, dir] : runs) {
-                        Json extra{{"source", source.Dir().string()},
-                                   {"t_from_s", pass.t_from_s},
-                                   {"t_to_s", pass.t_to_s},
-                                   {"flatness", FlatnessJson(pass)}};
-                        const std::string title = pass.label + " (t " + Fixed(pass.t_from_s, 1) +
-                                                  "-" + Fixed(pass.t_to_s, 1) + " s)";
-                        sections.push_back(WriteZone(pass.zone, pass.cloud.AllPoints(), title, dir,
-                                                     out, rule, extra));
-                        WriteFlatness(pass, dir, out, flatness.half_width_m, sections.back());
-                        const auto& s = pass.zone.site;
-                        std::cout << title << ": " << pass.FlatScans() << " of "
-                                  << pass.flatness.size() << " scans flat; "
-                                  << (s.found ? "landing site at " + Fixed(s.x_m, 3) + ", " +
-                                                    Fixed(s.y_m, 3) + " m, slope " +
-                                                    Fixed(s.slope_deg, 2) + " deg, roughness " +
-                                                    Fixed(s.roughness_m * 100, 1) + " cm, margin " +
-                                                    Fixed(s.margin_m, 2) + " m"
-                                              : s.reason)
-                                  << "; hover scan "
-                                  << (pass.flatness[pass.hover_scan].flat ? "flat" : "not flat")
-                                  << ", obstacles left: " << SideText(pass.hover_left)
-                                  << ", right: " << SideText(pass.hover_right) << '\n';
+                // The whole recording at the top of DIR, then each pass in DIR/pass-N/.
+                std::vector<std::pair<LandingPass, fs::path>> runs;
+                runs.emplace_back(landing::AnalyseLandingPass(cloud, config, flatness, name), out);
+                if (!splits.empty()) {
+                    const auto passes = landing::SplitAtTimes(cloud, splits);
+                    for (std::size_t k = 0; k < passes.size(); ++k) {
+                        const std::string label = name + " pass " + std::to_string(k + 1);
+                        runs.emplace_back(
+                            landing::AnalyseLandingPass(passes[k], config, flatness, label),
+                            out / ("pass-" + std::to_string(k + 1)));
                     }
                 }
-                reports::WriteSectionPage(out / "landing_zone.html", "Safe landing zone: " + input.filename().string(),
-                                          sections, "landing-zone report");
-                std::cout << "wrote " << (out / "landing_zone.json").string() << " and "
-                          << (out / "landing_zone.html").string() << '\n';
-                return kExitOk;
-            }};
+                for (const auto& [pass, dir] : runs) {
+                    Json extra{{"source", source.Dir().string()},
+                               {"t_from_s", pass.t_from_s},
+                               {"t_to_s", pass.t_to_s},
+                               {"flatness", FlatnessJson(pass)}};
+                    const std::string title = pass.label + " (t " + Fixed(pass.t_from_s, 1) + "-" +
+                                              Fixed(pass.t_to_s, 1) + " s)";
+                    sections.push_back(
+                        WriteZone(pass.zone, pass.cloud.AllPoints(), title, dir, out, rule, extra));
+                    WriteFlatness(pass, dir, out, flatness.half_width_m, sections.back());
+                    const auto& s = pass.zone.site;
+                    std::cout << title << ": " << pass.FlatScans() << " of " << pass.flatness.size()
+                              << " scans flat; "
+                              << (s.found
+                                      ? "landing site at " + Fixed(s.x_m, 3) + ", " +
+                                            Fixed(s.y_m, 3) + " m, slope " + Fixed(s.slope_deg, 2) +
+                                            " deg, roughness " + Fixed(s.roughness_m * 100, 1) +
+                                            " cm, margin " + Fixed(s.margin_m, 2) + " m"
+                                      : s.reason)
+                              << "; hover scan "
+                              << (pass.flatness[pass.hover_scan].flat ? "flat" : "not flat")
+                              << ", obstacles left: " << SideText(pass.hover_left)
+                              << ", right: " << SideText(pass.hover_right) << '\n';
+                }
+            }
+            reports::WriteSectionPage(out / "landing_zone.html",
+                                      "Safe landing zone: " + input.filename().string(), sections,
+                                      "landing-zone report");
+            std::cout << "wrote " << (out / "landing_zone.json").string() << " and "
+                      << (out / "landing_zone.html").string() << '\n';
+            return kExitOk;
+        }};
 }
 
 }  // namespace sistr::cli

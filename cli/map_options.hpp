@@ -13,8 +13,8 @@ namespace sistr::cli {
 struct MapOptions {
     std::string dof = "auto";
     bool no_prior = false;
-    std::optional<double> prior_sd_m, prior_sd_rad, differential_sd_m, differential_sd_rad, point_sd_m,
-        point_normal_sd_m, alpha, tolerance, pair_search_rad;
+    std::optional<double> prior_sd_m, prior_sd_rad, differential_sd_m, differential_sd_rad,
+        point_sd_m, point_normal_sd_m, alpha, tolerance, pair_search_rad;
     std::optional<int> stride, max_iterations;
     double noise_sigma_m = 0.0;
     double noise_tau_s = 0.0;

@@ -17,7 +17,8 @@ std::string MinutesSeconds(double seconds) {
 
 }  // namespace
 
-ProgressDisplay::ProgressDisplay(std::FILE* out) : out_(out), terminal_(::isatty(::fileno(out)) == 1) {}
+ProgressDisplay::ProgressDisplay(std::FILE* out)
+    : out_(out), terminal_(::isatty(::fileno(out)) == 1) {}
 
 void ProgressDisplay::Update(double done_s, double total_s) {
     const double fraction = total_s > 0.0 ? std::clamp(done_s / total_s, 0.0, 1.0) : 1.0;
@@ -27,8 +28,8 @@ void ProgressDisplay::Update(double done_s, double total_s) {
         const int decile = static_cast<int>(fraction * 10.0);
         if (decile == last_decile_) return;
         last_decile_ = decile;
-        std::fprintf(out_, "progress: %3d %% (%.1f of %.1f s of run time, elapsed %s)\n", decile * 10, done_s,
-                     total_s, MinutesSeconds(elapsed).c_str());
+        std::fprintf(out_, "progress: %3d %% (%.1f of %.1f s of run time, elapsed %s)\n",
+                     decile * 10, done_s, total_s, MinutesSeconds(elapsed).c_str());
         std::fflush(out_);
         return;
     }
@@ -40,8 +41,9 @@ void ProgressDisplay::Update(double done_s, double total_s) {
     const std::string bar = std::string(static_cast<std::size_t>(filled), '#') +
                             std::string(static_cast<std::size_t>(kWidth - filled), ' ');
     const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-    std::fprintf(out_, "\r[%s] %3.0f %%  %.1f/%.1f s  elapsed %s  ETA %s ", bar.c_str(), fraction * 100.0, done_s,
-                 total_s, MinutesSeconds(elapsed).c_str(), MinutesSeconds(eta).c_str());
+    std::fprintf(out_, "\r[%s] %3.0f %%  %.1f/%.1f s  elapsed %s  ETA %s ", bar.c_str(),
+                 fraction * 100.0, done_s, total_s, MinutesSeconds(elapsed).c_str(),
+                 MinutesSeconds(eta).c_str());
     std::fflush(out_);
 }
 

@@ -7,13 +7,14 @@
 namespace sistr::cli {
 
 class ProgressDisplay {
-public:
+  public:
     explicit ProgressDisplay(std::FILE* out);
-    // Run time done and total (s); cheap to call every cycle (it redraws at most 10 times a second).
+    // Run time done and total (s); cheap to call every cycle (it redraws at most 10 times a
+    // second).
     void Update(double done_s, double total_s);
     void Finish();
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     std::FILE* out_;
     bool terminal_;

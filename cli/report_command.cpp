@@ -20,9 +20,12 @@ Command AddReportCommand(CLI::App& app) {
         std::string store;
     };
     auto args = std::make_shared<Arguments>();
-    command->add_option("RUN", args->runs, "Recording directories, or runs of the native store (id or name)")
+    command
+        ->add_option("RUN", args->runs,
+                     "Recording directories, or runs of the native store (id or name)")
         ->required();
-    command->add_option("--store", args->store, "Store to find runs in (default: $SISTR_STORE, else runs.sqlite)");
+    command->add_option("--store", args->store,
+                        "Store to find runs in (default: $SISTR_STORE, else runs.sqlite)");
     command->add_option("--out", args->out, "Report directory to write")->required();
     command->add_option("--beams", args->beams,
                         "Beams to gather, FIRST-LAST (default: within 1 deg of the middle beam)");

@@ -42,7 +42,8 @@ std::filesystem::path StoreFile(const RunArguments& args, const std::filesystem:
 void ApplyOverrides(const RunArguments& args, experiments::Experiment& e) {
     if (!args.rig.empty()) {
         const auto colon = args.rig.rfind(':');
-        if (colon == std::string::npos) throw Error("--rig: expected HOST:PORT, got '" + args.rig + "'");
+        if (colon == std::string::npos)
+            throw Error("--rig: expected HOST:PORT, got '" + args.rig + "'");
         rig::RigEndpoint endpoint = e.rig.endpoint.value_or(rig::RigEndpoint{});
         endpoint.host = args.rig.substr(0, colon);
         try {
@@ -59,7 +60,8 @@ void ApplyOverrides(const RunArguments& args, experiments::Experiment& e) {
         e.rig.endpoint->unit_id = args.unit_id;
     }
     if (!args.clock.empty()) {
-        e.rig.controller.clock = args.clock == "wall" ? rig::ClockMode::kWall : rig::ClockMode::kAccelerated;
+        e.rig.controller.clock =
+            args.clock == "wall" ? rig::ClockMode::kWall : rig::ClockMode::kAccelerated;
         if (e.rig.endpoint && e.rig.controller.clock == rig::ClockMode::kAccelerated) {
             throw Error("--clock accelerated: a real rig runs on the wall clock only");
         }
@@ -70,9 +72,12 @@ void ApplyOverrides(const RunArguments& args, experiments::Experiment& e) {
 
 int ExitCodeFor(rig::RunStatus status) {
     switch (status) {
-        case rig::RunStatus::kCompleted: return kExitOk;
-        case rig::RunStatus::kInterrupted: return kExitInterrupted;
-        default: return kExitIncomplete;
+        case rig::RunStatus::kCompleted:
+            return kExitOk;
+        case rig::RunStatus::kInterrupted:
+            return kExitInterrupted;
+        default:
+            return kExitIncomplete;
     }
 }
 
@@ -84,7 +89,9 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
     options.stop_requested = &StopRequested();
     ProgressDisplay progress(stdout);
     options.log = [](const std::string& line) { std::cout << line << '\n' << std::flush; };
-    options.progress = [&progress](double done_s, double total_s) { progress.Update(done_s, total_s); };
+    options.progress = [&progress](double done_s, double total_s) {
+        progress.Update(done_s, total_s);
+    };
     const experiments::RunResult result = experiments::RunExperiment(experiment, options);
     progress.Finish();
     if (result.recording_dir.empty()) {
@@ -94,7 +101,8 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
                   << " gantry samples, " << result.sensor.scans_recorded << " scans, "
                   << rig::RunStatusName(result.outcome.status) << ")\n";
     }
-    if (result.outcome.status != rig::RunStatus::kCompleted) std::cerr << "sistr: " << result.outcome.message << '\n';
+    if (result.outcome.status != rig::RunStatus::kCompleted)
+        std::cerr << "sistr: " << result.outcome.message << '\n';
     if (!result.recording_problem.empty()) {
         std::cerr << "sistr: " << result.recording_problem << '\n';
         return kExitIncomplete;
@@ -122,7 +130,8 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
 // listing them with their conditions and outcome.
 int RunCampaign(const RunArguments& args) {
     const experiments::Campaign campaign = experiments::LoadCampaign(args.file);
-    const experiments::Shard shard = args.shard.empty() ? experiments::Shard{} : experiments::Shard::Parse(args.shard);
+    const experiments::Shard shard =
+        args.shard.empty() ? experiments::Shard{} : experiments::Shard::Parse(args.shard);
     const std::filesystem::path out = args.out;
     std::filesystem::create_directories(out);
     nlohmann::ordered_json index;
@@ -136,8 +145,8 @@ int RunCampaign(const RunArguments& args) {
         if (StopRequested()) break;
         experiments::Experiment experiment = campaign.runs[i].experiment;
         ApplyOverrides(args, experiment);
-        std::cout << "=== " << campaign.runs[i].name << " (" << i + 1 << " of " << campaign.runs.size()
-                  << "): " << campaign.runs[i].conditions << '\n';
+        std::cout << "=== " << campaign.runs[i].name << " (" << i + 1 << " of "
+                  << campaign.runs.size() << "): " << campaign.runs[i].conditions << '\n';
         const int code = RunOne(experiment, out / campaign.runs[i].name, StoreFile(args, out));
         worst = std::max(worst, code);
         index["runs"].push_back({{"name", campaign.runs[i].name},
@@ -148,8 +157,8 @@ int RunCampaign(const RunArguments& args) {
         if (code == kExitInterrupted) break;
     }
     std::ofstream(out / "campaign.json") << index.dump(2) << '\n';
-    std::cout << "campaign " << campaign.name << ": " << index["runs"].size() << " runs in " << out.string()
-              << " (index: " << (out / "campaign.json").string() << ")\n";
+    std::cout << "campaign " << campaign.name << ": " << index["runs"].size() << " runs in "
+              << out.string() << " (index: " << (out / "campaign.json").string() << ")\n";
     return worst;
 }
 
@@ -158,27 +167,41 @@ int RunCampaign(const RunArguments& args) {
 Command AddRunCommand(CLI::App& app) {
     auto* command = app.add_subcommand("run", "Run an experiment and record it");
     auto args = std::make_shared<RunArguments>();
-    command->add_option("FILE", args->file, "Experiment or campaign YAML file")->required()->check(CLI::ExistingFile);
-    command->add_option("--out", args->out, "Recording directory to write (a campaign: one per run below it)")->required();
-    command->add_option("--rig", args->rig, "A real rig's Modbus TCP address HOST:PORT (default: the built-in emulator)");
-    command->add_option("--unit-id", args->unit_id, "Modbus unit id of the real rig")->check(CLI::Range(0, 247));
+    command->add_option("FILE", args->file, "Experiment or campaign YAML file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    command
+        ->add_option("--out", args->out,
+                     "Recording directory to write (a campaign: one per run below it)")
+        ->required();
+    command->add_option(
+        "--rig", args->rig,
+        "A real rig's Modbus TCP address HOST:PORT (default: the built-in emulator)");
+    command->add_option("--unit-id", args->unit_id, "Modbus unit id of the real rig")
+        ->check(CLI::Range(0, 247));
     command->add_option("--clock", args->clock, "wall or accelerated (emulator only)")
         ->check(CLI::IsMember({"wall", "accelerated"}));
-    command->add_option("--rate", args->rate_hz, "Control loop rate, Hz")->check(CLI::Range(1.0, 2000.0));
-    command->add_flag("--clip", args->clip, "Clip the trajectory to the rig's limits instead of refusing it");
+    command->add_option("--rate", args->rate_hz, "Control loop rate, Hz")
+        ->check(CLI::Range(1.0, 2000.0));
+    command->add_flag("--clip", args->clip,
+                      "Clip the trajectory to the rig's limits instead of refusing it");
     command->add_option("--store", args->store,
-                        "Native store to record into as well (default: $SISTR_STORE, else runs.sqlite beside the recording)");
+                        "Native store to record into as well (default: $SISTR_STORE, else "
+                        "runs.sqlite beside the recording)");
     command->add_flag("--no-store", args->no_store, "Write the recording directory only");
-    command->add_option("--shard", args->shard, "Run only the K-th of N disjoint parts of a campaign (K/N)");
+    command->add_option("--shard", args->shard,
+                        "Run only the K-th of N disjoint parts of a campaign (K/N)");
     return {command, [args]() {
-        InstallStopHandlers();
-        if (experiments::IsCampaignFile(args->file)) return RunCampaign(*args);
-        if (!args->shard.empty()) throw Error("--shard: " + args->file + " is an experiment, not a campaign");
-        experiments::Experiment experiment = experiments::LoadExperiment(args->file);
-        ApplyOverrides(*args, experiment);
-        const std::filesystem::path out = args->out;
-        return RunOne(experiment, out, StoreFile(*args, std::filesystem::absolute(out).parent_path()));
-    }};
+                InstallStopHandlers();
+                if (experiments::IsCampaignFile(args->file)) return RunCampaign(*args);
+                if (!args->shard.empty())
+                    throw Error("--shard: " + args->file + " is an experiment, not a campaign");
+                experiments::Experiment experiment = experiments::LoadExperiment(args->file);
+                ApplyOverrides(*args, experiment);
+                const std::filesystem::path out = args->out;
+                return RunOne(experiment, out,
+                              StoreFile(*args, std::filesystem::absolute(out).parent_path()));
+            }};
 }
 
 }  // namespace sistr::cli

@@ -24,12 +24,13 @@ RunSource::RunSource(const std::string& run, const std::string& store_option) {
     }
     const std::string store_file = StorePath(store_option);
     if (!std::filesystem::exists(store_file)) {
-        throw Error("'" + run + "' is not a recording directory, and there is no store " + store_file +
-                    " to look it up in (--store PATH or $SISTR_STORE)");
+        throw Error("'" + run + "' is not a recording directory, and there is no store " +
+                    store_file + " to look it up in (--store PATH or $SISTR_STORE)");
     }
     const store::RunStore store(store_file, store::OpenMode::kExistingOnly);
     const auto id = store.FindRun(run);
-    if (!id) throw Error("'" + run + "' is neither a recording directory nor a run of " + store_file);
+    if (!id)
+        throw Error("'" + run + "' is neither a recording directory nor a run of " + store_file);
     dir_ = std::filesystem::temp_directory_path() /
            ("sistr-run-" + std::to_string(*id) + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
@@ -37,7 +38,8 @@ RunSource::RunSource(const std::string& run, const std::string& store_option) {
     store::ExportRun(store, *id, dir_);
 }
 
-RunSource::RunSource(RunSource&& other) noexcept : dir_(std::move(other.dir_)), temporary_(other.temporary_) {
+RunSource::RunSource(RunSource&& other) noexcept
+    : dir_(std::move(other.dir_)), temporary_(other.temporary_) {
     other.temporary_ = false;
 }
 

@@ -10,7 +10,7 @@ namespace sistr::cli {
 std::string StorePath(const std::string& option, const std::filesystem::path& default_dir = ".");
 
 class RunSource {
-public:
+  public:
     // Throws sistr::Error when `run` is neither a directory nor a run of the store.
     RunSource(const std::string& run, const std::string& store_option);
     ~RunSource();  // removes the temporary export
@@ -20,7 +20,7 @@ public:
 
     const std::filesystem::path& Dir() const { return dir_; }
 
-private:
+  private:
     std::filesystem::path dir_;
     bool temporary_ = false;
 };

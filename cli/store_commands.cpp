@@ -89,14 +89,18 @@ Command AddMergeCommand(CLI::App& app) {
         std::string store;
     };
     auto args = std::make_shared<Arguments>();
-    command->add_option("SHARD_STORE", args->sources, "Store files to merge (a directory: its runs.sqlite)")
+    command
+        ->add_option("SHARD_STORE", args->sources,
+                     "Store files to merge (a directory: its runs.sqlite)")
         ->required();
-    command->add_option("--store", args->store, "Store to merge into (default: $SISTR_STORE, else runs.sqlite here)");
+    command->add_option("--store", args->store,
+                        "Store to merge into (default: $SISTR_STORE, else runs.sqlite here)");
     return {command, [args]() {
                 store::RunStore target(StorePath(args->store));
                 for (std::filesystem::path source : args->sources) {
                     if (std::filesystem::is_directory(source)) source /= "runs.sqlite";
-                    // Each shard in its own transaction: a bad one is named and the ones before it stay.
+                    // Each shard in its own transaction: a bad one is named and the ones before it
+                    // stay.
                     for (const store::MergedRun& run : target.MergeFrom(source)) {
                         std::printf("%s run %lld '%s' %s %lld\n", source.c_str(),
                                     static_cast<long long>(run.source_id), run.name.c_str(),

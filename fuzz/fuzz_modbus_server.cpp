@@ -108,8 +108,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Drain(fd);
     close(fd);
     // Still serving: read the status block's first register (function 3, unit 1).
-    static const std::uint8_t kProbe[] = {0x00, 0x01, 0x00, 0x00, 0x00, 0x06, 0x01,
-                                          0x03, 0x01, 0x00, 0x00, 0x01};
+    static const std::uint8_t kProbe[] = {0x00, 0x01, 0x00, 0x00, 0x00, 0x06,
+                                          0x01, 0x03, 0x01, 0x00, 0x00, 0x01};
     const int probe = Connect(port);
     SendAll(probe, kProbe, sizeof(kProbe));
     std::uint8_t reply[16];

@@ -20,8 +20,8 @@ packages=(
     python3-numpy
     # For the report test: headless Chromium renders report.html (tests/cli/cli_html_report_test.cpp).
     chromium
-    # The ASan + UBSan test run and the libFuzzer targets (docs/reliability.md).
-    clang-14 libclang-rt-14-dev
+    # The ASan + UBSan test run and the libFuzzer targets (docs/reliability.md); the format check.
+    clang-14 libclang-rt-14-dev clang-format-14
 )
 
 missing=()

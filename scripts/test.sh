@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+scripts/check-format.sh
 scripts/build.sh
 if [ "${SISTR_SKIP_SANITIZE:-0}" = 1 ]; then
     ctest --test-dir build --output-on-failure -j"$(nproc)"

@@ -21,7 +21,7 @@ namespace {
 
 // Who holds the sticks: the inputs for [t, t + dt), and whether the plan is complete at t.
 class Pilot {
-public:
+  public:
     virtual ~Pilot() = default;
     virtual StickInputs Update(double t_s, const RotorcraftState& state, double dt_s) = 0;
     virtual bool Done(double t_s) const = 0;
@@ -38,7 +38,7 @@ int ActiveEntry(const Entries& entries, double t_s) {
 }
 
 class StickPilot : public Pilot {
-public:
+  public:
     StickPilot(const FlightPlan& plan, const StickInputs& trim) : plan_(plan), trim_(trim) {}
     StickInputs Update(double t_s, const RotorcraftState&, double) override {
         const int i = ActiveEntry(plan_.sticks, t_s);
@@ -46,13 +46,13 @@ public:
     }
     bool Done(double t_s) const override { return t_s >= plan_.duration_s; }
 
-private:
+  private:
     const FlightPlan& plan_;
     StickInputs trim_;
 };
 
 class VelocityPilot : public Pilot {
-public:
+  public:
     VelocityPilot(const FlightPlan& plan, const RotorcraftParams& params)
         : plan_(plan), autopilot_(params), yaw_rad_(plan.start_yaw_rad) {}
     StickInputs Update(double t_s, const RotorcraftState& state, double dt_s) override {
@@ -68,14 +68,14 @@ public:
     }
     bool Done(double t_s) const override { return t_s >= plan_.duration_s; }
 
-private:
+  private:
     const FlightPlan& plan_;
     Autopilot autopilot_;
     double yaw_rad_;
 };
 
 class WaypointPilot : public Pilot {
-public:
+  public:
     WaypointPilot(const FlightPlan& plan, const RotorcraftParams& params)
         : duration_s_(plan.duration_s), follower_(plan.waypoints, params, plan.start_position_m) {}
     StickInputs Update(double t_s, const RotorcraftState& state, double dt_s) override {
@@ -85,7 +85,7 @@ public:
         return duration_s_ > 0.0 ? t_s >= duration_s_ : follower_.Finished();
     }
 
-private:
+  private:
     double duration_s_;
     WaypointFollower follower_;
 };

@@ -49,8 +49,9 @@ StickInputs WaypointFollower::Update(double t_s, const RotorcraftState& state, d
         autopilot_.ArrivalVelocity(state.position_m, w.position_m, w.speed_mps);
     // Speeding up and turning are ramped; slowing down along the way is not (the arrival profile
     // already limits the deceleration, and lagging it would overshoot the waypoint).
-    const bool slowing = wanted.norm() <= target_velocity_mps_.norm() &&
-                         wanted.dot(target_velocity_mps_) >= 0.99 * wanted.norm() * target_velocity_mps_.norm();
+    const bool slowing =
+        wanted.norm() <= target_velocity_mps_.norm() &&
+        wanted.dot(target_velocity_mps_) >= 0.99 * wanted.norm() * target_velocity_mps_.norm();
     const Eigen::Vector3d change = wanted - target_velocity_mps_;
     const double max_change = kTargetAccelerationMps2 * dt_s;
     if (slowing || change.norm() <= max_change) {

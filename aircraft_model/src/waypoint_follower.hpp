@@ -11,12 +11,13 @@
 namespace sistr::aircraft {
 
 class WaypointFollower {
-public:
+  public:
     static constexpr double kArrivalRadiusM = 0.2;
     static constexpr double kArrivalSpeedMps = 0.3;
     // The velocity target changes no faster than this at leg starts and turns, so the attitude
     // (and the rig's wrist axes playing it back) ramps instead of stepping to full tilt.
-    static constexpr double kTargetAccelerationMps2 = 1.5;  // above the 1 m/s^2 arrival deceleration
+    static constexpr double kTargetAccelerationMps2 =
+        1.5;  // above the 1 m/s^2 arrival deceleration
 
     WaypointFollower(const std::vector<Waypoint>& waypoints, const RotorcraftParams& params,
                      const Eigen::Vector3d& start_position_m);
@@ -26,7 +27,7 @@ public:
     StickInputs Update(double t_s, const RotorcraftState& state, double dt_s);
     bool Finished() const { return finished_; }
 
-private:
+  private:
     void StartLeg(double t_s, const Eigen::Vector3d& from_m);
 
     std::vector<Waypoint> waypoints_;

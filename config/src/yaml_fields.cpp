@@ -49,8 +49,8 @@ void YamlFields::Fail(const YAML::Node& node, const std::string& key_path,
 
 void YamlFields::ExpectMap(const YAML::Node& node, const std::string& key_path,
                            std::initializer_list<std::string_view> allowed) const {
-    if (!node.IsMap()) Fail(node, key_path, "expected a map with keys " + Join(allowed) +
-                                                ", got " + Shown(node));
+    if (!node.IsMap())
+        Fail(node, key_path, "expected a map with keys " + Join(allowed) + ", got " + Shown(node));
     for (const auto& entry : node) {
         // A key may itself be a list or a map in YAML ("? [a, b]: c"); ours are plain names.
         if (!entry.first.IsScalar()) {

@@ -2,8 +2,7 @@
 
 namespace sistr {
 namespace {
-constexpr std::array<std::string_view, kAxisCount> kNames = {"x",    "y",     "z",
-                                                             "roll", "pitch", "yaw"};
+constexpr std::array<std::string_view, kAxisCount> kNames = {"x", "y", "z", "roll", "pitch", "yaw"};
 }  // namespace
 
 std::string_view AxisName(Axis axis) { return kNames[Index(axis)]; }

@@ -20,9 +20,7 @@ Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
     return {roll, pitch, yaw};
 }
 
-Eigen::Matrix3d Pose::Rotation() const {
-    return RotationFromRpy(values[3], values[4], values[5]);
-}
+Eigen::Matrix3d Pose::Rotation() const { return RotationFromRpy(values[3], values[4], values[5]); }
 
 Eigen::Isometry3d Pose::Transform() const {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -39,7 +37,8 @@ Pose Pose::FromTransform(const Eigen::Isometry3d& T_parent_frame) {
 
 Pose Interpolate(const Pose& a, const Pose& b, double s) {
     Pose out;
-    for (int i = 0; i < kAxisCount; ++i) out.values[i] = a.values[i] + s * (b.values[i] - a.values[i]);
+    for (int i = 0; i < kAxisCount; ++i)
+        out.values[i] = a.values[i] + s * (b.values[i] - a.values[i]);
     return out;
 }
 

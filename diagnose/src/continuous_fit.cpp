@@ -22,9 +22,9 @@ constexpr double kNllTolerance = 0.5;
 
 // The likelihood in scaled coordinates u (x = x0 + step * u), its gradient by central differences.
 class ScaledNll final : public ceres::FirstOrderFunction {
-public:
-    ScaledNll(const std::function<double(std::span<const double>)>& f, const std::vector<double>& x0,
-              const std::vector<double>& step)
+  public:
+    ScaledNll(const std::function<double(std::span<const double>)>& f,
+              const std::vector<double>& x0, const std::vector<double>& step)
         : f_(f), x0_(x0), step_(step) {}
 
     double At(const double* u) const {
@@ -51,15 +51,16 @@ public:
     }
     int NumParameters() const override { return static_cast<int>(x0_.size()); }
 
-private:
+  private:
     const std::function<double(std::span<const double>)>& f_;
     std::vector<double> x0_, step_;
 };
 
 }  // namespace
 
-ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>& nll, std::vector<double> x0,
-                            const std::vector<double>& step, double information_scale) {
+ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>& nll,
+                            std::vector<double> x0, const std::vector<double>& step,
+                            double information_scale) {
     const int n = static_cast<int>(x0.size());
     auto* function = new ScaledNll(nll, x0, step);
     ceres::GradientProblem problem(function);  // takes ownership
@@ -70,7 +71,8 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     options.max_num_line_search_step_size_iterations = kLineSearchTrials;
     // Ceres' tolerance is relative to the cost: the absolute one above, in the subset's units
     // (and never coarser than a thousandth of the cost, for a likelihood of few samples).
-    options.function_tolerance = std::min(1e-3, kNllTolerance / (information_scale * std::max(std::abs(nll0), 1.0)));
+    options.function_tolerance =
+        std::min(1e-3, kNllTolerance / (information_scale * std::max(std::abs(nll0), 1.0)));
     options.gradient_tolerance = 1e-8;
     options.logging_type = ceres::SILENT;
     ceres::GradientProblemSolver::Summary summary;
@@ -93,7 +95,9 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     };
     for (int i = 0; i < n; ++i) {
         for (int j = i; j < n; ++j) {
-            const double v = (at(i, h, j, h) - at(i, h, j, -h) - at(i, -h, j, h) + at(i, -h, j, -h)) / (4 * h * h);
+            const double v =
+                (at(i, h, j, h) - at(i, h, j, -h) - at(i, -h, j, h) + at(i, -h, j, -h)) /
+                (4 * h * h);
             H(i, j) = H(j, i) = v * information_scale;
         }
     }
@@ -106,7 +110,8 @@ ContinuousFit FitContinuous(const std::function<double(std::span<const double>)>
     return fit;
 }
 
-double MinimiseOnInterval(const std::function<double(double)>& f, double lo, double hi, int iterations) {
+double MinimiseOnInterval(const std::function<double(double)>& f, double lo, double hi,
+                          int iterations) {
     const double g = (std::sqrt(5.0) - 1) / 2;
     double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
     double fc = f(c), fd = f(d);

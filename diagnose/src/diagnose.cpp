@@ -32,20 +32,23 @@ Located Locate(DiagnoseState& s, const FullModel& model) {
     Located l;
     l.evaluation = s.Evaluate(model, &l.sample_nll, &l.residual_m);
     if (s.HasScans()) {
-        l.scans = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), l.sample_nll, l.residual_m,
-                                    model.range.sd_m);
+        l.scans = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry),
+                                    l.sample_nll, l.residual_m, model.range.sd_m);
     }
     l.axis_residuals.resize(kAxisCount);
     for (int a = 0; a < kAxisCount; ++a) {
         ScoreAxis(s.Gantry(), a, model.axes[a], s.AxisSd(a), &l.axis_residuals[a]);
-        for (DiagnosisRegion& r : LocateGantryRegions(s.Gantry(), a, l.axis_residuals[a], s.AxisSd(a))) {
+        for (DiagnosisRegion& r :
+             LocateGantryRegions(s.Gantry(), a, l.axis_residuals[a], s.AxisSd(a))) {
             l.gantry.push_back(r);
         }
     }
     return l;
 }
 
-double Overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
+double Overlap(double a0, double a1, double b0, double b1) {
+    return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
 
 std::optional<int> RegionOf(const Candidate& c, const std::vector<DiagnosisRegion>& regions) {
     std::optional<int> best;
@@ -84,19 +87,25 @@ bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel&
     if (c.name == "range_scale") return std::abs(p.at("scale")) >= e.scale;
     if (c.name == "warmup_drift") {
         // A time constant of half the recording or more is a constant offset: range_bias's.
-        const double duration = s.HasScans() ? s.Observations().t.back() - s.Observations().t.front() : 0.0;
-        return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m && p.at("time_constant_s") < 0.5 * duration;
+        const double duration =
+            s.HasScans() ? s.Observations().t.back() - s.Observations().t.front() : 0.0;
+        return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m &&
+               p.at("time_constant_s") < 0.5 * duration;
     }
-    if (c.name == "noise_level") return std::abs(p.at("sd_m") / n.range_sd_m - 1.0) >= e.noise_ratio;
+    if (c.name == "noise_level")
+        return std::abs(p.at("sd_m") / n.range_sd_m - 1.0) >= e.noise_ratio;
     if (c.name == "pose_latency") return std::abs(p.at("latency_s")) >= e.latency_s;
     if (c.name == "mount_misalignment") {
-        return std::max({std::abs(p.at("roll")), std::abs(p.at("pitch")), std::abs(p.at("yaw"))}) >= e.misalignment_rad;
+        return std::max({std::abs(p.at("roll")), std::abs(p.at("pitch")), std::abs(p.at("yaw"))}) >=
+               e.misalignment_rad;
     }
     if (c.name == "mixed_pixels") return p.at("beam_divergence_rad") >= e.divergence_rad;
     if (c.name == "servo_lag") return p.at("time_constant_s") >= e.lag_time_constant_s;
-    if (c.name == "velocity_limit") return p.at("v_max") <= (1.0 - e.speed_ratio) * s.Gantry().max_commanded_speed[*c.axis];
+    if (c.name == "velocity_limit")
+        return p.at("v_max") <= (1.0 - e.speed_ratio) * s.Gantry().max_commanded_speed[*c.axis];
     if (c.name == "stiction") {
-        const double nominal = *c.axis < 3 ? n.min_speed_mps[static_cast<std::size_t>(*c.axis)] : 0.0;
+        const double nominal =
+            *c.axis < 3 ? n.min_speed_mps[static_cast<std::size_t>(*c.axis)] : 0.0;
         return p.at("v_min") >= nominal * (1.0 + e.speed_ratio) + 1e-3;
     }
     if (c.name == "downwash_clearing") return p.at("half_angle_deg") >= e.half_angle_deg;
@@ -106,8 +115,8 @@ bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel&
 std::string Taken(const Candidate& c) { return c.axis ? c.name + ":" + AxisName(*c.axis) : c.name; }
 
 // Pearson correlation of a region's residuals with what they might depend on.
-std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& model, const Located& l,
-                                           const DiagnosisRegion& r) {
+std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& model,
+                                           const Located& l, const DiagnosisRegion& r) {
     std::map<std::string, double> out;
     if (r.channel != "scans") return out;
     const ScanObservations& obs = s.Observations();
@@ -119,10 +128,12 @@ std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& mo
         const double t = obs.t[p.scans[j]];
         if (t < r.t0 || t > r.t1) continue;
         const Pose a = s.Geometry().CarriageAt(p.scans[j], 0.0);
-        const Pose b = s.Geometry().CarriageAt(std::min(p.scans[j] + 1, static_cast<std::uint32_t>(p.scans.size() - 1)), 0.0);
+        const Pose b = s.Geometry().CarriageAt(
+            std::min(p.scans[j] + 1, static_cast<std::uint32_t>(p.scans.size() - 1)), 0.0);
         const double dt = j + 1 < p.scans.size() ? obs.t[p.scans[j + 1]] - t : 1.0;
         const double speed = (b.Translation() - a.Translation()).norm() / std::max(dt, 1e-6);
-        for (std::size_t bb = static_cast<std::size_t>(*r.beam0); bb <= static_cast<std::size_t>(*r.beam1); ++bb) {
+        for (std::size_t bb = static_cast<std::size_t>(*r.beam0);
+             bb <= static_cast<std::size_t>(*r.beam1); ++bb) {
             const float e = l.residual_m[j * beams + bb];
             if (!std::isfinite(e)) continue;
             x.push_back({p.true_m[j * beams + bb], obs.beam_angle_deg[bb], speed, t});
@@ -150,8 +161,8 @@ std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& mo
     return out;
 }
 
-ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m, const std::vector<float>& sample_nll,
-                    double sd) {
+ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m,
+                    const std::vector<float>& sample_nll, double sd) {
     ResidualImage img;
     if (!s.HasScans()) return img;
     const ScanObservations& obs = s.Observations();
@@ -168,8 +179,10 @@ ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m
         const std::size_t row = j * static_cast<std::size_t>(img.rows) / scans;
         for (std::size_t b = 0; b < beams; ++b) {
             const float e = residual_m[j * beams + b];
-            // An improbable outcome without a residual (a lost or unexpected return) shows as the clamp.
-            const double z = std::isfinite(e) ? e / sd : (sample_nll[j * beams + b] > 6.5 ? -10.0 : NAN);
+            // An improbable outcome without a residual (a lost or unexpected return) shows as the
+            // clamp.
+            const double z =
+                std::isfinite(e) ? e / sd : (sample_nll[j * beams + b] > 6.5 ? -10.0 : NAN);
             if (!std::isfinite(z)) continue;
             sum[row * beams + b] += std::clamp(z, -10.0, 10.0);
             ++n[row * beams + b];
@@ -215,8 +228,8 @@ FullModel RefitOtherEffects(DiagnoseState& s, FullModel m, const Diagnosis& d, s
 // fitted again (one that absorbed part of the newcomer is corrected), and one that no longer earns
 // its place by the BIC margin, against the model without it and the others refitted, or has
 // shrunk below the smallest effect reported, is dropped.
-void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& current, std::set<std::string>& taken,
-             double log_n, const DiagnoseOptions& options) {
+void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& current,
+             std::set<std::string>& taken, double log_n, const DiagnoseOptions& options) {
     for (std::size_t i = 0; i + 1 < d.effects.size();) {
         DiagnosedEffect& e = d.effects[i];
         const std::optional<Candidate> refit = RefitEffect(s, model, e.name);
@@ -237,7 +250,9 @@ void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& curre
         }
         const double keep_gain = 2 * (with_it.Nll() - without_it.Nll()) + refit->parameters * log_n;
         if (keep_gain > options.model.min_delta_bic || !LargeEnough(*refit, s, options.model)) {
-            if (options.log) options.log("dropped " + e.name + ": no longer needed (delta BIC " + std::to_string(keep_gain) + ")");
+            if (options.log)
+                options.log("dropped " + e.name + ": no longer needed (delta BIC " +
+                            std::to_string(keep_gain) + ")");
             if (use_refitted) {
                 for (const Refitted& r : refitted) {
                     d.effects[r.effect].params = r.fit.params;
@@ -290,14 +305,17 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     const bool anything_located = !d.regions.empty() || options.always_try_effects;
     for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
         std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
-        std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
-            return 2 * a.delta_nll + a.parameters * log_n < 2 * b.delta_nll + b.parameters * log_n;
-        });
+        std::sort(candidates.begin(), candidates.end(),
+                  [&](const Candidate& a, const Candidate& b) {
+                      return 2 * a.delta_nll + a.parameters * log_n <
+                             2 * b.delta_nll + b.parameters * log_n;
+                  });
         if (options.log) {
             for (const Candidate& c : candidates) {
                 char took[32];
                 std::snprintf(took, sizeof took, " (%.2f s)", c.seconds);
-                log("  fitted " + Taken(c) + ": estimated delta BIC " + std::to_string(2 * c.delta_nll + c.parameters * log_n) + took);
+                log("  fitted " + Taken(c) + ": estimated delta BIC " +
+                    std::to_string(2 * c.delta_nll + c.parameters * log_n) + took);
             }
         }
         bool accepted = false;
@@ -327,7 +345,8 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             if (c.name == "downwash_clearing") {
                 // The obscurant's visibility was refitted with the sector cleared.
                 for (DiagnosedEffect& o : d.effects) {
-                    if (o.name == "obscurant") o.params["visibility_m"] = c.model.range.visibility_m;
+                    if (o.name == "obscurant")
+                        o.params["visibility_m"] = c.model.range.visibility_m;
                 }
             }
             d.effects.push_back(e);
@@ -341,15 +360,17 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         if (s.HasScans()) {
             std::vector<float> nll, residual;
             s.Evaluate(model, &nll, &residual);
-            scan_regions = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), nll, residual, model.range.sd_m);
+            scan_regions = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry),
+                                             nll, residual, model.range.sd_m);
         }
     }
     // Said last, from the final parameters (the stepwise refits may have moved them), each
     // improvement counted from the effect before it.
     for (std::size_t i = 0; i < d.effects.size(); ++i) {
         DiagnosedEffect& e = d.effects[i];
-        e.explanation = Explain(e, i == 0 ? d.baseline : d.effects[i - 1].after,
-                                e.region ? &d.regions[static_cast<std::size_t>(*e.region)] : nullptr);
+        e.explanation =
+            Explain(e, i == 0 ? d.baseline : d.effects[i - 1].after,
+                    e.region ? &d.regions[static_cast<std::size_t>(*e.region)] : nullptr);
     }
     stage("explain");
 
@@ -367,7 +388,8 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     d.fitted_range_sd_m = model.range.sd_m;
     if (s.HasScans()) {
         d.residual_before = Image(s, base.residual_m, base.sample_nll, options.model.range_sd_m);
-        d.residual_after = Image(s, final_state.residual_m, final_state.sample_nll, model.range.sd_m);
+        d.residual_after =
+            Image(s, final_state.residual_m, final_state.sample_nll, model.range.sd_m);
         d.scan_residuals_before = Sampled(base.residual_m);
         d.scan_residuals_after = Sampled(final_state.residual_m);
     }

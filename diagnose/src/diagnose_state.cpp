@@ -16,18 +16,20 @@ bool SameGeometry(const GeometryParams& a, const GeometryParams& b) {
            a.divergence_rad == b.divergence_rad;
 }
 
-DiagnoseState::DiagnoseState(const recording::Recording& r, const NominalModel& nominal) : nominal_(nominal) {
+DiagnoseState::DiagnoseState(const recording::Recording& r, const NominalModel& nominal)
+    : nominal_(nominal) {
     const std::string where = r.dir.string();
     if (r.gantry.size() < 2 || r.gantry.back().t - r.gantry.front().t < 2.0) {
-        throw Error(where + ": too short to decide: the gantry data spans " +
-                    std::to_string(r.gantry.empty() ? 0.0 : r.gantry.back().t - r.gantry.front().t) +
-                    " s; diagnose needs at least 2 s");
+        throw Error(
+            where + ": too short to decide: the gantry data spans " +
+            std::to_string(r.gantry.empty() ? 0.0 : r.gantry.back().t - r.gantry.front().t) +
+            " s; diagnose needs at least 2 s");
     }
     gantry_ = ToSeries(r.gantry);
     if (r.has_scans) {
         if (r.scans.Scans() < 20) {
-            throw Error((r.dir / "scans.csv").string() + ": too short to decide: " + std::to_string(r.scans.Scans()) +
-                        " scans; diagnose needs at least 20");
+            throw Error((r.dir / "scans.csv").string() + ": too short to decide: " +
+                        std::to_string(r.scans.Scans()) + " scans; diagnose needs at least 20");
         }
         geometry_ = std::make_unique<ScanGeometry>(r);  // throws when there is no scene
         const recording::SensorInfo& s = r.metadata.sensor;
@@ -41,20 +43,26 @@ DiagnoseState::DiagnoseState(const recording::Recording& r, const NominalModel& 
         }
         for (int b = 0; b < obs_.beams; ++b) obs_.beam_angle_deg.push_back(s.BeamAngleDeg(b));
         all_scans_.resize(r.scans.Scans());
-        for (std::size_t i = 0; i < all_scans_.size(); ++i) all_scans_[i] = static_cast<std::uint32_t>(i);
-        const std::size_t stride = std::max<std::size_t>(1, (all_scans_.size() + kFitScans - 1) / kFitScans);
-        for (std::size_t i = 0; i < all_scans_.size(); i += stride) fit_scans_.push_back(static_cast<std::uint32_t>(i));
+        for (std::size_t i = 0; i < all_scans_.size(); ++i)
+            all_scans_[i] = static_cast<std::uint32_t>(i);
+        const std::size_t stride =
+            std::max<std::size_t>(1, (all_scans_.size() + kFitScans - 1) / kFitScans);
+        for (std::size_t i = 0; i < all_scans_.size(); i += stride)
+            fit_scans_.push_back(static_cast<std::uint32_t>(i));
         // The pose sensitivity hardly changes with the small geometry effects: once, nominal,
         // each half of the scans on one of the machine's two cores.
         const std::size_t half = all_scans_.size() / 2;
-        const std::vector<std::uint32_t> first(all_scans_.begin(), all_scans_.begin() + static_cast<std::ptrdiff_t>(half));
-        const std::vector<std::uint32_t> second(all_scans_.begin() + static_cast<std::ptrdiff_t>(half), all_scans_.end());
+        const std::vector<std::uint32_t> first(
+            all_scans_.begin(), all_scans_.begin() + static_cast<std::ptrdiff_t>(half));
+        const std::vector<std::uint32_t> second(
+            all_scans_.begin() + static_cast<std::ptrdiff_t>(half), all_scans_.end());
         std::vector<float> sd2, alt2, share2;
         std::thread other([&] {
-            geometry_->PoseSensitivity({}, second, nominal.encoder_sd_m, nominal.encoder_sd_rad, sd2, alt2, share2);
+            geometry_->PoseSensitivity({}, second, nominal.encoder_sd_m, nominal.encoder_sd_rad,
+                                       sd2, alt2, share2);
         });
-        geometry_->PoseSensitivity({}, first, nominal.encoder_sd_m, nominal.encoder_sd_rad, pose_sd_, edge_alt_,
-                                   edge_share_);
+        geometry_->PoseSensitivity({}, first, nominal.encoder_sd_m, nominal.encoder_sd_rad,
+                                   pose_sd_, edge_alt_, edge_share_);
         other.join();
         pose_sd_.insert(pose_sd_.end(), sd2.begin(), sd2.end());
         edge_alt_.insert(edge_alt_.end(), alt2.begin(), alt2.end());
@@ -80,10 +88,13 @@ std::vector<std::uint32_t> DiagnoseState::ScansBetween(double t0, double t1) con
 }
 
 double DiagnoseState::FitScale() const {
-    return fit_scans_.empty() ? 1.0 : static_cast<double>(all_scans_.size()) / static_cast<double>(fit_scans_.size());
+    return fit_scans_.empty()
+               ? 1.0
+               : static_cast<double>(all_scans_.size()) / static_cast<double>(fit_scans_.size());
 }
 
-ScanPrediction DiagnoseState::Predict(const GeometryParams& g, const std::vector<std::uint32_t>& scans) const {
+ScanPrediction DiagnoseState::Predict(const GeometryParams& g,
+                                      const std::vector<std::uint32_t>& scans) const {
     ScanPrediction p;
     p.scans = scans;
     std::vector<MixedPixelSpread> mixed;
@@ -109,7 +120,8 @@ ScanPrediction DiagnoseState::Predict(const GeometryParams& g, const std::vector
     }
     // The sensitivity is per encoder sample's noise; the scan's pose averages several.
     for (std::size_t j = 0; j < scans.size(); ++j) {
-        const auto scale = static_cast<float>(std::sqrt(geometry_->InterpolationVariance(scans[j], g.latency_s)));
+        const auto scale =
+            static_cast<float>(std::sqrt(geometry_->InterpolationVariance(scans[j], g.latency_s)));
         for (std::size_t b = j * beams; b < (j + 1) * beams; ++b) {
             p.pose_sd_m[b] *= scale;
             p.edge_share[b] *= scale;
@@ -135,13 +147,17 @@ std::size_t DiagnoseState::SampleCount() const {
     return obs_.measured_m.size() + gantry_.t.size() * kAxisCount;
 }
 
-Evaluation DiagnoseState::Evaluate(const FullModel& model, std::vector<float>* sample_nll, std::vector<float>* residual_m) {
+Evaluation DiagnoseState::Evaluate(const FullModel& model, std::vector<float>* sample_nll,
+                                   std::vector<float>* residual_m) {
     Evaluation e;
     if (HasScans()) {
-        const ScanScore s = ScoreScans(obs_, FullPrediction(model.geometry), model.range, sample_nll, residual_m);
+        const ScanScore s =
+            ScoreScans(obs_, FullPrediction(model.geometry), model.range, sample_nll, residual_m);
         e.scan_nll = s.nll;
         e.fit.has_scans = true;
-        e.fit.scans = {s.n, s.n_residual ? std::sqrt(s.sum_sq / static_cast<double>(s.n_residual)) : 0.0, s.n ? s.nll / static_cast<double>(s.n) : 0.0};
+        e.fit.scans = {s.n,
+                       s.n_residual ? std::sqrt(s.sum_sq / static_cast<double>(s.n_residual)) : 0.0,
+                       s.n ? s.nll / static_cast<double>(s.n) : 0.0};
     }
     double sum_sq = 0.0;
     std::size_t n = 0;
@@ -151,7 +167,8 @@ Evaluation DiagnoseState::Evaluate(const FullModel& model, std::vector<float>* s
         if (a < 3) sum_sq += s.sum_sq;  // rms over the linear axes, in metres
         n += s.n;
     }
-    e.fit.gantry = {n, std::sqrt(sum_sq / static_cast<double>(std::max<std::size_t>(1, n / 2))), n ? e.gantry_nll / static_cast<double>(n) : 0.0};
+    e.fit.gantry = {n, std::sqrt(sum_sq / static_cast<double>(std::max<std::size_t>(1, n / 2))),
+                    n ? e.gantry_nll / static_cast<double>(n) : 0.0};
     return e;
 }
 

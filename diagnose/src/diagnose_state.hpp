@@ -27,7 +27,7 @@ struct Evaluation {
 };
 
 class DiagnoseState {
-public:
+  public:
     DiagnoseState(const recording::Recording& recording, const NominalModel& nominal);
 
     const NominalModel& Nominal() const { return nominal_; }
@@ -36,7 +36,9 @@ public:
     const ScanGeometry& Geometry() const { return *geometry_; }
     const GantrySeries& Gantry() const { return gantry_; }
     FullModel NominalModelState() const;
-    double AxisSd(int axis) const { return axis < 3 ? nominal_.encoder_sd_m : nominal_.encoder_sd_rad; }
+    double AxisSd(int axis) const {
+        return axis < 3 ? nominal_.encoder_sd_m : nominal_.encoder_sd_rad;
+    }
 
     // Every scan, the fit subset (evenly spaced, at most ~600 scans) and scans within a time span.
     const std::vector<std::uint32_t>& AllScans() const { return all_scans_; }
@@ -51,13 +53,14 @@ public:
     const ScanPrediction& FullPrediction(const GeometryParams& g);
     std::size_t SampleCount() const;  // scan samples + gantry samples x axes
 
-private:
+  private:
     NominalModel nominal_;
     ScanObservations obs_;
     std::unique_ptr<ScanGeometry> geometry_;
     GantrySeries gantry_;
     std::vector<std::uint32_t> all_scans_, fit_scans_;
-    std::vector<float> pose_sd_, edge_alt_, edge_share_;  // per sample of every scan, nominal geometry
+    std::vector<float> pose_sd_, edge_alt_,
+        edge_share_;  // per sample of every scan, nominal geometry
     std::optional<GeometryParams> cached_geometry_;
     ScanPrediction cached_full_;
 };

@@ -13,7 +13,8 @@ using Json = nlohmann::ordered_json;
 Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 Json Channel(const ChannelFit& c) {
-    return Json{{"n", c.n}, {"rms_m", Number(c.rms_m)}, {"nll_per_sample", Number(c.nll_per_sample)}};
+    return Json{
+        {"n", c.n}, {"rms_m", Number(c.rms_m)}, {"nll_per_sample", Number(c.nll_per_sample)}};
 }
 
 Json Fit(const ModelFit& f) {
@@ -89,17 +90,20 @@ std::string FormatDiagnosis(const Diagnosis& d) {
     line(std::string("mismatch: ") + (d.mismatch ? "yes" : "no"));
     line("                      n      rms (m)   nll/sample");
     if (d.baseline.has_scans) {
-        line("  scans (nominal) " + Fixed("%9.0f", static_cast<double>(d.baseline.scans.n)) + Fixed("  %10.4f", d.baseline.scans.rms_m) +
+        line("  scans (nominal) " + Fixed("%9.0f", static_cast<double>(d.baseline.scans.n)) +
+             Fixed("  %10.4f", d.baseline.scans.rms_m) +
              Fixed("  %10.3f", d.baseline.scans.nll_per_sample));
     }
     line("  gantry (nominal)" + Fixed("%9.0f", static_cast<double>(d.baseline.gantry.n)) +
-         Fixed("  %10.5f", d.baseline.gantry.rms_m) + Fixed("  %10.3f", d.baseline.gantry.nll_per_sample));
+         Fixed("  %10.5f", d.baseline.gantry.rms_m) +
+         Fixed("  %10.3f", d.baseline.gantry.nll_per_sample));
     if (!d.regions.empty()) {
         line("regions where the recording departs from the nominal model:");
         for (const DiagnosisRegion& r : d.regions) {
-            std::string where = "  " + r.channel + " " + Fixed("%.1f", r.t0) +
-                                "-" + Fixed("%.1f", r.t1) + " s";
-            if (r.beam0) where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
+            std::string where =
+                "  " + r.channel + " " + Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
+            if (r.beam0)
+                where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
             if (r.axis) where += ", axis " + *r.axis;
             line(where + ": " + r.what);
         }
@@ -110,22 +114,26 @@ std::string FormatDiagnosis(const Diagnosis& d) {
             std::string name = e.name + (e.axis ? " (" + *e.axis + ")" : "");
             name.resize(std::max<std::size_t>(name.size(), 36), ' ');
             line("  " + name + Fixed("%12.0f", e.delta_bic) + "   " +
-                 (e.after.has_scans ? Fixed("%.3f", e.after.scans.nll_per_sample) : std::string("-")) + ", " +
-                 Fixed("%.3f", e.after.gantry.nll_per_sample));
+                 (e.after.has_scans ? Fixed("%.3f", e.after.scans.nll_per_sample)
+                                    : std::string("-")) +
+                 ", " + Fixed("%.3f", e.after.gantry.nll_per_sample));
         }
         for (const DiagnosedEffect& e : d.effects) line("- " + e.explanation);
     }
     for (const UnexplainedRegion& u : d.unexplained) {
-        std::string where = "unexplained: " + u.region.channel + " " + Fixed("%.1f", u.region.t0) + "-" +
-                            Fixed("%.1f", u.region.t1) + " s";
-        if (u.region.beam0) where += ", beams " + std::to_string(*u.region.beam0) + "-" + std::to_string(*u.region.beam1);
+        std::string where = "unexplained: " + u.region.channel + " " + Fixed("%.1f", u.region.t0) +
+                            "-" + Fixed("%.1f", u.region.t1) + " s";
+        if (u.region.beam0)
+            where += ", beams " + std::to_string(*u.region.beam0) + "-" +
+                     std::to_string(*u.region.beam1);
         if (u.region.axis) where += ", axis " + *u.region.axis;
         where += ": " + u.what;
         for (const auto& [k, v] : u.correlations) where += ", r(" + k + ")=" + Fixed("%.2f", v);
         line(where);
     }
     std::string timing = "time per stage:";
-    for (const StageTime& t : d.timings) timing += " " + t.stage + " " + Fixed("%.2f", t.seconds) + " s;";
+    for (const StageTime& t : d.timings)
+        timing += " " + t.stage + " " + Fixed("%.2f", t.seconds) + " s;";
     line(timing);
     return out;
 }

@@ -16,32 +16,41 @@ double ScanNll(const DiagnoseState& s, const ScanPrediction& p, const RangeModel
 double Median(std::vector<double> v);
 // Residuals (reading - model mean), true ranges and times of readings with a return on both sides
 // within 25 cm, outside any smoke (robust starting points for the range effects).
-void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& m, std::vector<double>& e,
-               std::vector<double>& truth, std::vector<double>& t);
+void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& m,
+               std::vector<double>& e, std::vector<double>& truth, std::vector<double>& t);
 Candidate Make(std::string name, const FullModel& model, double delta_nll, int parameters);
 
 // Range effects; `base` is the current model's NLL on `p` (the fit subset).
-Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
-Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
-Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
-Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base);
+Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                  double base);
+Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                         double base);
+Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                   double base);
+Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                   double base);
 // A range effect fitted again with everything else held; nullopt for other effects.
-std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur, const std::string& name);
+std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur,
+                                          const std::string& name);
 
-// Geometry effects, on every other scan of the fit subset; `base` is GeometryNll of the current model.
+// Geometry effects, on every other scan of the fit subset; `base` is GeometryNll of the current
+// model.
 double GeometryNll(const DiagnoseState& s, const FullModel& cur, const GeometryParams& g);
 Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base);
 Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double base);
 Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base);
 // pose_latency or mount_misalignment fitted again from where it is (a local fit, no coarse
 // search); nullopt for other effects (mixed pixels' step-like likelihood needs its search).
-std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name);
+std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur,
+                                             const std::string& name);
 
 // The obscurant (from the located regions) and, once it is in the model, the downwash clearing.
-std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, const std::vector<ScanRegionStats>& regions);
+std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur,
+                                      const std::vector<ScanRegionStats>& regions);
 std::optional<Candidate> FitDownwash(DiagnoseState& s, const FullModel& cur);
 
 // Gantry effects of one axis not yet `taken`.
-std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis, const std::set<std::string>& taken);
+std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis,
+                               const std::set<std::string>& taken);
 
 }  // namespace sistr::diagnose

@@ -20,15 +20,17 @@ double Median(std::vector<double> v) {
 
 // Residuals (reading - model mean) and true ranges of readings with a return on both sides
 // within 5 sd (robust starting points for the range effects).
-void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& m, std::vector<double>& e,
-               std::vector<double>& truth, std::vector<double>& t) {
+void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& m,
+               std::vector<double>& e, std::vector<double>& truth, std::vector<double>& t) {
     const auto beams = static_cast<std::size_t>(s.Observations().beams);
     for (std::size_t j = 0; j < p.scans.size(); ++j) {
         const double time = s.Observations().t[p.scans[j]];
         for (std::size_t b = 0; b < beams; ++b) {
             const float r = s.Observations().measured_m[p.scans[j] * beams + b];
             const float tr = p.true_m[j * beams + b];
-            if (r <= 0.0f || !std::isfinite(tr) || m.InSmoke(time, static_cast<int>(b), s.Observations().beam_angle_deg[b])) continue;
+            if (r <= 0.0f || !std::isfinite(tr) ||
+                m.InSmoke(time, static_cast<int>(b), s.Observations().beam_angle_deg[b]))
+                continue;
             const double d = r - m.Mean(tr, time);
             if (std::abs(d) > 0.25) continue;
             e.push_back(d);

@@ -15,7 +15,8 @@ template <class Fit>
 void AddTimed(std::vector<Candidate>& out, Fit&& fit) {
     const auto start = std::chrono::steady_clock::now();
     auto found = fit();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     auto add = [&](Candidate c) {
         c.seconds = seconds;
         out.push_back(std::move(c));
@@ -31,7 +32,8 @@ void AddTimed(std::vector<Candidate>& out, Fit&& fit) {
 
 }  // namespace
 
-std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, const std::set<std::string>& taken,
+std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur,
+                                     const std::set<std::string>& taken,
                                      const std::vector<ScanRegionStats>& regions) {
     std::vector<Candidate> out;
     // The geometry effects re-cast the scans at every evaluation: they run on a thread of their
@@ -41,16 +43,21 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, con
         geometric = std::async(std::launch::async, [&s, &cur, &taken] {
             std::vector<Candidate> found;
             const double geo_base = GeometryNll(s, cur, cur.geometry);
-            if (!taken.count("pose_latency")) AddTimed(found, [&] { return FitLatency(s, cur, geo_base); });
-            if (!taken.count("mount_misalignment")) AddTimed(found, [&] { return FitMisalignment(s, cur, geo_base); });
-            if (!taken.count("mixed_pixels")) AddTimed(found, [&] { return FitMixedPixels(s, cur, geo_base); });
+            if (!taken.count("pose_latency"))
+                AddTimed(found, [&] { return FitLatency(s, cur, geo_base); });
+            if (!taken.count("mount_misalignment"))
+                AddTimed(found, [&] { return FitMisalignment(s, cur, geo_base); });
+            if (!taken.count("mixed_pixels"))
+                AddTimed(found, [&] { return FitMixedPixels(s, cur, geo_base); });
             return found;
         });
         const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
         const double base = ScanNll(s, fit, cur.range);
         if (!taken.count("range_bias")) AddTimed(out, [&] { return FitBias(s, fit, cur, base); });
-        if (!taken.count("range_scale")) AddTimed(out, [&] { return FitScaleEffect(s, fit, cur, base); });
-        if (!taken.count("warmup_drift")) AddTimed(out, [&] { return FitDrift(s, fit, cur, base); });
+        if (!taken.count("range_scale"))
+            AddTimed(out, [&] { return FitScaleEffect(s, fit, cur, base); });
+        if (!taken.count("warmup_drift"))
+            AddTimed(out, [&] { return FitDrift(s, fit, cur, base); });
         if (!taken.count("noise_level")) AddTimed(out, [&] { return FitNoise(s, fit, cur, base); });
         if (!taken.count("obscurant")) {
             AddTimed(out, [&] { return FitObscurant(s, cur, regions); });
@@ -67,7 +74,8 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur, con
     return out;
 }
 
-std::optional<Candidate> RefitEffect(DiagnoseState& s, const FullModel& cur, const std::string& name) {
+std::optional<Candidate> RefitEffect(DiagnoseState& s, const FullModel& cur,
+                                     const std::string& name) {
     if (std::optional<Candidate> c = RefitRangeEffect(s, cur, name)) return c;
     return RefitGeometryEffect(s, cur, name);
 }

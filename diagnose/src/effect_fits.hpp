@@ -22,20 +22,25 @@ struct Candidate {
     int parameters = 1;
     double delta_nll = 0.0;  // estimated for the whole recording; negative = better
     double seconds = 0.0;    // the fit's wall time (--verbose prints it); axis effects share theirs
-    std::string veto;        // why the data contradict the effect's physics despite the gain ("": they do not)
+    std::string
+        veto;  // why the data contradict the effect's physics despite the gain ("": they do not)
 };
 
 // Every effect not yet in the model (`taken` holds names, "servo_lag:x" for axis effects).
-std::vector<Candidate> FitCandidates(DiagnoseState& state, const FullModel& current, const std::set<std::string>& taken,
+std::vector<Candidate> FitCandidates(DiagnoseState& state, const FullModel& current,
+                                     const std::set<std::string>& taken,
                                      const std::vector<ScanRegionStats>& regions);
 
 // An effect already in `current` fitted again with everything else held: after a later effect
 // joins, an earlier one that absorbed part of it is corrected. The range effects (range_bias,
 // range_scale, warmup_drift, noise_level) and the continuous geometry ones (pose_latency,
 // mount_misalignment); nullopt for the others.
-std::optional<Candidate> RefitEffect(DiagnoseState& state, const FullModel& current, const std::string& name);
+std::optional<Candidate> RefitEffect(DiagnoseState& state, const FullModel& current,
+                                     const std::string& name);
 
-// `current` without the effect `name` (its parameters back to nominal), for those RefitEffect takes.
-FullModel WithoutEffect(const DiagnoseState& state, const FullModel& current, const std::string& name);
+// `current` without the effect `name` (its parameters back to nominal), for those RefitEffect
+// takes.
+FullModel WithoutEffect(const DiagnoseState& state, const FullModel& current,
+                        const std::string& name);
 
 }  // namespace sistr::diagnose

@@ -7,6 +7,7 @@
 
 namespace sistr::diagnose {
 
-std::string Explain(const DiagnosedEffect& effect, const ModelFit& before, const DiagnosisRegion* region);
+std::string Explain(const DiagnosedEffect& effect, const ModelFit& before,
+                    const DiagnosisRegion* region);
 
 }  // namespace sistr::diagnose

@@ -1,4 +1,5 @@
-// Part of the effect fits (effect_fits.hpp): the gantry effects (servo lag, velocity limit, stiction), per axis.
+// Part of the effect fits (effect_fits.hpp): the gantry effects (servo lag, velocity limit,
+// stiction), per axis.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,7 +9,6 @@
 
 namespace sistr::diagnose {
 
-
 namespace {
 
 double AxisNll(const DiagnoseState& s, int axis, const AxisModel& m) {
@@ -17,7 +17,8 @@ double AxisNll(const DiagnoseState& s, int axis, const AxisModel& m) {
 
 }  // namespace
 
-std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis, const std::set<std::string>& taken) {
+std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis,
+                               const std::set<std::string>& taken) {
     std::vector<Candidate> out;
     const GantrySeries& g = s.Gantry();
     const double vmax_cmd = g.max_commanded_speed[axis];
@@ -32,7 +33,8 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
             return AxisNll(s, axis, m);
         };
         double start = MinimiseOnInterval(nll, std::log(0.003), std::log(5.0), 40);
-        const auto fit = FitContinuous([&](std::span<const double> x) { return nll(x[0]); }, {start}, {0.02});
+        const auto fit =
+            FitContinuous([&](std::span<const double> x) { return nll(x[0]); }, {start}, {0.02});
         FullModel m = cur;
         m.axes[axis].lag_time_constant_s = std::exp(fit.x[0]);
         Candidate c = Make("servo_lag", m, fit.nll - base, 2);

@@ -37,7 +37,8 @@ std::vector<double> PredictAxis(const GantrySeries& g, int axis, const AxisModel
         // Stiction: motion commanded slower than v_min is not made, and not made up later.
         if (std::abs(step) >= m.v_min * dt * (1.0 - 1e-9)) wanted += step;
         double next = wanted;
-        if (m.lag_time_constant_s > 0.0) next = at + (wanted - at) * (1.0 - std::exp(-dt / m.lag_time_constant_s));
+        if (m.lag_time_constant_s > 0.0)
+            next = at + (wanted - at) * (1.0 - std::exp(-dt / m.lag_time_constant_s));
         const double reach = m.v_max * dt;
         next = at + std::clamp(next - at, -reach, reach);
         at = next;
@@ -46,7 +47,8 @@ std::vector<double> PredictAxis(const GantrySeries& g, int axis, const AxisModel
     return p;
 }
 
-AxisScore ScoreAxis(const GantrySeries& g, int axis, const AxisModel& m, double sd, std::vector<float>* residuals) {
+AxisScore ScoreAxis(const GantrySeries& g, int axis, const AxisModel& m, double sd,
+                    std::vector<float>* residuals) {
     const std::vector<double> p = PredictAxis(g, axis, m);
     const auto& enc = g.enc[axis];
     AxisScore score;

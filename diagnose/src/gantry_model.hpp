@@ -15,9 +15,10 @@
 namespace sistr::diagnose {
 
 struct AxisModel {
-    double v_min = 0.0;                                      // commanded speeds below do not move it
-    double v_max = std::numeric_limits<double>::infinity();  // the axis chases its setpoint no faster
-    double lag_time_constant_s = 0.0;                        // first-order lag; 0 none
+    double v_min = 0.0;  // commanded speeds below do not move it
+    double v_max =
+        std::numeric_limits<double>::infinity();  // the axis chases its setpoint no faster
+    double lag_time_constant_s = 0.0;             // first-order lag; 0 none
 };
 
 struct GantrySeries {

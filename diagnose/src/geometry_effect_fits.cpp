@@ -1,4 +1,5 @@
-// Part of the effect fits (effect_fits.hpp): the geometry effects (latency, mount, mixed pixels); each evaluation casts again.
+// Part of the effect fits (effect_fits.hpp): the geometry effects (latency, mount, mixed pixels);
+// each evaluation casts again.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,7 +51,8 @@ Candidate LatencyFrom(const DiagnoseState& s, const FullModel& cur, double base,
 }
 
 // Ceres on roll, pitch and yaw together from `start`.
-Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base, const std::vector<double>& start) {
+Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base,
+                    const std::vector<double>& start) {
     const auto fit = FitContinuous(
         [&](std::span<const double> x) {
             GeometryParams g = cur.geometry;
@@ -116,7 +118,8 @@ namespace {
 // with a footprint (a mount a little off moves every edge), so mixed pixels are named only when
 // the readings of the straddling beams do lie between the surfaces: in a quarter of them at
 // least (a real footprint: more than half), and far more often than the outliers would.
-std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur, const GeometryParams& g) {
+std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
+                                   const GeometryParams& g) {
     constexpr double kMinShare = 0.25;
     const ScanPrediction p = s.Predict(g, s.FitScans());
     const ScanObservations& obs = s.Observations();
@@ -133,7 +136,8 @@ std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
     const auto straddling = static_cast<double>(p.mixed.size());
     if (between >= kMinShare * straddling && between > 3 * by_chance + 10) return {};
     char why[160];
-    std::snprintf(why, sizeof why, "only %.0f of %.0f beams straddling an edge read between its surfaces", between,
+    std::snprintf(why, sizeof why,
+                  "only %.0f of %.0f beams straddling an edge read between its surfaces", between,
                   straddling);
     return why;
 }
@@ -171,7 +175,8 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
     return c;
 }
 
-std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
+std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur,
+                                             const std::string& name) {
     const double base = GeometryNll(s, cur, cur.geometry);
     if (name == "pose_latency") return LatencyFrom(s, cur, base, cur.geometry.latency_s);
     if (name == "mount_misalignment") {

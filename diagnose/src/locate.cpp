@@ -10,7 +10,7 @@ namespace {
 constexpr int kBeamsPerBlock = 8;
 constexpr double kBlockSeconds = 1.0;
 constexpr int kMinScansPerBlock = 8;
-constexpr double kImprobableNll = 6.5;     // -log density beyond ~4.5 sigma of the noise
+constexpr double kImprobableNll = 6.5;       // -log density beyond ~4.5 sigma of the noise
 constexpr double kNominalImprobable = 3e-4;  // the rate of such readings the model allows
 constexpr double kSigmas = 6.0;
 constexpr double kSpreadRatio = 2.5;
@@ -41,8 +41,8 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
     if (scans == 0) return {};
     const double duration = obs.t[p.scans.back()] - obs.t[p.scans.front()];
     const double rate = duration > 0 ? static_cast<double>(scans - 1) / duration : 1.0;
-    const std::size_t scans_per_block =
-        std::max<std::size_t>(kMinScansPerBlock, static_cast<std::size_t>(std::lround(kBlockSeconds * rate)));
+    const std::size_t scans_per_block = std::max<std::size_t>(
+        kMinScansPerBlock, static_cast<std::size_t>(std::lround(kBlockSeconds * rate)));
     const std::size_t rows = (scans + scans_per_block - 1) / scans_per_block;
     const std::size_t cols = (beams + kBeamsPerBlock - 1) / kBeamsPerBlock;
     std::vector<Block> blocks(rows * cols);
@@ -66,12 +66,14 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                 shared[b / kBeamsPerBlock] += pose / std::sqrt(total2);
             }
         }
-        for (std::size_t c = 0; c < cols; ++c) blocks[(j / scans_per_block) * cols + c].var_sum_z += shared[c] * shared[c];
+        for (std::size_t c = 0; c < cols; ++c)
+            blocks[(j / scans_per_block) * cols + c].var_sum_z += shared[c] * shared[c];
     }
     for (Block& k : blocks) {
         const double expected = static_cast<double>(k.n) * kNominalImprobable;
         const bool many_improbable =
-            k.improbable >= 4 && static_cast<double>(k.improbable) > expected + kSigmas * std::sqrt(expected + 1.0) + 2.0;
+            k.improbable >= 4 && static_cast<double>(k.improbable) >
+                                     expected + kSigmas * std::sqrt(expected + 1.0) + 2.0;
         bool shifted = false, spread = false;
         if (k.n_z >= 16) {
             const double mean = k.sum_z / static_cast<double>(k.n_z);
@@ -80,7 +82,8 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             shifted = std::abs(k.sum_z) > kSigmas * std::sqrt(k.var_sum_z);
             // Only a clearly wider spread: the pose part of the model's spread is approximate (a
             // linearisation), so up to 2.5 times the variance is model detail, not noise.
-            spread = var > kSpreadRatio && var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
+            spread = var > kSpreadRatio &&
+                     var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
         }
         k.flagged = many_improbable || shifted || spread;
     }
@@ -100,8 +103,11 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             for (long dr = -1; dr <= 1; ++dr) {
                 for (long dc = -1; dc <= 1; ++dc) {
                     const long rr = r + dr, cc = c + dc;
-                    if (rr < 0 || cc < 0 || rr >= static_cast<long>(rows) || cc >= static_cast<long>(cols)) continue;
-                    const std::size_t nb = static_cast<std::size_t>(rr) * cols + static_cast<std::size_t>(cc);
+                    if (rr < 0 || cc < 0 || rr >= static_cast<long>(rows) ||
+                        cc >= static_cast<long>(cols))
+                        continue;
+                    const std::size_t nb =
+                        static_cast<std::size_t>(rr) * cols + static_cast<std::size_t>(cc);
                     if (blocks[nb].flagged && label[nb] < 0) {
                         label[nb] = id;
                         stack.push_back(nb);
@@ -127,8 +133,10 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             c1 = std::max(c1, m % cols);
         }
         ScanRegionStats stats;
-        const std::size_t j0 = r0 * scans_per_block, j1 = std::min(scans - 1, (r1 + 1) * scans_per_block - 1);
-        const std::size_t b0 = c0 * kBeamsPerBlock, b1 = std::min(beams - 1, (c1 + 1) * kBeamsPerBlock - 1);
+        const std::size_t j0 = r0 * scans_per_block,
+                          j1 = std::min(scans - 1, (r1 + 1) * scans_per_block - 1);
+        const std::size_t b0 = c0 * kBeamsPerBlock,
+                          b1 = std::min(beams - 1, (c1 + 1) * kBeamsPerBlock - 1);
         stats.region.channel = "scans";
         stats.region.t0 = obs.t[p.scans[j0]];
         stats.region.t1 = obs.t[p.scans[j1]];
@@ -154,8 +162,12 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             }
         }
         stats.mean_residual_m = n_e ? sum_e / static_cast<double>(n_e) : 0.0;
-        stats.lost_fraction = expected_return ? static_cast<double>(lost) / static_cast<double>(expected_return) : 0.0;
-        stats.short_fraction = expected_return ? static_cast<double>(shorts.size()) / static_cast<double>(expected_return) : 0.0;
+        stats.lost_fraction = expected_return
+                                  ? static_cast<double>(lost) / static_cast<double>(expected_return)
+                                  : 0.0;
+        stats.short_fraction = expected_return ? static_cast<double>(shorts.size()) /
+                                                     static_cast<double>(expected_return)
+                                               : 0.0;
         if (!shorts.empty()) {
             std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
             stats.median_short_m = shorts[shorts.size() / 2];
@@ -163,9 +175,11 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
             std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
             stats.mad_short_m = 1.4826 * shorts[shorts.size() / 2];
         }
-        stats.area = (stats.region.t1 - stats.region.t0 + 1.0 / rate) * static_cast<double>(b1 - b0 + 1);
+        stats.area =
+            (stats.region.t1 - stats.region.t0 + 1.0 / rate) * static_cast<double>(b1 - b0 + 1);
         if (stats.short_fraction + stats.lost_fraction > 0.2) {
-            stats.region.what = "readings short (" + std::to_string(static_cast<int>(100 * stats.short_fraction)) +
+            stats.region.what = "readings short (" +
+                                std::to_string(static_cast<int>(100 * stats.short_fraction)) +
                                 " %, around " + Metres(stats.median_short_m) + ") or lost (" +
                                 std::to_string(static_cast<int>(100 * stats.lost_fraction)) + " %)";
         } else {
@@ -173,12 +187,13 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
         }
         regions.push_back(stats);
     }
-    std::sort(regions.begin(), regions.end(), [](const auto& a, const auto& b) { return a.area > b.area; });
+    std::sort(regions.begin(), regions.end(),
+              [](const auto& a, const auto& b) { return a.area > b.area; });
     return regions;
 }
 
-std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis, const std::vector<float>& e,
-                                                 double sd) {
+std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis,
+                                                 const std::vector<float>& e, double sd) {
     std::vector<DiagnosisRegion> out;
     const std::size_t n = g.t.size();
     if (n < 2) return out;

@@ -19,16 +19,17 @@ struct ScanRegionStats {
     double short_fraction = 0.0;   // readings more than 5 sigma short
     double median_short_m = 0.0;   // where the short readings sit
     double mad_short_m = 0.0;
-    double area = 0.0;             // s x beams
+    double area = 0.0;  // s x beams
 };
 
 // `sample_nll` and `residual_m` per sample of `prediction` (all scans, in order).
-std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, const ScanPrediction& prediction,
+std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs,
+                                               const ScanPrediction& prediction,
                                                const std::vector<float>& sample_nll,
                                                const std::vector<float>& residual_m, double sd_m);
 
 // Per axis, from the encoder residuals (m or rad) under the model.
-std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis, const std::vector<float>& residuals,
-                                                 double sd);
+std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis,
+                                                 const std::vector<float>& residuals, double sd);
 
 }  // namespace sistr::diagnose

@@ -1,4 +1,5 @@
-// Part of the effect fits (effect_fits.hpp): the range effects (bias, scale, drift, noise), on the fit subset's prediction.
+// Part of the effect fits (effect_fits.hpp): the range effects (bias, scale, drift, noise), on the
+// fit subset's prediction.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,8 +12,9 @@ namespace sistr::diagnose {
 namespace {
 
 // A range effect of one parameter: `field` of the range model fitted from `start`.
-Candidate FitRangeParameter(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base,
-                            const char* name, const char* key, double RangeModel::*field, double start, double step) {
+Candidate FitRangeParameter(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                            double base, const char* name, const char* key,
+                            double RangeModel::*field, double start, double step) {
     const auto fit = FitContinuous(
         [&](std::span<const double> x) {
             RangeModel r = cur.range;
@@ -30,14 +32,16 @@ Candidate FitRangeParameter(const DiagnoseState& s, const ScanPrediction& p, con
 
 }  // namespace
 
-Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base) {
+Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                  double base) {
     std::vector<double> e, truth, t;
     Residuals(s, p, cur.range, e, truth, t);
     return FitRangeParameter(s, p, cur, base, "range_bias", "bias_m", &RangeModel::bias_m,
                              cur.range.bias_m + Median(e), 0.002);
 }
 
-Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base) {
+Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                         double base) {
     std::vector<double> e, truth, t, ratio;
     Residuals(s, p, cur.range, e, truth, t);
     for (std::size_t i = 0; i < e.size(); ++i) {
@@ -47,7 +51,8 @@ Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const 
                              cur.range.scale + Median(ratio), 0.001);
 }
 
-Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base) {
+Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                   double base) {
     // The coarse start fits the whole drift, so its residuals are taken without the current one
     // (a refit starts from all the drift there is, not from what the last fit left over).
     RangeModel without_drift = cur.range;
@@ -65,7 +70,8 @@ Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullMo
         }
         const double amp = den > 0 ? num / den : 0.0;
         double sse = 0.0;
-        for (std::size_t i = 0; i < e.size(); ++i) sse += std::pow(e[i] - amp * std::exp(-t[i] / tau), 2);
+        for (std::size_t i = 0; i < e.size(); ++i)
+            sse += std::pow(e[i] - amp * std::exp(-t[i] / tau), 2);
         if (sse < best_sse) {
             best_sse = sse;
             best_tau = tau;
@@ -91,7 +97,8 @@ Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullMo
     return c;
 }
 
-Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur, double base) {
+Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
+                   double base) {
     std::vector<double> e, truth, t;
     Residuals(s, p, cur.range, e, truth, t);
     for (double& v : e) v = std::abs(v);
@@ -111,7 +118,8 @@ Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullMo
     return c;
 }
 
-std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur, const std::string& name) {
+std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur,
+                                          const std::string& name) {
     const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
     const double base = ScanNll(s, fit, cur.range);
     if (name == "range_bias") return FitBias(s, fit, cur, base);

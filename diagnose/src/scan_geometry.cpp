@@ -12,9 +12,10 @@ namespace {
 
 recording::Scene SolidsOnly(const recording::Recording& r) {
     if (!r.scene) {
-        throw Error((r.dir / "recording.json").string() +
-                    ": field 'scene': missing; diagnose predicts the scans from the scene, and a recording "
-                    "without one (from the field) has nothing to predict them from");
+        throw Error(
+            (r.dir / "recording.json").string() +
+            ": field 'scene': missing; diagnose predicts the scans from the scene, and a recording "
+            "without one (from the field) has nothing to predict them from");
     }
     recording::Scene scene = *r.scene;
     scene.foliage.clear();
@@ -30,7 +31,8 @@ struct PoseSpread {
     double alt_m = std::numeric_limits<double>::quiet_NaN();
 
     void Add(double centre, double moved) {
-        if (std::isfinite(centre) != std::isfinite(moved) || (std::isfinite(centre) && std::abs(moved - centre) > 0.05)) {
+        if (std::isfinite(centre) != std::isfinite(moved) ||
+            (std::isfinite(centre) && std::abs(moved - centre) > 0.05)) {
             ++jumps;
             alt_m = moved;
             return;
@@ -39,12 +41,14 @@ struct PoseSpread {
     }
     float Sd() const { return static_cast<float>(std::sqrt(sum)); }
     // Half the perturbations that crossed are the chance the true pose was across.
-    float Share() const { return jumps > 0 ? static_cast<float>(0.5 * jumps / (2.0 * kAxisCount) + 0.05) : 0.0f; }
+    float Share() const {
+        return jumps > 0 ? static_cast<float>(0.5 * jumps / (2.0 * kAxisCount) + 0.05) : 0.0f;
+    }
 };
 
 // The part of a ray inside an axis-aligned box, [t_in, t_out]; false when it misses.
-bool Slab(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const Eigen::Vector3d& min,
-          const Eigen::Vector3d& max, double& t_in, double& t_out) {
+bool Slab(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+          const Eigen::Vector3d& min, const Eigen::Vector3d& max, double& t_in, double& t_out) {
     // Raw arrays: Eigen's element access is a call each in the sanitizer build (-O1), where this
     // loop over every beam and foliage volume was a fifth of a diagnosis.
     const double *o = origin.data(), *d = direction.data(), *lo = min.data(), *hi = max.data();
@@ -81,7 +85,8 @@ ScanGeometry::ScanGeometry(const recording::Recording& recording)
     }
 }
 
-std::vector<ScanGeometry::SampleWeight> ScanGeometry::Weights(std::size_t scan, double latency_s) const {
+std::vector<ScanGeometry::SampleWeight> ScanGeometry::Weights(std::size_t scan,
+                                                              double latency_s) const {
     std::vector<SampleWeight> w;
     const auto add = [&w](std::size_t sample, double weight) {
         for (SampleWeight& e : w) {
@@ -105,8 +110,8 @@ std::vector<ScanGeometry::SampleWeight> ScanGeometry::Weights(std::size_t scan, 
     };
     const double t = scan_t_[scan] - latency_s;
     const auto it = std::upper_bound(gantry_t_.begin(), gantry_t_.end(), t);
-    const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - gantry_t_.begin(), 1,
-                                                                       static_cast<std::ptrdiff_t>(gantry_t_.size()) - 1));
+    const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+        it - gantry_t_.begin(), 1, static_cast<std::ptrdiff_t>(gantry_t_.size()) - 1));
     const double half = gantry_t_.size() > 1 ? 0.5 * (gantry_t_[k] - gantry_t_[k - 1]) : 0.0;
     interpolate(t - half, 0.5);
     interpolate(t + half, 0.5);
@@ -117,7 +122,8 @@ Pose ScanGeometry::CarriageAt(std::size_t scan, double latency_s) const {
     Pose p;
     for (const SampleWeight& w : Weights(scan, latency_s)) {
         for (int a = 0; a < kAxisCount; ++a) {
-            p.values[static_cast<std::size_t>(a)] += w.weight * encoder_[w.sample].values[static_cast<std::size_t>(a)];
+            p.values[static_cast<std::size_t>(a)] +=
+                w.weight * encoder_[w.sample].values[static_cast<std::size_t>(a)];
         }
     }
     return p;
@@ -129,15 +135,17 @@ double ScanGeometry::InterpolationVariance(std::size_t scan, double latency_s) c
     return v;
 }
 
-void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::uint32_t> scans, std::vector<float>& out,
-                           std::vector<FoliageCrossing>* foliage, const SpreadRequest* spread) const {
+void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::uint32_t> scans,
+                           std::vector<float>& out, std::vector<FoliageCrossing>* foliage,
+                           const SpreadRequest* spread) const {
     const auto beams = static_cast<std::size_t>(beams_);
     out.assign(scans.size() * beams, std::numeric_limits<float>::infinity());
     if (foliage != nullptr) foliage->clear();
     const Eigen::Isometry3d mount = sensor_.mount.Transform();
     Eigen::Isometry3d T_cs = mount;
     T_cs.linear() = mount.linear() * RotationFromRpy(params.roll, params.pitch, params.yaw);
-    const double first = sensor_.BeamAngleDeg(0) * M_PI / 180.0, step = sensor_.res_deg * M_PI / 180.0;
+    const double first = sensor_.BeamAngleDeg(0) * M_PI / 180.0,
+                 step = sensor_.res_deg * M_PI / 180.0;
     std::vector<Eigen::Vector3d> dirs(beams);
     std::vector<sensor::SurfaceHit> hits(beams), ring_hits(beams);
     std::mt19937_64 unused(1);  // solids only: the caster draws nothing
@@ -153,7 +161,8 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
             for (std::size_t k = 0; k < kRing; ++k) {
                 const double ang = static_cast<double>(k) * M_PI / 3;
                 const double a = phi + ring * std::cos(ang), e = ring * std::sin(ang);
-                footprint.emplace_back(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
+                footprint.emplace_back(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e),
+                                       std::sin(e));
             }
         }
     }
@@ -170,16 +179,20 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     };
     // `cast_ring`: the ring's ranges already cast (a whole scan's, by fans), else cast here
     // among the primitives `among` (SceneCaster::BundleCandidates).
-    const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R, std::size_t b, double centre,
-                                     bool* mixed, FootprintSpread* spread_out, const std::array<double, kRing>* cast_ring,
+    const auto footprint_range = [&](const Eigen::Vector3d& o, const Eigen::Matrix3d& R,
+                                     std::size_t b, double centre, bool* mixed,
+                                     FootprintSpread* spread_out,
+                                     const std::array<double, kRing>* cast_ring,
                                      const std::vector<std::uint32_t>* among) {
         std::array<double, kRing> ring{};
         double sum = std::isfinite(centre) ? centre : 0.0;
         int n = std::isfinite(centre) ? 1 : 0;
         for (std::size_t k = 0; k < kRing; ++k) {
-            ring[k] = cast_ring != nullptr
-                          ? (*cast_ring)[k]
-                          : caster_.CastAmong(*among, o, R * footprint[b * kRing + k], reach_m_, unused).range_m;
+            ring[k] =
+                cast_ring != nullptr
+                    ? (*cast_ring)[k]
+                    : caster_.CastAmong(*among, o, R * footprint[b * kRing + k], reach_m_, unused)
+                          .range_m;
             if (std::isfinite(ring[k])) {
                 sum += ring[k];
                 ++n;
@@ -214,36 +227,44 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
     // it may meet are culled once a pixel (the same ranges as casting among all of them).
     double ring_angle = 0.0;  // the ring rays' largest angle off their beam
     for (std::size_t k = 0; k < footprint.size() && k < kRing; ++k) {
-        ring_angle = std::max(ring_angle, std::acos(std::clamp(footprint[k].dot(beam_dirs_s_[0]), -1.0, 1.0)));
+        ring_angle = std::max(ring_angle,
+                              std::acos(std::clamp(footprint[k].dot(beam_dirs_s_[0]), -1.0, 1.0)));
     }
     // The sensor poses of one scan's carriage moved by one sd of each component, both signs:
     // shared by all the scan's mixed pixels, made when the first of them needs them.
     std::array<Eigen::Isometry3d, 2 * kAxisCount> moved;
     std::size_t moved_for = std::numeric_limits<std::size_t>::max();
     std::vector<std::uint32_t> among;
-    const auto add_spread = [&](std::size_t j, std::size_t b, double a, const FootprintSpread& f, const Eigen::Isometry3d& T0) {
+    const auto add_spread = [&](std::size_t j, std::size_t b, double a, const FootprintSpread& f,
+                                const Eigen::Isometry3d& T0) {
         if (moved_for != j) {
             const Pose carriage = CarriageAt(scans[j], params.latency_s);
             for (int k = 0; k < 2 * kAxisCount; ++k) {
                 Pose p = carriage;
-                p.values[static_cast<std::size_t>(k / 2)] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
+                p.values[static_cast<std::size_t>(k / 2)] +=
+                    (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? spread->sd_m : spread->sd_rad);
                 moved[static_cast<std::size_t>(k)] = p.Transform() * T_cs;
             }
             moved_for = j;
         }
         const sensor::RayBundle bundle{
             T0.translation(), T0.linear() * beam_dirs_s_[b],
-            std::max(spread->sd_m, spread->sd_rad * T_cs.translation().norm()) * (1.0 + 1e-6) + 1e-9,
+            std::max(spread->sd_m, spread->sd_rad * T_cs.translation().norm()) * (1.0 + 1e-6) +
+                1e-9,
             (ring_angle + spread->sd_rad) * (1.0 + 1e-6) + 1e-9};
         caster_.BundleCandidates(bundle, reach_m_, among);
         PoseSpread moves;
         for (const Eigen::Isometry3d& T : moved) {
-            const double centre =
-                caster_.CastAmong(among, T.translation(), T.linear() * beam_dirs_s_[b], reach_m_, unused).range_m;
-            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr, nullptr, &among));
+            const double centre = caster_
+                                      .CastAmong(among, T.translation(),
+                                                 T.linear() * beam_dirs_s_[b], reach_m_, unused)
+                                      .range_m;
+            moves.Add(a, footprint_range(T.translation(), T.linear(), b, centre, nullptr, nullptr,
+                                         nullptr, &among));
         }
-        spread->out->push_back({static_cast<std::uint32_t>(j * beams + b), moves.Sd(), static_cast<float>(moves.alt_m),
-                                moves.Share(), static_cast<float>(f.sampling_sd), static_cast<float>(f.near),
+        spread->out->push_back({static_cast<std::uint32_t>(j * beams + b), moves.Sd(),
+                                static_cast<float>(moves.alt_m), moves.Share(),
+                                static_cast<float>(f.sampling_sd), static_cast<float>(f.near),
                                 static_cast<float>(f.far)});
     };
     if (spread != nullptr) spread->out->clear();
@@ -266,13 +287,15 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
         if (params.divergence_rad > 0.0) {
             for (std::size_t k = 0; k < kRing; ++k) {
                 for (std::size_t b = 0; b < beams; ++b) ring_dirs[b] = R * footprint[b * kRing + k];
-                caster_.CastFan(sensor::BeamFan{o, R, first, step, ring_dirs, ring_spread}, reach_m_, unused, ring_hits);
+                caster_.CastFan(sensor::BeamFan{o, R, first, step, ring_dirs, ring_spread},
+                                reach_m_, unused, ring_hits);
                 for (std::size_t b = 0; b < beams; ++b) ring_ranges[b][k] = ring_hits[b].range_m;
             }
             for (std::size_t b = 0; b < beams; ++b) {
                 bool mixed = false;
                 FootprintSpread f;
-                const double r = footprint_range(o, R, b, hits[b].range_m, &mixed, &f, &ring_ranges[b], nullptr);
+                const double r =
+                    footprint_range(o, R, b, hits[b].range_m, &mixed, &f, &ring_ranges[b], nullptr);
                 row[b] = static_cast<float>(r);
                 if (mixed && spread != nullptr) add_spread(j, b, r, f, T_ws);
             }
@@ -283,16 +306,19 @@ void ScanGeometry::Predict(const GeometryParams& params, std::span<const std::ui
                 for (const recording::SceneFoliage& f : foliage_) {
                     double t_in = 0.0, t_out = 0.0;
                     if (!Slab(o, dirs[b], f.min, f.max, t_in, t_out) || t_in >= limit) continue;
-                    foliage->push_back({static_cast<std::uint32_t>(j * beams + b), static_cast<float>(t_in),
-                                        static_cast<float>(std::min(t_out, limit)), static_cast<float>(f.hit_per_m)});
+                    foliage->push_back({static_cast<std::uint32_t>(j * beams + b),
+                                        static_cast<float>(t_in),
+                                        static_cast<float>(std::min(t_out, limit)),
+                                        static_cast<float>(f.hit_per_m)});
                 }
             }
         }
     }
 }
 
-void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const std::uint32_t> scans, double sd_m,
-                                   double sd_rad, std::vector<float>& out, std::vector<float>& edge_alt_m,
+void ScanGeometry::PoseSensitivity(const GeometryParams& params,
+                                   std::span<const std::uint32_t> scans, double sd_m, double sd_rad,
+                                   std::vector<float>& out, std::vector<float>& edge_alt_m,
                                    std::vector<float>& edge_share) const {
     const auto beams = static_cast<std::size_t>(beams_);
     out.assign(scans.size() * beams, 0.0f);
@@ -301,7 +327,8 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
     std::vector<PoseSpread> moves(beams);
     Eigen::Isometry3d T_cs = sensor_.mount.Transform();
     T_cs.linear() = T_cs.linear() * RotationFromRpy(params.roll, params.pitch, params.yaw);
-    const double first = sensor_.BeamAngleDeg(0) * M_PI / 180.0, step = sensor_.res_deg * M_PI / 180.0;
+    const double first = sensor_.BeamAngleDeg(0) * M_PI / 180.0,
+                 step = sensor_.res_deg * M_PI / 180.0;
     std::vector<Eigen::Vector3d> dirs(beams);
     std::vector<sensor::SurfaceHit> centre(beams), moved(beams);
     std::mt19937_64 unused(1);
@@ -309,7 +336,8 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
         const Eigen::Isometry3d T_ws = carriage.Transform() * T_cs;
         const Eigen::Matrix3d R = T_ws.linear();
         for (std::size_t b = 0; b < beams; ++b) dirs[b] = R * beam_dirs_s_[b];
-        caster_.CastFan(sensor::BeamFan{T_ws.translation(), R, first, step, dirs}, reach_m_, unused, hits);
+        caster_.CastFan(sensor::BeamFan{T_ws.translation(), R, first, step, dirs}, reach_m_, unused,
+                        hits);
     };
     for (std::size_t j = 0; j < scans.size(); ++j) {
         const Pose carriage = CarriageAt(scans[j], params.latency_s);
@@ -319,7 +347,8 @@ void ScanGeometry::PoseSensitivity(const GeometryParams& params, std::span<const
             Pose p = carriage;
             p.values[k / 2] += (k % 2 ? -1.0 : 1.0) * (k / 2 < 3 ? sd_m : sd_rad);
             cast(p, moved);
-            for (std::size_t b = 0; b < beams; ++b) moves[b].Add(centre[b].range_m, moved[b].range_m);
+            for (std::size_t b = 0; b < beams; ++b)
+                moves[b].Add(centre[b].range_m, moved[b].range_m);
         }
         for (std::size_t b = 0; b < beams; ++b) {
             out[j * beams + b] = moves[b].Sd();

@@ -14,9 +14,9 @@
 namespace sistr::diagnose {
 
 struct GeometryParams {
-    double latency_s = 0.0;                      // pose_latency
-    double roll = 0.0, pitch = 0.0, yaw = 0.0;   // mount_misalignment (rad)
-    double divergence_rad = 0.0;                 // mixed_pixels: footprint averaged when > 0
+    double latency_s = 0.0;                     // pose_latency
+    double roll = 0.0, pitch = 0.0, yaw = 0.0;  // mount_misalignment (rad)
+    double divergence_rad = 0.0;                // mixed_pixels: footprint averaged when > 0
 };
 
 struct FoliageCrossing {
@@ -29,10 +29,10 @@ struct FoliageCrossing {
 // moves continuously across a depth edge, by far more than a thin beam's on either side of it),
 // the footprint's own sampling error, and the span of ranges its rays saw.
 struct MixedPixelSpread {
-    std::uint32_t sample = 0;  // index into the prediction
-    float sd_m = 0.0f;         // for one encoder sample's noise, as PoseSensitivity's
-    float alt_m = 0.0f;        // where the noise makes the return jump (+inf: vanish), its range
-    float share = 0.0f;        // and the chance of it; 0 when it never jumps
+    std::uint32_t sample = 0;    // index into the prediction
+    float sd_m = 0.0f;           // for one encoder sample's noise, as PoseSensitivity's
+    float alt_m = 0.0f;          // where the noise makes the return jump (+inf: vanish), its range
+    float share = 0.0f;          // and the chance of it; 0 when it never jumps
     float sampling_sd_m = 0.0f;  // the seven rays' estimate of the footprint's mean, its error
     float near_m = 0.0f, far_m = 0.0f;  // the nearest and farthest of its rays that hit
 };
@@ -42,8 +42,9 @@ struct SpreadRequest {
 };
 
 class ScanGeometry {
-public:
-    explicit ScanGeometry(const recording::Recording& recording);  // the recording must have a scene
+  public:
+    explicit ScanGeometry(
+        const recording::Recording& recording);  // the recording must have a scene
 
     int Beams() const { return beams_; }
     std::size_t Scans() const { return scan_t_.size(); }
@@ -58,20 +59,21 @@ public:
     // True range of every beam of `scans`, scan slot j, beam b at out[j * beams + b]; +inf when no
     // solid surface lies within reach. Foliage crossings before that surface go to `foliage`;
     // with a footprint, the mixed pixels' spread under the encoder noise to `spread`.
-    void Predict(const GeometryParams& params, std::span<const std::uint32_t> scans, std::vector<float>& out,
-                 std::vector<FoliageCrossing>* foliage = nullptr, const SpreadRequest* spread = nullptr) const;
+    void Predict(const GeometryParams& params, std::span<const std::uint32_t> scans,
+                 std::vector<float>& out, std::vector<FoliageCrossing>* foliage = nullptr,
+                 const SpreadRequest* spread = nullptr) const;
     // How much each predicted range moves with the encoders' noise (the scans are taken from the
     // true pose; the prediction uses the noisy encoders): the root sum of squares of the range
     // changes for one sd of each pose component, each capped at 5 cm (an edge is not a slope), for
     // one encoder sample's noise (scale by the root of InterpolationVariance).
     // A beam within one sd of a depth edge may land on the other side: that range goes to
     // `edge_alt_m` (NaN when none) with its share of the perturbations in `edge_share`.
-    void PoseSensitivity(const GeometryParams& params, std::span<const std::uint32_t> scans, double sd_m,
-                         double sd_rad, std::vector<float>& out, std::vector<float>& edge_alt_m,
-                         std::vector<float>& edge_share) const;
+    void PoseSensitivity(const GeometryParams& params, std::span<const std::uint32_t> scans,
+                         double sd_m, double sd_rad, std::vector<float>& out,
+                         std::vector<float>& edge_alt_m, std::vector<float>& edge_share) const;
     bool HasFoliage() const { return !foliage_.empty(); }
 
-private:
+  private:
     struct SampleWeight {
         std::size_t sample = 0;
         double weight = 0.0;

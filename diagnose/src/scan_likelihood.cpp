@@ -6,7 +6,6 @@
 
 #include "smoke_table.hpp"
 
-
 namespace sistr::diagnose {
 namespace {
 
@@ -63,7 +62,8 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
             const bool in_smoke = m.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b]);
             if (in_smoke) {
                 // The target's echo crosses the smoke twice (Beer-Lambert, Koschmieder's
-                // extinction 3.912 / V); a beam that loses it returns from the volume or not at all.
+                // extinction 3.912 / V); a beam that loses it returns from the volume or not at
+                // all.
                 const double transmission =
                     target ? std::exp(-2.0 * 3.912 / m.visibility_m * truth[b]) : 0.0;
                 smoke.target = transmission;
@@ -79,20 +79,24 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
             const double alt = share > 0.0 ? p.edge_alt_m[sample] : NAN;
             const bool alt_target = share > 0.0 && std::isfinite(alt);
             if (r > 0.0) {
-                double target_density = target ? p_target * QuantisedDensity(r, mu, sd, obs.unit_m) : 0.0;
+                double target_density =
+                    target ? p_target * QuantisedDensity(r, mu, sd, obs.unit_m) : 0.0;
                 if (share > 0.0) {
                     target_density *= 1.0 - share;
                     if (alt_target) {
                         target_density += through * smoke.target * share *
-                                          QuantisedDensity(r, m.MeanWithDrift(alt, drift), std::max(sd, 0.01), obs.unit_m);
+                                          QuantisedDensity(r, m.MeanWithDrift(alt, drift),
+                                                           std::max(sd, 0.01), obs.unit_m);
                     }
                 }
                 const double smoke_density =
-                    in_smoke ? through * smoke.smoke * QuantisedDensity(r, m.smoke_mean_m, m.smoke_sd_m, obs.unit_m)
+                    in_smoke ? through * smoke.smoke *
+                                   QuantisedDensity(r, m.smoke_mean_m, m.smoke_sd_m, obs.unit_m)
                              : 0.0;
-                likelihood = target_density + smoke_density + foliage_density * (in_smoke ? smoke.target : 1.0) +
-                             outlier_density;
-                attributed = target && target_density >= smoke_density && target_density >= foliage_density;
+                likelihood = target_density + smoke_density +
+                             foliage_density * (in_smoke ? smoke.target : 1.0) + outlier_density;
+                attributed =
+                    target && target_density >= smoke_density && target_density >= foliage_density;
             } else {
                 // Through the foliage, then the target's return beyond reach, or the smoke's loss.
                 double beyond = target ? 1.0 - NormalCdf((obs.max_range_m - mu) / sd) : 1.0;
@@ -109,7 +113,8 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
                 const double e = r - mu;
                 // Scaled to the model's range noise, so that e / sd_m is the standardised residual.
                 // Only readings the model puts down to the target (not smoke or foliage) have one.
-                if (residual_m && attributed) (*residual_m)[sample] = static_cast<float>(e * m.sd_m / sd);
+                if (residual_m && attributed)
+                    (*residual_m)[sample] = static_cast<float>(e * m.sd_m / sd);
                 if (attributed) {
                     score.sum_sq += e * e;
                     ++score.n_residual;

@@ -35,25 +35,31 @@ struct RangeModel {
     double t0 = 0.0, t1 = 0.0;
     int beam0 = 0, beam1 = 0;
     double smoke_mean_m = 1.0, smoke_sd_m = 0.05;  // where volume returns come from
-    double smoke_return_share = 0.5;               // of the beams that lose the target: a volume return
-    double clear_half_angle_deg = -1.0;            // downwash_clearing: < 0 none
+    double smoke_return_share = 0.5;     // of the beams that lose the target: a volume return
+    double clear_half_angle_deg = -1.0;  // downwash_clearing: < 0 none
     double outlier_fraction = 1e-4;
 
     bool InSmoke(double t, int beam, double beam_angle_deg) const {
         return obscurant && t >= t0 && t <= t1 && beam >= beam0 && beam <= beam1 &&
-               !(clear_half_angle_deg >= 0.0 && std::abs(beam_angle_deg - 90.0) <= clear_half_angle_deg);
+               !(clear_half_angle_deg >= 0.0 &&
+                 std::abs(beam_angle_deg - 90.0) <= clear_half_angle_deg);
     }
     double Mean(double true_m, double t) const { return MeanWithDrift(true_m, Drift(t)); }
     // Mean's warm-up drift at t, the same for every beam of a scan: one exp a scan, not a beam.
-    double Drift(double t) const { return drift_amplitude_m * std::exp(-t / drift_time_constant_s); }
-    double MeanWithDrift(double true_m, double drift_m) const { return (1.0 + scale) * true_m + bias_m + drift_m; }
+    double Drift(double t) const {
+        return drift_amplitude_m * std::exp(-t / drift_time_constant_s);
+    }
+    double MeanWithDrift(double true_m, double drift_m) const {
+        return (1.0 + scale) * true_m + bias_m + drift_m;
+    }
 };
 
 // A set of scans (slots into `scans`) with their predicted true ranges and foliage crossings.
 struct ScanPrediction {
     std::vector<std::uint32_t> scans;
     std::vector<float> true_m;
-    std::vector<float> pose_sd_m;          // per sample: the range's spread from encoder noise (and a mixed pixel's sampling error)
+    std::vector<float> pose_sd_m;  // per sample: the range's spread from encoder noise (and a mixed
+                                   // pixel's sampling error)
     std::vector<float> edge_alt_m;         // per sample: the range across a nearby edge (NaN none)
     std::vector<float> edge_share;         // per sample: the chance the beam was across it
     std::vector<FoliageCrossing> foliage;  // sorted by sample
@@ -61,15 +67,16 @@ struct ScanPrediction {
 };
 
 struct ScanScore {
-    double nll = 0.0;            // sum over samples, -log density (per m) or probability
+    double nll = 0.0;  // sum over samples, -log density (per m) or probability
     std::size_t n = 0;
-    double sum_sq = 0.0;         // residuals of readings the model attributes to the target
+    double sum_sq = 0.0;  // residuals of readings the model attributes to the target
     std::size_t n_residual = 0;
 };
 
 // Per-sample results when asked: nll and residual (m, scaled to the model's range noise sd_m: the
 // residual over the sample's total sd, times sd_m; NaN where either side has no return).
-ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& prediction, const RangeModel& model,
-                     std::vector<float>* sample_nll = nullptr, std::vector<float>* residual_m = nullptr);
+ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& prediction,
+                     const RangeModel& model, std::vector<float>* sample_nll = nullptr,
+                     std::vector<float>* residual_m = nullptr);
 
 }  // namespace sistr::diagnose

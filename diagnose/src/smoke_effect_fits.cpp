@@ -1,4 +1,5 @@
-// Part of the effect fits (effect_fits.hpp): the obscurant and the downwash clearing, on the scans around the located region.
+// Part of the effect fits (effect_fits.hpp): the obscurant and the downwash clearing, on the scans
+// around the located region.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +10,6 @@
 #include "smoke_table.hpp"
 
 namespace sistr::diagnose {
-
 
 namespace {
 
@@ -26,11 +26,11 @@ const ScanRegionStats* SmokeRegion(const std::vector<ScanRegionStats>& regions) 
 }
 
 // The visibility by maximum likelihood from how the target's echo survives (Beer-Lambert), or,
-// where the smoke leaves no echo to measure that by, from where this physics puts the volume return.
-// `near_current`: r's visibility is a fit on nearly the same smoke; look within a factor 1.65 of
-// it first (a quarter of the evaluations), and over the whole range when the optimum is not there.
-// The golden-section searches stop with log(V) to within 1e-3 (V to 0.1 %), a small fraction of
-// any standard error of V the catalogue's smoke yields (several per cent).
+// where the smoke leaves no echo to measure that by, from where this physics puts the volume
+// return. `near_current`: r's visibility is a fit on nearly the same smoke; look within a
+// factor 1.65 of it first (a quarter of the evaluations), and over the whole range when the optimum
+// is not there. The golden-section searches stop with log(V) to within 1e-3 (V to 0.1 %), a small
+// fraction of any standard error of V the catalogue's smoke yields (several per cent).
 void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& r, double* stderr_v,
                    bool near_current = false) {
     auto nll_v = [&](double log_v) {
@@ -41,12 +41,13 @@ void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& 
     double lv = NAN;
     if (near_current) {
         const double lo = std::log(r.visibility_m) - 0.5, hi = std::log(r.visibility_m) + 0.5;
-        lv = MinimiseOnInterval(nll_v, lo, hi, 15);  // 0.618^15 of 1.0
+        lv = MinimiseOnInterval(nll_v, lo, hi, 15);      // 0.618^15 of 1.0
         if (lv - lo < 0.05 || hi - lv < 0.05) lv = NAN;  // at the bracket's end: not inside it
     }
     if (!std::isfinite(lv)) {
         double best = std::log(15.0), best_nll = std::numeric_limits<double>::infinity();
-        for (double g = std::log(SmokeTable::kMinVisibility); g <= std::log(SmokeTable::kMaxVisibility); g += 0.25) {
+        for (double g = std::log(SmokeTable::kMinVisibility);
+             g <= std::log(SmokeTable::kMaxVisibility); g += 0.25) {
             const double v = nll_v(g);
             if (v < best_nll) {
                 best_nll = v;
@@ -92,7 +93,8 @@ void FitSmokeReturns(const DiagnoseState& s, const ScanPrediction& p, RangeModel
         r.smoke_sd_m = std::clamp(1.4826 * Median(shorts), 0.005, 1.0);
     }
     const double total = static_cast<double>(shorts.size() + lost);
-    if (total > 0) r.smoke_return_share = std::clamp(static_cast<double>(shorts.size()) / total, 0.001, 0.999);
+    if (total > 0)
+        r.smoke_return_share = std::clamp(static_cast<double>(shorts.size()) / total, 0.001, 0.999);
 }
 
 // The NLL of `p` for any placement of the smoke (its time span and beams, less a cleared sector)
@@ -100,7 +102,7 @@ void FitSmokeReturns(const DiagnoseState& s, const ScanPrediction& p, RangeModel
 // so two passes and prefix sums over (scan, beam) give each placement exactly, where the edge and
 // sector searches had made a pass over the region for every one of a few hundred placements.
 class SmokePlacements {
-public:
+  public:
     SmokePlacements(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& physics)
         : obs_(s.Observations()), beams_(static_cast<std::size_t>(obs_.beams)) {
         RangeModel everywhere = physics;
@@ -132,14 +134,17 @@ public:
     double Nll(const RangeModel& placement) const {
         if (!placement.obscurant) return clear_;
         // Scans in [t0, t1] (in time order), beams in [beam0, beam1].
-        const auto j0 = static_cast<std::size_t>(std::lower_bound(times_.begin(), times_.end(), placement.t0) - times_.begin());
-        const auto j1 = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), placement.t1) - times_.begin());
+        const auto j0 = static_cast<std::size_t>(
+            std::lower_bound(times_.begin(), times_.end(), placement.t0) - times_.begin());
+        const auto j1 = static_cast<std::size_t>(
+            std::upper_bound(times_.begin(), times_.end(), placement.t1) - times_.begin());
         const int b0 = std::max(placement.beam0, 0), b1 = std::min(placement.beam1, obs_.beams - 1);
         double nll = clear_ + Rect(j0, j1, b0, b1);
         if (placement.clear_half_angle_deg >= 0.0) {
             int c0 = obs_.beams, c1 = -1;
             for (int b = 0; b < obs_.beams; ++b) {
-                if (std::abs(obs_.beam_angle_deg[static_cast<std::size_t>(b)] - 90.0) <= placement.clear_half_angle_deg) {
+                if (std::abs(obs_.beam_angle_deg[static_cast<std::size_t>(b)] - 90.0) <=
+                    placement.clear_half_angle_deg) {
                     c0 = std::min(c0, b);
                     c1 = b;
                 }
@@ -149,12 +154,14 @@ public:
         return nll;
     }
 
-private:
+  private:
     // The sum of (in smoke - clear) over scans [j0, j1) and beams [b0, b1].
     double Rect(std::size_t j0, std::size_t j1, int b0, int b1) const {
         if (j1 <= j0 || b1 < b0) return 0.0;
-        const std::size_t w = beams_ + 1, lo = static_cast<std::size_t>(b0), hi = static_cast<std::size_t>(b1) + 1;
-        return prefix_[j1 * w + hi] - prefix_[j0 * w + hi] - prefix_[j1 * w + lo] + prefix_[j0 * w + lo];
+        const std::size_t w = beams_ + 1, lo = static_cast<std::size_t>(b0),
+                          hi = static_cast<std::size_t>(b1) + 1;
+        return prefix_[j1 * w + hi] - prefix_[j0 * w + hi] - prefix_[j1 * w + lo] +
+               prefix_[j0 * w + lo];
     }
 
     const ScanObservations& obs_;
@@ -166,7 +173,8 @@ private:
 
 }  // namespace
 
-std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, const std::vector<ScanRegionStats>& regions) {
+std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur,
+                                      const std::vector<ScanRegionStats>& regions) {
     const ScanRegionStats* found = SmokeRegion(regions);
     if (found == nullptr) return std::nullopt;
     // Smoke cleared in the middle (downwash) splits into regions side by side: join those that
@@ -175,14 +183,18 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, co
     ScanRegionStats* region = &joined;
     for (const ScanRegionStats& other : regions) {
         if (other.short_fraction + other.lost_fraction < 0.15) continue;
-        if (std::min(other.region.t1, joined.region.t1) - std::max(other.region.t0, joined.region.t0) <= 0) continue;
+        if (std::min(other.region.t1, joined.region.t1) -
+                std::max(other.region.t0, joined.region.t0) <=
+            0)
+            continue;
         joined.region.t0 = std::min(joined.region.t0, other.region.t0);
         joined.region.t1 = std::max(joined.region.t1, other.region.t1);
         joined.region.beam0 = std::min(*joined.region.beam0, *other.region.beam0);
         joined.region.beam1 = std::max(*joined.region.beam1, *other.region.beam1);
     }
     const double margin = 3.0;
-    const ScanPrediction p = s.Predict(cur.geometry, s.ScansBetween(region->region.t0 - margin, region->region.t1 + margin));
+    const ScanPrediction p = s.Predict(
+        cur.geometry, s.ScansBetween(region->region.t0 - margin, region->region.t1 + margin));
     if (p.scans.empty()) return std::nullopt;
     const double base = ScanNll(s, p, cur.range);
     RangeModel r = cur.range;
@@ -197,7 +209,8 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, co
     FitVisibility(s, p, r, nullptr);
     // Where the smoke starts and ends, in time and beams: move each edge while it helps.
     const ScanObservations& obs = s.Observations();
-    const double scan_dt = (obs.t.back() - obs.t.front()) / static_cast<double>(std::max<std::size_t>(1, obs.t.size() - 1));
+    const double scan_dt = (obs.t.back() - obs.t.front()) /
+                           static_cast<double>(std::max<std::size_t>(1, obs.t.size() - 1));
     for (int pass = 0; pass < 2; ++pass) {
         const SmokePlacements placements(s, p, r);
         for (int edge = 0; edge < 4; ++edge) {
@@ -209,8 +222,11 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, co
                         RangeModel q = r;
                         if (edge == 0) q.t0 += sign * step * scan_dt;
                         if (edge == 1) q.t1 += sign * step * scan_dt;
-                        if (edge == 2) q.beam0 = std::max(0, q.beam0 + static_cast<int>(sign * step));
-                        if (edge == 3) q.beam1 = std::min(obs.beams - 1, q.beam1 + static_cast<int>(sign * step));
+                        if (edge == 2)
+                            q.beam0 = std::max(0, q.beam0 + static_cast<int>(sign * step));
+                        if (edge == 3)
+                            q.beam1 =
+                                std::min(obs.beams - 1, q.beam1 + static_cast<int>(sign * step));
                         if (q.t1 <= q.t0 || q.beam1 < q.beam0) continue;
                         if (placements.Nll(q) < now - 1e-6) {
                             r = q;
@@ -230,7 +246,11 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur, co
     FullModel m = cur;
     m.range = r;
     Candidate c = Make("obscurant", m, v0 - base, 5);
-    c.params = {{"visibility_m", r.visibility_m}, {"t0", r.t0}, {"t1", r.t1}, {"beam0", r.beam0}, {"beam1", r.beam1}};
+    c.params = {{"visibility_m", r.visibility_m},
+                {"t0", r.t0},
+                {"t1", r.t1},
+                {"beam0", r.beam0},
+                {"beam1", r.beam1}};
     c.stderr_["visibility_m"] = stderr_v;
     return c;
 }
@@ -257,13 +277,15 @@ std::optional<Candidate> FitDownwash(DiagnoseState& s, const FullModel& cur) {
     FullModel m = cur;
     m.range.clear_half_angle_deg = best;
     // The cleared sector no longer counts as smoke that let the echo through: the visibility again.
-    const ScanPrediction region = s.Predict(cur.geometry, s.ScansBetween(cur.range.t0 - 3.0, cur.range.t1 + 3.0));
+    const ScanPrediction region =
+        s.Predict(cur.geometry, s.ScansBetween(cur.range.t0 - 3.0, cur.range.t1 + 3.0));
     FitSmokeReturns(s, region, m.range);
     FitVisibility(s, region, m.range, nullptr, true);
     best_nll = ScanNll(s, p, m.range);
     Candidate c = Make("downwash_clearing", m, best_nll - base, 1);
     c.params["half_angle_deg"] = best;
-    c.stderr_["half_angle_deg"] = res / std::sqrt(12.0);  // a discrete search: the grid's resolution
+    c.stderr_["half_angle_deg"] =
+        res / std::sqrt(12.0);  // a discrete search: the grid's resolution
     return c;
 }
 

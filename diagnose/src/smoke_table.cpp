@@ -27,13 +27,16 @@ const SmokeTable& SmokeTable::Get() {
 SmokeTable::SmokeTable() {
     for (int i = 0; i < kVisibilities; ++i) {
         log_v_.push_back(std::log(kMinVisibility) +
-                         (std::log(kMaxVisibility) - std::log(kMinVisibility)) * i / (kVisibilities - 1));
+                         (std::log(kMaxVisibility) - std::log(kMinVisibility)) * i /
+                             (kVisibilities - 1));
     }
-    for (int j = 0; j < kRanges; ++j) r_.push_back(0.15 + (kMaxTableRange - 0.15) * j / (kRanges - 1));
+    for (int j = 0; j < kRanges; ++j)
+        r_.push_back(0.15 + (kMaxTableRange - 0.15) * j / (kRanges - 1));
     std::mt19937_64 rng(20091);
     sensor::BeamRay ray;
     for (double log_v : log_v_) {
-        const sensor::SmokeObscurant smoke(std::make_shared<sensor::UniformObscurant>(std::exp(log_v)));
+        const sensor::SmokeObscurant smoke(
+            std::make_shared<sensor::UniformObscurant>(std::exp(log_v)));
         for (int j = 0; j <= kRanges; ++j) {
             const double r = j < kRanges ? r_[j] : std::numeric_limits<double>::infinity();
             SmokeOutcome o{0.0, 0.0, 0.0};
@@ -63,14 +66,17 @@ SmokeOutcome SmokeTable::At(double visibility_m, double target_range_m) const {
     auto column = [&](int i) -> SmokeOutcome {
         const SmokeOutcome* row = &cells_[static_cast<std::size_t>(i * cols)];
         if (!std::isfinite(target_range_m) || target_range_m > kMaxTableRange) return row[kRanges];
-        const double fr = std::clamp((target_range_m - r_.front()) / (r_[1] - r_[0]), 0.0, kRanges - 1.0);
+        const double fr =
+            std::clamp((target_range_m - r_.front()) / (r_[1] - r_[0]), 0.0, kRanges - 1.0);
         const int j0 = std::min(static_cast<int>(fr), kRanges - 2);
         const double wr = fr - j0;
-        return {row[j0].target * (1 - wr) + row[j0 + 1].target * wr, row[j0].lost * (1 - wr) + row[j0 + 1].lost * wr,
+        return {row[j0].target * (1 - wr) + row[j0 + 1].target * wr,
+                row[j0].lost * (1 - wr) + row[j0 + 1].lost * wr,
                 row[j0].smoke * (1 - wr) + row[j0 + 1].smoke * wr};
     };
     const SmokeOutcome a = column(i0), b = column(i0 + 1);
-    return {a.target * (1 - wv) + b.target * wv, a.lost * (1 - wv) + b.lost * wv, a.smoke * (1 - wv) + b.smoke * wv};
+    return {a.target * (1 - wv) + b.target * wv, a.lost * (1 - wv) + b.lost * wv,
+            a.smoke * (1 - wv) + b.smoke * wv};
 }
 
 double SmokeTable::SmokeReturnRange(double visibility_m) const {

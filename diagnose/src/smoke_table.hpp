@@ -14,7 +14,7 @@ struct SmokeOutcome {
 };
 
 class SmokeTable {
-public:
+  public:
     static const SmokeTable& Get();  // built on first use (about 0.3 s)
     // Interpolated in log V and r; r = +inf: no target within reach.
     SmokeOutcome At(double visibility_m, double target_range_m) const;
@@ -25,11 +25,12 @@ public:
     // return is left to measure the attenuation by).
     double VisibilityForSmokeReturn(double range_m) const;
 
-private:
+  private:
     SmokeTable();
     std::vector<double> log_v_, r_;
     std::vector<SmokeOutcome> cells_;
-    std::vector<double> smoke_range_;  // per visibility  // [v][r], r_.size() + 1 columns: the last is "no target"
+    std::vector<double>
+        smoke_range_;  // per visibility  // [v][r], r_.size() + 1 columns: the last is "no target"
 };
 
 }  // namespace sistr::diagnose

@@ -43,7 +43,8 @@ SweepAxis ReadSweepAxis(const YamlFields& y, const YAML::Node& node, const std::
     axis.key = y.String(y.Required(node, where, "key"), where + ".key");
     axis.key_path = SplitKey(axis.key);
     if (axis.key_path.empty() || axis.key_path.front() == "name") {
-        y.Fail(node["key"], where + ".key", "expected a key of the experiment file (e.g. obscurant.visibility_m)");
+        y.Fail(node["key"], where + ".key",
+               "expected a key of the experiment file (e.g. obscurant.visibility_m)");
     }
     if (node["values"] && node["range"]) y.Fail(node, where, "give values or range, not both");
     if (node["values"]) {
@@ -52,13 +53,17 @@ SweepAxis ReadSweepAxis(const YamlFields& y, const YAML::Node& node, const std::
     } else {
         const YAML::Node r = y.Required(node, where, "range");
         y.ExpectMap(r, where + ".range", {"from", "to", "step"});
-        const double from = y.Number(y.Required(r, where + ".range", "from"), where + ".range.from");
+        const double from =
+            y.Number(y.Required(r, where + ".range", "from"), where + ".range.from");
         const double to = y.Number(y.Required(r, where + ".range", "to"), where + ".range.to");
-        const double step = y.Number(y.Required(r, where + ".range", "step"), where + ".range.step");
-        if (step == 0.0 || (to - from) / step < 0.0) y.Fail(r, where + ".range", "step must lead from `from` to `to`");
+        const double step =
+            y.Number(y.Required(r, where + ".range", "step"), where + ".range.step");
+        if (step == 0.0 || (to - from) / step < 0.0)
+            y.Fail(r, where + ".range", "step must lead from `from` to `to`");
         const auto count = static_cast<long>(std::floor((to - from) / step + 1e-9)) + 1;
         if (count > 10000) y.Fail(r, where + ".range", "more than 10000 values");
-        for (long i = 0; i < count; ++i) axis.values.emplace_back(from + static_cast<double>(i) * step);
+        for (long i = 0; i < count; ++i)
+            axis.values.emplace_back(from + static_cast<double>(i) * step);
     }
     if (axis.values.empty()) y.Fail(node, where, "expected at least one value");
     return axis;
@@ -67,7 +72,8 @@ SweepAxis ReadSweepAxis(const YamlFields& y, const YAML::Node& node, const std::
 void SetAt(YAML::Node root, const std::vector<std::string>& path, const YAML::Node& value) {
     YAML::Node node = root;
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        if (!node[path[i]] || !node[path[i]].IsMap()) node[path[i]] = YAML::Node(YAML::NodeType::Map);
+        if (!node[path[i]] || !node[path[i]].IsMap())
+            node[path[i]] = YAML::Node(YAML::NodeType::Map);
         node.reset(node[path[i]]);
     }
     node[path.back()] = YAML::Clone(value);
@@ -90,30 +96,35 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
     campaign.name = y.String(y.Required(root, "", "campaign"), "campaign");
     // Each run is recorded in OUT/<campaign>-NNN: the name must be one plain folder name, so
     // that no file can put a run outside the output directory (or two runs in one folder).
-    const bool plain = !campaign.name.empty() && campaign.name.size() <= kMaxCampaignName &&
-                       campaign.name.front() != '.' &&
-                       std::all_of(campaign.name.begin(), campaign.name.end(), [](char c) {
-                           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' ||
-                                  c == '_' || c == '.';
-                       });
+    const bool plain =
+        !campaign.name.empty() && campaign.name.size() <= kMaxCampaignName &&
+        campaign.name.front() != '.' &&
+        std::all_of(campaign.name.begin(), campaign.name.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+        });
     if (!plain) {
         y.Fail(root["campaign"], "campaign",
-               "'" + campaign.name + "' is not a plain folder name (letters, digits, '-', '_', '.'; "
-               "not starting with '.'; at most " + std::to_string(kMaxCampaignName) + " characters)");
+               "'" + campaign.name +
+                   "' is not a plain folder name (letters, digits, '-', '_', '.'; "
+                   "not starting with '.'; at most " +
+                   std::to_string(kMaxCampaignName) + " characters)");
     }
     std::filesystem::path base = y.String(y.Required(root, "", "experiment"), "experiment");
     if (base.is_relative()) base = file.parent_path() / base;
     std::error_code error;  // a name the OS refuses (too long, say) is no such file either
-    if (!std::filesystem::is_regular_file(base, error)) y.Fail(root["experiment"], "experiment", "no such file " + base.string());
+    if (!std::filesystem::is_regular_file(base, error))
+        y.Fail(root["experiment"], "experiment", "no such file " + base.string());
     const YamlFields base_fields(base);
     const YAML::Node base_root = base_fields.Load();
-    if (base_root.IsMap() && base_root["campaign"]) y.Fail(root["experiment"], "experiment", "names another campaign");
+    if (base_root.IsMap() && base_root["campaign"])
+        y.Fail(root["experiment"], "experiment", "names another campaign");
 
     std::vector<SweepAxis> axes;
     if (root["sweep"]) {
         const YAML::Node sweep = root["sweep"];
         if (sweep.IsSequence()) {
-            for (std::size_t i = 0; i < sweep.size(); ++i) axes.push_back(ReadSweepAxis(y, sweep[i], "sweep[" + std::to_string(i) + "]"));
+            for (std::size_t i = 0; i < sweep.size(); ++i)
+                axes.push_back(ReadSweepAxis(y, sweep[i], "sweep[" + std::to_string(i) + "]"));
         } else {
             axes.push_back(ReadSweepAxis(y, sweep, "sweep"));
         }
@@ -123,7 +134,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
         y.ExpectSequence(root["seeds"], "seeds");
         for (std::size_t i = 0; i < root["seeds"].size(); ++i) {
             const long long seed = y.Integer(root["seeds"][i], "seeds[" + std::to_string(i) + "]");
-            if (seed < 0) y.Fail(root["seeds"][i], "seeds[" + std::to_string(i) + "]", "expected >= 0");
+            if (seed < 0)
+                y.Fail(root["seeds"][i], "seeds[" + std::to_string(i) + "]", "expected >= 0");
             seeds.push_back(seed);
         }
     }
@@ -160,15 +172,20 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
                 std::string conditions;
                 for (std::size_t a = 0; a < axes.size(); ++a) {
                     SetAt(run_root, axes[a].key_path, axes[a].values[at[a]]);
-                    conditions += (conditions.empty() ? "" : ", ") + axes[a].key + "=" + Flow(axes[a].values[at[a]]);
+                    conditions += (conditions.empty() ? "" : ", ") + axes[a].key + "=" +
+                                  Flow(axes[a].values[at[a]]);
                 }
                 if (!seeds.empty()) {
                     run_root["seed"] = seeds[s];
-                    conditions += (conditions.empty() ? "" : ", ") + std::string("seed=") + std::to_string(seeds[s]);
+                    conditions += (conditions.empty() ? "" : ", ") + std::string("seed=") +
+                                  std::to_string(seeds[s]);
                 }
-                if (repeat > 1) conditions += (conditions.empty() ? "" : ", ") + std::string("repeat=") + std::to_string(r + 1);
+                if (repeat > 1)
+                    conditions += (conditions.empty() ? "" : ", ") + std::string("repeat=") +
+                                  std::to_string(r + 1);
                 char name[64];
-                std::snprintf(name, sizeof(name), "%s-%03zu", campaign.name.c_str(), campaign.runs.size() + 1);
+                std::snprintf(name, sizeof(name), "%s-%03zu", campaign.name.c_str(),
+                              campaign.runs.size() + 1);
                 run_root["name"] = std::string(name);
                 CampaignRun run;
                 run.name = name;
@@ -176,7 +193,8 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
                 try {
                     run.experiment = ReadExperiment(base_fields, run_root);
                 } catch (const Error& e) {
-                    throw Error(file.string() + ": run " + run.name + " (" + conditions + "): " + e.what());
+                    throw Error(file.string() + ": run " + run.name + " (" + conditions +
+                                "): " + e.what());
                 }
                 campaign.runs.push_back(std::move(run));
             }
@@ -189,8 +207,8 @@ Shard Shard::Parse(const std::string& text) {
     Shard shard;
     char slash = 0;
     std::stringstream in(text);
-    if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof() || shard.count < 1 ||
-        shard.index < 1 || shard.index > shard.count) {
+    if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof() ||
+        shard.count < 1 || shard.index < 1 || shard.index > shard.count) {
         throw Error("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
     }
     return shard;

@@ -21,12 +21,14 @@ Experiment LoadExperiment(const std::filesystem::path& file) {
 
 Experiment ReadExperiment(const YamlFields& y, const YAML::Node& root) {
     const std::filesystem::path& file = y.File();
-    y.ExpectMap(root, "", {"name", "kind", "seed", "notes", "sensor", "rig", "clip", "path", "flight",
-                           "mapping", "scene", "obscurant", "scans"});
+    y.ExpectMap(root, "",
+                {"name", "kind", "seed", "notes", "sensor", "rig", "clip", "path", "flight",
+                 "mapping", "scene", "obscurant", "scans"});
     Experiment e;
     e.file = file;
     e.name = y.String(y.Required(root, "", "name"), "name");
-    const std::string kind = y.Choice(y.Required(root, "", "kind"), "kind", {"rig_sweep", "flight"});
+    const std::string kind =
+        y.Choice(y.Required(root, "", "kind"), "kind", {"rig_sweep", "flight"});
     e.kind = kind == "rig_sweep" ? ExperimentKind::kRigSweep : ExperimentKind::kFlight;
     if (root["seed"]) {
         const long long seed = y.Integer(root["seed"], "seed");
@@ -57,17 +59,20 @@ Experiment ReadExperiment(const YamlFields& y, const YAML::Node& root) {
     const bool real_sensor = e.sensor_link.type == SensorLinkType::kSerialDevice ||
                              e.sensor_link.type == SensorLinkType::kTcp;
     if (real_sensor && root["obscurant"]) {
-        y.Fail(y.KeyOf(root, "obscurant"), "obscurant", "is simulated: a real LMS200 sees the real air");
+        y.Fail(y.KeyOf(root, "obscurant"), "obscurant",
+               "is simulated: a real LMS200 sees the real air");
     }
     if (root["rig"]) e.rig = ReadRig(y, root["rig"]);
     if (root["clip"]) e.mapping.clip = y.Boolean(root["clip"], "clip");
     if (e.kind == ExperimentKind::kRigSweep) {
         for (const char* key : {"flight", "mapping"}) {
-            if (root[key]) y.Fail(y.KeyOf(root, key), key, "not used by kind rig_sweep (give path)");
+            if (root[key])
+                y.Fail(y.KeyOf(root, key), key, "not used by kind rig_sweep (give path)");
         }
         e.sweep = ReadSweep(y, y.Required(root, "", "path"));
     } else {
-        if (root["path"]) y.Fail(y.KeyOf(root, "path"), "path", "not used by kind flight (give flight)");
+        if (root["path"])
+            y.Fail(y.KeyOf(root, "path"), "path", "not used by kind flight (give flight)");
         ReadFlight(y, y.Required(root, "", "flight"), "flight", e);
         if (root["mapping"]) ReadMapping(y, root["mapping"], "mapping", e.mapping);
     }

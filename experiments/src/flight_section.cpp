@@ -9,14 +9,17 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-aircraft::Geodetic ReadGeodetic(const YamlFields& y, const YAML::Node& node, const std::string& where) {
+aircraft::Geodetic ReadGeodetic(const YamlFields& y, const YAML::Node& node,
+                                const std::string& where) {
     y.ExpectMap(node, where, {"lat_deg", "lon_deg", "height_m"});
     aircraft::Geodetic p;
     p.latitude_deg = y.Number(y.Required(node, where, "lat_deg"), where + ".lat_deg");
     p.longitude_deg = y.Number(y.Required(node, where, "lon_deg"), where + ".lon_deg");
     p.height_m = y.NumberOr(node, where, "height_m", 0.0);
-    if (std::abs(p.latitude_deg) > 90.0) y.Fail(node["lat_deg"], where + ".lat_deg", "expected [-90, 90]");
-    if (std::abs(p.longitude_deg) > 180.0) y.Fail(node["lon_deg"], where + ".lon_deg", "expected [-180, 180]");
+    if (std::abs(p.latitude_deg) > 90.0)
+        y.Fail(node["lat_deg"], where + ".lat_deg", "expected [-90, 90]");
+    if (std::abs(p.longitude_deg) > 180.0)
+        y.Fail(node["lon_deg"], where + ".lon_deg", "expected [-180, 180]");
     return p;
 }
 
@@ -54,14 +57,19 @@ void ReadFlight(const YamlFields& y, const YAML::Node& node, const std::string& 
         plan.start_position_m = ReadPosition(y, s, at + ".start", e.geodetic_origin);
         plan.start_yaw_rad = y.NumberOr(s, at + ".start", "yaw_deg", 0.0) * kDegToRad;
     }
-    if (node["duration_s"]) plan.duration_s = y.PositiveNumber(node["duration_s"], at + ".duration_s");
+    if (node["duration_s"])
+        plan.duration_s = y.PositiveNumber(node["duration_s"], at + ".duration_s");
     if (node["integration_step_s"]) {
-        e.flight_options.integration_step_s = y.PositiveNumber(node["integration_step_s"], at + ".integration_step_s");
+        e.flight_options.integration_step_s =
+            y.PositiveNumber(node["integration_step_s"], at + ".integration_step_s");
     }
     if (node["output_period_s"]) {
-        e.flight_options.output_period_s = y.PositiveNumber(node["output_period_s"], at + ".output_period_s");
+        e.flight_options.output_period_s =
+            y.PositiveNumber(node["output_period_s"], at + ".output_period_s");
     }
-    const char* list_key = mode == "waypoints" ? "waypoints" : mode == "sticks" ? "sticks" : "velocities";
+    const char* list_key = mode == "waypoints" ? "waypoints"
+                           : mode == "sticks"  ? "sticks"
+                                               : "velocities";
     for (const char* other : {"waypoints", "sticks", "velocities"}) {
         if (std::string(other) != list_key && node[other]) {
             y.Fail(y.KeyOf(node, other), (at + ".") + other,
@@ -90,7 +98,8 @@ void ReadFlight(const YamlFields& y, const YAML::Node& node, const std::string& 
             y.ExpectMap(w, where, {"t", "collective", "cyclic_lon", "cyclic_lat", "pedal"});
             aircraft::StickStep step;
             step.t = y.Number(y.Required(w, where, "t"), where + ".t");
-            step.inputs.collective = y.Number(y.Required(w, where, "collective"), where + ".collective");
+            step.inputs.collective =
+                y.Number(y.Required(w, where, "collective"), where + ".collective");
             step.inputs.cyclic_lon = y.NumberOr(w, where, "cyclic_lon", 0.0);
             step.inputs.cyclic_lat = y.NumberOr(w, where, "cyclic_lat", 0.0);
             step.inputs.pedal = y.NumberOr(w, where, "pedal", 0.0);
@@ -120,7 +129,8 @@ void ReadFlight(const YamlFields& y, const YAML::Node& node, const std::string& 
     }
 }
 
-void ReadMapping(const YamlFields& y, const YAML::Node& node, const std::string& at, rig::WorkspaceMapping& mapping) {
+void ReadMapping(const YamlFields& y, const YAML::Node& node, const std::string& at,
+                 rig::WorkspaceMapping& mapping) {
     y.ExpectMap(node, at, {"scale", "offset"});
     if (node["scale"]) mapping.scale = y.PositiveNumber(node["scale"], at + ".scale");
     if (node["offset"]) mapping.offset = y.PoseOf(node["offset"], at + ".offset");

@@ -13,15 +13,15 @@ namespace {
 constexpr double kDownwashReachM = 10.0;
 
 class TimelineObscurant final : public sensor::BeamObscurant {
-public:
+  public:
     struct Entry {
         double t_s;
         std::shared_ptr<const sensor::BeamObscurant> obscurant;  // null: clear air
     };
     explicit TimelineObscurant(std::vector<Entry> entries) : entries_(std::move(entries)) {}
 
-    sensor::BeamOutcome Apply(const sensor::BeamRay& ray, double target_range_m, double reflectivity,
-                              std::mt19937_64& rng) const override {
+    sensor::BeamOutcome Apply(const sensor::BeamRay& ray, double target_range_m,
+                              double reflectivity, std::mt19937_64& rng) const override {
         const Entry* now = &entries_.front();
         for (const Entry& e : entries_) {
             if (e.t_s <= ray.t_s) now = &e;
@@ -30,7 +30,7 @@ public:
         return now->obscurant->Apply(ray, target_range_m, reflectivity, rng);
     }
 
-private:
+  private:
     std::vector<Entry> entries_;  // by time, the first at t = 0
 };
 
@@ -39,7 +39,8 @@ private:
 std::shared_ptr<const sensor::BeamObscurant> MakeObscurantTimeline(
     const std::vector<ObscurantChange>& changes, double max_range_m,
     const std::function<Eigen::Vector3d(double t_s)>& rotor_hub_w) {
-    if (changes.size() == 1) return MakeObscurant(changes.front().obscurant, max_range_m, rotor_hub_w);
+    if (changes.size() == 1)
+        return MakeObscurant(changes.front().obscurant, max_range_m, rotor_hub_w);
     std::vector<TimelineObscurant::Entry> entries;
     bool any = false;
     for (const ObscurantChange& c : changes) {
@@ -59,7 +60,8 @@ std::shared_ptr<const sensor::BeamObscurant> MakeObscurant(
             return nullptr;
         case ObscurantType::kUniform: {
             std::optional<sensor::ObscurantBox> region;
-            if (config.region) region = sensor::ObscurantBox{config.region->first, config.region->second};
+            if (config.region)
+                region = sensor::ObscurantBox{config.region->first, config.region->second};
             field = std::make_shared<sensor::UniformObscurant>(config.visibility_m, region);
             break;
         }

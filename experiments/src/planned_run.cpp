@@ -21,14 +21,17 @@ void AppendHold(Trajectory& out, double hold_s) {
 
 // The approach to the flight's first pose, then the flight itself from the time it is reached.
 // Limits are checked on the whole path afterwards, so the mapping here only scales and offsets.
-void AppendFlight(Trajectory& out, const FlightLeg& leg, double period_s, double acceleration_mps2) {
+void AppendFlight(Trajectory& out, const FlightLeg& leg, double period_s,
+                  double acceleration_mps2) {
     rig::WorkspaceMapping transform = leg.mapping;
     transform.clip = false;
-    const Trajectory flown =
-        rig::MapToWorkspace(aircraft::Fly(leg.plan, leg.options), transform, rig::RigLimits::Sistr()).setpoints;
+    const Trajectory flown = rig::MapToWorkspace(aircraft::Fly(leg.plan, leg.options), transform,
+                                                 rig::RigLimits::Sistr())
+                                 .setpoints;
     if (flown.empty()) return;
-    AppendAfter(out, rig::PlanLinearMove(out.back().pose, flown.front().pose, leg.approach_speed_mps,
-                                         acceleration_mps2, out.back().t, period_s));
+    AppendAfter(out,
+                rig::PlanLinearMove(out.back().pose, flown.front().pose, leg.approach_speed_mps,
+                                    acceleration_mps2, out.back().t, period_s));
     const double t0 = out.back().t - flown.front().t;
     for (const TimedPose& p : flown) {
         if (p.t + t0 > out.back().t + 1e-12) out.push_back({p.t + t0, p.pose});
@@ -49,8 +52,9 @@ Trajectory BuildSweepTrajectory(const SweepPath& path, double period_s, double s
     for (const SweepStep& step : path.steps) {
         switch (step.kind) {
             case SweepStep::Kind::kMove:
-                AppendAfter(out, rig::PlanLinearMove(out.back().pose, step.move.pose, step.move.speed_mps,
-                                                     path.acceleration_mps2, out.back().t, period_s));
+                AppendAfter(
+                    out, rig::PlanLinearMove(out.back().pose, step.move.pose, step.move.speed_mps,
+                                             path.acceleration_mps2, out.back().t, period_s));
                 AppendHold(out, step.move.hold_s);
                 break;
             case SweepStep::Kind::kHold:
@@ -87,7 +91,8 @@ PlannedRun PlanRun(const Experiment& experiment) {
         const double scan_period_s = sensor::ScanPeriodS(sensor::LmsVariant::FromDegrees(
             experiment.sensor.fov_deg, experiment.sensor.res_deg, true));
         rig::MappedTrajectory mapped = rig::MapToWorkspace(
-            BuildSweepTrajectory(experiment.sweep, period_s, scan_period_s, &run.obscurants), identity, limits);
+            BuildSweepTrajectory(experiment.sweep, period_s, scan_period_s, &run.obscurants),
+            identity, limits);
         run.setpoints = std::move(mapped.setpoints);
         run.violations = std::move(mapped.violations);
     } else {

@@ -104,7 +104,8 @@ void RecordingDirectory::Append(const GantrySample& sample) {
 }
 
 void RecordingDirectory::Finish(std::string_view status, const std::string& message,
-                                std::size_t cycles, const SensorSummary& sensor, const PlannedRun& plan) {
+                                std::size_t cycles, const SensorSummary& sensor,
+                                const PlannedRun& plan) {
     gantry_->Flush();
     Json run = Json::parse(run_json_);
     run["status"] = status;
@@ -126,11 +127,14 @@ void RecordingDirectory::Finish(std::string_view status, const std::string& mess
     for (const ObscurantChange& c : plan.obscurants) {
         const char* type = c.obscurant.type == ObscurantType::kNone      ? "none"
                            : c.obscurant.type == ObscurantType::kUniform ? "uniform"
-                                                                          : "candle";
+                                                                         : "candle";
         Json event{{"t", c.t_s}, {"kind", "obscurant"}, {"type", type}};
-        if (c.obscurant.type == ObscurantType::kUniform) event["visibility_m"] = c.obscurant.visibility_m;
-        if (c.obscurant.type == ObscurantType::kCandle) event["candle_fraction"] = c.obscurant.candle_fraction;
-        if (c.obscurant.downwash) event["downwash_half_angle_deg"] = c.obscurant.downwash->half_angle_deg;
+        if (c.obscurant.type == ObscurantType::kUniform)
+            event["visibility_m"] = c.obscurant.visibility_m;
+        if (c.obscurant.type == ObscurantType::kCandle)
+            event["candle_fraction"] = c.obscurant.candle_fraction;
+        if (c.obscurant.downwash)
+            event["downwash_half_angle_deg"] = c.obscurant.downwash->half_angle_deg;
         run["events"].push_back(event);
     }
     Json unknown;

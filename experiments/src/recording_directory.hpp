@@ -15,7 +15,7 @@
 namespace sistr::experiments {
 
 class RecordingDirectory {
-public:
+  public:
     // Creates DIR and writes recording.json with run.status "running", the scene (the
     // experiment's, validated, or the floor alone) and a copy of the experiment file.
     RecordingDirectory(const std::filesystem::path& dir, const Experiment& experiment,
@@ -30,7 +30,7 @@ public:
 
     const std::filesystem::path& Dir() const { return dir_; }
 
-private:
+  private:
     std::filesystem::path dir_;
     recording::RecordingMetadata metadata_;
     std::string run_json_;  // the "run" object, without status

@@ -25,8 +25,8 @@ rig::RegisterLayout ReadRegisterMap(const YamlFields& y, const YAML::Node& node)
     ReadBase(y, node, "command_base", layout.command_base);
     ReadBase(y, node, "status_base", layout.status_base);
     if (node["position_unit_m"]) {
-        layout.position_unit =
-            y.PositiveNumber(node["position_unit_m"], std::string(kRegisterMap) + ".position_unit_m");
+        layout.position_unit = y.PositiveNumber(node["position_unit_m"],
+                                                std::string(kRegisterMap) + ".position_unit_m");
     }
     if (const auto error = layout.Check()) {
         const std::string key =
@@ -37,9 +37,9 @@ rig::RegisterLayout ReadRegisterMap(const YamlFields& y, const YAML::Node& node)
 }
 
 RigConfig ReadRig(const YamlFields& y, const YAML::Node& node) {
-    y.ExpectMap(node, "rig",
-                {"host", "port", "unit_id", "timeout_s", "register_map", "clock", "rate_hz",
-                 "watchdog_s"});
+    y.ExpectMap(
+        node, "rig",
+        {"host", "port", "unit_id", "timeout_s", "register_map", "clock", "rate_hz", "watchdog_s"});
     RigConfig rig;
     if (node["host"] || node["port"]) {
         rig::RigEndpoint endpoint;
@@ -52,7 +52,8 @@ RigConfig ReadRig(const YamlFields& y, const YAML::Node& node) {
             if (unit < 0 || unit > 247) y.Fail(node["unit_id"], "rig.unit_id", "expected 0-247");
             endpoint.unit_id = static_cast<int>(unit);
         }
-        if (node["timeout_s"]) endpoint.response_timeout_s = y.PositiveNumber(node["timeout_s"], "rig.timeout_s");
+        if (node["timeout_s"])
+            endpoint.response_timeout_s = y.PositiveNumber(node["timeout_s"], "rig.timeout_s");
         if (node["register_map"]) endpoint.layout = ReadRegisterMap(y, node["register_map"]);
         rig.endpoint = endpoint;
         // A real rig runs on its own time: pace by the wall clock and do not step its drives.
@@ -65,20 +66,23 @@ RigConfig ReadRig(const YamlFields& y, const YAML::Node& node) {
                "needs host and port (a real rig): the built-in emulator serves the default map");
     }
     if (node["clock"]) {
-        rig.controller.clock = y.Choice(node["clock"], "rig.clock", {"wall", "accelerated"}) == "wall"
-                                   ? rig::ClockMode::kWall
-                                   : rig::ClockMode::kAccelerated;
+        rig.controller.clock =
+            y.Choice(node["clock"], "rig.clock", {"wall", "accelerated"}) == "wall"
+                ? rig::ClockMode::kWall
+                : rig::ClockMode::kAccelerated;
         if (rig.endpoint && rig.controller.clock == rig::ClockMode::kAccelerated) {
             y.Fail(node["clock"], "rig.clock", "a real rig runs on the wall clock only");
         }
     }
     if (node["rate_hz"]) {
         rig.controller.rate_hz = y.PositiveNumber(node["rate_hz"], "rig.rate_hz");
-        if (rig.controller.rate_hz > 2000.0) y.Fail(node["rate_hz"], "rig.rate_hz", "expected <= 2000");
+        if (rig.controller.rate_hz > 2000.0)
+            y.Fail(node["rate_hz"], "rig.rate_hz", "expected <= 2000");
     }
     if (node["watchdog_s"]) {
         rig.controller.watchdog_s = y.PositiveNumber(node["watchdog_s"], "rig.watchdog_s");
-        if (rig.controller.watchdog_s < 2.0 / rig.controller.rate_hz || rig.controller.watchdog_s > 65.0) {
+        if (rig.controller.watchdog_s < 2.0 / rig.controller.rate_hz ||
+            rig.controller.watchdog_s > 65.0) {
             y.Fail(node["watchdog_s"], "rig.watchdog_s", "expected two loop periods to 65 s");
         }
     }

@@ -7,11 +7,11 @@
 
 #include "recording_directory.hpp"
 #include "sensor_session.hpp"
-#include "store_recorder.hpp"
-#include "true_pose_history.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/rig/drive_emulator_server.hpp"
 #include "sistr/rig/move_planner.hpp"
+#include "store_recorder.hpp"
+#include "true_pose_history.hpp"
 
 namespace sistr::experiments {
 namespace {
@@ -27,7 +27,8 @@ std::string DescribeViolations(const std::vector<rig::LimitViolation>& violation
 // Largest difference between two poses, in metres or radians on any axis.
 double LargestAxisDifference(const Pose& a, const Pose& b) {
     double worst = 0.0;
-    for (int i = 0; i < kAxisCount; ++i) worst = std::max(worst, std::abs(a.values[i] - b.values[i]));
+    for (int i = 0; i < kAxisCount; ++i)
+        worst = std::max(worst, std::abs(a.values[i] - b.values[i]));
     return worst;
 }
 
@@ -38,11 +39,10 @@ void ApproachStart(rig::GantryController& controller, const Pose& start, const R
     const Pose here = controller.ReadEncoders();
     if (LargestAxisDifference(here, start) <= kAtStartTolerance) return;
     const double period_s = 0.01;
-    const Trajectory approach =
-        rig::PlanMove(here, start, rig::RigLimits::Sistr(), 0.0, period_s);
+    const Trajectory approach = rig::PlanMove(here, start, rig::RigLimits::Sistr(), 0.0, period_s);
     log("moving the carriage to the start pose (" + std::to_string(Duration(approach)) + " s)");
-    const rig::RunOutcome outcome =
-        controller.Run(approach, [](const GantrySample&) {}, options.stop_requested);
+    const rig::RunOutcome outcome = controller.Run(
+        approach, [](const GantrySample&) {}, options.stop_requested);
     if (outcome.status != rig::RunStatus::kCompleted) {
         throw Error("moving to the start pose failed, nothing recorded: " + outcome.message);
     }
@@ -60,7 +60,8 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
         if (v.clipped) log("clipped: " + v.Describe());
     }
     if (!result.plan.Flyable()) {
-        throw Error(experiment.file.string() + ": the trajectory cannot be flown (nothing moved;"
+        throw Error(experiment.file.string() +
+                    ": the trajectory cannot be flown (nothing moved;"
                     " set `clip: true` to clip it to the rig):" +
                     DescribeViolations(result.plan.violations));
     }
@@ -72,19 +73,19 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
     rig::RigEndpoint endpoint;
     if (experiment.rig.endpoint) {
         endpoint = *experiment.rig.endpoint;
-        result.rig_description =
-            "rig at " + endpoint.host + ":" + std::to_string(endpoint.port);
+        result.rig_description = "rig at " + endpoint.host + ":" + std::to_string(endpoint.port);
     } else {
         rig::DriveEmulatorConfig config;
         config.seed = experiment.seed;
         config.watchdog_s = experiment.rig.controller.watchdog_s;
         config.home = result.plan.setpoints.front().pose;
-        config.on_stepped_cycle = [&true_poses](double t, const Pose& pose) { true_poses.Record(t, pose); };
+        config.on_stepped_cycle = [&true_poses](double t, const Pose& pose) {
+            true_poses.Record(t, pose);
+        };
         emulator = std::make_unique<rig::DriveEmulatorServer>(config);
         emulator->Start();
         endpoint.port = emulator->Port();
-        result.rig_description =
-            "built-in emulator on 127.0.0.1:" + std::to_string(endpoint.port);
+        result.rig_description = "built-in emulator on 127.0.0.1:" + std::to_string(endpoint.port);
     }
     log("rig: " + result.rig_description);
 
@@ -103,7 +104,8 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
     // stops the run with nothing written. A real rig with no LMS200 named records the gantry only
     // (the simulated sensor needs the emulator's true poses).
     const SensorLink& link = experiment.sensor_link;
-    const bool emulated_sensor = link.type == SensorLinkType::kEmulatedTcp || link.type == SensorLinkType::kEmulatedPty;
+    const bool emulated_sensor =
+        link.type == SensorLinkType::kEmulatedTcp || link.type == SensorLinkType::kEmulatedPty;
     std::optional<SensorSession> sensor;
     // However the run leaves (an exception included), the emulated sensor must stop waiting for
     // poses before the session is torn down, or its thread would wait for ever.
@@ -112,7 +114,8 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
         ~CloseOnExit() { history.Close(); }
     } close_history{true_poses};
     if (!emulator && emulated_sensor && !link.link_given) {
-        log("sensor: none for a real rig (name one as sensor.device or sensor.host/port): gantry only");
+        log("sensor: none for a real rig (name one as sensor.device or sensor.host/port): gantry "
+            "only");
     } else {
         sensor.emplace(experiment, result.plan.obscurants, emulator ? &true_poses : nullptr,
                        Duration(result.plan.setpoints), log);
@@ -128,12 +131,14 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
     if (!options.store_file.empty()) {
         store.emplace(options.store_file, recording.Dir());
         result.store_run_id = store->RunId();
-        log("store: " + options.store_file.string() + " (run " + std::to_string(store->RunId()) + ")");
+        log("store: " + options.store_file.string() + " (run " + std::to_string(store->RunId()) +
+            ")");
     }
     if (sensor) {
         SensorSession::ScanSink to_store;
         if (store) {
-            to_store = [&store](double t, std::span<const std::int32_t> ranges, std::span<const std::uint8_t> telegram) {
+            to_store = [&store](double t, std::span<const std::int32_t> ranges,
+                                std::span<const std::uint8_t> telegram) {
                 store->AppendScan(t, ranges, telegram);
             };
         }
@@ -147,12 +152,14 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
             // Whatever keeps the data failing (disk full, file-size limit) stops the run: the
             // controller then stops the rig and reports where.
             if (sensor) {
-                if (const auto failure = sensor->LoggingFailure()) throw Error("scans: " + *failure);
+                if (const auto failure = sensor->LoggingFailure())
+                    throw Error("scans: " + *failure);
             }
             recording.Append(sample);
             if (store) {
                 store->AppendGantry(sample);
-                if (const std::string problem = store->Problem(); !problem.empty()) throw Error("store: " + problem);
+                if (const std::string problem = store->Problem(); !problem.empty())
+                    throw Error("store: " + problem);
             }
             if (options.progress) options.progress(sample.t, total_s);
         },
@@ -166,7 +173,8 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
         if (failure && result.outcome.status == rig::RunStatus::kCompleted) {
             result.outcome.status = rig::RunStatus::kRecordingFailed;
             result.outcome.message = "recording failed after the motion: scans: " + *failure +
-                                     "; the rig had completed its run, " + std::to_string(result.outcome.cycles) +
+                                     "; the rig had completed its run, " +
+                                     std::to_string(result.outcome.cycles) +
                                      " samples were recorded";
         }
     }

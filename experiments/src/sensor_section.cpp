@@ -22,7 +22,8 @@ SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
     }
     if (node["link"]) {
         if (link.type == SensorLinkType::kSerialDevice || link.type == SensorLinkType::kTcp) {
-            y.Fail(y.KeyOf(node, "link"), "sensor.link", "chooses the emulator's link; a real unit has device or host/port");
+            y.Fail(y.KeyOf(node, "link"), "sensor.link",
+                   "chooses the emulator's link; a real unit has device or host/port");
         }
         link.link_given = true;
         link.type = y.Choice(node["link"], "sensor.link", {"tcp", "pty"}) == "tcp"
@@ -32,7 +33,8 @@ SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
     if (node["baud"]) {
         const long long baud = y.Integer(node["baud"], "sensor.baud");
         if (baud != 9600 && baud != 19200 && baud != 38400 && baud != 500000) {
-            y.Fail(node["baud"], "sensor.baud", "expected 9600, 19200, 38400 or 500000 (the LMS200's rates)");
+            y.Fail(node["baud"], "sensor.baud",
+                   "expected 9600, 19200, 38400 or 500000 (the LMS200's rates)");
         }
         link.baud = static_cast<int>(baud);
     }
@@ -40,16 +42,18 @@ SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
 }
 
 recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
-    y.ExpectMap(node, "sensor", {"model", "fov_deg", "res_deg", "units", "max_range_m", "mount",
-                                 "link", "baud", "device", "host", "port"});
+    y.ExpectMap(node, "sensor",
+                {"model", "fov_deg", "res_deg", "units", "max_range_m", "mount", "link", "baud",
+                 "device", "host", "port"});
     recording::SensorInfo sensor;
     if (node["model"]) sensor.model = y.Choice(node["model"], "sensor.model", {"LMS200"});
     sensor.fov_deg = y.NumberOr(node, "sensor", "fov_deg", sensor.fov_deg);
     sensor.res_deg = y.NumberOr(node, "sensor", "res_deg", sensor.res_deg);
     // The LMS200's variants (reference: 100 deg at 0.25/0.5/1 deg, 180 deg at 0.5/1 deg).
-    const bool known = (sensor.fov_deg == 180.0 && (sensor.res_deg == 0.5 || sensor.res_deg == 1.0)) ||
-                       (sensor.fov_deg == 100.0 &&
-                        (sensor.res_deg == 0.25 || sensor.res_deg == 0.5 || sensor.res_deg == 1.0));
+    const bool known =
+        (sensor.fov_deg == 180.0 && (sensor.res_deg == 0.5 || sensor.res_deg == 1.0)) ||
+        (sensor.fov_deg == 100.0 &&
+         (sensor.res_deg == 0.25 || sensor.res_deg == 0.5 || sensor.res_deg == 1.0));
     if (!known) {
         y.Fail(node, "sensor.fov_deg/res_deg",
                "expected an LMS200 variant: 180 at 0.5 or 1, or 100 at 0.25, 0.5 or 1");
@@ -59,21 +63,26 @@ recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
                            ? recording::RangeUnit::kMillimetre
                            : recording::RangeUnit::kCentimetre;
     }
-    if (node["max_range_m"]) sensor.max_range_m = y.PositiveNumber(node["max_range_m"], "sensor.max_range_m");
+    if (node["max_range_m"])
+        sensor.max_range_m = y.PositiveNumber(node["max_range_m"], "sensor.max_range_m");
     if (node["mount"]) sensor.mount = y.PoseOf(node["mount"], "sensor.mount");
     return sensor;
 }
 
 ObscurantConfig ReadObscurant(const YamlFields& y, const YAML::Node& node) {
-    y.ExpectMap(node, "obscurant", {"type", "visibility_m", "region", "position", "ignite_s",
-                                    "candle_fraction", "downwash"});
+    y.ExpectMap(
+        node, "obscurant",
+        {"type", "visibility_m", "region", "position", "ignite_s", "candle_fraction", "downwash"});
     ObscurantConfig o;
-    const std::string type =
-        y.Choice(y.Required(node, "obscurant", "type"), "obscurant.type", {"none", "uniform", "candle"});
-    o.type = type == "none" ? ObscurantType::kNone : type == "uniform" ? ObscurantType::kUniform : ObscurantType::kCandle;
+    const std::string type = y.Choice(y.Required(node, "obscurant", "type"), "obscurant.type",
+                                      {"none", "uniform", "candle"});
+    o.type = type == "none"      ? ObscurantType::kNone
+             : type == "uniform" ? ObscurantType::kUniform
+                                 : ObscurantType::kCandle;
     const auto only_for = [&](const char* key, ObscurantType wanted, const char* name) {
         if (node[key] && o.type != wanted) {
-            y.Fail(y.KeyOf(node, key), std::string("obscurant.") + key, std::string("only for type ") + name);
+            y.Fail(y.KeyOf(node, key), std::string("obscurant.") + key,
+                   std::string("only for type ") + name);
         }
     };
     only_for("visibility_m", ObscurantType::kUniform, "uniform");
@@ -82,18 +91,23 @@ ObscurantConfig ReadObscurant(const YamlFields& y, const YAML::Node& node) {
     only_for("ignite_s", ObscurantType::kCandle, "candle");
     only_for("candle_fraction", ObscurantType::kCandle, "candle");
     if (o.type == ObscurantType::kUniform) {
-        o.visibility_m = y.PositiveNumber(y.Required(node, "obscurant", "visibility_m"), "obscurant.visibility_m");
+        o.visibility_m = y.PositiveNumber(y.Required(node, "obscurant", "visibility_m"),
+                                          "obscurant.visibility_m");
         if (node["region"]) {
             const YAML::Node r = node["region"];
             y.ExpectMap(r, "obscurant.region", {"min", "max"});
-            const Eigen::Vector3d min = y.Vector3(y.Required(r, "obscurant.region", "min"), "obscurant.region.min");
-            const Eigen::Vector3d max = y.Vector3(y.Required(r, "obscurant.region", "max"), "obscurant.region.max");
-            if (!(min.array() < max.array()).all()) y.Fail(r, "obscurant.region", "expected min < max on every axis");
+            const Eigen::Vector3d min =
+                y.Vector3(y.Required(r, "obscurant.region", "min"), "obscurant.region.min");
+            const Eigen::Vector3d max =
+                y.Vector3(y.Required(r, "obscurant.region", "max"), "obscurant.region.max");
+            if (!(min.array() < max.array()).all())
+                y.Fail(r, "obscurant.region", "expected min < max on every axis");
             o.region = std::make_pair(min, max);
         }
     }
     if (o.type == ObscurantType::kCandle) {
-        o.candle_position = y.Vector3(y.Required(node, "obscurant", "position"), "obscurant.position");
+        o.candle_position =
+            y.Vector3(y.Required(node, "obscurant", "position"), "obscurant.position");
         o.ignite_s = y.NumberOr(node, "obscurant", "ignite_s", 0.0);
         o.candle_fraction = y.NumberOr(node, "obscurant", "candle_fraction", o.candle_fraction);
         if (!(o.candle_fraction > 0.0 && o.candle_fraction <= 1.0)) {
@@ -101,11 +115,13 @@ ObscurantConfig ReadObscurant(const YamlFields& y, const YAML::Node& node) {
         }
     }
     if (node["downwash"]) {
-        if (o.type == ObscurantType::kNone) y.Fail(y.KeyOf(node, "downwash"), "obscurant.downwash", "needs an obscurant to clear");
+        if (o.type == ObscurantType::kNone)
+            y.Fail(y.KeyOf(node, "downwash"), "obscurant.downwash", "needs an obscurant to clear");
         const YAML::Node d = node["downwash"];
         y.ExpectMap(d, "obscurant.downwash", {"half_angle_deg", "clearing"});
         DownwashConfig downwash;
-        downwash.half_angle_deg = y.NumberOr(d, "obscurant.downwash", "half_angle_deg", downwash.half_angle_deg);
+        downwash.half_angle_deg =
+            y.NumberOr(d, "obscurant.downwash", "half_angle_deg", downwash.half_angle_deg);
         downwash.clearing = y.NumberOr(d, "obscurant.downwash", "clearing", downwash.clearing);
         if (!(downwash.half_angle_deg > 0.0 && downwash.half_angle_deg < 90.0)) {
             y.Fail(d["half_angle_deg"], "obscurant.downwash.half_angle_deg", "expected (0, 90)");

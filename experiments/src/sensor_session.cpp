@@ -73,25 +73,28 @@ struct SensorSession::Impl {
     sensor::LmsEndpoint StartUnit() {
         const SensorLink& link = experiment.sensor_link;
         if (!Emulated(link)) {
-            summary.unit = link.type == SensorLinkType::kSerialDevice ? link.device
-                                                                       : link.host + ":" + std::to_string(link.port);
+            summary.unit = link.type == SensorLinkType::kSerialDevice
+                               ? link.device
+                               : link.host + ":" + std::to_string(link.port);
             return link.type == SensorLinkType::kSerialDevice
                        ? sensor::LmsEndpoint::Serial(link.device)
                        : sensor::LmsEndpoint{"", link.host, link.port};
         }
         if (poses == nullptr) {
-            throw Error("the simulated LMS200 needs the built-in gantry emulator (the true carriage "
-                        "pose); with a real rig, give a real LMS200 as sensor.device or sensor.host/port");
+            throw Error(
+                "the simulated LMS200 needs the built-in gantry emulator (the true carriage "
+                "pose); with a real rig, give a real LMS200 as sensor.device or sensor.host/port");
         }
         auto obscurant = MakeObscurantTimeline(obscurants, experiment.sensor.max_range_m,
                                                [this](double) { return rotor_hub_w; });
         sensor::MeasurementModel model(experiment.scene, experiment.sensor, std::move(obscurant));
-        source = std::make_unique<SimulatedScanSource>(*poses, std::move(model), experiment.seed ^ 0x5157, end_t_s,
-                                                       &rotor_hub_w);
+        source = std::make_unique<SimulatedScanSource>(
+            *poses, std::move(model), experiment.seed ^ 0x5157, end_t_s, &rotor_hub_w);
         sensor::LmsEmulatorConfig config;
         config.device.variant = VariantOf(experiment.sensor);
-        config.clock = experiment.rig.controller.clock == rig::ClockMode::kWall ? sensor::LmsClockMode::kWall
-                                                                                : sensor::LmsClockMode::kAccelerated;
+        config.clock = experiment.rig.controller.clock == rig::ClockMode::kWall
+                           ? sensor::LmsClockMode::kWall
+                           : sensor::LmsClockMode::kAccelerated;
         emulator = std::make_unique<sensor::LmsEmulator>(*source, config);
         if (link.type == SensorLinkType::kEmulatedPty) {
             const std::string path = emulator->StartPty();
@@ -105,7 +108,8 @@ struct SensorSession::Impl {
 
     SensorSession::ScanSink also;
 
-    void Record(const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info, std::vector<std::int32_t>& row) {
+    void Record(const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info,
+                std::vector<std::int32_t>& row) {
         row.resize(scan.values.size());
         for (std::size_t b = 0; b < row.size(); ++b) row[b] = sensor::RecordedRange(scan.values[b]);
         writer->Append(scan.t_s, row);
@@ -116,9 +120,11 @@ struct SensorSession::Impl {
 
     void Log() {
         std::vector<std::int32_t> row;
-        const std::uint64_t max_scans = experiment.scan_count ? static_cast<std::uint64_t>(*experiment.scan_count) : 0;
+        const std::uint64_t max_scans =
+            experiment.scan_count ? static_cast<std::uint64_t>(*experiment.scan_count) : 0;
         try {
-            logger->Run([&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info) { Record(scan, info, row); },
+            logger->Run([&](const sensor::MeasuredScan& scan,
+                            const sensor::LmsScanInfo& info) { Record(scan, info, row); },
                         max_scans, /*idle_timeout_s=*/1e9);
             writer->Flush();
         } catch (const std::exception& e) {
@@ -129,8 +135,9 @@ struct SensorSession::Impl {
     }
 };
 
-SensorSession::SensorSession(const Experiment& experiment, const std::vector<ObscurantChange>& obscurants,
-                             TruePoseHistory* poses, double end_t_s, std::function<void(const std::string&)> log)
+SensorSession::SensorSession(const Experiment& experiment,
+                             const std::vector<ObscurantChange>& obscurants, TruePoseHistory* poses,
+                             double end_t_s, std::function<void(const std::string&)> log)
     : impl_(std::make_unique<Impl>(experiment, obscurants, poses, end_t_s, std::move(log))) {}
 
 SensorSession::~SensorSession() {
@@ -154,20 +161,24 @@ void SensorSession::Connect() {
         config.unwrap_by_arrival = false;
     } else {
         config.anchor = sensor::LmsAnchor::AtFirstArrival();
-        config.clock = [start = s.start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+        config.clock = [start = s.start] {
+            return std::chrono::duration<double>(Clock::now() - start).count();
+        };
     }
     s.logger = std::make_unique<sensor::LmsLogger>(config);
     s.logger->Connect();
     const sensor::LmsHandshake& handshake = s.logger->Handshake();
     s.summary.type = handshake.type;
-    s.Say("sensor: " + s.summary.unit + " (" + handshake.type + ", " + std::to_string(handshake.baud) + " baud" +
+    s.Say("sensor: " + s.summary.unit + " (" + handshake.type + ", " +
+          std::to_string(handshake.baud) + " baud" +
           (handshake.real_time_indices ? ", real-time indices" : "") + ")");
 }
 
 void SensorSession::StartLogging(const std::filesystem::path& scans_csv, ScanSink also) {
     Impl& s = *impl_;
     s.also = std::move(also);
-    s.writer = std::make_unique<recording::ScansCsvWriter>(scans_csv, s.experiment.sensor.BeamCount());
+    s.writer =
+        std::make_unique<recording::ScansCsvWriter>(scans_csv, s.experiment.sensor.BeamCount());
     s.thread = std::thread([&s] { s.Log(); });
 }
 
@@ -186,7 +197,8 @@ SensorSummary SensorSession::Finish() {
         // its last scan, then (bounded) until the logger has taken every scan it sent.
         const auto finished = [&] {
             return s.emulator->SourceFinished() ||
-                   (s.experiment.scan_count && s.received.load() >= static_cast<std::uint64_t>(*s.experiment.scan_count));
+                   (s.experiment.scan_count &&
+                    s.received.load() >= static_cast<std::uint64_t>(*s.experiment.scan_count));
         };
         while (!finished() && s.thread.joinable() && !s.LoggerEnded()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -211,11 +223,14 @@ SensorSummary SensorSession::Finish() {
         const std::lock_guard lock(s.problem_mutex);
         s.summary.problem = s.problem;
     }
-    if (s.source && !s.source->Problem().empty() && s.summary.problem.empty()) s.summary.problem = s.source->Problem();
-    if (s.experiment.scan_count && s.summary.scans_recorded < static_cast<std::uint64_t>(*s.experiment.scan_count) &&
+    if (s.source && !s.source->Problem().empty() && s.summary.problem.empty())
+        s.summary.problem = s.source->Problem();
+    if (s.experiment.scan_count &&
+        s.summary.scans_recorded < static_cast<std::uint64_t>(*s.experiment.scan_count) &&
         s.summary.problem.empty()) {
         s.summary.problem = "recorded " + std::to_string(s.summary.scans_recorded) + " of the " +
-                            std::to_string(*s.experiment.scan_count) + " scans asked for (is the hold long enough?)";
+                            std::to_string(*s.experiment.scan_count) +
+                            " scans asked for (is the hold long enough?)";
     }
     return s.summary;
 }

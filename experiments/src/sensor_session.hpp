@@ -20,11 +20,12 @@
 namespace sistr::experiments {
 
 class SensorSession {
-public:
+  public:
     // `poses`: the drives' true poses (emulated sensor only, else null); the emulated sensor
     // takes no scan after end_t_s. `log` gets progress lines.
     SensorSession(const Experiment& experiment, const std::vector<ObscurantChange>& obscurants,
-                  TruePoseHistory* poses, double end_t_s, std::function<void(const std::string&)> log);
+                  TruePoseHistory* poses, double end_t_s,
+                  std::function<void(const std::string&)> log);
     ~SensorSession();
     SensorSession(const SensorSession&) = delete;
     SensorSession& operator=(const SensorSession&) = delete;
@@ -35,7 +36,8 @@ public:
     // Every recorded scan: its time, ranges (recording units, 0 = no return) and raw telegram.
     using ScanSink = std::function<void(double t_s, std::span<const std::int32_t> ranges,
                                         std::span<const std::uint8_t> telegram)>;
-    // From now on scans go to `scans_csv` (and to `also`, if set), on a thread of the session's own.
+    // From now on scans go to `scans_csv` (and to `also`, if set), on a thread of the session's
+    // own.
     void StartLogging(const std::filesystem::path& scans_csv, ScanSink also = {});
     const std::string& Unit() const;
     // Set once logging stopped on an error (scans.csv could not be written, the unit went away):
@@ -45,7 +47,7 @@ public:
     // `poses` must be closed first (the emulated unit stops measuring then).
     SensorSummary Finish();
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -10,7 +10,11 @@ constexpr std::uint16_t kLmsAboveMaximum = 8183;
 SimulatedScanSource::SimulatedScanSource(TruePoseHistory& poses, sensor::MeasurementModel model,
                                          std::uint64_t seed, double end_t_s,
                                          Eigen::Vector3d* rotor_hub_w)
-    : poses_(poses), model_(std::move(model)), rng_(seed), end_t_s_(end_t_s), rotor_hub_w_(rotor_hub_w) {
+    : poses_(poses),
+      model_(std::move(model)),
+      rng_(seed),
+      end_t_s_(end_t_s),
+      rotor_hub_w_(rotor_hub_w) {
     ranges_.resize(static_cast<std::size_t>(model_.BeamCount()));
 }
 

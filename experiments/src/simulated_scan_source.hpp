@@ -14,18 +14,19 @@
 namespace sistr::experiments {
 
 class SimulatedScanSource : public sensor::ScanSource {
-public:
+  public:
     // Scans after end_t_s are not taken (the run is over then). `rotor_hub_w` (may be null)
     // receives the carriage position of each scan before it is simulated, for the downwash.
     SimulatedScanSource(TruePoseHistory& poses, sensor::MeasurementModel model, std::uint64_t seed,
                         double end_t_s, Eigen::Vector3d* rotor_hub_w = nullptr);
 
-    bool Measure(double t_s, const sensor::LmsVariant& variant, sensor::MeasuredScan& scan) override;
+    bool Measure(double t_s, const sensor::LmsVariant& variant,
+                 sensor::MeasuredScan& scan) override;
 
     // Why the source stopped early ("" when it did not), for the run's message.
     std::string Problem() const;
 
-private:
+  private:
     TruePoseHistory& poses_;
     sensor::MeasurementModel model_;
     std::mt19937_64 rng_;

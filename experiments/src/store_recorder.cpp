@@ -19,7 +19,8 @@ std::string ReadText(const std::filesystem::path& file) {
 
 }  // namespace
 
-StoreRecorder::StoreRecorder(const std::filesystem::path& store_file, const std::filesystem::path& recording_dir)
+StoreRecorder::StoreRecorder(const std::filesystem::path& store_file,
+                             const std::filesystem::path& recording_dir)
     : recording_dir_(recording_dir) {
     store_ = std::make_unique<store::RunStore>(store_file, store::OpenMode::kCreateIfMissing);
     const store::RunDocuments documents{ReadText(recording_dir / "recording.json"),
@@ -47,20 +48,24 @@ void StoreRecorder::AppendGantry(const GantrySample& sample) {
     Guarded([&] { writer_->AppendGantry(sample); });
 }
 
-void StoreRecorder::AppendScan(double t, std::span<const std::int32_t> ranges, std::span<const std::uint8_t> telegram) {
+void StoreRecorder::AppendScan(double t, std::span<const std::int32_t> ranges,
+                               std::span<const std::uint8_t> telegram) {
     Guarded([&] { writer_->AppendScan(t, ranges, telegram); });
 }
 
 void StoreRecorder::Finish(const PlannedRun& plan, const std::string& status) {
     Guarded([&] {
-        for (const rig::LimitViolation& v : plan.violations) writer_->AppendEvent(v.t, "clip", v.Describe());
+        for (const rig::LimitViolation& v : plan.violations)
+            writer_->AppendEvent(v.t, "clip", v.Describe());
         for (const ObscurantChange& c : plan.obscurants) {
             const bool clear = c.obscurant.type == ObscurantType::kNone;
-            writer_->AppendEvent(c.t_s, clear ? "smoke_off" : "smoke_on",
-                                 clear ? "clear air"
-                                       : (c.obscurant.type == ObscurantType::kUniform
-                                              ? "uniform, visibility " + std::to_string(c.obscurant.visibility_m) + " m"
-                                              : "candle, fraction " + std::to_string(c.obscurant.candle_fraction)));
+            writer_->AppendEvent(
+                c.t_s, clear ? "smoke_off" : "smoke_on",
+                clear ? "clear air"
+                      : (c.obscurant.type == ObscurantType::kUniform
+                             ? "uniform, visibility " + std::to_string(c.obscurant.visibility_m) +
+                                   " m"
+                             : "candle, fraction " + std::to_string(c.obscurant.candle_fraction)));
         }
         writer_->Close(status, ReadText(recording_dir_ / "recording.json"));
     });

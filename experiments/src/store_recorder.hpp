@@ -21,22 +21,24 @@ class RunWriter;
 namespace sistr::experiments {
 
 class StoreRecorder {
-public:
+  public:
     // Opens (or creates) the store and inserts the run from the files already in `recording_dir`
     // (recording.json, experiment.yaml, scene.json). Throws sistr::Error when the store cannot be
     // opened: nothing has moved yet then.
-    StoreRecorder(const std::filesystem::path& store_file, const std::filesystem::path& recording_dir);
+    StoreRecorder(const std::filesystem::path& store_file,
+                  const std::filesystem::path& recording_dir);
     ~StoreRecorder();
 
     std::int64_t RunId() const { return run_id_; }
     void AppendGantry(const GantrySample& sample);
-    void AppendScan(double t, std::span<const std::int32_t> ranges, std::span<const std::uint8_t> telegram);
+    void AppendScan(double t, std::span<const std::int32_t> ranges,
+                    std::span<const std::uint8_t> telegram);
     // Events, the final status and recording.json (read again from the directory).
     void Finish(const PlannedRun& plan, const std::string& status);
     // "" while all is well.
     std::string Problem() const;
 
-private:
+  private:
     template <typename Write>
     void Guarded(Write&& write);
 

@@ -9,12 +9,16 @@ namespace {
 // A repeat may nest; this bounds what one file can expand into.
 constexpr std::size_t kMaxSteps = 100000;
 
-void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& where, std::vector<SweepStep>& out) {
+void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& where,
+               std::vector<SweepStep>& out) {
     y.ExpectSequence(list, where);
     for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string at = where + "[" + std::to_string(i) + "]";
         const YAML::Node w = list[i];
-        if (!w.IsMap()) y.Fail(w, at, "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans}, {fly[, mapping, speed]} or {repeat, steps}");
+        if (!w.IsMap())
+            y.Fail(w, at,
+                   "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans}, "
+                   "{fly[, mapping, speed]} or {repeat, steps}");
         SweepStep step;
         if (w["xyz"]) {
             step.kind = SweepStep::Kind::kMove;
@@ -43,7 +47,8 @@ void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& w
             step.flight.plan = flight.flight;
             step.flight.options = flight.flight_options;
             if (w["mapping"]) ReadMapping(y, w["mapping"], at + ".mapping", step.flight.mapping);
-            if (w["speed"]) step.flight.approach_speed_mps = y.PositiveNumber(w["speed"], at + ".speed");
+            if (w["speed"])
+                step.flight.approach_speed_mps = y.PositiveNumber(w["speed"], at + ".speed");
         } else if (w["obscurant"]) {
             y.ExpectMap(w, at, {"obscurant"});
             step.kind = SweepStep::Kind::kObscurant;
@@ -52,7 +57,8 @@ void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& w
             y.ExpectMap(w, at, {"scans"});
             step.kind = SweepStep::Kind::kRecordScans;
             const long long scans = y.Integer(w["scans"], at + ".scans");
-            if (scans < 1 || scans > 10000000) y.Fail(w["scans"], at + ".scans", "expected 1-10000000");
+            if (scans < 1 || scans > 10000000)
+                y.Fail(w["scans"], at + ".scans", "expected 1-10000000");
             step.scans = static_cast<int>(scans);
         } else if (w["hold_s"]) {
             y.ExpectMap(w, at, {"hold_s"});
@@ -60,8 +66,12 @@ void ReadSteps(const YamlFields& y, const YAML::Node& list, const std::string& w
             step.hold_s = y.Number(w["hold_s"], at + ".hold_s");
             if (!(step.hold_s > 0)) y.Fail(w["hold_s"], at + ".hold_s", "expected > 0");
         } else {
-            y.ExpectMap(w, at, {"xyz", "rpy", "rpy_deg", "speed", "hold_s", "obscurant", "scans", "fly", "mapping", "repeat", "steps"});
-            y.Fail(w, at, "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans}, {fly[, mapping, speed]} or {repeat, steps}");
+            y.ExpectMap(w, at,
+                        {"xyz", "rpy", "rpy_deg", "speed", "hold_s", "obscurant", "scans", "fly",
+                         "mapping", "repeat", "steps"});
+            y.Fail(w, at,
+                   "expected a step: {xyz, speed[, hold_s]}, {hold_s}, {obscurant}, {scans}, "
+                   "{fly[, mapping, speed]} or {repeat, steps}");
         }
         out.push_back(step);
     }
@@ -73,12 +83,14 @@ SweepPath ReadSweep(const YamlFields& y, const YAML::Node& node) {
     y.ExpectMap(node, "path", {"start", "acceleration", "hold_s", "waypoints"});
     SweepPath path;
     path.start = y.PoseOf(y.Required(node, "path", "start"), "path.start");
-    if (node["acceleration"]) path.acceleration_mps2 = y.PositiveNumber(node["acceleration"], "path.acceleration");
+    if (node["acceleration"])
+        path.acceleration_mps2 = y.PositiveNumber(node["acceleration"], "path.acceleration");
     if (node["hold_s"]) path.initial_hold_s = y.Number(node["hold_s"], "path.hold_s");
     const YAML::Node steps = y.Required(node, "path", "waypoints");
     ReadSteps(y, steps, "path.waypoints", path.steps);
     if (path.steps.empty() && !(path.initial_hold_s > 0.0)) {
-        y.Fail(steps, "path.waypoints", "expected at least one waypoint (or a hold_s > 0 at the start)");
+        y.Fail(steps, "path.waypoints",
+               "expected at least one waypoint (or a hold_s > 0 at the start)");
     }
     return path;
 }

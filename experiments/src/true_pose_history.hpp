@@ -11,7 +11,7 @@
 namespace sistr::experiments {
 
 class TruePoseHistory {
-public:
+  public:
     // Appends the pose at t (s, strictly increasing).
     void Record(double t, const Pose& pose);
     // No more poses will come (the run ended or failed).
@@ -20,7 +20,7 @@ public:
     // history closed before reaching t.
     std::optional<Pose> WaitForPoseAt(double t);
 
-private:
+  private:
     std::mutex mutex_;
     std::condition_variable arrived_;
     Trajectory poses_;

@@ -3,10 +3,9 @@
 // pose; a scan the mapper has no pose for falls back to its interpolated encoder pose.
 #include <algorithm>
 #include <cmath>
-
-#include "sistr/core/error.hpp"
 #include <map>
 
+#include "sistr/core/error.hpp"
 #include "sistr/landing/landing_point_cloud.hpp"
 #include "sistr/mapping/mapping_run.hpp"
 #include "sistr/recording/recording.hpp"
@@ -47,7 +46,8 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
     std::map<double, Pose> corrected;
     if (poses == ScanPoses::kMapped) {
         const mapping::MappedRecording mapped = mapping::MapRecording(recording_dir);
-        for (std::size_t i = 0; i < mapped.result.poses.size() && i < mapped.source.input.t.size(); ++i) {
+        for (std::size_t i = 0; i < mapped.result.poses.size() && i < mapped.source.input.t.size();
+             ++i) {
             corrected.emplace(mapped.source.input.t[i], mapped.result.poses[i]);
         }
     }

@@ -37,8 +37,8 @@ class DifferentialCost {
         const T dp_w[3] = {current[0] - previous[0], current[1] - previous[1],
                            current[2] - previous[2]};
         for (int i = 0; i < 3; ++i) {
-            const T dp = R_previous[i] * dp_w[0] + R_previous[3 + i] * dp_w[1] +
-                         R_previous[6 + i] * dp_w[2];
+            const T dp =
+                R_previous[i] * dp_w[0] + R_previous[3 + i] * dp_w[1] + R_previous[6 + i] * dp_w[2];
             residual[i] = (dp - dp_measured_[i]) * inv_sd_m_;
         }
         TransposeTimes(R_previous, R_current, dR);

@@ -56,7 +56,8 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
     if (input.measured.size() != n || input.points_s.size() != n) {
         throw Error("mapping input: " + std::to_string(n) + " scan times, " +
                     std::to_string(input.measured.size()) + " measured poses, " +
-                    std::to_string(input.points_s.size()) + " scans of points: expected equal counts");
+                    std::to_string(input.points_s.size()) +
+                    " scans of points: expected equal counts");
     }
     for (std::size_t s = 0; s < n; ++s) {
         if (!std::isfinite(input.t[s]) || (s > 0 && !(input.t[s] > input.t[s - 1]))) {
@@ -66,13 +67,14 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
         for (int k = 0; k < 6; ++k) {
             if (!std::isfinite(input.measured[s].values[k])) {
                 static const char* kNames[] = {"x", "y", "z", "roll", "pitch", "yaw"};
-                throw Error("mapping input: " + ScanName(s, input.t) + ": measured pose " + kNames[k] +
-                            " is " + std::to_string(input.measured[s].values[k]) +
+                throw Error("mapping input: " + ScanName(s, input.t) + ": measured pose " +
+                            kNames[k] + " is " + std::to_string(input.measured[s].values[k]) +
                             ", expected a finite number");
             }
         }
         for (const Eigen::Vector2d& p : input.points_s[s]) {
-            if (!p.allFinite()) throw Error("mapping input: " + ScanName(s, input.t) + ": a return is not finite");
+            if (!p.allFinite())
+                throw Error("mapping input: " + ScanName(s, input.t) + ": a return is not finite");
         }
     }
     for (double v : input.mount.values) {
@@ -87,12 +89,13 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
     RequirePositive(config.nll_tolerance, "nll_tolerance");
     if (config.point_stride < 1 || config.max_iterations < 1 || config.solver_iterations < 1 ||
         config.min_points < 1) {
-        throw Error("mapping configuration: point_stride, max_iterations, solver_iterations and "
-                    "min_points must be >= 1");
+        throw Error(
+            "mapping configuration: point_stride, max_iterations, solver_iterations and "
+            "min_points must be >= 1");
     }
-    const bool any = std::any_of(input.points_s.begin(), input.points_s.end(), [&](const auto& points) {
-        return static_cast<int>(points.size()) >= config.min_points;
-    });
+    const bool any = std::any_of(
+        input.points_s.begin(), input.points_s.end(),
+        [&](const auto& points) { return static_cast<int>(points.size()) >= config.min_points; });
     if (!any) {
         throw Error("mapping input: none of the " + std::to_string(n) + " scans has " +
                     std::to_string(config.min_points) +
@@ -119,7 +122,8 @@ double TangentSpread(const std::vector<Eigen::Vector2d>& points_s) {
         ++tangents;
     }
     if (tangents < 3) return 1.0;
-    const Eigen::Vector2d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(tensor).eigenvalues();
+    const Eigen::Vector2d eigen =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(tensor).eigenvalues();
     return eigen.maxCoeff() > 0.0 ? eigen.minCoeff() / eigen.maxCoeff() : 1.0;
 }
 
@@ -135,21 +139,25 @@ std::vector<std::string> ScanWarnings(const MappingInput& input, const MappingCo
     }
     std::vector<std::string> warnings;
     if (empty_count > 0) {
-        warnings.push_back(std::to_string(empty_count) + " of " + std::to_string(n) + " scans have fewer than " +
-                           std::to_string(config.min_points) +
-                           " returns and get no scan-consistency term (eq. 3); their poses rest on the "
-                           "pose measurements: " + Joined(Runs(empty, input.t), 5));
+        warnings.push_back(
+            std::to_string(empty_count) + " of " + std::to_string(n) + " scans have fewer than " +
+            std::to_string(config.min_points) +
+            " returns and get no scan-consistency term (eq. 3); their poses rest on the "
+            "pose measurements: " +
+            Joined(Runs(empty, input.t), 5));
     }
     if (featureless_count > 0) {
-        warnings.push_back(std::to_string(featureless_count) + " of " + std::to_string(n) +
-                           " scans are featureless (their returns lie along one line, as in a straight "
-                           "corridor): motion along that line rests on the pose measurements: " +
-                           Joined(Runs(featureless, input.t), 5));
+        warnings.push_back(
+            std::to_string(featureless_count) + " of " + std::to_string(n) +
+            " scans are featureless (their returns lie along one line, as in a straight "
+            "corridor): motion along that line rests on the pose measurements: " +
+            Joined(Runs(featureless, input.t), 5));
     }
     std::vector<double> steps;
     for (std::size_t s = 1; s < n; ++s) steps.push_back(input.t[s] - input.t[s - 1]);
     std::vector<double> sorted = steps;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                     sorted.end());
     const double median = sorted[sorted.size() / 2];
     std::vector<bool> gap(n, false);
     std::size_t gaps = 0;
@@ -162,13 +170,15 @@ std::vector<std::string> ScanWarnings(const MappingInput& input, const MappingCo
         for (std::size_t s = 1, listed = 0; s < n && listed < 5; ++s) {
             if (!gap[s]) continue;
             char text[96];
-            std::snprintf(text, sizeof text, "%s%.3f-%.3f s", listed ? ", " : "", input.t[s - 1], input.t[s]);
+            std::snprintf(text, sizeof text, "%s%.3f-%.3f s", listed ? ", " : "", input.t[s - 1],
+                          input.t[s]);
             where += text;
             ++listed;
         }
         char text[160];
         std::snprintf(text, sizeof text,
-                      "%zu gaps between scans longer than 10 median scan periods (%.4g s): ", gaps, median);
+                      "%zu gaps between scans longer than 10 median scan periods (%.4g s): ", gaps,
+                      median);
         warnings.push_back(text + where +
                            "; the scans either side are still aligned to each other (eq. 3)");
     }
@@ -179,8 +189,8 @@ void CheckFinitePoses(const double* poses, std::size_t scans, const std::vector<
     for (std::size_t s = 0; s < scans; ++s) {
         for (int k = 0; k < 6; ++k) {
             if (!std::isfinite(poses[6 * s + k])) {
-                throw Error("mapping: the optimiser returned a non-finite pose for " + ScanName(s, t) +
-                            "; the input or configuration is degenerate");
+                throw Error("mapping: the optimiser returned a non-finite pose for " +
+                            ScanName(s, t) + "; the input or configuration is degenerate");
             }
         }
     }

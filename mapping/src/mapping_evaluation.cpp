@@ -12,9 +12,7 @@
 namespace sistr::mapping {
 namespace {
 
-double RotationAngle(const Eigen::Matrix3d& R) {
-    return Eigen::AngleAxisd(R).angle();
-}
+double RotationAngle(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle(); }
 
 double BoxDistance(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& p) {
     const Eigen::Vector3d outside = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
@@ -60,7 +58,8 @@ PoseError ComparePoses(const std::vector<Pose>& estimate, const std::vector<Pose
     for (std::size_t s = 0; s < estimate.size(); ++s) {
         const Eigen::Vector3d d = estimate[s].Translation() - reference[s].Translation();
         for (int k = 0; k < 3; ++k) sq[k] += d[k] * d[k];
-        const double angle = RotationAngle(reference[s].Rotation().transpose() * estimate[s].Rotation());
+        const double angle =
+            RotationAngle(reference[s].Rotation().transpose() * estimate[s].Rotation());
         rot += angle * angle;
     }
     const double n = static_cast<double>(estimate.size());
@@ -81,7 +80,8 @@ double DistanceToScene(const recording::Scene& scene, const Eigen::Vector3d& p) 
     return d;
 }
 
-MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w, const recording::Scene& scene) {
+MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w,
+                        const recording::Scene& scene) {
     MapError error;
     error.points = points_w.size();
     if (points_w.empty()) return error;
@@ -95,7 +95,8 @@ MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w, const reco
     const double n = static_cast<double>(d.size());
     error.mean_m = sum / n;
     error.rms_m = std::sqrt(sq / n);
-    const std::size_t k95 = std::min(d.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * n)) - 1);
+    const std::size_t k95 =
+        std::min(d.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * n)) - 1);
     std::nth_element(d.begin(), d.begin() + static_cast<long>(k95), d.end());
     error.p95_m = d[k95];
     return error;
@@ -124,33 +125,37 @@ std::vector<Relation> ReadRelations(const std::filesystem::path& file) {
     return relations;
 }
 
-std::vector<Relation> RelationsFromPoses(const std::vector<double>& t, const std::vector<Pose>& reference,
-                                         double max_dt_s) {
+std::vector<Relation> RelationsFromPoses(const std::vector<double>& t,
+                                         const std::vector<Pose>& reference, double max_dt_s) {
     std::vector<Relation> relations;
     for (std::size_t i = 0; i + 1 < t.size(); ++i) {
         const Eigen::Isometry3d T_inverse = reference[i].Transform().inverse();
         for (std::size_t j = i + 1; j < t.size(); ++j) {
             if (max_dt_s > 0.0 ? t[j] - t[i] > max_dt_s : j > i + 1) break;
-            relations.push_back({t[i], t[j], Pose::FromTransform(T_inverse * reference[j].Transform())});
+            relations.push_back(
+                {t[i], t[j], Pose::FromTransform(T_inverse * reference[j].Transform())});
         }
     }
     return relations;
 }
 
-RelationError EvaluateRelations(const std::vector<Relation>& relations, const std::vector<double>& t,
-                                const std::vector<Pose>& estimate, double tolerance_s) {
+RelationError EvaluateRelations(const std::vector<Relation>& relations,
+                                const std::vector<double>& t, const std::vector<Pose>& estimate,
+                                double tolerance_s) {
     auto find = [&](double time) {
         const auto it = std::lower_bound(t.begin(), t.end(), time - tolerance_s);
         if (it == t.end() || std::abs(*it - time) > tolerance_s) {
-            throw Error("relation time " + std::to_string(time) + " s matches no estimated pose within " +
-                        std::to_string(tolerance_s) + " s (do the relations use the log's clock?)");
+            throw Error("relation time " + std::to_string(time) +
+                        " s matches no estimated pose within " + std::to_string(tolerance_s) +
+                        " s (do the relations use the log's clock?)");
         }
         return static_cast<std::size_t>(it - t.begin());
     };
     std::vector<double> trans, trans_sq, rot, rot_sq;
     for (const Relation& r : relations) {
         const std::size_t i = find(r.t1), j = find(r.t2);
-        const Eigen::Isometry3d estimated = estimate[i].Transform().inverse() * estimate[j].Transform();
+        const Eigen::Isometry3d estimated =
+            estimate[i].Transform().inverse() * estimate[j].Transform();
         const Eigen::Isometry3d error = r.motion.Transform().inverse() * estimated;
         const double e_t = error.translation().norm();
         const double e_r = RotationAngle(error.linear()) * 180.0 / std::numbers::pi;

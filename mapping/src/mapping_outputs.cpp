@@ -1,8 +1,5 @@
 #include "sistr/mapping/mapping_outputs.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -10,6 +7,8 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "pose_math.hpp"
@@ -24,19 +23,21 @@ void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>&
     std::fprintf(out, "t,x,y,z,roll,pitch,yaw\n");
     for (std::size_t s = 0; s < poses.size(); ++s) {
         const auto& v = poses[s].values;
-        std::fprintf(out, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f\n", t[s], v[0], v[1], v[2], mapping::WrapAngle(v[3]),
-                     mapping::WrapAngle(v[4]), mapping::WrapAngle(v[5]));
+        std::fprintf(out, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f\n", t[s], v[0], v[1], v[2],
+                     mapping::WrapAngle(v[3]), mapping::WrapAngle(v[4]), mapping::WrapAngle(v[5]));
     }
     if (std::fclose(out) != 0) throw Error(file.string() + ": write failed");
 }
 
-void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t, std::vector<Pose>& poses) {
+void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t,
+                  std::vector<Pose>& poses) {
     std::ifstream in(file);
     if (!in) throw Error(file.string() + ": cannot open");
     std::string line;
     std::getline(in, line);
     if (line != "t,x,y,z,roll,pitch,yaw") {
-        throw Error(file.string() + " line 1: header '" + line + "', expected 't,x,y,z,roll,pitch,yaw'");
+        throw Error(file.string() + " line 1: header '" + line +
+                    "', expected 't,x,y,z,roll,pitch,yaw'");
     }
     t.clear();
     poses.clear();
@@ -51,14 +52,16 @@ void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t, std
             values[column] = std::strtod(field.c_str(), &end);
             if (end == field.c_str() || *end != '\0' || !std::isfinite(values[column])) {
                 throw Error(file.string() + " line " + std::to_string(number) + " column " +
-                            std::to_string(column + 1) + ": '" + field + "' is not a finite number");
+                            std::to_string(column + 1) + ": '" + field +
+                            "' is not a finite number");
             }
         }
         if (column != 7 || std::getline(fields, field, ',')) {
             throw Error(file.string() + " line " + std::to_string(number) + ": expected 7 fields");
         }
         t.push_back(values[0]);
-        poses.push_back(Pose::FromXyzRpy(values[1], values[2], values[3], values[4], values[5], values[6]));
+        poses.push_back(
+            Pose::FromXyzRpy(values[1], values[2], values[3], values[4], values[5], values[6]));
     }
 }
 
@@ -75,7 +78,8 @@ void WritePly(const std::filesystem::path& file, const std::vector<Eigen::Vector
         buffer.push_back(static_cast<float>(p.y()));
         buffer.push_back(static_cast<float>(p.z()));
     }
-    static_assert(std::endian::native == std::endian::little, "the PLY writer assumes a little-endian host");
+    static_assert(std::endian::native == std::endian::little,
+                  "the PLY writer assumes a little-endian host");
     out.write(reinterpret_cast<const char*>(buffer.data()),
               static_cast<std::streamsize>(buffer.size() * sizeof(float)));
     if (!out) throw Error(file.string() + ": write failed");
@@ -92,7 +96,8 @@ bool ElevationMap::CellOf(double x, double y, int& row, int& col) const {
 
 ElevationMap ComputeElevation(const std::vector<Eigen::Vector3d>& points_w, double cell_m,
                               std::size_t max_cells) {
-    if (!(cell_m > 0.0)) throw Error("elevation cell size " + std::to_string(cell_m) + " m must be > 0");
+    if (!(cell_m > 0.0))
+        throw Error("elevation cell size " + std::to_string(cell_m) + " m must be > 0");
     ElevationMap map;
     if (points_w.empty()) return map;
     Eigen::Vector2d lo = points_w.front().head<2>(), hi = lo;
@@ -104,7 +109,8 @@ ElevationMap ComputeElevation(const std::vector<Eigen::Vector3d>& points_w, doub
     for (;;) {
         map.cols = static_cast<int>(std::floor((hi.x() - lo.x()) / map.cell_m)) + 1;
         map.rows = static_cast<int>(std::floor((hi.y() - lo.y()) / map.cell_m)) + 1;
-        if (static_cast<std::size_t>(map.cols) * static_cast<std::size_t>(map.rows) <= max_cells) break;
+        if (static_cast<std::size_t>(map.cols) * static_cast<std::size_t>(map.rows) <= max_cells)
+            break;
         map.cell_m *= 2.0;
     }
     map.origin_x = lo.x();
@@ -146,11 +152,15 @@ void WriteElevationImages(const ElevationMap& map, const std::filesystem::path& 
         for (int c = 0; c < map.cols; ++c) {
             const float z = map.At(r, c);
             grey.at<unsigned char>(r, c) =
-                std::isnan(z) ? 0 : static_cast<unsigned char>(1 + std::lround(254.0 * (z - z_min) / span));
+                std::isnan(z)
+                    ? 0
+                    : static_cast<unsigned char>(1 + std::lround(254.0 * (z - z_min) / span));
         }
     }
-    if (!cv::imwrite(png.string(), grey)) throw Error(png.string() + ": OpenCV could not write the PNG");
-    if (!cv::imwrite(tiff.string(), metres)) throw Error(tiff.string() + ": OpenCV could not write the TIFF");
+    if (!cv::imwrite(png.string(), grey))
+        throw Error(png.string() + ": OpenCV could not write the PNG");
+    if (!cv::imwrite(tiff.string(), metres))
+        throw Error(tiff.string() + ": OpenCV could not write the TIFF");
 }
 
 }  // namespace sistr::mapping

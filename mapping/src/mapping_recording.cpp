@@ -29,7 +29,8 @@ bool Level(const Pose& pose) {
 
 }  // namespace
 
-std::vector<Pose> EncoderPosesAt(const std::vector<GantrySample>& gantry, const std::vector<double>& t) {
+std::vector<Pose> EncoderPosesAt(const std::vector<GantrySample>& gantry,
+                                 const std::vector<double>& t) {
     if (gantry.empty()) throw Error("mapping: gantry.csv has no samples");
     const std::vector<double> yaw = UnwrappedYaw(gantry);
     std::vector<Pose> poses(t.size());
@@ -106,24 +107,28 @@ RecordingMappingInput MappingInputFromRecording(const recording::Recording& reco
     }
 
     const bool level_mount = Level(sensor.mount);
-    const bool level_carriage = std::all_of(gantry.begin(), gantry.end(), [&](const GantrySample& g) {
-        return Level(g.encoder) && std::abs(g.encoder.values[2] - gantry.front().encoder.values[2]) < 1e-9;
-    });
+    const bool level_carriage =
+        std::all_of(gantry.begin(), gantry.end(), [&](const GantrySample& g) {
+            return Level(g.encoder) &&
+                   std::abs(g.encoder.values[2] - gantry.front().encoder.values[2]) < 1e-9;
+        });
     out.dof = level_mount && level_carriage ? MappingDof::kPlanar : MappingDof::kSixDof;
     return out;
 }
 
-void AddPositionNoise(std::vector<GantrySample>& gantry, double sigma_m, double tau_s, std::uint64_t seed) {
+void AddPositionNoise(std::vector<GantrySample>& gantry, double sigma_m, double tau_s,
+                      std::uint64_t seed) {
     if (!(sigma_m >= 0.0) || !(tau_s >= 0.0)) {
-        throw Error("pose noise: sigma " + std::to_string(sigma_m) + " m and tau " + std::to_string(tau_s) +
-                    " s must be >= 0");
+        throw Error("pose noise: sigma " + std::to_string(sigma_m) + " m and tau " +
+                    std::to_string(tau_s) + " s must be >= 0");
     }
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> normal(0.0, 1.0);
     double noise[3] = {0.0, 0.0, 0.0};
     for (std::size_t k = 0; k < gantry.size(); ++k) {
         // Stationary Gauss-Markov: n_k = phi n_{k-1} + sqrt(1 - phi^2) sigma w_k.
-        const double phi = (k == 0 || tau_s == 0.0) ? 0.0 : std::exp(-(gantry[k].t - gantry[k - 1].t) / tau_s);
+        const double phi =
+            (k == 0 || tau_s == 0.0) ? 0.0 : std::exp(-(gantry[k].t - gantry[k - 1].t) / tau_s);
         for (int axis = 0; axis < 3; ++axis) {
             noise[axis] = phi * noise[axis] + std::sqrt(1.0 - phi * phi) * sigma_m * normal(rng);
             gantry[k].encoder.values[axis] += noise[axis];

@@ -6,7 +6,8 @@
 namespace sistr::mapping {
 
 MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
-    MappingConfig c = dof == MappingDof::kPlanar ? MappingConfig::PlanarOdometry() : MappingConfig::Rotorcraft();
+    MappingConfig c =
+        dof == MappingDof::kPlanar ? MappingConfig::PlanarOdometry() : MappingConfig::Rotorcraft();
     c.use_pose_prior = o.use_pose_prior.value_or(c.use_pose_prior);
     c.prior_sd_m = o.prior_sd_m.value_or(c.prior_sd_m);
     c.prior_sd_rad = o.prior_sd_rad.value_or(c.prior_sd_rad);
@@ -28,12 +29,14 @@ MappedRecording MapRecording(const std::filesystem::path& dir, const MappingOver
     // The mapper measures the world: it never reads the scene (spec section 3).
     mapped.recording = recording::ReadRecording(dir, {.read_scene = false, .need_scans = true});
     mapped.clean_encoder = EncoderPosesAt(mapped.recording.gantry, mapped.recording.scans.t);
-    if (noise.sigma_m > 0.0) AddPositionNoise(mapped.recording.gantry, noise.sigma_m, noise.tau_s, noise.seed);
+    if (noise.sigma_m > 0.0)
+        AddPositionNoise(mapped.recording.gantry, noise.sigma_m, noise.tau_s, noise.seed);
     mapped.source = MappingInputFromRecording(mapped.recording);
     mapped.config = ConfigFor(overrides.dof.value_or(mapped.source.dof), overrides);
     const auto start = std::chrono::steady_clock::now();
     mapped.result = AlignScans(mapped.source.input, mapped.config);
-    mapped.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mapped.total_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     mapped.result.warnings.insert(mapped.result.warnings.begin(), mapped.source.warnings.begin(),
                                   mapped.source.warnings.end());
     if (overrides.pair_search_rad.value_or(0.0) > 0.0 && mapped.config.dof == MappingDof::kSixDof) {

@@ -51,7 +51,8 @@ class PairMatcher {
     Eigen::Vector2d InPreviousSensor(std::size_t i, const PlanarMotion& m) const {
         const double c = std::cos(m.yaw), s = std::sin(m.yaw);
         const Eigen::Vector3d& p = current_points_c_[i];
-        const Eigen::Vector3d p_previous(c * p.x() - s * p.y() + m.x, s * p.x() + c * p.y() + m.y, p.z());
+        const Eigen::Vector3d p_previous(c * p.x() - s * p.y() + m.x, s * p.x() + c * p.y() + m.y,
+                                         p.z());
         return (R_sc_ * (p_previous - t_cs_)).head<2>();
     }
 
@@ -64,9 +65,11 @@ class PairMatcher {
             pairs_a_.clear();
             pairs_b_.clear();
             std::size_t last = ScanTree::kNone;
-            for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
+            for (std::size_t i = 0; i < current_points_c_.size();
+                 i += static_cast<std::size_t>(stride)) {
                 double d2 = 0.0;
-                const std::size_t j = tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, GuessFor(i, last), d2);
+                const std::size_t j =
+                    tree_.NearestWithin(InPreviousSensor(i, m), gate * gate, GuessFor(i, last), d2);
                 if (j == ScanTree::kNone) continue;
                 guesses_[i] = last = j;
                 pairs_a_.push_back(current_points_c_[i].head<2>());
@@ -104,9 +107,10 @@ class PairMatcher {
     // B^-1 and truncated at alpha (no pull beyond it), plus eq. 2's pull towards the measured
     // motion. B^-1 weighs mostly across the wall a point lies on, so this is point-to-line ICP:
     // a few iterations where point-to-point slides along a corridor for twenty.
-    PlanarMotion RefineOnScore(PlanarMotion m, const PlanarMotion& measured, const PairSearchSettings& settings,
-                               int point_stride) const {
-        const Eigen::Matrix<double, 2, 3> R2 = R_sc_.topRows<2>();  // previous carriage -> sensor plane
+    PlanarMotion RefineOnScore(PlanarMotion m, const PlanarMotion& measured,
+                               const PairSearchSettings& settings, int point_stride) const {
+        const Eigen::Matrix<double, 2, 3> R2 =
+            R_sc_.topRows<2>();  // previous carriage -> sensor plane
         const double w_m = 1.0 / (settings.differential_sd_m * settings.differential_sd_m);
         const double w_rad = 1.0 / (settings.differential_sd_rad * settings.differential_sd_rad);
         for (int iteration = 0; iteration < kMaxRefineIterations; ++iteration) {
@@ -132,14 +136,16 @@ class PairMatcher {
             const Eigen::Vector3d step = H.ldlt().solve(-g);
             if (!step.allFinite()) return m;
             m = {m.x + step.x(), m.y + step.y(), m.yaw + step.z()};
-            if (std::hypot(step.x(), step.y()) < kRefinedStepM && std::abs(step.z()) < kRefinedStepRad) break;
+            if (std::hypot(step.x(), step.y()) < kRefinedStepM &&
+                std::abs(step.z()) < kRefinedStepRad)
+                break;
         }
         return m;
     }
 
     struct ScanScore {
-        double nll = 0.0;          // sum_i min[alpha, d_i^T B_j^-1 d_i] (eq. 3 without the 1/2)
-        double inlier_share = 0.0; // of the points scored, those below alpha
+        double nll = 0.0;           // sum_i min[alpha, d_i^T B_j^-1 d_i] (eq. 3 without the 1/2)
+        double inlier_share = 0.0;  // of the points scored, those below alpha
     };
 
     // Eq. 3 of the pair at m, over every stride-th current point.
@@ -155,7 +161,8 @@ class PairMatcher {
             score.nll += std::min(alpha, n.mahalanobis);
             inliers += n.mahalanobis < alpha ? 1 : 0;
         });
-        score.inlier_share = scored > 0 ? static_cast<double>(inliers) / static_cast<double>(scored) : 0.0;
+        score.inlier_share =
+            scored > 0 ? static_cast<double>(inliers) / static_cast<double>(scored) : 0.0;
         return score;
     }
 
@@ -173,7 +180,8 @@ class PairMatcher {
     template <class Visit>
     void ForEachNearest(const PlanarMotion& m, int stride, Visit&& visit) const {
         std::size_t last = ScanTree::kNone;
-        for (std::size_t i = 0; i < current_points_c_.size(); i += static_cast<std::size_t>(stride)) {
+        for (std::size_t i = 0; i < current_points_c_.size();
+             i += static_cast<std::size_t>(stride)) {
             const Eigen::Vector2d q = InPreviousSensor(i, m);
             double d2 = 0.0;
             Nearest n;
@@ -209,7 +217,8 @@ class PairMatcher {
 };
 
 // Eq. 2 of the pair (without the 1/2): m against the measured motion, both in the previous frame.
-double DifferentialTerm(const PlanarMotion& m, const PlanarMotion& measured, const PairSearchSettings& s) {
+double DifferentialTerm(const PlanarMotion& m, const PlanarMotion& measured,
+                        const PairSearchSettings& s) {
     const double dx = (m.x - measured.x) / s.differential_sd_m;
     const double dy = (m.y - measured.y) / s.differential_sd_m;
     const double dyaw = WrapAngle(m.yaw - measured.yaw) / s.differential_sd_rad;
@@ -225,11 +234,15 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
                               const std::vector<Eigen::Vector3d>& current_points_c,
                               const PlanarMotion& measured, const MountGeometry& mount,
                               const PairSearchSettings& settings) {
-    const PairMatcher matcher(previous_tree, previous_points_s, previous_points_c, previous_information,
-                              current_points_c, mount,
-                              settings.alpha * LargestPointVariance(settings.point_sd_m, settings.point_normal_sd_m));
+    const PairMatcher matcher(
+        previous_tree, previous_points_s, previous_points_c, previous_information, current_points_c,
+        mount,
+        settings.alpha * LargestPointVariance(settings.point_sd_m, settings.point_normal_sd_m));
     const double final_gate_m = std::sqrt(settings.alpha) * settings.point_sd_m;
-    const int offsets = settings.step_rad > 0.0 ? static_cast<int>(std::floor(settings.search_rad / settings.step_rad + 1e-9)) : 0;
+    const int offsets =
+        settings.step_rad > 0.0
+            ? static_cast<int>(std::floor(settings.search_rad / settings.step_rad + 1e-9))
+            : 0;
 
     // Starts in the order 0, +step, -step, +2 step, ...; when the measured start aligns 80 % of
     // the points, the others are not tried (most pairs: the robot went straight).
@@ -238,12 +251,15 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
         const int k = n % 2 == 1 ? (n + 1) / 2 : -(n / 2);
         PlanarMotion start = measured;
         start.yaw += k * settings.step_rad;
-        const PlanarMotion refined = matcher.Refine(start, kInitialGateM, final_gate_m, kCoarseStride, kCoarseIterations);
+        const PlanarMotion refined =
+            matcher.Refine(start, kInitialGateM, final_gate_m, kCoarseStride, kCoarseIterations);
         const auto score = matcher.ScanTerm(refined, settings.alpha, kCoarseStride);
-        coarse.push_back({kCoarseStride * score.nll + DifferentialTerm(refined, measured, settings), refined});
+        coarse.push_back(
+            {kCoarseStride * score.nll + DifferentialTerm(refined, measured, settings), refined});
         if (n == 0 && score.inlier_share >= kAcceptedInlierShare) break;
     }
-    std::sort(coarse.begin(), coarse.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(coarse.begin(), coarse.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
     // The best two are refined on every kScreenStride-th point, and only the better of them on all
     // points: when the runner-up ends lower (a third of the CSAIL log's searched pairs), it is
     // nearly always in the same basin, a centimetre or two away.
@@ -252,9 +268,11 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
         const int screen_stride = kScreenStride * settings.point_stride;
         double winner_nll = std::numeric_limits<double>::infinity();
         for (std::size_t c = 0; c < coarse.size() && c < kRefinedStarts; ++c) {
-            const PlanarMotion refined = matcher.RefineOnScore(coarse[c].second, measured, settings, screen_stride);
-            const double nll = screen_stride * matcher.ScanTerm(refined, settings.alpha, screen_stride).nll +
-                               DifferentialTerm(refined, measured, settings);
+            const PlanarMotion refined =
+                matcher.RefineOnScore(coarse[c].second, measured, settings, screen_stride);
+            const double nll =
+                screen_stride * matcher.ScanTerm(refined, settings.alpha, screen_stride).nll +
+                DifferentialTerm(refined, measured, settings);
             if (nll < winner_nll) {
                 winner_nll = nll;
                 winner = refined;
@@ -265,7 +283,8 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
     const double best_nll = matcher.ScanTerm(best, settings.alpha, settings.point_stride).nll +
                             DifferentialTerm(best, measured, settings);
     // The measured motion itself keeps its place if nothing beats it (a pair without overlap).
-    const double measured_nll = matcher.ScanTerm(measured, settings.alpha, settings.point_stride).nll;
+    const double measured_nll =
+        matcher.ScanTerm(measured, settings.alpha, settings.point_stride).nll;
     if (measured_nll <= best_nll) best = measured;
     return best;
 }

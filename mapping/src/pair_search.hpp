@@ -24,9 +24,9 @@ struct PlanarMotion {
 struct PairSearchSettings {
     double search_rad = 0.6;  // yaw offsets tried: 0, +-step, ... up to +-search_rad
     double step_rad = 0.1;
-    double point_sd_m = 0.1;  // the ICP's last gate is sqrt(alpha) point_sd_m
+    double point_sd_m = 0.1;         // the ICP's last gate is sqrt(alpha) point_sd_m
     double point_normal_sd_m = 0.0;  // B across the surface (point_information.hpp)
-    double alpha = 9.0;       // eq. 3's alpha and stride (and B, per point) score the result
+    double alpha = 9.0;              // eq. 3's alpha and stride (and B, per point) score the result
     int point_stride = 1;
     double differential_sd_m = 0.05;  // eq. 2's D scores the departure from the measured motion
     double differential_sd_rad = 0.03;

@@ -7,15 +7,15 @@ namespace sistr::mapping {
 
 namespace {
 
-constexpr int kHalfWindow = 2;            // neighbours each side in beam order
+constexpr int kHalfWindow = 2;              // neighbours each side in beam order
 constexpr double kNeighbourRadiusM = 0.25;  // farther ones are another surface
 constexpr double kNeighbourRadius2 = kNeighbourRadiusM * kNeighbourRadiusM;
-constexpr double kLineRatio = 0.1;        // smallest / largest spread of a line-like neighbourhood
+constexpr double kLineRatio = 0.1;  // smallest / largest spread of a line-like neighbourhood
 
 }  // namespace
 
-std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>& points_s, double sd_m,
-                                              double normal_sd_m) {
+std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>& points_s,
+                                              double sd_m, double normal_sd_m) {
     const Eigen::Matrix2d isotropic = Eigen::Matrix2d::Identity() / (sd_m * sd_m);
     std::vector<Eigen::Matrix2d> information(points_s.size(), isotropic);
     if (normal_sd_m <= 0.0) return information;
@@ -40,7 +40,9 @@ std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen;
         eigen.computeDirect(scatter);  // closed form: a 2x2 needs no iterations
         // No spread (repeated points) or no line: no surface direction to trust.
-        if (eigen.eigenvalues()[1] <= 0.0 || eigen.eigenvalues()[0] > kLineRatio * eigen.eigenvalues()[1]) continue;
+        if (eigen.eigenvalues()[1] <= 0.0 ||
+            eigen.eigenvalues()[0] > kLineRatio * eigen.eigenvalues()[1])
+            continue;
         const Eigen::Vector2d normal = eigen.eigenvectors().col(0);
         const Eigen::Matrix2d across = normal * normal.transpose();
         information[j] = across / (normal_sd_m * normal_sd_m) +

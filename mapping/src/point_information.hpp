@@ -12,8 +12,8 @@ namespace sistr::mapping {
 
 // One matrix per point of points_s (a scan's returns in beam order, sensor frame), m^-2.
 // normal_sd_m <= 0: isotropic for all. Points without a line-like neighbourhood stay isotropic.
-std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>& points_s, double sd_m,
-                                              double normal_sd_m);
+std::vector<Eigen::Matrix2d> PointInformation(const std::vector<Eigen::Vector2d>& points_s,
+                                              double sd_m, double normal_sd_m);
 
 // The largest variance (m^2) in any direction of any B that PointInformation gives for these sds.
 double LargestPointVariance(double sd_m, double normal_sd_m);

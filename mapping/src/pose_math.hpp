@@ -11,7 +11,9 @@ namespace sistr::mapping {
 inline constexpr int kPoseSize = 6;
 
 // An angle in [-pi, pi].
-inline double WrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
+inline double WrapAngle(double angle_rad) {
+    return std::remainder(angle_rad, 2.0 * std::numbers::pi);
+}
 
 // R (row-major 3x3) of the pose block's Euler angles.
 template <typename T>

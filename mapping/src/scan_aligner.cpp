@@ -70,7 +70,7 @@ double Seconds(Clock::time_point since) {
 }
 
 struct PreparedScans {
-    std::vector<std::vector<Eigen::Vector3d>> points_c;  // returns in their carriage frame
+    std::vector<std::vector<Eigen::Vector3d>> points_c;     // returns in their carriage frame
     std::vector<std::unique_ptr<mapping::ScanTree>> trees;  // null: too few returns
     std::vector<std::vector<Eigen::Matrix2d>> information;  // B^-1 of each return
 };
@@ -87,11 +87,13 @@ PreparedScans Prepare(const MappingInput& input, const MappingConfig& config,
         if (static_cast<int>(points.size()) < config.min_points) continue;
         prepared.points_c[s].reserve(points.size());
         for (const Eigen::Vector2d& p : points) {
-            prepared.points_c[s].push_back(mount.R_carriage_sensor * Eigen::Vector3d(p.x(), p.y(), 0.0) +
+            prepared.points_c[s].push_back(mount.R_carriage_sensor *
+                                               Eigen::Vector3d(p.x(), p.y(), 0.0) +
                                            mount.t_carriage_sensor);
         }
         prepared.trees[s] = std::make_unique<mapping::ScanTree>(points);
-        prepared.information[s] = mapping::PointInformation(points, config.point_sd_m, config.point_normal_sd_m);
+        prepared.information[s] =
+            mapping::PointInformation(points, config.point_sd_m, config.point_normal_sd_m);
     }
     return prepared;
 }
@@ -137,21 +139,28 @@ std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& p
                                const std::vector<PoseBlock>& measured,
                                const mapping::MountGeometry& mount, const MappingConfig& config,
                                std::vector<PoseBlock>& poses) {
-    const mapping::PairSearchSettings settings{config.pair_search_rad,     config.pair_search_step_rad,
-                                               config.point_sd_m,          config.point_normal_sd_m,
-                                               config.alpha,               config.point_stride,
-                                               config.differential_sd_m,   config.differential_sd_rad};
+    const mapping::PairSearchSettings settings{config.pair_search_rad,
+                                               config.pair_search_step_rad,
+                                               config.point_sd_m,
+                                               config.point_normal_sd_m,
+                                               config.alpha,
+                                               config.point_stride,
+                                               config.differential_sd_m,
+                                               config.differential_sd_rad};
     std::size_t reoriented = 0;
     for (std::size_t s = 1; s < measured.size(); ++s) {
-        const mapping::PlanarMotion measured_motion = PlanarMotionBetween(measured[s - 1], measured[s]);
+        const mapping::PlanarMotion measured_motion =
+            PlanarMotionBetween(measured[s - 1], measured[s]);
         mapping::PlanarMotion motion = measured_motion;
         if (prepared.trees[s - 1] && prepared.trees[s]) {
-            motion = mapping::SearchPairMotion(*prepared.trees[s - 1], input.points_s[s - 1],
-                                               prepared.points_c[s - 1], prepared.information[s - 1],
-                                               prepared.points_c[s], measured_motion, mount, settings);
+            motion =
+                mapping::SearchPairMotion(*prepared.trees[s - 1], input.points_s[s - 1],
+                                          prepared.points_c[s - 1], prepared.information[s - 1],
+                                          prepared.points_c[s], measured_motion, mount, settings);
             // The search returns yaw in (-pi, pi]; keep the chain continuous with the measurement.
             motion.yaw = measured_motion.yaw + mapping::WrapAngle(motion.yaw - measured_motion.yaw);
-            if (std::abs(motion.yaw - measured_motion.yaw) > 0.5 * config.pair_search_step_rad) ++reoriented;
+            if (std::abs(motion.yaw - measured_motion.yaw) > 0.5 * config.pair_search_step_rad)
+                ++reoriented;
         }
         const PoseBlock& a = poses[s - 1];
         const double c = std::cos(a[5]), sn = std::sin(a[5]);
@@ -182,7 +191,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     poses = measured;
     if (config.dof == MappingDof::kPlanar && config.pair_search_rad > 0.0) {
         const auto search_start = Clock::now();
-        result.pairs_reoriented = SearchInitialPoses(input, prepared, measured, mount, config, poses);
+        result.pairs_reoriented =
+            SearchInitialPoses(input, prepared, measured, mount, config, poses);
         result.pair_search_s = Seconds(search_start);
     }
 
@@ -203,18 +213,22 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     std::vector<mapping::ScanConsistencyCost*> scan_costs(n, nullptr);
     for (std::size_t s = 0; s < n; ++s) {
         problem.AddParameterBlock(poses[s].data(), kPoseSize);
-        if (config.dof == MappingDof::kPlanar) problem.SetManifold(poses[s].data(), &planar_manifold);
+        if (config.dof == MappingDof::kPlanar)
+            problem.SetManifold(poses[s].data(), &planar_manifold);
         if (config.use_pose_prior) {
             problem.AddResidualBlock(
-                mapping::PosePriorCost::Create(measured[s].data(), config.prior_sd_m, config.prior_sd_rad), nullptr,
-                poses[s].data());
+                mapping::PosePriorCost::Create(measured[s].data(), config.prior_sd_m,
+                                               config.prior_sd_rad),
+                nullptr, poses[s].data());
         }
         if (s == 0) continue;
-        problem.AddResidualBlock(mapping::DifferentialCost::Create(measured[s - 1].data(), measured[s].data(),
-                                                                   config.differential_sd_m, config.differential_sd_rad),
-                                 nullptr, poses[s - 1].data(), poses[s].data());
+        problem.AddResidualBlock(
+            mapping::DifferentialCost::Create(measured[s - 1].data(), measured[s].data(),
+                                              config.differential_sd_m, config.differential_sd_rad),
+            nullptr, poses[s - 1].data(), poses[s].data());
         if (prepared.trees[s - 1] && prepared.trees[s]) {
-            scan_costs[s] = new mapping::ScanConsistencyCost({}, R_sc.data(), mount.t_carriage_sensor);
+            scan_costs[s] =
+                new mapping::ScanConsistencyCost({}, R_sc.data(), mount.t_carriage_sensor);
             problem.AddResidualBlock(mapping::ScanConsistencyCost::Create(scan_costs[s]), nullptr,
                                      poses[s - 1].data(), poses[s].data());
         }
@@ -236,8 +250,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             associations[s] = mapping::AssociatePair(
                 *prepared.trees[s - 1], input.points_s[s - 1], prepared.information[s - 1],
                 prepared.points_c[s], ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.alpha,
-                mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m), config.point_stride,
-                guesses[s]);
+                mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m),
+                config.point_stride, guesses[s]);
             stats.nll_scans += 0.5 * associations[s].nll_scans;
             stats.inliers += associations[s].inliers.size();
             stats.outliers += associations[s].outliers;
@@ -265,7 +279,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
         }
         ceres::Solver::Summary summary;
         ceres::Solve(solver_options, &problem, &summary);
-        if (summary.num_successful_steps == 0 && summary.termination_type == ceres::NO_CONVERGENCE) {
+        if (summary.num_successful_steps == 0 &&
+            summary.termination_type == ceres::NO_CONVERGENCE) {
             // Every step tried was rejected: the poses did not move, which the next round would
             // take for convergence. Let Levenberg-Marquardt shrink its region until one is taken.
             ceres::Solver::Options retry = solver_options;
@@ -283,7 +298,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     return result;
 }
 
-std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input, const std::vector<Pose>& poses) {
+std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input,
+                                         const std::vector<Pose>& poses) {
     if (poses.size() != input.points_s.size()) {
         throw Error("WorldPoints: " + std::to_string(poses.size()) + " poses for " +
                     std::to_string(input.points_s.size()) + " scans");
@@ -292,7 +308,8 @@ std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input, const std::v
     std::vector<Eigen::Vector3d> points;
     for (std::size_t s = 0; s < poses.size(); ++s) {
         const Eigen::Isometry3d T_ws = poses[s].Transform() * T_cs;
-        for (const Eigen::Vector2d& p : input.points_s[s]) points.push_back(T_ws * Eigen::Vector3d(p.x(), p.y(), 0.0));
+        for (const Eigen::Vector2d& p : input.points_s[s])
+            points.push_back(T_ws * Eigen::Vector3d(p.x(), p.y(), 0.0));
     }
     return points;
 }

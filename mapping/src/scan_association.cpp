@@ -26,7 +26,8 @@ ScanTree::ScanTree(const std::vector<Eigen::Vector2d>& points_s)
         const double norm = points_[k].norm();
         const double bearing = std::atan2(points_[k].y(), points_[k].x());
         if (k == 0) first_bearing = bearing;
-        in_beam_order_ = norm > 0.0 && std::isfinite(norm) && (k == 0 || bearing > previous_bearing) &&
+        in_beam_order_ = norm > 0.0 && std::isfinite(norm) &&
+                         (k == 0 || bearing > previous_bearing) &&
                          bearing - first_bearing <= M_PI + kHalfTurnSlack;
         directions_.push_back(points_[k] / norm);
         previous_bearing = bearing;
@@ -52,8 +53,8 @@ std::size_t ScanTree::NearestWithin(const Eigen::Vector2d& q_s, double max_squar
     return result.size() > 0 ? index : kNone;
 }
 
-std::size_t ScanTree::NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance, std::size_t guess,
-                                    double& squared_distance) const {
+std::size_t ScanTree::NearestWithin(const Eigen::Vector2d& q_s, double max_squared_distance,
+                                    std::size_t guess, double& squared_distance) const {
     if (guess != kNone) {
         const double guess_squared = (q_s - points_[guess]).squaredNorm();
         if (guess_squared < max_squared_distance) {
@@ -74,8 +75,8 @@ std::size_t ScanTree::NearestWithin(const Eigen::Vector2d& q_s, double max_squar
 // bearing difference). The guess lies in that wedge. Walking up from it, bearings rise; the first
 // point with q x u >= r or q.u <= 0 is past the wedge's upper edge, and with r < |q|/2 and a span
 // of at most half a turn no later point comes back into it. r only shrinks. Likewise downwards.
-std::size_t ScanTree::NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t guess, double guess_squared,
-                                       double& squared_distance) const {
+std::size_t ScanTree::NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t guess,
+                                       double guess_squared, double& squared_distance) const {
     std::size_t best = guess;
     squared_distance = guess_squared;
     double reach2 = guess_squared * (1.0 + kReachSlack);  // (q x u)^2 beyond it: past the wedge
@@ -86,7 +87,9 @@ std::size_t ScanTree::NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t g
         squared_distance = d2;
         reach2 = d2 * (1.0 + kReachSlack);
     };
-    const auto across = [&](std::size_t k) { return q_s.x() * directions_[k].y() - q_s.y() * directions_[k].x(); };
+    const auto across = [&](std::size_t k) {
+        return q_s.x() * directions_[k].y() - q_s.y() * directions_[k].x();
+    };
     for (std::size_t k = guess + 1; k < points_.size(); ++k) {
         const double a = across(k);
         if (q_s.dot(directions_[k]) <= 0.0 || (a > 0.0 && a * a >= reach2)) break;
@@ -112,19 +115,21 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
         pose_previous.Transform().inverse() * pose_current.Transform();
     const Eigen::Matrix3d R_sc = mount.R_carriage_sensor.transpose();
     const Eigen::Matrix3d R = R_sc * T_previous_current.linear();
-    const Eigen::Vector3d t =
-        R_sc * (T_previous_current.translation() - mount.t_carriage_sensor);
+    const Eigen::Vector3d t = R_sc * (T_previous_current.translation() - mount.t_carriage_sensor);
 
     guesses.resize(points_current_c.size(), ScanTree::kNone);
     PairAssociation association;
-    association.inliers.reserve(points_current_c.size() / static_cast<std::size_t>(point_stride) + 1);
-    std::size_t last = ScanTree::kNone;  // the answer to the point before: a point's guess when it has none
-    for (std::size_t i = 0; i < points_current_c.size(); i += static_cast<std::size_t>(point_stride)) {
+    association.inliers.reserve(points_current_c.size() / static_cast<std::size_t>(point_stride) +
+                                1);
+    std::size_t last =
+        ScanTree::kNone;  // the answer to the point before: a point's guess when it has none
+    for (std::size_t i = 0; i < points_current_c.size();
+         i += static_cast<std::size_t>(point_stride)) {
         const Eigen::Vector3d q = R * points_current_c[i] + t;
         double squared_distance = 0.0;
         const std::size_t guess = guesses[i] != ScanTree::kNone ? guesses[i] : last;
-        const std::size_t j =
-            previous_tree.NearestWithin(q.head<2>(), alpha * largest_variance_m2, guess, squared_distance);
+        const std::size_t j = previous_tree.NearestWithin(q.head<2>(), alpha * largest_variance_m2,
+                                                          guess, squared_distance);
         if (j != ScanTree::kNone) guesses[i] = last = j;
         if (j == ScanTree::kNone) {
             ++association.outliers;
@@ -134,7 +139,8 @@ PairAssociation AssociatePair(const ScanTree& previous_tree,
         const Eigen::Vector2d d = q.head<2>() - previous_points_s[j];
         const double mahalanobis = d.dot(previous_information[j] * d);
         if (mahalanobis < alpha) {
-            association.inliers.push_back({points_current_c[i], previous_points_s[j], previous_information[j]});
+            association.inliers.push_back(
+                {points_current_c[i], previous_points_s[j], previous_information[j]});
             association.nll_scans += mahalanobis;
         } else {
             ++association.outliers;

@@ -3,12 +3,11 @@
 // previous scan, by a 2-D k-d tree (nanoflann) over the previous scan's returns in its own
 // sensor frame. The trees are built once per scan: the search maps the current point into the
 // previous frame rather than the previous scan into the current one.
-#include <nanoflann.hpp>
-
 #include <Eigen/Core>
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <nanoflann.hpp>
 #include <vector>
 
 #include "scan_consistency_cost.hpp"
@@ -45,14 +44,17 @@ class ScanTree {
     std::size_t kdtree_get_point_count() const { return points_.size(); }
     double kdtree_get_pt(std::size_t index, std::size_t dim) const { return points_[index][dim]; }
     template <class Box>
-    bool kdtree_get_bbox(Box&) const { return false; }
+    bool kdtree_get_bbox(Box&) const {
+        return false;
+    }
 
   private:
-    std::size_t NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t guess, double guess_squared,
-                                 double& squared_distance) const;
+    std::size_t NearestAlongScan(const Eigen::Vector2d& q_s, std::size_t guess,
+                                 double guess_squared, double& squared_distance) const;
 
-    using Index = nanoflann::KDTreeSingleIndexAdaptor<
-        nanoflann::L2_Simple_Adaptor<double, ScanTree>, ScanTree, 2, std::size_t>;
+    using Index =
+        nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, ScanTree>,
+                                            ScanTree, 2, std::size_t>;
     const std::vector<Eigen::Vector2d>& points_;
     std::vector<Eigen::Vector2d> directions_;  // unit bearing of each point (beam order only)
     bool in_beam_order_ = false;
@@ -62,7 +64,7 @@ class ScanTree {
 struct PairAssociation {
     std::vector<PointPair> inliers;  // squared Mahalanobis distance below alpha
     std::size_t outliers = 0;
-    double nll_scans = 0.0;          // sum_i min[alpha, d_i^T B^-1 d_i] (eq. 3, without the 1/2)
+    double nll_scans = 0.0;  // sum_i min[alpha, d_i^T B^-1 d_i] (eq. 3, without the 1/2)
 };
 
 // The mount as the association and eq. 3 use it.

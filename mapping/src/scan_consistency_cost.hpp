@@ -74,9 +74,11 @@ class ScanConsistencyCost {
         T w[8];
         for (int r = 0; r < 2; ++r) {
             for (int c = 0; c < 3; ++c) {
-                w[4 * r + c] = M_[3 * r] * R_rel[c] + M_[3 * r + 1] * R_rel[3 + c] + M_[3 * r + 2] * R_rel[6 + c];
+                w[4 * r + c] = M_[3 * r] * R_rel[c] + M_[3 * r + 1] * R_rel[3 + c] +
+                               M_[3 * r + 2] * R_rel[6 + c];
             }
-            w[4 * r + 3] = M_[3 * r] * t_rel[0] + M_[3 * r + 1] * t_rel[1] + M_[3 * r + 2] * t_rel[2];
+            w[4 * r + 3] =
+                M_[3 * r] * t_rel[0] + M_[3 * r + 1] * t_rel[1] + M_[3 * r + 2] * t_rel[2];
         }
         // Isotropic B: F is block diagonal (one 4x4 block per row of the map), half the work.
         const int width = separable_ ? 4 : 8;
@@ -91,7 +93,8 @@ class ScanConsistencyCost {
 
     // The Ceres cost owning `functor` (kept by the caller to Reset it).
     static ceres::CostFunction* Create(ScanConsistencyCost* functor) {
-        return new ceres::AutoDiffCostFunction<ScanConsistencyCost, kResiduals, kPoseSize, kPoseSize>(functor);
+        return new ceres::AutoDiffCostFunction<ScanConsistencyCost, kResiduals, kPoseSize,
+                                               kPoseSize>(functor);
     }
 
   private:
@@ -111,7 +114,8 @@ class ScanConsistencyCost {
         Eigen::Matrix4d U = Eigen::Matrix4d::Zero();
         Eigen::Matrix<double, 4, 2> v = Eigen::Matrix<double, 4, 2>::Zero();
         for (const PointPair& pair : pairs) {
-            const Eigen::Vector4d u(pair.p_current_c.x(), pair.p_current_c.y(), pair.p_current_c.z(), 1.0);
+            const Eigen::Vector4d u(pair.p_current_c.x(), pair.p_current_c.y(),
+                                    pair.p_current_c.z(), 1.0);
             U.noalias() += w * (u * u.transpose());
             v.noalias() += w * u * pair.q_previous_s.transpose();
         }
@@ -132,7 +136,8 @@ class ScanConsistencyCost {
         Eigen::Matrix<double, 8, 8> U = Eigen::Matrix<double, 8, 8>::Zero();
         Eigen::Matrix<double, 8, 1> v = Eigen::Matrix<double, 8, 1>::Zero();
         for (const PointPair& pair : pairs) {
-            const Eigen::Vector4d u(pair.p_current_c.x(), pair.p_current_c.y(), pair.p_current_c.z(), 1.0);
+            const Eigen::Vector4d u(pair.p_current_c.x(), pair.p_current_c.y(),
+                                    pair.p_current_c.z(), 1.0);
             const Eigen::Matrix4d uu = u * u.transpose();
             const Eigen::Matrix2d& W = pair.information;
             const Eigen::Vector2d Wq = W * pair.q_previous_s;

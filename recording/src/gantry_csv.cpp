@@ -7,8 +7,8 @@
 #include <string>
 
 #include "line_file.hpp"
-#include "sistr/recording/csv_fields.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/recording/csv_fields.hpp"
 
 namespace sistr::recording {
 namespace {

@@ -19,7 +19,8 @@ GzLineReader::GzLineReader(const std::filesystem::path& file) : name_(file.strin
     // zlib allocates three times the buffer, which a small file would never fill.
     std::error_code error;
     const std::uintmax_t size = std::filesystem::file_size(file, error);
-    const std::uintmax_t buffer = error ? std::uintmax_t{1} << 17 : std::clamp<std::uintmax_t>(size, 8192, 1 << 17);
+    const std::uintmax_t buffer =
+        error ? std::uintmax_t{1} << 17 : std::clamp<std::uintmax_t>(size, 8192, 1 << 17);
     gzbuffer(gz, static_cast<unsigned>(buffer));
     file_ = gz;
 }

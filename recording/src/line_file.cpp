@@ -18,8 +18,8 @@ LineFile::~LineFile() {
 }
 
 void LineFile::Fail(int error) {
-    failure_ = path_.string() + ": write failed: " + std::strerror(error) + " (the file keeps the " +
-               std::to_string(durable_) + " bytes written before)";
+    failure_ = path_.string() + ": write failed: " + std::strerror(error) +
+               " (the file keeps the " + std::to_string(durable_) + " bytes written before)";
     // fclose flushes what is still buffered, which may append part of a row; cut it off after.
     std::fclose(file_);
     file_ = nullptr;

@@ -11,7 +11,7 @@
 namespace sistr::recording {
 
 class LineFile {
-public:
+  public:
     explicit LineFile(const std::filesystem::path& file);  // truncates; throws sistr::Error
     ~LineFile();
     LineFile(const LineFile&) = delete;
@@ -22,7 +22,7 @@ public:
     // Calls of Write so far; after a failure, those the file kept.
     std::size_t Writes() const { return failure_.empty() ? writes_ : durable_writes_; }
 
-private:
+  private:
     [[noreturn]] void Fail(int error);
     std::filesystem::path path_;
     std::FILE* file_ = nullptr;

@@ -11,8 +11,8 @@ fs::path PathInsideRecording(const fs::path& dir, const std::string& relative, c
     const fs::path path(relative);
     for (const auto& part : path) {
         if (part == "..") {
-            throw Error((dir / "recording.json").string() + ": field '" + field + "': '" + relative +
-                        "' leaves the recording directory");
+            throw Error((dir / "recording.json").string() + ": field '" + field + "': '" +
+                        relative + "' leaves the recording directory");
         }
     }
     if (path.is_absolute()) {
@@ -38,7 +38,8 @@ Recording ReadRecording(const fs::path& dir, const ReadOptions& options) {
         if (!r.metadata.scene_path.empty()) {
             r.scene = ReadScene(PathInsideRecording(dir, r.metadata.scene_path, "scene"));
         } else if (!r.metadata.scene_inline_json.empty()) {
-            r.scene = ParseScene(r.metadata.scene_inline_json, (dir / "recording.json").string() + ": scene");
+            r.scene = ParseScene(r.metadata.scene_inline_json,
+                                 (dir / "recording.json").string() + ": scene");
         }
     }
     return r;

@@ -114,8 +114,9 @@ RecordingMetadata ParseRecordingMetadata(const std::string& json_text,
     if (!root.is_object()) Fail(file, "(top level)", "expected an object");
     const auto format = root.find("format");
     if (format == root.end() || *format != kRecordingFormat) {
-        Fail(file, "format", "expected \"" + std::string(kRecordingFormat) + "\", got " +
-                                 (format == root.end() ? std::string("nothing") : format->dump()));
+        Fail(file, "format",
+             "expected \"" + std::string(kRecordingFormat) + "\", got " +
+                 (format == root.end() ? std::string("nothing") : format->dump()));
     }
     RecordingMetadata meta;
     meta.name = StringField(root, "name", "", "", file);

@@ -1,14 +1,14 @@
 #include "sistr/recording/scans_csv.hpp"
 
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <string>
 
+#include "line_file.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/recording/csv_fields.hpp"
-#include "line_file.hpp"
 
 namespace sistr::recording {
 namespace {
@@ -43,8 +43,8 @@ ScansCsvWriter::~ScansCsvWriter() = default;
 
 void ScansCsvWriter::WriteRow(double t, const std::string& row) {
     if (rows_ > 0 && !(t > last_t_)) {
-        throw Error(path_.string() + ": scan time " + FormatNumber(t) + " does not increase after " +
-                    FormatNumber(last_t_));
+        throw Error(path_.string() + ": scan time " + FormatNumber(t) +
+                    " does not increase after " + FormatNumber(last_t_));
     }
     file_->Write(row);
     last_t_ = t;

@@ -14,7 +14,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 class SceneParser {
-public:
+  public:
     explicit SceneParser(std::string origin) : origin_(std::move(origin)) {}
 
     [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
@@ -36,7 +36,8 @@ public:
         return v;
     }
 
-    Eigen::Vector3d Point(const Json& object, const std::string& key, const std::string& where) const {
+    Eigen::Vector3d Point(const Json& object, const std::string& key,
+                          const std::string& where) const {
         const auto it = object.find(key);
         if (it == object.end()) Fail(where + key, "missing (expected [x, y, z])");
         if (!it->is_array() || it->size() != 3) {
@@ -46,19 +47,21 @@ public:
         for (int i = 0; i < 3; ++i) {
             const Json& v = (*it)[static_cast<std::size_t>(i)];
             if (!v.is_number() || !std::isfinite(v.get<double>())) {
-                Fail(where + key + "[" + std::to_string(i) + "]", "expected a finite number, got " + v.dump());
+                Fail(where + key + "[" + std::to_string(i) + "]",
+                     "expected a finite number, got " + v.dump());
             }
             p[i] = v.get<double>();
         }
         return p;
     }
 
-    void OrderedBounds(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const std::string& where) const {
+    void OrderedBounds(const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+                       const std::string& where) const {
         for (int i = 0; i < 3; ++i) {
             if (!(min[i] < max[i])) {
                 Fail(where + "max[" + std::to_string(i) + "]",
-                     "expected greater than min[" + std::to_string(i) + "] = " + FormatNumber(min[i]) +
-                         ", got " + FormatNumber(max[i]));
+                     "expected greater than min[" + std::to_string(i) +
+                         "] = " + FormatNumber(min[i]) + ", got " + FormatNumber(max[i]));
             }
         }
     }
@@ -78,7 +81,7 @@ public:
         return it->get<std::string>();
     }
 
-private:
+  private:
     std::string origin_;
 };
 
@@ -114,13 +117,15 @@ Scene ParseScene(const std::string& json_text, const std::string& origin) {
     const Json& cylinders = p.List(root, "cylinders");
     for (std::size_t i = 0; i < cylinders.size(); ++i) {
         const std::string w = Item("cylinders", i);
-        scene.cylinders.push_back({p.Point(cylinders[i], "base", w), p.Positive(cylinders[i], "radius", w),
-                                   p.Positive(cylinders[i], "height", w), p.Material(cylinders[i])});
+        scene.cylinders.push_back(
+            {p.Point(cylinders[i], "base", w), p.Positive(cylinders[i], "radius", w),
+             p.Positive(cylinders[i], "height", w), p.Material(cylinders[i])});
     }
     const Json& wires = p.List(root, "wires");
     for (std::size_t i = 0; i < wires.size(); ++i) {
         const std::string w = Item("wires", i);
-        SceneWire wire{p.Point(wires[i], "a", w), p.Point(wires[i], "b", w), p.Positive(wires[i], "radius", w)};
+        SceneWire wire{p.Point(wires[i], "a", w), p.Point(wires[i], "b", w),
+                       p.Positive(wires[i], "radius", w)};
         if ((wire.a - wire.b).norm() == 0.0) p.Fail(w + "b", "expected a point other than a");
         scene.wires.push_back(wire);
     }
@@ -158,12 +163,15 @@ std::string SceneToJson(const Scene& scene) {
     root["floor_z"] = scene.floor_z;
     root["boxes"] = Json::array();
     for (const SceneBox& b : scene.boxes) {
-        root["boxes"].push_back({{"min", point(b.min)}, {"max", point(b.max)}, {"material", b.material}});
+        root["boxes"].push_back(
+            {{"min", point(b.min)}, {"max", point(b.max)}, {"material", b.material}});
     }
     root["cylinders"] = Json::array();
     for (const SceneCylinder& c : scene.cylinders) {
-        root["cylinders"].push_back({{"base", point(c.base)}, {"radius", c.radius},
-                                     {"height", c.height}, {"material", c.material}});
+        root["cylinders"].push_back({{"base", point(c.base)},
+                                     {"radius", c.radius},
+                                     {"height", c.height},
+                                     {"material", c.material}});
     }
     root["wires"] = Json::array();
     for (const SceneWire& w : scene.wires) {
@@ -171,7 +179,8 @@ std::string SceneToJson(const Scene& scene) {
     }
     root["foliage"] = Json::array();
     for (const SceneFoliage& f : scene.foliage) {
-        root["foliage"].push_back({{"min", point(f.min)}, {"max", point(f.max)}, {"hit_per_m", f.hit_per_m}});
+        root["foliage"].push_back(
+            {{"min", point(f.min)}, {"max", point(f.max)}, {"hit_per_m", f.hit_per_m}});
     }
     const Json unknown = Json::parse(scene.unknown_json);
     for (const auto& [key, value] : unknown.items()) root[key] = value;

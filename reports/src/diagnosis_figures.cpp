@@ -84,7 +84,8 @@ Span DrawnSpanCm(std::vector<double> all, double sd_cm) {
     Span s{-6.0 * sd_cm, 6.0 * sd_cm};
     if (all.empty()) return s;
     const auto at = [&](double q) {
-        const auto it = all.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(all.size() - 1));
+        const auto it =
+            all.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(all.size() - 1));
         std::nth_element(all.begin(), it, all.end());
         return *it;
     };
@@ -108,17 +109,21 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
 void WriteResidualImage(const diagnose::ResidualImage& image, const std::string& title,
                         const std::filesystem::path& png) {
     if (image.rows < 1 || image.cols < 1 ||
-        image.values.size() != static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols)) {
-        throw Error(png.string() + ": the residual image has " + std::to_string(image.values.size()) +
-                    " values for " + std::to_string(image.rows) + " x " + std::to_string(image.cols) +
+        image.values.size() !=
+            static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols)) {
+        throw Error(png.string() + ": the residual image has " +
+                    std::to_string(image.values.size()) + " values for " +
+                    std::to_string(image.rows) + " x " + std::to_string(image.cols) +
                     " cells; expected rows * cols and at least one of each");
     }
     PlplotGrid grid(image.cols, image.rows, kUndrawn);
     for (int y = 0; y < image.rows; ++y) {
         for (int x = 0; x < image.cols; ++x) {
-            const float v = image.values[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.cols) +
-                                         static_cast<std::size_t>(x)];
-            if (std::isfinite(v)) grid.At(x, y) = std::clamp<double>(v, -kResidualClampSigma, kResidualClampSigma);
+            const float v =
+                image.values[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.cols) +
+                             static_cast<std::size_t>(x)];
+            if (std::isfinite(v))
+                grid.At(x, y) = std::clamp<double>(v, -kResidualClampSigma, kResidualClampSigma);
         }
     }
     const double x0 = -0.5, x1 = image.cols - 0.5;
@@ -147,7 +152,8 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
                             double nominal_sd_m, double final_sd_m,
                             const std::filesystem::path& png) {
     const std::array<std::vector<double>, 2> sets = {Centimetres(before_m), Centimetres(after_m)};
-    if (sets[0].empty() && sets[1].empty()) throw Error(png.string() + ": no scan residual to draw");
+    if (sets[0].empty() && sets[1].empty())
+        throw Error(png.string() + ": no scan residual to draw");
     const std::array<double, 2> sd_cm = {nominal_sd_m * kCmPerM, final_sd_m * kCmPerM};
     std::vector<double> all = sets[0];
     all.insert(all.end(), sets[1].begin(), sets[1].end());
@@ -206,18 +212,20 @@ void WriteResidualHistogram(const std::vector<float>& before_m, const std::vecto
             for (int k = 0; k <= kCurvePoints; ++k) {
                 const double v = span.lo + (span.hi - span.lo) * k / kCurvePoints;
                 cx.push_back(v);
-                cy.push_back(std::log10(std::max(scale * std::exp(-0.5 * std::pow(v / sd_cm[i], 2)), 1e-3)));
+                cy.push_back(
+                    std::log10(std::max(scale * std::exp(-0.5 * std::pow(v / sd_cm[i], 2)), 1e-3)));
             }
             pls.lsty(i == 0 ? 2 : 3);
             pls.line(static_cast<PLINT>(cx.size()), cx.data(), cy.data());
             pls.lsty(1);
         }
         pls.schr(0.0, 0.75);
-        const std::string legend = std::string(names[i]) +
-                                   Format(": n %.0f, rms %.2f cm, curve N(0, %.2f cm)", static_cast<double>(s.n),
-                                          s.rms, sd_cm[i]) +
-                                   (beyond[i] > 0 ? Format("; %.0f off the axis", static_cast<double>(beyond[i]))
-                                                  : std::string());
+        const std::string legend =
+            std::string(names[i]) +
+            Format(": n %.0f, rms %.2f cm, curve N(0, %.2f cm)", static_cast<double>(s.n), s.rms,
+                   sd_cm[i]) +
+            (beyond[i] > 0 ? Format("; %.0f off the axis", static_cast<double>(beyond[i]))
+                           : std::string());
         pls.mtex("t", -1.5 - 1.4 * static_cast<double>(i), 0.02, 0.0, legend.c_str());
         pls.schr(0.0, 1.0);
     }

@@ -39,7 +39,6 @@ std::vector<std::string> GantryAxesWithResiduals(const diagnose::Diagnosis& diag
 // Encoder minus predicted against time, one panel per axis of GantryAxesWithResiduals (mm or
 // mrad), before and after; the height is kGantryResidualPanelHeightPx per panel plus 60 px.
 // Throws sistr::Error when no axis has a residual or a series' length is not gantry_t's.
-void WriteGantryResiduals(const diagnose::Diagnosis& diagnosis,
-                          const std::filesystem::path& png);
+void WriteGantryResiduals(const diagnose::Diagnosis& diagnosis, const std::filesystem::path& png);
 
 }  // namespace sistr::reports

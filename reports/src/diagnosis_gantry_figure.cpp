@@ -28,7 +28,8 @@ struct Series {
 // Each group's minimum and maximum in time order, in milli-units.
 Series Envelope(const std::vector<double>& t, const std::vector<float>& v) {
     Series s;
-    const std::size_t group = std::max<std::size_t>(1, (t.size() + kMaxDrawnGroups - 1) / kMaxDrawnGroups);
+    const std::size_t group =
+        std::max<std::size_t>(1, (t.size() + kMaxDrawnGroups - 1) / kMaxDrawnGroups);
     for (std::size_t first = 0; first < t.size(); first += group) {
         const std::size_t last = std::min(t.size(), first + group);
         std::size_t lo = first, hi = first;
@@ -64,8 +65,10 @@ std::size_t AxisIndex(const diagnose::Diagnosis& d, const std::string& name) {
 std::vector<std::string> GantryAxesWithResiduals(const diagnose::Diagnosis& d) {
     std::vector<std::string> axes;
     for (std::size_t a = 0; a < d.gantry_axes.size(); ++a) {
-        const bool before = a < d.gantry_residual_before.size() && AnyNonzero(d.gantry_residual_before[a]);
-        const bool after = a < d.gantry_residual_after.size() && AnyNonzero(d.gantry_residual_after[a]);
+        const bool before =
+            a < d.gantry_residual_before.size() && AnyNonzero(d.gantry_residual_before[a]);
+        const bool after =
+            a < d.gantry_residual_after.size() && AnyNonzero(d.gantry_residual_after[a]);
         if (before || after) axes.push_back(d.gantry_axes[a]);
     }
     return axes;
@@ -73,13 +76,15 @@ std::vector<std::string> GantryAxesWithResiduals(const diagnose::Diagnosis& d) {
 
 void WriteGantryResiduals(const diagnose::Diagnosis& d, const std::filesystem::path& png) {
     const std::vector<std::string> axes = GantryAxesWithResiduals(d);
-    if (axes.empty() || d.gantry_t.empty()) throw Error(png.string() + ": no gantry residual to draw");
+    if (axes.empty() || d.gantry_t.empty())
+        throw Error(png.string() + ": no gantry residual to draw");
     for (const std::string& name : axes) {
         const std::size_t a = AxisIndex(d, name);
         for (const auto* series : {&d.gantry_residual_before[a], &d.gantry_residual_after[a]}) {
             if (series->size() != d.gantry_t.size()) {
-                throw Error(png.string() + ": axis " + name + " has " + std::to_string(series->size()) +
-                            " residuals for " + std::to_string(d.gantry_t.size()) + " gantry samples");
+                throw Error(png.string() + ": axis " + name + " has " +
+                            std::to_string(series->size()) + " residuals for " +
+                            std::to_string(d.gantry_t.size()) + " gantry samples");
             }
         }
         if (!AxisFromName(name)) throw Error(png.string() + ": unknown gantry axis '" + name + "'");
@@ -103,9 +108,11 @@ void WriteGantryResiduals(const diagnose::Diagnosis& d, const std::filesystem::p
         const double mid = 0.5 * (lo + hi), half = std::max(0.55 * (hi - lo), 0.01);
 
         // Panel p from the top, in page fractions: its heading above, the time axis below.
-        const double top_px = 0.5 * kMarginPx + kGantryResidualPanelHeightPx * static_cast<double>(p);
+        const double top_px =
+            0.5 * kMarginPx + kGantryResidualPanelHeightPx * static_cast<double>(p);
         const double panel_top = 1.0 - top_px / height;
-        const double panel_bottom = panel_top - static_cast<double>(kGantryResidualPanelHeightPx) / height;
+        const double panel_bottom =
+            panel_top - static_cast<double>(kGantryResidualPanelHeightPx) / height;
         pls.vpor(0.08, 0.98, panel_bottom + 45.0 / height, panel_top - 30.0 / height);
         pls.wind(t0, t1, mid - half, mid + half);
         canvas.Foreground();

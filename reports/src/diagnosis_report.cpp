@@ -17,7 +17,8 @@ namespace {
 
 using diagnose::Diagnosis;
 
-const std::string kDiagnosisStyle = std::string(kReportStyle) + "p.verdict{font-size:1.2em;font-weight:bold}";
+const std::string kDiagnosisStyle =
+    std::string(kReportStyle) + "p.verdict{font-size:1.2em;font-weight:bold}";
 
 struct FigureFile {
     std::string png, caption;
@@ -45,16 +46,17 @@ void WriteText(const std::filesystem::path& file, const std::string& text) {
 
 std::string Where(const diagnose::DiagnosisRegion& r) {
     std::string where = Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
-    if (r.beam0 && r.beam1) where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
+    if (r.beam0 && r.beam1)
+        where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
     if (r.axis) where += ", axis " + *r.axis;
     return where;
 }
 
 void FitRows(std::ostream& html, const std::string& label, const diagnose::ModelFit& f) {
     if (f.has_scans) {
-        html << "<tr><td>" << EscapeHtml(label) << "</td><td>scans</td><td class=\"n\">" << f.scans.n
-             << "</td><td class=\"n\">" << Fixed("%.4f", f.scans.rms_m) << "</td><td class=\"n\">"
-             << Fixed("%.3f", f.scans.nll_per_sample) << "</td></tr>\n";
+        html << "<tr><td>" << EscapeHtml(label) << "</td><td>scans</td><td class=\"n\">"
+             << f.scans.n << "</td><td class=\"n\">" << Fixed("%.4f", f.scans.rms_m)
+             << "</td><td class=\"n\">" << Fixed("%.3f", f.scans.nll_per_sample) << "</td></tr>\n";
     }
     html << "<tr><td>" << EscapeHtml(label) << "</td><td>gantry</td><td class=\"n\">" << f.gantry.n
          << "</td><td class=\"n\">" << Fixed("%.5f", f.gantry.rms_m) << "</td><td class=\"n\">"
@@ -63,7 +65,8 @@ void FitRows(std::ostream& html, const std::string& label, const diagnose::Model
 
 void Baseline(std::ostream& html, const Diagnosis& d) {
     html << "<h2>Fit of the nominal model</h2>\n<table><thead><tr><th>model</th><th>channel</th>"
-            "<th>n</th><th>rms (m; gantry m or rad)</th><th>nll per sample</th></tr></thead><tbody>\n";
+            "<th>n</th><th>rms (m; gantry m or rad)</th><th>nll per "
+            "sample</th></tr></thead><tbody>\n";
     FitRows(html, "nominal", d.baseline);
     if (!d.effects.empty()) FitRows(html, "with all the effects", d.effects.back().after);
     html << "</tbody></table>\n";
@@ -75,7 +78,8 @@ void Regions(std::ostream& html, const Diagnosis& d) {
         html << "<p>No region.</p>\n";
         return;
     }
-    html << "<table><thead><tr><th>#</th><th>channel</th><th>where</th><th>what</th></tr></thead><tbody>\n";
+    html << "<table><thead><tr><th>#</th><th>channel</th><th>where</th><th>what</th></tr></"
+            "thead><tbody>\n";
     for (std::size_t i = 0; i < d.regions.size(); ++i) {
         const auto& r = d.regions[i];
         html << "<tr><td class=\"n\">" << i << "</td><td>" << EscapeHtml(r.channel) << "</td><td>"
@@ -92,7 +96,8 @@ std::string Parameters(const diagnose::DiagnosedEffect& e) {
         const auto err = e.stderr_.find(key);
         // A parameter found by search, or at a bound, has no standard error (NaN): said so.
         if (err != e.stderr_.end()) {
-            text += std::isfinite(err->second) ? " \xC2\xB1 " + Fixed("%.2g", err->second) : " (no standard error)";
+            text += std::isfinite(err->second) ? " \xC2\xB1 " + Fixed("%.2g", err->second)
+                                               : " (no standard error)";
         }
     }
     return text;
@@ -114,14 +119,16 @@ void Effects(std::ostream& html, const Diagnosis& d) {
     for (std::size_t i = 0; i < d.effects.size(); ++i) {
         const auto& e = d.effects[i];
         html << "<tr><td class=\"n\">" << i + 1 << "</td><td>" << EscapeHtml(e.name) << "</td><td>"
-             << EscapeHtml(Parameters(e)) << "</td><td>" << (e.region ? Fixed("#%.0f", *e.region) : "-")
-             << "</td><td class=\"n\">" << Fixed("%.1f", e.delta_bic) << "</td><td class=\"n\">"
+             << EscapeHtml(Parameters(e)) << "</td><td>"
+             << (e.region ? Fixed("#%.0f", *e.region) : "-") << "</td><td class=\"n\">"
+             << Fixed("%.1f", e.delta_bic) << "</td><td class=\"n\">"
              << (e.after.has_scans ? After(e.after.scans, "%.4f") : "-") << "</td><td class=\"n\">"
              << After(e.after.gantry, "%.5f") << "</td></tr>\n";
     }
     html << "</tbody></table>\n<ol>\n";
     for (const auto& e : d.effects) {
-        html << "<li><b>" << EscapeHtml(e.name) << "</b>: " << EscapeHtml(e.explanation) << "</li>\n";
+        html << "<li><b>" << EscapeHtml(e.name) << "</b>: " << EscapeHtml(e.explanation)
+             << "</li>\n";
     }
     html << "</ol>\n";
 }
@@ -139,32 +146,35 @@ void Unexplained(std::ostream& html, const Diagnosis& d) {
         for (const auto& [key, r] : u.correlations) {
             correlations += (correlations.empty() ? "" : ", ") + key + " " + Fixed("%.2f", r);
         }
-        html << "<tr><td>" << EscapeHtml(u.region.channel) << "</td><td>" << EscapeHtml(Where(u.region))
-             << "</td><td>" << EscapeHtml(u.what) << "</td><td>" << EscapeHtml(correlations.empty() ? "-" : correlations)
-             << "</td></tr>\n";
+        html << "<tr><td>" << EscapeHtml(u.region.channel) << "</td><td>"
+             << EscapeHtml(Where(u.region)) << "</td><td>" << EscapeHtml(u.what) << "</td><td>"
+             << EscapeHtml(correlations.empty() ? "-" : correlations) << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
 
 void Timings(std::ostream& html, const Diagnosis& d) {
-    html << "<h2>Time per stage</h2>\n<table><thead><tr><th>stage</th><th>s</th></tr></thead><tbody>\n";
+    html << "<h2>Time per "
+            "stage</h2>\n<table><thead><tr><th>stage</th><th>s</th></tr></thead><tbody>\n";
     double total = 0.0;
     for (const auto& t : d.timings) {
-        html << "<tr><td>" << EscapeHtml(t.stage) << "</td><td class=\"n\">" << Fixed("%.2f", t.seconds)
-             << "</td></tr>\n";
+        html << "<tr><td>" << EscapeHtml(t.stage) << "</td><td class=\"n\">"
+             << Fixed("%.2f", t.seconds) << "</td></tr>\n";
         total += t.seconds;
     }
-    html << "<tr><th>total</th><th class=\"n\">" << Fixed("%.2f", total) << "</th></tr>\n</tbody></table>\n";
+    html << "<tr><th>total</th><th class=\"n\">" << Fixed("%.2f", total)
+         << "</th></tr>\n</tbody></table>\n";
 }
 
-void Figures(std::ostream& html, const std::filesystem::path& dir, const std::vector<FigureFile>& figures,
-             const std::vector<std::string>& notes) {
+void Figures(std::ostream& html, const std::filesystem::path& dir,
+             const std::vector<FigureFile>& figures, const std::vector<std::string>& notes) {
     html << "<h2>Figures</h2>\n";
     for (const std::string& note : notes) html << "<p>" << EscapeHtml(note) << "</p>\n";
     for (const FigureFile& f : figures) {
-        html << "<figure><img src=\"data:image/png;base64," << EncodeBase64(ReadFigureBytes(dir / f.png)) << "\" alt=\""
-             << EscapeHtml(f.caption) << "\"><figcaption>" << EscapeHtml(f.caption) << " (<a href=\""
-             << EscapeHtml(f.png) << "\">" << EscapeHtml(f.png) << "</a>)</figcaption></figure>\n";
+        html << "<figure><img src=\"data:image/png;base64,"
+             << EncodeBase64(ReadFigureBytes(dir / f.png)) << "\" alt=\"" << EscapeHtml(f.caption)
+             << "\"><figcaption>" << EscapeHtml(f.caption) << " (<a href=\"" << EscapeHtml(f.png)
+             << "\">" << EscapeHtml(f.png) << "</a>)</figcaption></figure>\n";
     }
 }
 
@@ -179,22 +189,29 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
     std::vector<std::string> notes;
     const double nominal_sd = NominalRangeSd(d);
     if (d.residual_before.rows > 0 && d.residual_after.rows > 0) {
-        WriteResidualImage(d.residual_before, name + ": residual / sd, nominal model", out_dir / "residuals_before.png");
-        WriteResidualImage(d.residual_after, name + ": residual / sd, with the effects", out_dir / "residuals_after.png");
+        WriteResidualImage(d.residual_before, name + ": residual / sd, nominal model",
+                           out_dir / "residuals_before.png");
+        WriteResidualImage(d.residual_after, name + ": residual / sd, with the effects",
+                           out_dir / "residuals_after.png");
         figures.push_back({"residuals_before.png",
-                           "Scan residual against time and beam before the effects, in units of the nominal range "
-                           "sd " + Fixed("%.4f", nominal_sd) + " m (blue: reading short of the model; grey: no value)"});
-        figures.push_back({"residuals_after.png", "The same after the effects, in units of the final model's range sd " +
-                                                      Fixed("%.4f", d.fitted_range_sd_m) + " m"});
+                           "Scan residual against time and beam before the effects, in units of "
+                           "the nominal range "
+                           "sd " +
+                               Fixed("%.4f", nominal_sd) +
+                               " m (blue: reading short of the model; grey: no value)"});
+        figures.push_back({"residuals_after.png",
+                           "The same after the effects, in units of the final model's range sd " +
+                               Fixed("%.4f", d.fitted_range_sd_m) + " m"});
     } else {
         notes.push_back("The recording has no scans: no residual images.");
     }
     if (!d.scan_residuals_before.empty() || !d.scan_residuals_after.empty()) {
-        WriteResidualHistogram(d.scan_residuals_before, d.scan_residuals_after, nominal_sd, d.fitted_range_sd_m,
-                               out_dir / "residual_histogram.png");
-        figures.push_back({"residual_histogram.png",
-                           "Histograms of the scan residuals before and after (log counts), with N(0, sd) of the "
-                           "nominal and of the final model dashed and dotted"});
+        WriteResidualHistogram(d.scan_residuals_before, d.scan_residuals_after, nominal_sd,
+                               d.fitted_range_sd_m, out_dir / "residual_histogram.png");
+        figures.push_back(
+            {"residual_histogram.png",
+             "Histograms of the scan residuals before and after (log counts), with N(0, sd) of the "
+             "nominal and of the final model dashed and dotted"});
     } else {
         notes.push_back("No scan residual: no residual histogram.");
     }
@@ -204,21 +221,25 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
         std::string drawn;
         for (const std::string& a : axes) drawn += (drawn.empty() ? "" : ", ") + a;
         const bool all_drawn = axes.size() == d.gantry_axes.size();
-        figures.push_back({"gantry_residuals.png",
-                           "Gantry tracking residual (encoder minus predicted) before and after, axes " + drawn +
-                               (all_drawn ? "" : "; the other axes have no residual")});
+        figures.push_back(
+            {"gantry_residuals.png",
+             "Gantry tracking residual (encoder minus predicted) before and after, axes " + drawn +
+                 (all_drawn ? "" : "; the other axes have no residual")});
     } else {
         notes.push_back("No gantry axis has a nonzero residual: no gantry figure.");
     }
 
     std::ostringstream html;
-    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Diagnosis of "
-         << EscapeHtml(name) << "</title>\n<style>" << kDiagnosisStyle << "</style>\n</head>\n<body>\n<h1>Diagnosis of "
-         << EscapeHtml(name) << "</h1>\n<p class=\"verdict\">Mismatch: "
-         << (d.mismatch ? "yes. The recording departs from the nominal model: " + std::to_string(d.effects.size()) +
-                              " effect(s) accepted, " + std::to_string(d.unexplained.size()) +
-                              " region(s) left unexplained."
-                        : std::string("no. The recording follows the nominal model within its noise."))
+    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta "
+            "charset=\"utf-8\">\n<title>Diagnosis of "
+         << EscapeHtml(name) << "</title>\n<style>" << kDiagnosisStyle
+         << "</style>\n</head>\n<body>\n<h1>Diagnosis of " << EscapeHtml(name)
+         << "</h1>\n<p class=\"verdict\">Mismatch: "
+         << (d.mismatch
+                 ? "yes. The recording departs from the nominal model: " +
+                       std::to_string(d.effects.size()) + " effect(s) accepted, " +
+                       std::to_string(d.unexplained.size()) + " region(s) left unexplained."
+                 : std::string("no. The recording follows the nominal model within its noise."))
          << "</p>\n";
     Baseline(html, d);
     Regions(html, d);
@@ -226,8 +247,10 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
     Unexplained(html, d);
     Figures(html, out_dir, figures, notes);
     Timings(html, d);
-    html << "<h2>Files</h2>\n<ul>\n<li><a href=\"diagnosis.json\">diagnosis.json</a> (spec section 6)</li>\n";
-    for (const FigureFile& f : figures) html << "<li><a href=\"" << f.png << "\">" << f.png << "</a></li>\n";
+    html << "<h2>Files</h2>\n<ul>\n<li><a href=\"diagnosis.json\">diagnosis.json</a> (spec section "
+            "6)</li>\n";
+    for (const FigureFile& f : figures)
+        html << "<li><a href=\"" << f.png << "\">" << f.png << "</a></li>\n";
     html << "</ul>\n</body>\n</html>\n";
     const auto page = out_dir / "diagnosis.html";
     WriteText(page, html.str());

@@ -41,9 +41,9 @@ void Tracking(std::ostream& html, const TrackingReport& t) {
     for (Axis axis : kAllAxes) {
         const AxisTracking& a = t.axes[Index(axis)];
         html << "<tr><td>" << AxisName(axis) << "</td><td>" << (IsAngular(axis) ? "mrad" : "mm")
-             << "</td><td class=\"n\">" << FormatFixed(a.mean * 1000.0, 3) << "</td><td class=\"n\">"
-             << FormatFixed(a.rms * 1000.0, 3) << "</td><td class=\"n\">" << FormatFixed(a.max_abs * 1000.0, 3)
-             << "</td></tr>\n";
+             << "</td><td class=\"n\">" << FormatFixed(a.mean * 1000.0, 3)
+             << "</td><td class=\"n\">" << FormatFixed(a.rms * 1000.0, 3) << "</td><td class=\"n\">"
+             << FormatFixed(a.max_abs * 1000.0, 3) << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
@@ -56,9 +56,10 @@ void Statistics(std::ostream& html, const Report& report) {
         const RangeStatistics& r = *run.ranges;
         html << "<tr><td>" << EscapeHtml(r.name) << "</td><td>" << r.beam_first << "-"
              << r.beam_last << "</td><td class=\"n\">" << r.ranges_m.size()
-             << "</td><td class=\"n\">" << FormatFixed(r.mean_m * 100.0, 2) << "</td><td class=\"n\">"
-             << FormatFixed(r.sd_m * 100.0, 2) << "</td><td class=\"n\">"
-             << FormatFixed(100.0 * r.NoReturnFraction(), 1) << " % of " << r.samples << "</td></tr>\n";
+             << "</td><td class=\"n\">" << FormatFixed(r.mean_m * 100.0, 2)
+             << "</td><td class=\"n\">" << FormatFixed(r.sd_m * 100.0, 2) << "</td><td class=\"n\">"
+             << FormatFixed(100.0 * r.NoReturnFraction(), 1) << " % of " << r.samples
+             << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }

@@ -179,10 +179,13 @@ void WriteInput3d(const LandingPanels& panels, const std::filesystem::path& png)
 
 }  // namespace
 
-std::pair<double, double> RasterColourRange(const LandingRaster& raster) { return ColourRange(raster.values); }
+std::pair<double, double> RasterColourRange(const LandingRaster& raster) {
+    return ColourRange(raster.values);
+}
 
-void WriteRasterFigure(const LandingRaster& raster, const std::string& title, const std::string& label,
-                       const std::filesystem::path& png, const std::pair<double, double>& colour_range) {
+void WriteRasterFigure(const LandingRaster& raster, const std::string& title,
+                       const std::string& label, const std::filesystem::path& png,
+                       const std::pair<double, double>& colour_range) {
     WriteRaster(raster, title, label, std::nullopt, png, colour_range);
 }
 

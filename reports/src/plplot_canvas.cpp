@@ -10,9 +10,8 @@ struct Rgb {
     int r, g, b;
 };
 // Colour-blind-safe series colours (Okabe and Ito).
-constexpr std::array<Rgb, 6> kPalette = {
-    Rgb{0, 114, 178}, Rgb{213, 94, 0}, Rgb{0, 158, 115},
-    Rgb{204, 121, 167}, Rgb{230, 159, 0}, Rgb{86, 180, 233}};
+constexpr std::array<Rgb, 6> kPalette = {Rgb{0, 114, 178},   Rgb{213, 94, 0},  Rgb{0, 158, 115},
+                                         Rgb{204, 121, 167}, Rgb{230, 159, 0}, Rgb{86, 180, 233}};
 }  // namespace
 
 PlplotCanvas::PlplotCanvas(const std::filesystem::path& png, int width_px, int height_px)
@@ -46,7 +45,9 @@ void SetViridis(plstream& pls) {
 
 PlplotGrid::PlplotGrid(int nx, int ny, PLFLT fill)
     : cells(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), fill) {
-    for (int x = 0; x < nx; ++x) columns.push_back(cells.data() + static_cast<std::size_t>(x) * static_cast<std::size_t>(ny));
+    for (int x = 0; x < nx; ++x)
+        columns.push_back(cells.data() +
+                          static_cast<std::size_t>(x) * static_cast<std::size_t>(ny));
 }
 
 }  // namespace sistr::reports

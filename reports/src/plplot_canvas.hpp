@@ -14,7 +14,7 @@ inline constexpr double kCmPerM = 100.0;
 inline constexpr double kMilli = 1000.0;
 
 class PlplotCanvas {
-public:
+  public:
     PlplotCanvas(const std::filesystem::path& png, int width_px, int height_px);
     ~PlplotCanvas();  // finishes the file
     PlplotCanvas(const PlplotCanvas&) = delete;
@@ -25,7 +25,7 @@ public:
     // Colour of series i (cycles through the palette).
     void Series(int i);
 
-private:
+  private:
     static constexpr int kForeground = 15;
     std::unique_ptr<plstream> stream_;
 };

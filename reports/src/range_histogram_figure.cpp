@@ -51,7 +51,8 @@ void WriteRangeHistogramFigure(const std::vector<RangeStatistics>& runs,
     PlplotCanvas canvas(png, 1000, 620);
     plstream& pls = canvas.Stream();
     pls.env(lo, hi, 0.0, peak * 1.25, 0, 0);
-    pls.lab("reported range (cm)", "count per 0.5 cm", "LMS200 range histogram (seed paper Fig. 6)");
+    pls.lab("reported range (cm)", "count per 0.5 cm",
+            "LMS200 range histogram (seed paper Fig. 6)");
     for (std::size_t i = 0; i < runs.size(); ++i) {
         canvas.Series(static_cast<int>(i));
         std::vector<PLFLT> x, y;
@@ -67,7 +68,8 @@ void WriteRangeHistogramFigure(const std::vector<RangeStatistics>& runs,
         if (r.ranges_m.size() > 1 && r.sd_m > 0.0) {
             // The fitted normal curve, scaled to counts per bin.
             const double mu = r.mean_m * kCmPerM, sigma = r.sd_m * kCmPerM;
-            const double scale = static_cast<double>(r.ranges_m.size()) * kBinCm / (sigma * std::sqrt(2.0 * M_PI));
+            const double scale =
+                static_cast<double>(r.ranges_m.size()) * kBinCm / (sigma * std::sqrt(2.0 * M_PI));
             std::vector<PLFLT> cx, cy;
             for (int k = 0; k <= 400; ++k) {
                 const double xv = lo + (hi - lo) * k / 400.0;

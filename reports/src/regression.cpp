@@ -21,7 +21,11 @@ constexpr const char* kExpectedFormat = "sistr-expected/1";
 // Tolerances blessed into expected.json: the analyses are deterministic, so these only absorb
 // floating-point differences between builds and platforms.
 Json DefaultTolerances() {
-    return {{"count", 0.0}, {"mean_m", 1e-6}, {"sd_m", 1e-6}, {"fraction", 1e-9}, {"tracking_m_or_rad", 1e-9}};
+    return {{"count", 0.0},
+            {"mean_m", 1e-6},
+            {"sd_m", 1e-6},
+            {"fraction", 1e-9},
+            {"tracking_m_or_rad", 1e-9}};
 }
 
 // What the analyses give now, as expected.json's "results".
@@ -47,7 +51,8 @@ Json Analyse(const std::filesystem::path& recording) {
 
 void Compare(const std::filesystem::path& rec, const std::string& quantity, const Json& expected,
              const Json& actual, double tolerance, RegressionResult& out) {
-    RegressionCheck check{rec, quantity, expected.get<double>(), actual.get<double>(), tolerance, false};
+    RegressionCheck check{rec,       quantity, expected.get<double>(), actual.get<double>(),
+                          tolerance, false};
     check.passed = std::abs(check.actual - check.expected) <= tolerance;
     out.checks.push_back(check);
 }
@@ -56,7 +61,8 @@ void Compare(const std::filesystem::path& rec, const std::string& quantity, cons
 
 bool RegressionResult::Passed() const {
     return problems.empty() && !checks.empty() &&
-           std::all_of(checks.begin(), checks.end(), [](const RegressionCheck& c) { return c.passed; });
+           std::all_of(checks.begin(), checks.end(),
+                       [](const RegressionCheck& c) { return c.passed; });
 }
 
 std::vector<std::filesystem::path> FindRecordings(const std::filesystem::path& dir) {
@@ -75,22 +81,28 @@ std::vector<std::filesystem::path> FindRecordings(const std::filesystem::path& d
 RegressionResult RunRegression(const std::filesystem::path& dir) {
     RegressionResult result;
     result.recordings = FindRecordings(dir);
-    if (result.recordings.empty()) result.problems.push_back(dir.string() + ": no recording below it");
+    if (result.recordings.empty())
+        result.problems.push_back(dir.string() + ": no recording below it");
     for (const auto& rec : result.recordings) {
         std::ifstream in(rec / kExpectedFile);
         if (!in) {
-            result.problems.push_back((rec / kExpectedFile).string() + ": missing (run with --bless to record it)");
+            result.problems.push_back((rec / kExpectedFile).string() +
+                                      ": missing (run with --bless to record it)");
             continue;
         }
         Json expected;
         try {
             expected = Json::parse(in);
-        } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number beyond a double
-            result.problems.push_back((rec / kExpectedFile).string() + ": not valid JSON: " + e.what());
+        } catch (const Json::exception&
+                     e) {  // parse_error, or out_of_range for a number beyond a double
+            result.problems.push_back((rec / kExpectedFile).string() +
+                                      ": not valid JSON: " + e.what());
             continue;
         }
-        if (!expected.is_object() || !expected.contains("format") || expected["format"] != kExpectedFormat) {
-            result.problems.push_back((rec / kExpectedFile).string() + ": format is not " + kExpectedFormat);
+        if (!expected.is_object() || !expected.contains("format") ||
+            expected["format"] != kExpectedFormat) {
+            result.problems.push_back((rec / kExpectedFile).string() + ": format is not " +
+                                      kExpectedFormat);
             continue;
         }
         Json actual;
@@ -105,28 +117,34 @@ RegressionResult RunRegression(const std::filesystem::path& dir) {
         try {
             const Json& want = expected.at("results");
             const Json& tol = expected.at("tolerances");
-            Compare(rec, "gantry samples", want.at("gantry_samples"), actual.at("gantry_samples"), tol.at("count"), result);
+            Compare(rec, "gantry samples", want.at("gantry_samples"), actual.at("gantry_samples"),
+                    tol.at("count"), result);
             for (Axis axis : kAllAxes) {
                 const std::string name(AxisName(axis));
                 for (const char* q : {"rms", "max_abs"}) {
-                    Compare(rec, "tracking " + name + " " + q, want.at("tracking").at(name).at(q), actual.at("tracking").at(name).at(q),
-                            tol.at("tracking_m_or_rad"), result);
+                    Compare(rec, "tracking " + name + " " + q, want.at("tracking").at(name).at(q),
+                            actual.at("tracking").at(name).at(q), tol.at("tracking_m_or_rad"),
+                            result);
                 }
             }
             if (want.contains("range") != actual.contains("range")) {
-                result.problems.push_back(rec.string() + ": scans.csv " +
-                                          (want.contains("range") ? "expected but missing" : "present but not expected"));
+                result.problems.push_back(
+                    rec.string() + ": scans.csv " +
+                    (want.contains("range") ? "expected but missing" : "present but not expected"));
                 continue;
             }
             if (want.contains("range")) {
                 const Json& w = want.at("range");
                 const Json& a = actual.at("range");
-                Compare(rec, "range samples", w.at("samples"), a.at("samples"), tol.at("count"), result);
-                Compare(rec, "range returns", w.at("returns"), a.at("returns"), tol.at("count"), result);
-                Compare(rec, "range mean_m", w.at("mean_m"), a.at("mean_m"), tol.at("mean_m"), result);
+                Compare(rec, "range samples", w.at("samples"), a.at("samples"), tol.at("count"),
+                        result);
+                Compare(rec, "range returns", w.at("returns"), a.at("returns"), tol.at("count"),
+                        result);
+                Compare(rec, "range mean_m", w.at("mean_m"), a.at("mean_m"), tol.at("mean_m"),
+                        result);
                 Compare(rec, "range sd_m", w.at("sd_m"), a.at("sd_m"), tol.at("sd_m"), result);
-                Compare(rec, "range no_return_fraction", w.at("no_return_fraction"), a.at("no_return_fraction"),
-                        tol.at("fraction"), result);
+                Compare(rec, "range no_return_fraction", w.at("no_return_fraction"),
+                        a.at("no_return_fraction"), tol.at("fraction"), result);
             }
         } catch (const Json::exception& e) {
             result.problems.push_back((rec / kExpectedFile).string() + ": " + e.what());
@@ -153,14 +171,14 @@ std::vector<std::filesystem::path> BlessRegression(const std::filesystem::path& 
 std::string FormatRegression(const RegressionResult& result, bool only_failures) {
     std::string out;
     char line[400];
-    std::snprintf(line, sizeof(line), "%-40s %-28s %16s %16s %10s  %s\n", "recording", "quantity", "expected",
-                  "actual", "tolerance", "");
+    std::snprintf(line, sizeof(line), "%-40s %-28s %16s %16s %10s  %s\n", "recording", "quantity",
+                  "expected", "actual", "tolerance", "");
     out += line;
     for (const RegressionCheck& c : result.checks) {
         if (only_failures && c.passed) continue;
         std::snprintf(line, sizeof(line), "%-40s %-28s %16.9g %16.9g %10.3g  %s\n",
-                      c.recording.filename().string().c_str(), c.quantity.c_str(), c.expected, c.actual,
-                      c.tolerance, c.passed ? "ok" : "REGRESSION");
+                      c.recording.filename().string().c_str(), c.quantity.c_str(), c.expected,
+                      c.actual, c.tolerance, c.passed ? "ok" : "REGRESSION");
         out += line;
     }
     for (const std::string& p : result.problems) out += "problem: " + p + "\n";

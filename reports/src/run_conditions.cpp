@@ -1,8 +1,8 @@
 #include "sistr/reports/run_conditions.hpp"
 
 #include <cstdio>
-#include <system_error>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
@@ -64,15 +64,16 @@ RunConditions ReadRunConditions(const std::filesystem::path& dir) {
     rows.emplace_back("name", meta.name);
     rows.emplace_back("recording", dir.string());
     rows.emplace_back("sensor", s.model + ", " + FormatFixed(s.fov_deg, 1) + " deg at " +
-                                    FormatFixed(s.res_deg, 2) + " deg (" + std::to_string(s.BeamCount()) +
-                                    " beams)");
+                                    FormatFixed(s.res_deg, 2) + " deg (" +
+                                    std::to_string(s.BeamCount()) + " beams)");
     rows.emplace_back("sensor units", std::string(recording::RangeUnitName(s.units)) +
                                           ", max range " + FormatFixed(s.max_range_m, 2) + " m");
     const Pose& m = s.mount;
     rows.emplace_back("sensor mount",
-                      "xyz (" + FormatFixed(m[Axis::kX], 3) + ", " + FormatFixed(m[Axis::kY], 3) + ", " +
-                          FormatFixed(m[Axis::kZ], 3) + ") m, rpy (" + FormatFixed(m[Axis::kRoll], 4) + ", " +
-                          FormatFixed(m[Axis::kPitch], 4) + ", " + FormatFixed(m[Axis::kYaw], 4) + ") rad");
+                      "xyz (" + FormatFixed(m[Axis::kX], 3) + ", " + FormatFixed(m[Axis::kY], 3) +
+                          ", " + FormatFixed(m[Axis::kZ], 3) + ") m, rpy (" +
+                          FormatFixed(m[Axis::kRoll], 4) + ", " + FormatFixed(m[Axis::kPitch], 4) +
+                          ", " + FormatFixed(m[Axis::kYaw], 4) + ") rad");
     rows.emplace_back("scene", SceneRow(meta, dir));
     if (!meta.notes.empty()) rows.emplace_back("notes", meta.notes);
     const Json sensor_unknown = Json::parse(meta.sensor_unknown_json);

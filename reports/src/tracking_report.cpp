@@ -50,8 +50,8 @@ std::string FormatTrackingSummary(const TrackingReport& r) {
                       (r.run_status.empty() ? "" : " (" + r.run_status + ")") + ": " +
                       std::to_string(r.samples) + " gantry samples over ";
     char line[160];
-    std::snprintf(line, sizeof(line), "%.2f s\n  axis   encoder - commanded:  mean      rms       max\n",
-                  r.duration_s);
+    std::snprintf(line, sizeof(line),
+                  "%.2f s\n  axis   encoder - commanded:  mean      rms       max\n", r.duration_s);
     out += line;
     for (Axis axis : kAllAxes) {
         const AxisTracking& a = r.axes[Index(axis)];

@@ -116,7 +116,8 @@ void DriveBank::ApplyWrite(int offset, const std::uint16_t* values, int count,
         }
         if (Stepped()) {
             ReadEncoders();  // one encoder sample per cycle
-            if (config_.on_stepped_cycle) config_.on_stepped_cycle(cycle_ * CyclePeriodS(), TruePose());
+            if (config_.on_stepped_cycle)
+                config_.on_stepped_cycle(cycle_ * CyclePeriodS(), TruePose());
         }
     }
     UpdateStatus();

@@ -89,7 +89,8 @@ GantryController::GantryController(RigEndpoint endpoint, ControllerConfig config
         throw Error("gantry controller: rate_hz must lie in (0, 10000] (got " +
                     std::to_string(config_.rate_hz) + ")");
     }
-    if (!(config_.watchdog_s >= 2.0 / config_.rate_hz && config_.watchdog_s <= regs::kMaxWatchdogS)) {
+    if (!(config_.watchdog_s >= 2.0 / config_.rate_hz &&
+          config_.watchdog_s <= regs::kMaxWatchdogS)) {
         throw Error("gantry controller: watchdog_s must lie in [2 periods, 65.535] s (got " +
                     std::to_string(config_.watchdog_s) + " at " + std::to_string(config_.rate_hz) +
                     " Hz)");

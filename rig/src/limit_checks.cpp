@@ -44,8 +44,8 @@ void ValidateTrajectory(const Trajectory& trajectory, std::string_view what) {
         if (!std::isfinite(sample.t)) fail("time is not finite");
         if (i > 0 && !(sample.t > trajectory[i - 1].t)) {
             std::ostringstream problem;
-            problem << "time does not increase (sample " << i - 1 << " is at t="
-                    << trajectory[i - 1].t << " s)";
+            problem << "time does not increase (sample " << i - 1
+                    << " is at t=" << trajectory[i - 1].t << " s)";
             fail(problem.str());
         }
         for (Axis axis : kAllAxes) {
@@ -115,7 +115,7 @@ namespace {
 // Collapses consecutive offending samples (or segments) of one kind into one violation at the
 // first of them, carrying the worst value, so a long excursion is one line, not thousands.
 class RunCollector {
-public:
+  public:
     RunCollector(Axis axis, LimitKind kind, std::vector<LimitViolation>& out)
         : axis_(axis), kind_(kind), out_(out) {}
     ~RunCollector() { Flush(); }
@@ -141,7 +141,7 @@ public:
         open_.reset();
     }
 
-private:
+  private:
     Axis axis_;
     LimitKind kind_;
     std::vector<LimitViolation>& out_;

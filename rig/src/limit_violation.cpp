@@ -15,8 +15,8 @@ std::string Format(const char* format, double value) {
 
 // "0.750 m/s", and for the wrist axes the degrees too, since their limits are set in degrees.
 std::string Quantity(double value, Axis axis, std::string_view per_time) {
-    std::string text = Format("%.3f", value) + " " + std::string(AxisUnit(axis)) +
-                       std::string(per_time);
+    std::string text =
+        Format("%.3f", value) + " " + std::string(AxisUnit(axis)) + std::string(per_time);
     if (IsAngular(axis)) {
         constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
         text += " (" + Format("%.1f", value * kDegPerRad) + " deg" + std::string(per_time) + ")";
@@ -26,8 +26,8 @@ std::string Quantity(double value, Axis axis, std::string_view per_time) {
 
 // Table 1 of the seed paper gives the translational speeds; the rest are our assumptions.
 std::string_view Source(Axis axis, LimitKind kind) {
-    const bool from_table_1 = !IsAngular(axis) &&
-                              (kind == LimitKind::kSpeedAboveMax || kind == LimitKind::kSpeedBelowMin);
+    const bool from_table_1 = !IsAngular(axis) && (kind == LimitKind::kSpeedAboveMax ||
+                                                   kind == LimitKind::kSpeedBelowMin);
     return from_table_1 ? " (Table 1)" : " (assumed, docs/rig.md)";
 }
 
@@ -35,10 +35,14 @@ std::string_view Source(Axis axis, LimitKind kind) {
 
 std::string_view LimitKindName(LimitKind kind) {
     switch (kind) {
-        case LimitKind::kPosition: return "position";
-        case LimitKind::kSpeedAboveMax: return "speed_above_max";
-        case LimitKind::kSpeedBelowMin: return "speed_below_min";
-        case LimitKind::kAcceleration: return "acceleration";
+        case LimitKind::kPosition:
+            return "position";
+        case LimitKind::kSpeedAboveMax:
+            return "speed_above_max";
+        case LimitKind::kSpeedBelowMin:
+            return "speed_below_min";
+        case LimitKind::kAcceleration:
+            return "acceleration";
     }
     return "unknown";
 }

@@ -68,8 +68,8 @@ void RequireInReach(const Pose& pose, const RigLimits& limits, const char* which
             msg << "move planner: the " << which << " pose's " << AxisName(axis) << " = "
                 << std::fixed;
             msg.precision(3);
-            msg << value << " " << AxisUnit(axis) << " is outside the reach "
-                << l.min_position << " .. " << l.max_position << " " << AxisUnit(axis);
+            msg << value << " " << AxisUnit(axis) << " is outside the reach " << l.min_position
+                << " .. " << l.max_position << " " << AxisUnit(axis);
             throw Error(msg.str());
         }
     }

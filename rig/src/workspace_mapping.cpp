@@ -14,8 +14,7 @@ namespace {
 void ValidateMapping(const WorkspaceMapping& mapping) {
     if (!std::isfinite(mapping.scale) || !(mapping.scale > 0.0)) {
         std::ostringstream msg;
-        msg << "workspace mapping: scale must be a finite number > 0 (got " << mapping.scale
-            << ")";
+        msg << "workspace mapping: scale must be a finite number > 0 (got " << mapping.scale << ")";
         throw Error(msg.str());
     }
     for (Axis axis : kAllAxes) {

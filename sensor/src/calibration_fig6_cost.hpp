@@ -16,7 +16,7 @@
 namespace sistr::sensor {
 
 class Fig6SmokeMomentsResidual {
-public:
+  public:
     Fig6SmokeMomentsResidual(const Fig6MonteCarlo* model, SmokeObscurantConfig base,
                              Fig6Statistics targets)
         : model_(model), base_(base), targets_(targets) {}
@@ -44,7 +44,7 @@ public:
             new Fig6SmokeMomentsResidual(model, base, targets), ceres::TAKE_OWNERSHIP, 2, numeric);
     }
 
-private:
+  private:
     const Fig6MonteCarlo* model_;
     SmokeObscurantConfig base_;
     Fig6Statistics targets_;

@@ -8,11 +8,11 @@
 namespace sistr::sensor {
 
 class Fig6MonteCarlo {
-public:
+  public:
     explicit Fig6MonteCarlo(const Fig6CalibrationOptions& options);
     Fig6Prediction Predict(const SmokeObscurantConfig& config) const;
 
-private:
+  private:
     Fig6CalibrationOptions options_;
     std::size_t cells_per_beam_;
     std::vector<double> unit_normals_;  // beams x cells

@@ -25,7 +25,8 @@ ObscurantCalibration ParseObscurantCalibration(const std::string& json_text,
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(json_text);
-    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number too large
+    } catch (const nlohmann::json::exception&
+                 e) {  // parse_error, or out_of_range for a number too large
         throw Error(where + ": not JSON: " + e.what());
     }
     if (!j.is_object() || !j.contains("fitted") || !j.contains("predicted")) {

@@ -33,7 +33,8 @@ class LibraryNormal {
   private:
     // generate_canonical<double, 53> on a 64-bit engine: one word over 2^64, kept below 1.
     static double Canonical(std::mt19937_64& rng) {
-        const double u = static_cast<double>(rng() - std::mt19937_64::min()) / 18446744073709551616.0;
+        const double u =
+            static_cast<double>(rng() - std::mt19937_64::min()) / 18446744073709551616.0;
         return u >= 1.0 ? std::nextafter(1.0, 0.0) : u;
     }
 

@@ -13,7 +13,6 @@ using detail::GetU16;
 using detail::PutU16;
 using detail::PutU16At;
 
-
 // Offsets into the 0xB1 payload (command byte at 0), from sicktoolbox _getSickStatus.
 constexpr std::size_t kStatusVersionAt = 1;
 constexpr std::size_t kStatusVersionSize = 7;
@@ -177,8 +176,8 @@ Decoded<ConfigWriteReply> DecodeConfigWriteReply(Payload p) {
     }
     if (p.size() != 2 + kLmsConfigSize + 1) return Fail<ConfigWriteReply>(MessageError::kBadSize);
     if (p[1] > 1) return Fail<ConfigWriteReply>(MessageError::kBadValue);
-    return {MessageError::kOk, ConfigWriteReply{p[1] == 1, ParseConfig(p.subspan(2, kLmsConfigSize)),
-                                                p.back()}};
+    return {MessageError::kOk,
+            ConfigWriteReply{p[1] == 1, ParseConfig(p.subspan(2, kLmsConfigSize)), p.back()}};
 }
 
 }  // namespace sistr::sensor

@@ -21,7 +21,8 @@ bool LmsDemoSource::Measure(double t_s, const LmsVariant& variant, MeasuredScan&
         const double range_m = c > 1e-9 ? height_m_ / c + noise(rng_) : INFINITY;
         std::uint16_t value = kLmsAboveMaximum;
         if (range_m <= max_range_m) {
-            value = static_cast<std::uint16_t>(std::floor(std::max(0.0, range_m) / variant.MetresPerUnit() + 0.5));
+            value = static_cast<std::uint16_t>(
+                std::floor(std::max(0.0, range_m) / variant.MetresPerUnit() + 0.5));
         }
         scan.values[static_cast<std::size_t>(i)] = value;
     }

@@ -64,7 +64,8 @@ struct LmsEmulator::Impl {
 
     // Occupies the line from start_s for the telegram's wire time and delivers it when its last
     // byte arrives. Called and returns with `lock` held.
-    void Transmit(std::unique_lock<std::mutex>& lock, std::vector<std::uint8_t> bytes, double start_s) {
+    void Transmit(std::unique_lock<std::mutex>& lock, std::vector<std::uint8_t> bytes,
+                  double start_s) {
         line_free_s = start_s + SerialSeconds(bytes.size(), device.Baud());
         const double deliver_s = line_free_s;
         WaitUntil(lock, deliver_s);
@@ -158,7 +159,8 @@ struct LmsEmulator::Impl {
             }
             if (pending && line_free_s <= t_s) {
                 ++counters.scans_sent;
-                Transmit(lock, device.ScanTelegram(pending->scan, pending->real_time_index), line_free_s);
+                Transmit(lock, device.ScanTelegram(pending->scan, pending->real_time_index),
+                         line_free_s);
                 pending.reset();
             }
             if (line_free_s <= t_s) {

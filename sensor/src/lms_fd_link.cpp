@@ -10,14 +10,22 @@ namespace sistr::sensor {
 
 const char* LmsErrorKindName(LmsErrorKind kind) {
     switch (kind) {
-        case LmsErrorKind::kNoSuchDevice: return "no such device";
-        case LmsErrorKind::kNotSerial: return "not a serial device";
-        case LmsErrorKind::kConnect: return "cannot connect";
-        case LmsErrorKind::kIo: return "i/o error";
-        case LmsErrorKind::kTimeout: return "timeout";
-        case LmsErrorKind::kNak: return "NAK";
-        case LmsErrorKind::kRejected: return "rejected";
-        case LmsErrorKind::kUnexpectedReply: return "unexpected reply";
+        case LmsErrorKind::kNoSuchDevice:
+            return "no such device";
+        case LmsErrorKind::kNotSerial:
+            return "not a serial device";
+        case LmsErrorKind::kConnect:
+            return "cannot connect";
+        case LmsErrorKind::kIo:
+            return "i/o error";
+        case LmsErrorKind::kTimeout:
+            return "timeout";
+        case LmsErrorKind::kNak:
+            return "NAK";
+        case LmsErrorKind::kRejected:
+            return "rejected";
+        case LmsErrorKind::kUnexpectedReply:
+            return "unexpected reply";
     }
     return "unknown";
 }
@@ -54,12 +62,14 @@ std::size_t FdLink::Read(std::span<std::uint8_t> bytes, double timeout_s) {
     pollfd p{fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(timeout_s * 1000.0));
     if (ready < 0 && errno == EINTR) return 0;
-    if (ready < 0) throw LmsError(LmsErrorKind::kIo, name_ + ": poll failed: " + std::strerror(errno));
+    if (ready < 0)
+        throw LmsError(LmsErrorKind::kIo, name_ + ": poll failed: " + std::strerror(errno));
     if (ready == 0) return 0;
     const ssize_t n = ::read(fd_, bytes.data(), bytes.size());
     if (n > 0) return static_cast<std::size_t>(n);
     if (n < 0 && (errno == EAGAIN || errno == EINTR)) return 0;
-    throw LmsError(LmsErrorKind::kIo, name_ + (n == 0 ? ": closed by the peer" : ": read failed: ") +
+    throw LmsError(LmsErrorKind::kIo, name_ +
+                                          (n == 0 ? ": closed by the peer" : ": read failed: ") +
                                           (n == 0 ? "" : std::strerror(errno)));
 }
 

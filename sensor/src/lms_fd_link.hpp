@@ -8,7 +8,7 @@
 namespace sistr::sensor::detail {
 
 class FdLink : public ByteLink {
-public:
+  public:
     FdLink(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
     ~FdLink() override;
     FdLink(const FdLink&) = delete;
@@ -18,7 +18,7 @@ public:
     std::size_t Read(std::span<std::uint8_t> bytes, double timeout_s) override;
     const std::string& Name() const override { return name_; }
 
-protected:
+  protected:
     int fd_;
     std::string name_;
 };

@@ -1,7 +1,7 @@
 // The logger's stream: decoding, drop counting and timestamps (lms_logger.hpp).
-#include <cmath>
-
 #include "sistr/sensor/lms_logger.hpp"
+
+#include <cmath>
 
 namespace sistr::sensor {
 namespace {
@@ -16,12 +16,14 @@ LmsLoggerCounters LmsLogger::Counters() const {
     return c;
 }
 
-LmsRunEnd LmsLogger::Run(const ScanCallback& on_scan, std::uint64_t max_scans, double idle_timeout_s) {
+LmsRunEnd LmsLogger::Run(const ScanCallback& on_scan, std::uint64_t max_scans,
+                         double idle_timeout_s) {
     std::vector<std::uint8_t> buffer(4096);
     double last_telegram_s = Now();
     const std::uint64_t start_scans = counters_.scans;
     while (!stop_) {
-        if (max_scans > 0 && counters_.scans - start_scans >= max_scans) return LmsRunEnd::kScanCount;
+        if (max_scans > 0 && counters_.scans - start_scans >= max_scans)
+            return LmsRunEnd::kScanCount;
         const std::size_t n = link_->Read(buffer, 0.05);
         decoder_.Feed(std::span(buffer).first(n));
         LmsEvent event;
@@ -33,12 +35,14 @@ LmsRunEnd LmsLogger::Run(const ScanCallback& on_scan, std::uint64_t max_scans, d
                 continue;
             }
             const auto values = DecodeMeasuredValues(event.payload);
-            if (!values || values.value.values.size() != static_cast<std::size_t>(handshake_.variant.BeamCount())) {
+            if (!values || values.value.values.size() !=
+                               static_cast<std::size_t>(handshake_.variant.BeamCount())) {
                 ++counters_.malformed_scans;
                 continue;
             }
             Deliver(values.value, event.payload, on_scan);
-            if (max_scans > 0 && counters_.scans - start_scans >= max_scans) return LmsRunEnd::kScanCount;
+            if (max_scans > 0 && counters_.scans - start_scans >= max_scans)
+                return LmsRunEnd::kScanCount;
         }
         if (Now() - last_telegram_s > idle_timeout_s) return LmsRunEnd::kSilent;
     }
@@ -64,7 +68,8 @@ void LmsLogger::Deliver(const MeasuredValues& values, std::span<const std::uint8
             sweep = index;
             if (config_.anchor.kind == LmsAnchor::Kind::kRunTime && config_.unwrap_by_arrival) {
                 const double expected = (arrival_s - wire_s - config_.anchor.sweep0_t_s) * 75.0;
-                const double wraps = std::round((expected - static_cast<double>(index)) / kIndexModulus);
+                const double wraps =
+                    std::round((expected - static_cast<double>(index)) / kIndexModulus);
                 sweep += kIndexModulus * static_cast<std::int64_t>(std::max(0.0, wraps));
             }
             first_sweep_ = sweep;
@@ -72,15 +77,18 @@ void LmsLogger::Deliver(const MeasuredValues& values, std::span<const std::uint8
                                     ? config_.anchor.sweep0_t_s + static_cast<double>(sweep) / 75.0
                                     : arrival_s - wire_s;
         } else {
-            std::int64_t step = ((index - *last_sweep_) % kIndexModulus + kIndexModulus) % kIndexModulus;
+            std::int64_t step =
+                ((index - *last_sweep_) % kIndexModulus + kIndexModulus) % kIndexModulus;
             if (config_.unwrap_by_arrival) {
                 const double expected = (arrival_s - last_arrival_s_) * 75.0;
-                const double wraps = std::round((expected - static_cast<double>(step)) / kIndexModulus);
+                const double wraps =
+                    std::round((expected - static_cast<double>(step)) / kIndexModulus);
                 step += kIndexModulus * static_cast<std::int64_t>(std::max(0.0, wraps));
             }
             sweep = *last_sweep_ + step;
             const int per_scan = 100 / handshake_.variant.resolution_cdeg;
-            if (step > per_scan) counters_.dropped_scans += static_cast<std::uint64_t>(step / per_scan - 1);
+            if (step > per_scan)
+                counters_.dropped_scans += static_cast<std::uint64_t>(step / per_scan - 1);
         }
         last_sweep_ = sweep;
         info.sweep = sweep;

@@ -69,7 +69,8 @@ std::vector<std::uint8_t> LmsLogger::Transact(const std::vector<std::uint8_t>& r
             LmsEvent event;
             while (decoder_.Next(event)) {
                 if (event.kind == LmsEventKind::kNak) {
-                    throw LmsError(LmsErrorKind::kNak, link_->Name() + ": the unit answered request " +
+                    throw LmsError(LmsErrorKind::kNak, link_->Name() +
+                                                           ": the unit answered request " +
                                                            Hex(request[0]) + " with NAK");
                 }
                 if (event.kind == LmsEventKind::kTelegram && event.payload[0] == reply_code) {
@@ -78,8 +79,9 @@ std::vector<std::uint8_t> LmsLogger::Transact(const std::vector<std::uint8_t>& r
             }
         }
     }
-    throw LmsError(LmsErrorKind::kTimeout, link_->Name() + ": no reply to request " + Hex(request[0]) +
-                                               " within " + std::to_string(timeout_s) + " s");
+    throw LmsError(LmsErrorKind::kTimeout, link_->Name() + ": no reply to request " +
+                                               Hex(request[0]) + " within " +
+                                               std::to_string(timeout_s) + " s");
 }
 
 const LmsHandshake& LmsLogger::Handshake() {
@@ -87,7 +89,9 @@ const LmsHandshake& LmsLogger::Handshake() {
     const std::string& name = link_->Name();
     const auto expect_mode_ok = [&](const std::vector<std::uint8_t>& reply, const char* what) {
         const auto mode = DecodeModeReply(reply);
-        if (!mode) throw LmsError(LmsErrorKind::kUnexpectedReply, name + ": " + what + ": " + MessageErrorName(mode.error));
+        if (!mode)
+            throw LmsError(LmsErrorKind::kUnexpectedReply,
+                           name + ": " + what + ": " + MessageErrorName(mode.error));
         if (mode.value.result != kLmsModeOk) {
             throw LmsError(LmsErrorKind::kRejected, name + ": " + what + " refused (code " +
                                                         std::to_string(mode.value.result) + ")");
@@ -109,12 +113,15 @@ const LmsHandshake& LmsLogger::Handshake() {
             if (e.Kind() != LmsErrorKind::kTimeout) throw;
         }
     }
-    if (!found) throw LmsError(LmsErrorKind::kTimeout, name + ": no LMS answers at 9600, 19200, 38400 or 500000 baud");
+    if (!found)
+        throw LmsError(LmsErrorKind::kTimeout,
+                       name + ": no LMS answers at 9600, 19200, 38400 or 500000 baud");
 
     // 2. The session baud: the unit replies at the old rate, then switches.
     if (handshake_.baud != config_.baud) {
-        expect_mode_ok(Transact(Encode(ModeChange{ModeOfBaud(config_.baud), "", {}}), config_.mode_timeout_s),
-                       "baud change");
+        expect_mode_ok(
+            Transact(Encode(ModeChange{ModeOfBaud(config_.baud), "", {}}), config_.mode_timeout_s),
+            "baud change");
         link_->SetBaud(config_.baud);
         decoder_.Reset();
         handshake_.baud = config_.baud;
@@ -123,30 +130,37 @@ const LmsHandshake& LmsLogger::Handshake() {
     // 3. Type string.
     const auto type = DecodeTypeReply(Transact(Encode(TypeRequest{}), config_.reply_timeout_s));
     if (!type || type.value.type.find("LMS2") == std::string::npos) {
-        throw LmsError(LmsErrorKind::kUnexpectedReply, name + ": not an LMS2xx (type '" + type.value.type + "')");
+        throw LmsError(LmsErrorKind::kUnexpectedReply,
+                       name + ": not an LMS2xx (type '" + type.value.type + "')");
     }
     handshake_.type = type.value.type;
 
     // 4. Variant.
     const LmsVariant& v = config_.variant;
-    const auto variant = DecodeVariantReply(Transact(
-        Encode(VariantRequest{static_cast<std::uint16_t>(v.fov_deg), static_cast<std::uint16_t>(v.resolution_cdeg)}),
-        config_.reply_timeout_s));
+    const auto variant = DecodeVariantReply(
+        Transact(Encode(VariantRequest{static_cast<std::uint16_t>(v.fov_deg),
+                                       static_cast<std::uint16_t>(v.resolution_cdeg)}),
+                 config_.reply_timeout_s));
     if (!variant || !variant.value.accepted) {
-        throw LmsError(LmsErrorKind::kRejected, name + ": variant " + std::to_string(v.fov_deg) + "/" +
-                                                    std::to_string(v.resolution_cdeg) + " refused");
+        throw LmsError(LmsErrorKind::kRejected, name + ": variant " + std::to_string(v.fov_deg) +
+                                                    "/" + std::to_string(v.resolution_cdeg) +
+                                                    " refused");
     }
 
     // 5. Configuration: units and real-time indices, written in installation mode if needed.
     const auto read = DecodeConfigReply(Transact(Encode(ConfigRead{}), config_.reply_timeout_s));
-    if (!read) throw LmsError(LmsErrorKind::kUnexpectedReply, name + ": configuration: " + MessageErrorName(read.error));
+    if (!read)
+        throw LmsError(LmsErrorKind::kUnexpectedReply,
+                       name + ": configuration: " + MessageErrorName(read.error));
     LmsConfig wanted = read.value.config;
     wanted.units = v.millimetres ? kLmsUnitsMm : kLmsUnitsCm;
     if (config_.real_time_indices) wanted.availability |= kLmsAvailabilityRealTimeIndices;
     if (!(wanted == read.value.config)) {
-        expect_mode_ok(Transact(Encode(ModeChange{kLmsModeInstallation, kLmsPassword, {}}), config_.mode_timeout_s),
+        expect_mode_ok(Transact(Encode(ModeChange{kLmsModeInstallation, kLmsPassword, {}}),
+                                config_.mode_timeout_s),
                        "installation mode");
-        const auto written = DecodeConfigWriteReply(Transact(Encode(ConfigWrite{wanted}), config_.config_timeout_s));
+        const auto written =
+            DecodeConfigWriteReply(Transact(Encode(ConfigWrite{wanted}), config_.config_timeout_s));
         if (!written || !written.value.accepted) {
             throw LmsError(LmsErrorKind::kRejected, name + ": configuration write refused");
         }
@@ -156,7 +170,8 @@ const LmsHandshake& LmsLogger::Handshake() {
     }
     handshake_.config = wanted;
     handshake_.real_time_indices = (wanted.availability & kLmsAvailabilityRealTimeIndices) != 0;
-    handshake_.variant = {variant.value.angle_deg, variant.value.resolution_cdeg, wanted.units == kLmsUnitsMm};
+    handshake_.variant = {variant.value.angle_deg, variant.value.resolution_cdeg,
+                          wanted.units == kLmsUnitsMm};
 
     // 6. Continuous output of all values.
     expect_mode_ok(Transact(Encode(ModeChange{kLmsModeContinuous, "", {}}), config_.mode_timeout_s),

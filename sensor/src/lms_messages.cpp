@@ -13,14 +13,17 @@ using detail::Fail;
 using detail::GetU16;
 using detail::PutU16;
 
-
 // The data bytes a mode change carries (sicktoolbox _switchSickOperatingMode).
 std::size_t ModeDataSize(std::uint8_t mode) {
     switch (mode) {
-        case kLmsModeInstallation: return kLmsPasswordSize;
-        case kLmsModeMeanValues: return 1;
-        case kLmsModeSubRange: return 4;
-        default: return 0;
+        case kLmsModeInstallation:
+            return kLmsPasswordSize;
+        case kLmsModeMeanValues:
+            return 1;
+        case kLmsModeSubRange:
+            return 4;
+        default:
+            return 0;
     }
 }
 
@@ -28,20 +31,29 @@ std::size_t ModeDataSize(std::uint8_t mode) {
 
 int BaudOfMode(std::uint8_t mode) {
     switch (mode) {
-        case kLmsModeBaud9600: return 9600;
-        case kLmsModeBaud19200: return 19200;
-        case kLmsModeBaud38400: return 38400;
-        case kLmsModeBaud500000: return 500000;
-        default: return 0;
+        case kLmsModeBaud9600:
+            return 9600;
+        case kLmsModeBaud19200:
+            return 19200;
+        case kLmsModeBaud38400:
+            return 38400;
+        case kLmsModeBaud500000:
+            return 500000;
+        default:
+            return 0;
     }
 }
 
 std::uint8_t ModeOfBaud(int baud) {
     switch (baud) {
-        case 9600: return kLmsModeBaud9600;
-        case 19200: return kLmsModeBaud19200;
-        case 38400: return kLmsModeBaud38400;
-        case 500000: return kLmsModeBaud500000;
+        case 9600:
+            return kLmsModeBaud9600;
+        case 19200:
+            return kLmsModeBaud19200;
+        case 38400:
+            return kLmsModeBaud38400;
+        case 500000:
+            return kLmsModeBaud500000;
         default:
             throw Error("LMS200 baud rate " + std::to_string(baud) +
                         ": expected 9600, 19200, 38400 or 500000");
@@ -55,10 +67,14 @@ std::uint16_t RecordedRange(std::uint16_t value) {
 
 const char* MessageErrorName(MessageError error) {
     switch (error) {
-        case MessageError::kOk: return "ok";
-        case MessageError::kWrongCommand: return "wrong command code";
-        case MessageError::kBadSize: return "payload size does not match the command";
-        case MessageError::kBadValue: return "field out of range";
+        case MessageError::kOk:
+            return "ok";
+        case MessageError::kWrongCommand:
+            return "wrong command code";
+        case MessageError::kBadSize:
+            return "payload size does not match the command";
+        case MessageError::kBadValue:
+            return "field out of range";
     }
     return "unknown";
 }

@@ -18,7 +18,8 @@ bool LmsStreamDecoder::Next(LmsEvent& event) {
         const std::span<const std::uint8_t> rest = std::span(buffer_).subspan(start_);
         const FrameResult frame = DecodeTelegram(rest, address_);
         switch (frame.status) {
-            case FrameStatus::kNeedMore: return false;
+            case FrameStatus::kNeedMore:
+                return false;
             case FrameStatus::kOk:
                 event.kind = LmsEventKind::kTelegram;
                 event.payload.assign(frame.payload.begin(), frame.payload.end());

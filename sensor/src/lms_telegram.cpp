@@ -35,12 +35,18 @@ std::vector<std::uint8_t> EncodeTelegram(std::uint8_t address,
 
 const char* FrameStatusName(FrameStatus status) {
     switch (status) {
-        case FrameStatus::kOk: return "ok";
-        case FrameStatus::kNeedMore: return "need more bytes";
-        case FrameStatus::kNotStx: return "no STX";
-        case FrameStatus::kBadAddress: return "bad address";
-        case FrameStatus::kBadLength: return "bad length";
-        case FrameStatus::kBadCrc: return "bad CRC";
+        case FrameStatus::kOk:
+            return "ok";
+        case FrameStatus::kNeedMore:
+            return "need more bytes";
+        case FrameStatus::kNotStx:
+            return "no STX";
+        case FrameStatus::kBadAddress:
+            return "bad address";
+        case FrameStatus::kBadLength:
+            return "bad length";
+        case FrameStatus::kBadCrc:
+            return "bad CRC";
     }
     return "unknown";
 }
@@ -52,7 +58,8 @@ FrameResult DecodeTelegram(std::span<const std::uint8_t> bytes, std::uint8_t exp
     if (bytes.size() < 2) return result;
     if (bytes[1] != expected_address) return {FrameStatus::kBadAddress, 0, bytes[1], {}};
     if (bytes.size() < kLmsHeaderSize) return result;
-    const std::size_t length = static_cast<std::size_t>(bytes[2]) | (static_cast<std::size_t>(bytes[3]) << 8);
+    const std::size_t length =
+        static_cast<std::size_t>(bytes[2]) | (static_cast<std::size_t>(bytes[3]) << 8);
     if (length < 1 || length > kLmsMaxPayload) return {FrameStatus::kBadLength, 0, bytes[1], {}};
     const std::size_t frame_size = length + kLmsFrameOverhead;
     if (bytes.size() < frame_size) return result;

@@ -24,7 +24,7 @@ struct Scatterers {
 // third of a smoke simulation. Taken exactly every kExactEvery steps, which keeps the rotation's
 // rounding below 1e-13.
 class GridPhasor {
-public:
+  public:
     GridPhasor(double k, double r0, double dr)
         : k_(k), r0_(r0), dr_(dr), step_cos_(std::cos(k * dr)), step_sin_(std::sin(k * dr)) {
         Exact();
@@ -38,7 +38,7 @@ public:
         cos_ = c;
     }
 
-private:
+  private:
     static constexpr std::size_t kExactEvery = 256;
     void Exact() {
         const double r = r0_ + static_cast<double>(i_) * dr_;

@@ -100,8 +100,9 @@ double SceneCaster::SolidReflectivity(Kind kind, std::uint32_t index) const {
     return kFoliageReflectivity;
 }
 
-void SceneCaster::Consider(const Bound& b, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                           const Eigen::Vector3d& inv, std::mt19937_64& rng, SurfaceHit& best) const {
+void SceneCaster::Consider(const Bound& b, const Eigen::Vector3d& origin,
+                           const Eigen::Vector3d& direction, const Eigen::Vector3d& inv,
+                           std::mt19937_64& rng, SurfaceHit& best) const {
     if (b.kind == Kind::kFoliage) {
         const Foliage& f = foliage_[b.index];
         const RayInterval volume = RayBox(origin, direction, inv, f.min, f.max);
@@ -125,11 +126,13 @@ SurfaceHit SceneCaster::Cast(const Eigen::Vector3d& origin_w, const Eigen::Vecto
 }
 
 SurfaceHit SceneCaster::CastAmong(std::span<const std::uint32_t> candidates,
-                                  const Eigen::Vector3d& origin_w, const Eigen::Vector3d& direction_w,
-                                  double max_range_m, std::mt19937_64& rng) const {
+                                  const Eigen::Vector3d& origin_w,
+                                  const Eigen::Vector3d& direction_w, double max_range_m,
+                                  std::mt19937_64& rng) const {
     const Eigen::Vector3d inv = Inverse(direction_w);
     SurfaceHit best{RayFloor(origin_w, direction_w, floor_z_), kFloorReflectivity};
-    for (const std::uint32_t i : candidates) Consider(bounds_[i], origin_w, direction_w, inv, rng, best);
+    for (const std::uint32_t i : candidates)
+        Consider(bounds_[i], origin_w, direction_w, inv, rng, best);
     if (best.range_m > max_range_m) best = {};
     return best;
 }
@@ -154,7 +157,8 @@ void SceneCaster::BundleCandidates(const RayBundle& bundle, double max_range_m,
     for (std::size_t i = 0; i < bounds_.size(); ++i) {
         const Bound& b = bounds_[i];
         if (b.kind != Kind::kFoliage) {
-            const RayInterval near = RayBox(o, d, inv, (b.min.array() - grow).matrix(), (b.max.array() + grow).matrix());
+            const RayInterval near =
+                RayBox(o, d, inv, (b.min.array() - grow).matrix(), (b.max.array() + grow).matrix());
             if (near.Empty() || near.t_out < 0.0 || near.t_in > reach) continue;
         }
         out.push_back(static_cast<std::uint32_t>(i));

@@ -14,11 +14,15 @@ namespace {
 
 speed_t SpeedOf(int baud, const std::string& name) {
     switch (baud) {
-        case 9600: return B9600;
-        case 19200: return B19200;
-        case 38400: return B38400;
+        case 9600:
+            return B9600;
+        case 19200:
+            return B19200;
+        case 38400:
+            return B38400;
 #ifdef B500000
-        case 500000: return B500000;
+        case 500000:
+            return B500000;
 #endif
         default:
             throw LmsError(LmsErrorKind::kConnect,
@@ -27,12 +31,13 @@ speed_t SpeedOf(int baud, const std::string& name) {
 }
 
 class SerialLink : public detail::FdLink {
-public:
+  public:
     using FdLink::FdLink;
     void SetBaud(int baud) override {
         termios t{};
         if (::tcgetattr(fd_, &t) != 0) {
-            throw LmsError(LmsErrorKind::kIo, name_ + ": tcgetattr failed: " + std::strerror(errno));
+            throw LmsError(LmsErrorKind::kIo,
+                           name_ + ": tcgetattr failed: " + std::strerror(errno));
         }
         ::cfmakeraw(&t);
         t.c_cflag |= CLOCAL | CREAD;
@@ -43,7 +48,8 @@ public:
         ::cfsetispeed(&t, speed);
         ::cfsetospeed(&t, speed);
         if (::tcsetattr(fd_, TCSANOW, &t) != 0) {
-            throw LmsError(LmsErrorKind::kIo, name_ + ": tcsetattr failed: " + std::strerror(errno));
+            throw LmsError(LmsErrorKind::kIo,
+                           name_ + ": tcsetattr failed: " + std::strerror(errno));
         }
     }
 };
@@ -51,7 +57,7 @@ public:
 }  // namespace
 
 std::unique_ptr<ByteLink> OpenSerialLink(const std::string& path, int baud) {
-    struct stat st{};
+    struct stat st {};
     if (::stat(path.c_str(), &st) != 0 && errno == ENOENT) {
         throw LmsError(LmsErrorKind::kNoSuchDevice, "no such device " + path);
     }

@@ -15,7 +15,7 @@ namespace sistr::sensor {
 namespace {
 
 class TcpLink : public detail::FdLink {
-public:
+  public:
     using FdLink::FdLink;
     void SetBaud(int) override {}  // the converter's serial side is configured on the converter
 };
@@ -28,8 +28,10 @@ std::unique_ptr<ByteLink> OpenTcpLink(const std::string& host, int port) {
     hints.ai_family = AF_UNSPEC;
     hints.ai_socktype = SOCK_STREAM;
     addrinfo* found = nullptr;
-    if (const int rc = ::getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found); rc != 0) {
-        throw LmsError(LmsErrorKind::kConnect, "cannot resolve " + name + ": " + ::gai_strerror(rc));
+    if (const int rc = ::getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found);
+        rc != 0) {
+        throw LmsError(LmsErrorKind::kConnect,
+                       "cannot resolve " + name + ": " + ::gai_strerror(rc));
     }
     int fd = -1;
     int last_errno = 0;
@@ -44,7 +46,8 @@ std::unique_ptr<ByteLink> OpenTcpLink(const std::string& host, int port) {
     }
     ::freeaddrinfo(found);
     if (fd < 0) {
-        throw LmsError(LmsErrorKind::kConnect, "cannot connect to " + name + ": " + std::strerror(last_errno));
+        throw LmsError(LmsErrorKind::kConnect,
+                       "cannot connect to " + name + ": " + std::strerror(last_errno));
     }
     const int one = 1;
     ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));

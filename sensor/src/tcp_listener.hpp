@@ -10,6 +10,6 @@ struct TcpListener {
 };
 
 TcpListener ListenTcp(const std::string& host, int port);  // throws sistr::Error
-int AcceptClient(int listen_fd);                            // non-blocking client, or -1
+int AcceptClient(int listen_fd);                           // non-blocking client, or -1
 
 }  // namespace sistr::sensor::detail

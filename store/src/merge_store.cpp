@@ -19,15 +19,19 @@ struct ChildTable {
 };
 constexpr ChildTable kChildTables[] = {
     {"conditions", "key, value"},
-    {"gantry", "t, cmd_x, cmd_y, cmd_z, cmd_roll, cmd_pitch, cmd_yaw, enc_x, enc_y, enc_z, enc_roll, enc_pitch, enc_yaw"},
+    {"gantry",
+     "t, cmd_x, cmd_y, cmd_z, cmd_roll, cmd_pitch, cmd_yaw, enc_x, enc_y, enc_z, enc_roll, "
+     "enc_pitch, enc_yaw"},
     {"scans", "t, ranges, telegram"},
     {"events", "t, kind, text"},
 };
 
-std::optional<std::int64_t> ExistingCopy(sqlite3* db, const std::filesystem::path& file, std::int64_t source_id) {
-    Statement find(db, file,
-                   "SELECT r.id FROM main.runs r JOIN src.runs s ON s.id = ? AND r.name = s.name AND "
-                   "r.started_utc = s.started_utc AND r.metadata_json = s.metadata_json LIMIT 1");
+std::optional<std::int64_t> ExistingCopy(sqlite3* db, const std::filesystem::path& file,
+                                         std::int64_t source_id) {
+    Statement find(
+        db, file,
+        "SELECT r.id FROM main.runs r JOIN src.runs s ON s.id = ? AND r.name = s.name AND "
+        "r.started_utc = s.started_utc AND r.metadata_json = s.metadata_json LIMIT 1");
     find.Bind(1, source_id);
     if (find.Step()) return find.Int(0);
     return std::nullopt;
@@ -36,7 +40,8 @@ std::optional<std::int64_t> ExistingCopy(sqlite3* db, const std::filesystem::pat
 }  // namespace
 
 std::vector<MergedRun> RunStore::MergeFrom(const std::filesystem::path& other) {
-    if (std::filesystem::equivalent(std::filesystem::absolute(other), std::filesystem::absolute(file_))) {
+    if (std::filesystem::equivalent(std::filesystem::absolute(other),
+                                    std::filesystem::absolute(file_))) {
         throw Error(other.string() + ": is the store being merged into");
     }
     { const RunStore check(other, OpenMode::kExistingOnly); }  // readable, intact, not newer
@@ -57,15 +62,17 @@ std::vector<MergedRun> RunStore::MergeFrom(const std::filesystem::path& other) {
                     merged.push_back(run);
                     continue;
                 }
-                Statement copy(db_, file_, std::string("INSERT INTO main.runs(") + kRunColumns + ") SELECT " +
-                                               kRunColumns + " FROM src.runs WHERE id = ?");
+                Statement copy(db_, file_,
+                               std::string("INSERT INTO main.runs(") + kRunColumns + ") SELECT " +
+                                   kRunColumns + " FROM src.runs WHERE id = ?");
                 copy.Bind(1, run.source_id);
                 copy.Step();
                 run.id = sqlite3_last_insert_rowid(db_);
                 for (const ChildTable& table : kChildTables) {
                     Statement rows(db_, file_,
-                                   std::string("INSERT INTO main.") + table.name + "(run_id, " + table.columns +
-                                       ") SELECT ?, " + table.columns + " FROM src." + table.name +
+                                   std::string("INSERT INTO main.") + table.name + "(run_id, " +
+                                       table.columns + ") SELECT ?, " + table.columns +
+                                       " FROM src." + table.name +
                                        " WHERE run_id = ? ORDER BY rowid");
                     rows.Bind(1, run.id);
                     rows.Bind(2, run.source_id);

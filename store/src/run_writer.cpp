@@ -130,9 +130,11 @@ void RunWriter::Close(const std::string& status) {
 }
 
 void RunWriter::Close(const std::string& status, const std::string& metadata_json) {
-    recording::ParseRecordingMetadata(metadata_json, store_.file_.string() + " (run " + std::to_string(run_id_) + ")");
+    recording::ParseRecordingMetadata(
+        metadata_json, store_.file_.string() + " (run " + std::to_string(run_id_) + ")");
     Commit();
-    Statement update(store_.db_, store_.file_, "UPDATE runs SET status = ?, metadata_json = ? WHERE id = ?");
+    Statement update(store_.db_, store_.file_,
+                     "UPDATE runs SET status = ?, metadata_json = ? WHERE id = ?");
     update.Bind(1, std::string_view(status));
     update.Bind(2, std::string_view(metadata_json));
     update.Bind(3, run_id_);

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli_support.hpp"
 #include "temp_dir.hpp"
@@ -56,24 +56,29 @@ TEST(CliCampaign, TwoShardsRunDisjointHalves) {
     dir.Write("base.yaml", kBase);
     const auto file = dir.Write("units.yaml", kCampaign);
     // Each shard records into its own store, as on two machines of a batch system.
-    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "a").string(), "--shard", "1/2", "--store",
-                        (dir / "a.sqlite").string()}).status, 0);
-    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "b").string(), "--shard", "2/2", "--store",
-                        (dir / "b.sqlite").string()}).status, 0);
+    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "a").string(), "--shard", "1/2",
+                        "--store", (dir / "a.sqlite").string()})
+                  .status,
+              0);
+    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "b").string(), "--shard", "2/2",
+                        "--store", (dir / "b.sqlite").string()})
+                  .status,
+              0);
     std::set<std::string> a, b;
     const auto index_a = Index(dir / "a"), index_b = Index(dir / "b");
     for (const auto& r : index_a["runs"]) a.insert(r["name"].get<std::string>());
     for (const auto& r : index_b["runs"]) b.insert(r["name"].get<std::string>());
     EXPECT_EQ(a, (std::set<std::string>{"units-001", "units-003"}));
     EXPECT_EQ(b, (std::set<std::string>{"units-002", "units-004"}));
-    const CommandResult bad = RunSistr({"run", file.string(), "--out", (dir / "c").string(), "--shard", "3/2"});
+    const CommandResult bad =
+        RunSistr({"run", file.string(), "--out", (dir / "c").string(), "--shard", "3/2"});
     EXPECT_EQ(bad.status, 1);
     EXPECT_NE(bad.err.find("--shard"), std::string::npos) << bad.err;
 
     // sistr merge joins the shards' stores; merging a shard again adds nothing.
     const std::string all = (dir / "all.sqlite").string();
-    const CommandResult merged =
-        RunSistr({"merge", (dir / "a.sqlite").string(), (dir / "b.sqlite").string(), "--store", all});
+    const CommandResult merged = RunSistr(
+        {"merge", (dir / "a.sqlite").string(), (dir / "b.sqlite").string(), "--store", all});
     ASSERT_EQ(merged.status, 0) << merged.err;
     EXPECT_NE(merged.out.find("'units-004' merged as 4"), std::string::npos) << merged.out;
     const CommandResult again = RunSistr({"merge", (dir / "b.sqlite").string(), "--store", all});
@@ -83,7 +88,8 @@ TEST(CliCampaign, TwoShardsRunDisjointHalves) {
     for (const char* name : {"units-001", "units-002", "units-003", "units-004"}) {
         EXPECT_NE(runs.out.find(name), std::string::npos) << runs.out;
     }
-    const CommandResult report = RunSistr({"report", "units-003", "--store", all, "--out", (dir / "report").string()});
+    const CommandResult report =
+        RunSistr({"report", "units-003", "--store", all, "--out", (dir / "report").string()});
     EXPECT_EQ(report.status, 0) << report.err;
 }
 

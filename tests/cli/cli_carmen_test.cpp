@@ -18,9 +18,7 @@
 namespace sistr::testing {
 namespace {
 
-std::filesystem::path Public(const std::string& file) {
-    return TestData("lms-public/" + file);
-}
+std::filesystem::path Public(const std::string& file) { return TestData("lms-public/" + file); }
 
 std::string Decompressed(const std::filesystem::path& file) {
     gzFile gz = gzopen(file.c_str(), "rb");
@@ -129,9 +127,9 @@ TEST(CliCarmen, AcesClippedRangesBecomeNoReturn) {
 
 TEST(CliCarmen, CsailCorrectedTakesItsClockFromFlirtsLogOfTheSameRun) {
     const TempDir dir("carmen-clock");
-    const CommandResult import =
-        RunSistr({"import-carmen", Public("mit-csail/csail-corrected.log.gz").string(), "--out",
-                  (dir / "rec").string(), "--clock-from", Public("mit-csail/mit-cscail.log").string()});
+    const CommandResult import = RunSistr(
+        {"import-carmen", Public("mit-csail/csail-corrected.log.gz").string(), "--out",
+         (dir / "rec").string(), "--clock-from", Public("mit-csail/mit-cscail.log").string()});
     ASSERT_EQ(import.status, 0) << import.err;
     EXPECT_NE(import.out.find("clock: 234 of 406 scans found in mit-cscail.log (0 ambiguous)"),
               std::string::npos)
@@ -142,11 +140,12 @@ TEST(CliCarmen, CsailCorrectedTakesItsClockFromFlirtsLogOfTheSameRun) {
     EXPECT_NE(text.find("\"time_source\": \"anchored:"), std::string::npos) << text;
 
     // intel-corrected has a clock of its own: borrowing one is an error, and nothing is written.
-    const CommandResult own =
-        RunSistr({"import-carmen", Public("intel-lab/intel-corrected.log.gz").string(), "--out",
-                  (dir / "intel").string(), "--clock-from", Public("intel-lab/intel-lab.log").string()});
+    const CommandResult own = RunSistr(
+        {"import-carmen", Public("intel-lab/intel-corrected.log.gz").string(), "--out",
+         (dir / "intel").string(), "--clock-from", Public("intel-lab/intel-lab.log").string()});
     EXPECT_EQ(own.status, 1);
-    EXPECT_NE(own.err.find("intel-corrected.log.gz: has its own clock"), std::string::npos) << own.err;
+    EXPECT_NE(own.err.find("intel-corrected.log.gz: has its own clock"), std::string::npos)
+        << own.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "intel"));
 }
 

@@ -33,7 +33,8 @@ Statistics RunCharacterisation(const std::string& example, int seed) {
     const CommandResult run = RunSistr({"run", file.string(), "--out", rec.string()});
     EXPECT_EQ(run.status, 0) << run.out << run.err;
     EXPECT_EQ(RecordingError(rec, /*need_scans=*/true), "");
-    const CommandResult report = RunSistr({"report", rec.string(), "--out", (dir / "report").string(), "--beams", "180"});
+    const CommandResult report =
+        RunSistr({"report", rec.string(), "--out", (dir / "report").string(), "--beams", "180"});
     EXPECT_EQ(report.status, 0) << report.out << report.err;
     std::ifstream stats_file(dir / "report/range_statistics.json");
     const auto stats = nlohmann::json::parse(stats_file)["runs"][0];

@@ -37,7 +37,8 @@ path:
 
     // ... unless clipping is asked for.
     EXPECT_EQ(RunSistr({"check", file.string()}).status, 1);
-    const CommandResult clipped = RunSistr({"run", file.string(), "--out", (dir / "rec").string(), "--clip"});
+    const CommandResult clipped =
+        RunSistr({"run", file.string(), "--out", (dir / "rec").string(), "--clip"});
     EXPECT_EQ(clipped.status, 0) << clipped.out << clipped.err;
     EXPECT_NE(clipped.out.find("clipped: "), std::string::npos) << clipped.out;
 }
@@ -47,7 +48,8 @@ TEST(CliCheck, YamlErrorsNameFileLineAndKey) {
     const auto file = dir.Write("bad.yaml", "name: x\nkind: rig_sweep\nspeeed: 3\n");
     const CommandResult check = RunSistr({"check", file.string()});
     EXPECT_EQ(check.status, 1);
-    EXPECT_NE(check.err.find(file.string() + ":3: speeed: unknown key"), std::string::npos) << check.err;
+    EXPECT_NE(check.err.find(file.string() + ":3: speeed: unknown key"), std::string::npos)
+        << check.err;
 }
 
 }  // namespace

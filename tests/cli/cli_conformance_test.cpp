@@ -25,8 +25,8 @@ void ExpectTheCheckerAccepts(const std::filesystem::path& recording, bool need_s
 TEST(Conformance, ACompletedRigSweepWithScansPassesTheIndependentChecker) {
     SISTR_SKIP_WITHOUT_SHARED(kChecker);
     const TempDir dir("conformance-sweep");
-    const CommandResult run =
-        RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out", (dir / "rec").string(), "--no-store"});
+    const CommandResult run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out",
+                                        (dir / "rec").string(), "--no-store"});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     ExpectTheCheckerAccepts(dir / "rec", /*need_scans=*/true);
 }
@@ -34,8 +34,8 @@ TEST(Conformance, ACompletedRigSweepWithScansPassesTheIndependentChecker) {
 TEST(Conformance, AFlightOverTheMockUrbanScenePassesTheIndependentChecker) {
     SISTR_SKIP_WITHOUT_SHARED(kChecker);
     const TempDir dir("conformance-flight");
-    const CommandResult run =
-        RunSistr({"run", ExamplePath("flight_urban.yaml").string(), "--out", (dir / "rec").string(), "--no-store"});
+    const CommandResult run = RunSistr({"run", ExamplePath("flight_urban.yaml").string(), "--out",
+                                        (dir / "rec").string(), "--no-store"});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     ExpectTheCheckerAccepts(dir / "rec", /*need_scans=*/true);
 }
@@ -45,7 +45,8 @@ TEST(Conformance, ARunStoppedByCtrlCPassesTheIndependentChecker) {
     const TempDir dir("conformance-sigint");
     const auto file = dir.Write("long.yaml", kLongSweep);
     const auto out = dir / "rec";
-    ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock", "wall", "--no-store"});
+    ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock",
+                      "wall", "--no-store"});
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     while (GantryRows(out) < 50 && std::chrono::steady_clock::now() < deadline) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -71,22 +72,25 @@ path:
   hold_s: 0.5
   waypoints: []
 )");
-    const auto file = dir.Write("units.yaml", "campaign: units\nexperiment: base.yaml\n"
-                                              "sweep: {key: sensor.units, values: [mm, cm]}\n");
+    const auto file = dir.Write("units.yaml",
+                                "campaign: units\nexperiment: base.yaml\n"
+                                "sweep: {key: sensor.units, values: [mm, cm]}\n");
     const auto out = dir / "out";
     const CommandResult run = RunSistr({"run", file.string(), "--out", out.string(), "--no-store"});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     std::ifstream in(out / "campaign.json");
     const auto index = nlohmann::json::parse(in);
     ASSERT_EQ(index["runs"].size(), 2u);
-    for (const auto& r : index["runs"]) ExpectTheCheckerAccepts(out / r["recording"].get<std::string>(), true);
+    for (const auto& r : index["runs"])
+        ExpectTheCheckerAccepts(out / r["recording"].get<std::string>(), true);
 }
 
 TEST(Conformance, ACarmenImportPassesTheIndependentCheckerWithEveryScan) {
     SISTR_SKIP_WITHOUT_SHARED(kChecker);
     const TempDir dir("conformance-carmen");
-    const CommandResult import = RunSistr(
-        {"import-carmen", TestData("lms-public/intel-lab/intel-corrected.log.gz").string(), "--out", (dir / "rec").string()});
+    const CommandResult import =
+        RunSistr({"import-carmen", TestData("lms-public/intel-lab/intel-corrected.log.gz").string(),
+                  "--out", (dir / "rec").string()});
     ASSERT_EQ(import.status, 0) << import.err;
     const CommandResult check = CheckRecording(dir / "rec", /*need_scans=*/true);
     EXPECT_EQ(check.status, 0) << check.out << check.err;
@@ -97,16 +101,20 @@ TEST(Conformance, ARunExportedFromTheStorePassesTheIndependentChecker) {
     SISTR_SKIP_WITHOUT_SHARED(kChecker);
     const TempDir dir("conformance-export");
     const auto store = dir / "runs.sqlite";
-    const CommandResult run = RunSistr(
-        {"run", ExamplePath("rig_sweep.yaml").string(), "--out", (dir / "rec").string(), "--store", store.string()});
+    const CommandResult run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out",
+                                        (dir / "rec").string(), "--store", store.string()});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
-    ASSERT_EQ(RunSistr({"export", "1", "--store", store.string(), "--out", (dir / "exported").string()}).status, 0);
+    ASSERT_EQ(
+        RunSistr({"export", "1", "--store", store.string(), "--out", (dir / "exported").string()})
+            .status,
+        0);
     ExpectTheCheckerAccepts(dir / "exported", /*need_scans=*/true);
 }
 
 TEST(Conformance, TheStoredRigLogsTheTestsReadPassTheIndependentChecker) {
     SISTR_SKIP_WITHOUT_SHARED(kChecker);
-    for (const char* name : {"clear", "smoke", "sweep"}) ExpectTheCheckerAccepts(StoredLog(name), true);
+    for (const char* name : {"clear", "smoke", "sweep"})
+        ExpectTheCheckerAccepts(StoredLog(name), true);
 }
 
 }  // namespace

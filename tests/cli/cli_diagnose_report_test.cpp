@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 std::vector<std::string> EmbeddedPngs(const std::string& html) {
     const std::string prefix = "src=\"data:image/png;base64,";
     std::vector<std::string> out;
-    for (std::size_t at = html.find(prefix); at != std::string::npos; at = html.find(prefix, at + 1)) {
+    for (std::size_t at = html.find(prefix); at != std::string::npos;
+         at = html.find(prefix, at + 1)) {
         const std::size_t begin = at + prefix.size();
         out.push_back(html.substr(begin, html.find('"', begin) - begin));
     }
@@ -52,7 +53,8 @@ Diagnosis HandMadeDiagnosis() {
     d.baseline.has_scans = true;
     d.baseline.scans = {6000, 0.0342, 3.91};
     d.baseline.gantry = {6006, 0.00211, 1.27};
-    d.regions.push_back({"gantry", 1.0, 9.0, std::nullopt, std::nullopt, "x", "the x encoder trails its command"});
+    d.regions.push_back(
+        {"gantry", 1.0, 9.0, std::nullopt, std::nullopt, "x", "the x encoder trails its command"});
     diagnose::DiagnosedEffect lag;
     lag.name = "servo_lag";
     lag.axis = "x";
@@ -74,7 +76,8 @@ Diagnosis HandMadeDiagnosis() {
     d.residual_after = Image(false);
     std::mt19937 rng(7);
     std::normal_distribution<float> noise(0.0f, 0.0111f);
-    for (int i = 0; i < 3000; ++i) d.scan_residuals_before.push_back(noise(rng) + (i % 10 == 0 ? -0.08f : 0.0f));
+    for (int i = 0; i < 3000; ++i)
+        d.scan_residuals_before.push_back(noise(rng) + (i % 10 == 0 ? -0.08f : 0.0f));
     for (int i = 0; i < 3000; ++i) d.scan_residuals_after.push_back(noise(rng));
     d.fitted_range_sd_m = 0.0111;
     d.gantry_axes = {"x", "y", "z", "roll", "pitch", "yaw"};
@@ -114,8 +117,8 @@ TEST(CliDiagnoseReport, WritesEveryFigureAndThePageEmbedsThemAndNamesTheEffect) 
     // Each figure embedded whole: a PNG's base64 starts with its signature's, and its length is
     // the file's in base64.
     const std::vector<std::string> embedded = EmbeddedPngs(html);
-    const std::vector<std::string> files = {"residuals_before.png", "residuals_after.png", "residual_histogram.png",
-                                            "gantry_residuals.png"};
+    const std::vector<std::string> files = {"residuals_before.png", "residuals_after.png",
+                                            "residual_histogram.png", "gantry_residuals.png"};
     ASSERT_EQ(embedded.size(), files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {
         EXPECT_EQ(embedded[i].rfind("iVBORw0KGgo", 0), 0u) << files[i];
@@ -126,13 +129,16 @@ TEST(CliDiagnoseReport, WritesEveryFigureAndThePageEmbedsThemAndNamesTheEffect) 
     EXPECT_NE(html.find("hand &lt;made&gt;"), std::string::npos);
     EXPECT_NE(html.find("Mismatch: yes"), std::string::npos);
     EXPECT_NE(html.find("<td>servo_lag</td>"), std::string::npos);
-    EXPECT_NE(html.find("axis = x; gain = 0.97 (no standard error); tau_s = 0.123 \xC2\xB1 0.004"), std::string::npos);
+    EXPECT_NE(html.find("axis = x; gain = 0.97 (no standard error); tau_s = 0.123 \xC2\xB1 0.004"),
+              std::string::npos);
     EXPECT_NE(html.find("-512.3"), std::string::npos);
     EXPECT_NE(html.find("123 ms late (a first-order servo)"), std::string::npos);
-    EXPECT_NE(html.find("range 0.81, time -0.12"), std::string::npos);  // the unexplained's correlations
+    EXPECT_NE(html.find("range 0.81, time -0.12"),
+              std::string::npos);  // the unexplained's correlations
     EXPECT_NE(html.find("the x encoder trails its command"), std::string::npos);  // the region
-    EXPECT_NE(html.find("<td class=\"n\">6000</td><td class=\"n\">0.0342</td><td class=\"n\">3.910</td>"),
-              std::string::npos);  // the baseline's scans row
+    EXPECT_NE(
+        html.find("<td class=\"n\">6000</td><td class=\"n\">0.0342</td><td class=\"n\">3.910</td>"),
+        std::string::npos);  // the baseline's scans row
     EXPECT_NE(html.find("<td>explain</td><td class=\"n\">1.50</td>"), std::string::npos);
     EXPECT_NE(html.find("axes x, yaw;"), std::string::npos);
 }
@@ -145,8 +151,10 @@ TEST(CliDiagnoseReport, TheResidualImageIsClampedOnADivergingMapWithEmptyCellsGr
     ASSERT_FALSE(before.empty());
     ASSERT_FALSE(after.empty());
     // OpenCV's order is blue, green, red.
-    const cv::Vec3b over = ImagePixel(before, 5.0 / 30, 0.75), at_clamp = ImagePixel(before, 15.0 / 30, 0.75);
-    const cv::Vec3b under = ImagePixel(before, 25.0 / 30, 0.75), empty = ImagePixel(before, 0.5, 0.1);
+    const cv::Vec3b over = ImagePixel(before, 5.0 / 30, 0.75),
+                    at_clamp = ImagePixel(before, 15.0 / 30, 0.75);
+    const cv::Vec3b under = ImagePixel(before, 25.0 / 30, 0.75),
+                    empty = ImagePixel(before, 0.5, 0.1);
     EXPECT_GT(over[2], over[0] + 80) << "+8 sigma is red";
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(over[c], at_clamp[c], 3) << "+8 sigma is drawn as +5";
     EXPECT_GT(under[0], under[2] + 80) << "-8 sigma is blue";
@@ -182,7 +190,8 @@ TEST(CliDiagnoseReport, AResidualImageOfTheWrongSizeIsAnErrorNamingTheFigure) {
         reports::WriteDiagnosisReport(d, "bad", dir.Path());
         FAIL() << "a residual image of 599 values for 20 x 30 cells was drawn";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("residuals_after.png: the residual image has 599 values for 20 x 30"),
+        EXPECT_NE(std::string(e.what()).find(
+                      "residuals_after.png: the residual image has 599 values for 20 x 30"),
                   std::string::npos)
             << e.what();
     }
@@ -193,14 +202,16 @@ TEST(CliDiagnoseReport, AResidualImageOfTheWrongSizeIsAnErrorNamingTheFigure) {
 void ExpectTheReportOfANullRecording(const fs::path& recording) {
     const TempDir dir("diagnose-report-cli");
     const fs::path report = dir / "report";
-    const CommandResult run =
-        RunSistr({"diagnose", recording.string(), "--json", (dir / "d.json").string(), "--report", report.string()});
+    const CommandResult run = RunSistr({"diagnose", recording.string(), "--json",
+                                        (dir / "d.json").string(), "--report", report.string()});
     ASSERT_EQ(run.status, 0) << run.err;
-    EXPECT_NE(run.out.find("report: " + (report / "diagnosis.html").string()), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("report: " + (report / "diagnosis.html").string()), std::string::npos)
+        << run.out;
     EXPECT_EQ(ReadText(report / "diagnosis.json"), ReadText(dir / "d.json"));
     const std::string html = ReadText(report / "diagnosis.html");
     EXPECT_NE(html.find("Mismatch: no"), std::string::npos);
-    for (const char* png : {"residuals_before.png", "residuals_after.png", "residual_histogram.png"}) {
+    for (const char* png :
+         {"residuals_before.png", "residuals_after.png", "residual_histogram.png"}) {
         EXPECT_EQ(PngSize(report / png).first, 1000) << png;
         EXPECT_NE(html.find(std::string("href=\"") + png + "\""), std::string::npos) << png;
     }

@@ -44,7 +44,8 @@ TEST(CliDiagnose, TheClearAirCharacterisationThatFollowsTheNominalModelHasNoMism
 // Conformance: recordings an independent implementation of the spec wrote.
 TEST(CliDiagnose, OutsideRecordingsThatFollowTheNominalModelHaveNoMismatch) {
     SISTR_SKIP_WITHOUT_SHARED("examples/independent");
-    for (const char* name : {"null-boxes-x", "null-characterisation-3m"}) ExpectNoMismatch(IndependentExample(name));
+    for (const char* name : {"null-boxes-x", "null-characterisation-3m"})
+        ExpectNoMismatch(IndependentExample(name));
 }
 
 // --try-all-effects fits every effect although no region departs; a null recording still has no
@@ -57,10 +58,14 @@ TEST(CliDiagnose, TryAllEffectsFitsEveryEffectOnANullRecordingAndStillFindsNoMis
     const CommandResult plain = RunSistr({"diagnose", rec, "--json", out.string(), "--verbose"});
     ASSERT_EQ(plain.status, 0) << plain.err;
     EXPECT_EQ(plain.err.find("estimated delta BIC"), std::string::npos) << plain.err;
-    const CommandResult all = RunSistr({"diagnose", rec, "--json", out.string(), "--verbose", "--try-all-effects"});
+    const CommandResult all =
+        RunSistr({"diagnose", rec, "--json", out.string(), "--verbose", "--try-all-effects"});
     ASSERT_EQ(all.status, 0) << all.err;
-    for (const char* effect : {"range_bias", "range_scale", "noise_level", "pose_latency", "mount_misalignment"}) {
-        EXPECT_NE(all.err.find(std::string("fitted ") + effect), std::string::npos) << effect << "\n" << all.err;
+    for (const char* effect :
+         {"range_bias", "range_scale", "noise_level", "pose_latency", "mount_misalignment"}) {
+        EXPECT_NE(all.err.find(std::string("fitted ") + effect), std::string::npos)
+            << effect << "\n"
+            << all.err;
     }
     const auto d = ReadJson(out);
     EXPECT_FALSE(d["mismatch"].get<bool>()) << all.out;
@@ -70,12 +75,13 @@ TEST(CliDiagnose, TryAllEffectsFitsEveryEffectOnANullRecordingAndStillFindsNoMis
 TEST(CliDiagnose, TheSmokeCharacterisationNamesTheObscurantAndItsVisibility) {
     const TempDir dir("diagnose-smoke");
     const auto rec = dir / "rec";
-    ASSERT_EQ(RunSistr({"run", ExamplePath("characterisation_smoke.yaml").string(), "--out", rec.string(), "--no-store"})
+    ASSERT_EQ(RunSistr({"run", ExamplePath("characterisation_smoke.yaml").string(), "--out",
+                        rec.string(), "--no-store"})
                   .status,
               0);
     const auto out = dir / "d.json";
-    const CommandResult run =
-        RunSistr({"diagnose", rec.string(), "--json", out.string(), "--report", (dir / "report").string()});
+    const CommandResult run = RunSistr(
+        {"diagnose", rec.string(), "--json", out.string(), "--report", (dir / "report").string()});
     ASSERT_EQ(run.status, 0) << run.err;
     const auto d = ReadJson(out);
     EXPECT_TRUE(d["mismatch"].get<bool>());
@@ -86,7 +92,8 @@ TEST(CliDiagnose, TheSmokeCharacterisationNamesTheObscurantAndItsVisibility) {
     EXPECT_GT(e["params"]["visibility_m"].get<double>(), 7.5) << run.out;
     EXPECT_LT(e["params"]["visibility_m"].get<double>(), 30.0) << run.out;
     EXPECT_LT(e["delta_bic"].get<double>(), 0.0);
-    EXPECT_LT(e["after"]["scans"]["nll_per_sample"].get<double>(), d["baseline"]["scans"]["nll_per_sample"].get<double>());
+    EXPECT_LT(e["after"]["scans"]["nll_per_sample"].get<double>(),
+              d["baseline"]["scans"]["nll_per_sample"].get<double>());
     EXPECT_NE(run.out.find("smoke"), std::string::npos) << run.out;
     EXPECT_TRUE(std::filesystem::exists(dir / "report/diagnosis.html"));
 }
@@ -94,7 +101,8 @@ TEST(CliDiagnose, TheSmokeCharacterisationNamesTheObscurantAndItsVisibility) {
 TEST(CliDiagnose, ADescentThroughSmokeClearedByDownwashNamesBoth) {
     const TempDir dir("diagnose-downwash");
     const auto rec = dir / "rec";
-    ASSERT_EQ(RunSistr({"run", ExamplePath("descent_downwash.yaml").string(), "--out", rec.string(), "--no-store"})
+    ASSERT_EQ(RunSistr({"run", ExamplePath("descent_downwash.yaml").string(), "--out", rec.string(),
+                        "--no-store"})
                   .status,
               0);
     const auto out = dir / "d.json";
@@ -134,7 +142,8 @@ TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
         std::getline(g, header);
         std::getline(g, first);
         while (std::getline(g, line)) rest += line + "\n";
-        first = first.substr(0, first.find(',')) + ",nan" + first.substr(first.find(',', first.find(',') + 1));
+        first = first.substr(0, first.find(',')) + ",nan" +
+                first.substr(first.find(',', first.find(',') + 1));
         std::ofstream(nan / "gantry.csv") << header << "\n" << first << "\n" << rest;
     }
     run = RunSistr({"diagnose", nan.string(), "--json", (dir / "d.json").string()});

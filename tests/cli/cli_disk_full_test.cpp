@@ -14,7 +14,8 @@ namespace sistr::testing {
 namespace {
 
 // `sistr ARGS...` with every file it writes limited to `max_file_bytes`.
-CommandResult RunSistrWithFileSizeLimit(const std::vector<std::string>& args, rlim_t max_file_bytes) {
+CommandResult RunSistrWithFileSizeLimit(const std::vector<std::string>& args,
+                                        rlim_t max_file_bytes) {
     rlimit saved{};
     getrlimit(RLIMIT_FSIZE, &saved);
     rlimit limited = saved;
@@ -38,10 +39,13 @@ TEST(CliDiskFull, AFullDiskStopsTheRunNamingTheFileAndKeepsWholeRows) {
     const TempDir dir("disk-full");
     const auto out = dir / "rec";
     // scans.csv of the characterisation grows to ~430 kB: it fails first, part-way.
-    const CommandResult run = RunSistrWithFileSizeLimit(
-        {"run", ExamplePath("characterisation_clear.yaml").string(), "--out", out.string(), "--no-store"}, 300000);
+    const CommandResult run =
+        RunSistrWithFileSizeLimit({"run", ExamplePath("characterisation_clear.yaml").string(),
+                                   "--out", out.string(), "--no-store"},
+                                  300000);
     EXPECT_EQ(run.status, 3) << run.out << run.err;
-    EXPECT_NE(run.err.find((out / "scans.csv").string() + ": write failed: File too large"), std::string::npos)
+    EXPECT_NE(run.err.find((out / "scans.csv").string() + ": write failed: File too large"),
+              std::string::npos)
         << run.err;
     // Mid-run, the rig is stopped; where the logger lags (a sanitizer build) it fails only while
     // draining the last scans after the motion, and the run is failed all the same.
@@ -58,10 +62,10 @@ TEST(CliDiskFull, AStoreThatCannotGrowFailsTheRunAndOpensCleanlyAfterwards) {
     const auto out = dir / "rec";
     const auto store_file = dir / "runs.sqlite";
     // The store's write-ahead log outgrows 1 MB before the directory's files do.
-    const CommandResult run = RunSistrWithFileSizeLimit(
-        {"run", ExamplePath("characterisation_clear.yaml").string(), "--out", out.string(), "--store",
-         store_file.string()},
-        1000000);
+    const CommandResult run =
+        RunSistrWithFileSizeLimit({"run", ExamplePath("characterisation_clear.yaml").string(),
+                                   "--out", out.string(), "--store", store_file.string()},
+                                  1000000);
     EXPECT_EQ(run.status, 3) << run.out << run.err;
     EXPECT_NE(run.err.find("store: "), std::string::npos) << run.err;
     EXPECT_NE(run.err.find(store_file.string()), std::string::npos) << run.err;

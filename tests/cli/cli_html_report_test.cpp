@@ -59,8 +59,8 @@ class HtmlReport : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         dir_ = new TempDir("html-report");
-        const CommandResult r =
-            RunSistr({"report", StoredLog("clear").string(), StoredLog("sweep").string(), "--out", Out().string()});
+        const CommandResult r = RunSistr({"report", StoredLog("clear").string(),
+                                          StoredLog("sweep").string(), "--out", Out().string()});
         ASSERT_EQ(r.status, 0) << r.out << r.err;
     }
     static void TearDownTestSuite() { delete dir_; }

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "cli_support.hpp"
-#include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/mapping/mapping_run.hpp"
 #include "sistr/reports/map_report.hpp"
 #include "temp_dir.hpp"
@@ -40,8 +40,8 @@ json ReadJson(const std::filesystem::path& file) {
 const std::filesystem::path& SweepRecording() {
     static TempDir dir("cli-map-sweep");
     static const bool made = [] {
-        const auto run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out", (dir / "rec").string(),
-                                   "--no-store"});
+        const auto run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out",
+                                   (dir / "rec").string(), "--no-store"});
         EXPECT_EQ(run.status, 0) << run.err;
         return true;
     }();
@@ -52,11 +52,13 @@ const std::filesystem::path& SweepRecording() {
 
 // The seed paper's Fig. 2 noise: independent Gaussian noise on the positions; its differences are
 // noisier than the positions, so eq. 2 is given the larger sd (docs/mapping.md).
-const std::vector<std::string> kFig2 = {"--add-pose-noise", "0.03", "--prior-sd-m", "0.03", "--diff-sd-m", "0.05"};
+const std::vector<std::string> kFig2 = {"--add-pose-noise", "0.03", "--prior-sd-m", "0.03",
+                                        "--diff-sd-m",      "0.05"};
 
 TEST(CliMap, Fig2NoisyPassIsReconstructedWithSmallerPoseAndMapError) {
     TempDir out("cli-map-fig2");
-    std::vector<std::string> args = {"map", SweepRecording().string(), "--out", (out / "map").string()};
+    std::vector<std::string> args = {"map", SweepRecording().string(), "--out",
+                                     (out / "map").string()};
     args.insert(args.end(), kFig2.begin(), kFig2.end());
     const auto result = RunSistr(args);
     ASSERT_EQ(result.status, 0) << result.err;
@@ -86,38 +88,47 @@ TEST(CliMap, Fig2NoisyPassIsReconstructedWithSmallerPoseAndMapError) {
     EXPECT_EQ(line, "format binary_little_endian 1.0");
     EXPECT_EQ(PngSize(out / "map" / "elevation.png").first, map["elevation"]["cols"].get<int>());
     EXPECT_TRUE(std::filesystem::file_size(out / "map" / "elevation.tiff") >
-                4u * map["elevation"]["cols"].get<std::size_t>() * map["elevation"]["rows"].get<std::size_t>());
+                4u * map["elevation"]["cols"].get<std::size_t>() *
+                    map["elevation"]["rows"].get<std::size_t>());
 
     // The report: map.json's before/after table, and the elevation before and after on one grid.
     const std::string page = ReadText(out / "map" / map["files"]["report"].get<std::string>());
     const auto row = [](const std::string& label, double before, double after) {
-        return "<tr><th>" + label + "</th><td class=\"n\">" + Fixed(before, 4) + "</td><td class=\"n\">" +
-               Fixed(after, 4) + "</td></tr>";
+        return "<tr><th>" + label + "</th><td class=\"n\">" + Fixed(before, 4) +
+               "</td><td class=\"n\">" + Fixed(after, 4) + "</td></tr>";
     };
-    const std::string pose_row = row("pose error RMS, translation (m)",
-                                     pose["before"]["rms_translation_m"].get<double>(),
-                                     pose["after"]["rms_translation_m"].get<double>());
-    const std::string p95_row = row("map error, 95th percentile (m)", cloud["before"]["p95_m"].get<double>(),
-                                    cloud["after"]["p95_m"].get<double>());
+    const std::string pose_row =
+        row("pose error RMS, translation (m)", pose["before"]["rms_translation_m"].get<double>(),
+            pose["after"]["rms_translation_m"].get<double>());
+    const std::string p95_row =
+        row("map error, 95th percentile (m)", cloud["before"]["p95_m"].get<double>(),
+            cloud["after"]["p95_m"].get<double>());
     EXPECT_NE(page.find(pose_row), std::string::npos) << pose_row;
     EXPECT_NE(page.find(p95_row), std::string::npos) << p95_row;
-    EXPECT_NE(page.find("<tr><th>" + std::to_string(map["iterations"].size()) + "</th>"), std::string::npos);
+    EXPECT_NE(page.find("<tr><th>" + std::to_string(map["iterations"].size()) + "</th>"),
+              std::string::npos);
     std::size_t embedded = 0;
     for (std::size_t at = page.find("data:image/png;base64,"); at != std::string::npos;
          at = page.find("data:image/png;base64,", at + 1)) {
         ++embedded;
     }
     EXPECT_EQ(embedded, 2u);
-    const auto before_png = PngSize(out / "map" / map["files"]["report_before_png"].get<std::string>());
+    const auto before_png =
+        PngSize(out / "map" / map["files"]["report_before_png"].get<std::string>());
     EXPECT_GT(before_png.first, 500);
-    EXPECT_EQ(before_png, PngSize(out / "map" / map["files"]["report_after_png"].get<std::string>()));
+    EXPECT_EQ(before_png,
+              PngSize(out / "map" / map["files"]["report_after_png"].get<std::string>()));
 }
 
 TEST(CliMap, TheReportNamesAMissingSummaryField) {
     TempDir out("cli-map-report-field");
     const reports::LandingRaster raster{2, 2, 0.1, 0.0, 0.0, {0.0, 0.1, 0.2, 0.3}};
-    json summary = {{"recording", "r"}, {"scans", 2}, {"points", 4}, {"config", {{"dof", "6dof"}}},
-                    {"iterations", json::array()}, {"converged", true}};
+    json summary = {{"recording", "r"},
+                    {"scans", 2},
+                    {"points", 4},
+                    {"config", {{"dof", "6dof"}}},
+                    {"iterations", json::array()},
+                    {"converged", true}};
     try {
         reports::WriteMapReport(out.Path(), summary, raster, raster);
         FAIL() << "a summary without timing was drawn";
@@ -125,7 +136,8 @@ TEST(CliMap, TheReportNamesAMissingSummaryField) {
         const std::string message = e.what();
         // One of timing's fields, named in full (which one the report reads first is not fixed).
         EXPECT_EQ(message.rfind("map.json/timing/", 0), 0u) << message;
-        EXPECT_NE(message.find("_s: missing from the mapping summary"), std::string::npos) << message;
+        EXPECT_NE(message.find("_s: missing from the mapping summary"), std::string::npos)
+            << message;
     }
 }
 
@@ -179,8 +191,9 @@ TEST(CliMap, Fig2KeepsTheLedgeTruckCinderBlocksAndMatRidge) {
 }
 
 // A public log, what published scan matching reached on it (Kuemmerle et al. 2009 on the
-// benchmark's relations: tests/data/lms-public/PROVENANCE.md) and what we measured on relations built
-// from its GMapping poses (docs/mapping.md), with a margin: a regression bound on stored logs.
+// benchmark's relations: tests/data/lms-public/PROVENANCE.md) and what we measured on relations
+// built from its GMapping poses (docs/mapping.md), with a margin: a regression bound on stored
+// logs.
 struct PublicLog {
     const char* name;
     const char* path;  // under tests/data/lms-public
@@ -188,7 +201,7 @@ struct PublicLog {
     double published_m;
     double one_step_max_m;
     double within_max_m;
-    double of_odometry;  // the estimate's share of odometry's error, at most
+    double of_odometry;                // the estimate's share of odometry's error, at most
     const char* clock_from = nullptr;  // a timed log of the same run, for a log without a clock
 };
 
@@ -198,34 +211,40 @@ class CliMapPublicLog : public ::testing::TestWithParam<PublicLog> {};
 
 INSTANTIATE_TEST_SUITE_P(
     Logs, CliMapPublicLog,
-    ::testing::Values(PublicLog{"Intel", "intel-lab/intel-corrected.log.gz", 909, 0.220, 0.035, 0.045, 0.5},
-                      PublicLog{"Aces", "aces/aces-corrected.log.gz", 439, 0.173, 0.05, 0.065, 0.6},
-                      PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.09, 0.35,
-                                "mit-csail/mit-cscail.log"},
-                      PublicLog{"Fr079", "fr079/freiburg-079-corrected.log.gz", 4790, 0.258, 0.03, 0.06, 0.9}),
+    ::testing::Values(
+        PublicLog{"Intel", "intel-lab/intel-corrected.log.gz", 909, 0.220, 0.035, 0.045, 0.5},
+        PublicLog{"Aces", "aces/aces-corrected.log.gz", 439, 0.173, 0.05, 0.065, 0.6},
+        PublicLog{"Csail", "mit-csail/csail-corrected.log.gz", 405, 0.106, 0.042, 0.09, 0.35,
+                  "mit-csail/mit-cscail.log"},
+        PublicLog{"Fr079", "fr079/freiburg-079-corrected.log.gz", 4790, 0.258, 0.03, 0.06, 0.9}),
     [](const ::testing::TestParamInfo<PublicLog>& info) { return std::string(info.param.name); });
 
 TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
     const PublicLog& log = GetParam();
     TempDir dir(std::string("cli-map-") + log.name);
     const auto file = TestData(std::string("lms-public/") + log.path);
-    std::vector<std::string> import{"import-carmen", file.string(), "--out", (dir / "rec").string()};
+    std::vector<std::string> import{"import-carmen", file.string(), "--out",
+                                    (dir / "rec").string()};
     if (log.clock_from != nullptr) {
         import.push_back("--clock-from");
         import.push_back(TestData(std::string("lms-public/") + log.clock_from).string());
     }
     ASSERT_EQ(RunSistr(import).status, 0);
     const auto result = RunSistr({"map-eval", (dir / "rec").string(), "--reference",
-                                  (dir / "rec" / "carmen_poses.csv").string(), "--json", (dir / "eval.json").string()});
+                                  (dir / "rec" / "carmen_poses.csv").string(), "--json",
+                                  (dir / "eval.json").string()});
     ASSERT_EQ(result.status, 0) << result.err;
     const json eval = ReadJson(dir / "eval.json");
     EXPECT_EQ(eval["results"]["one_step"]["estimate"]["relations"].get<int>(), log.relations);
     for (const char* set : {"one_step", "within_max_dt"}) {
         const json& r = eval["results"][set];
         const double mapped = r["estimate"]["abs_trans_m"][0].get<double>();
-        EXPECT_LT(mapped, std::string(set) == "one_step" ? log.one_step_max_m : log.within_max_m) << set;
+        EXPECT_LT(mapped, std::string(set) == "one_step" ? log.one_step_max_m : log.within_max_m)
+            << set;
         EXPECT_LT(mapped, log.of_odometry * r["odometry"]["abs_trans_m"][0].get<double>()) << set;
-        EXPECT_LT(r["estimate"]["abs_rot_deg"][0].get<double>(), r["odometry"]["abs_rot_deg"][0].get<double>()) << set;
+        EXPECT_LT(r["estimate"]["abs_rot_deg"][0].get<double>(),
+                  r["odometry"]["abs_rot_deg"][0].get<double>())
+            << set;
         // Below the published scan-matching figure (their relations, not ours).
         EXPECT_LT(mapped, log.published_m) << set;
     }
@@ -235,7 +254,8 @@ TEST(CliMap, APlanarLogStatesItsPairSearchAndPointToLineBInMapJson) {
     TempDir dir("cli-map-planar-json");
     const auto log = TestData("lms-public/aces/aces-corrected.log.gz");
     ASSERT_EQ(RunSistr({"import-carmen", log.string(), "--out", (dir / "rec").string()}).status, 0);
-    const auto searched = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "searched").string()});
+    const auto searched =
+        RunSistr({"map", (dir / "rec").string(), "--out", (dir / "searched").string()});
     ASSERT_EQ(searched.status, 0) << searched.err;
     const json on = ReadJson(dir / "searched" / "map.json");
     EXPECT_EQ(on["config"]["dof"], "planar");
@@ -267,17 +287,20 @@ TEST(CliMap, APairSearchAskedOfASixDofRecordingIsAWarning) {
     const auto result = RunSistr({"map", SweepRecording().string(), "--out", (dir / "map").string(),
                                   "--pair-search-rad", "0.5", "--max-iterations", "1"});
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_NE(result.err.find("warning: pair_search_rad (--pair-search-rad) 0.5 is for planar mapping"), std::string::npos)
+    EXPECT_NE(
+        result.err.find("warning: pair_search_rad (--pair-search-rad) 0.5 is for planar mapping"),
+        std::string::npos)
         << result.err;
     const json map = ReadJson(dir / "map" / "map.json");
     EXPECT_EQ(map["config"]["dof"], "6dof");
     EXPECT_DOUBLE_EQ(map["config"]["pair_search_rad"].get<double>(), 0.0);
     EXPECT_EQ(map["pairs_reoriented"].get<int>(), 0);
     ASSERT_FALSE(map["warnings"].empty());
-    EXPECT_NE(map["warnings"].back().get<std::string>().find("is for planar mapping"), std::string::npos);
+    EXPECT_NE(map["warnings"].back().get<std::string>().find("is for planar mapping"),
+              std::string::npos);
     // Without the option there is no such warning.
-    const auto plain = RunSistr({"map", SweepRecording().string(), "--out", (dir / "plain").string(),
-                                 "--max-iterations", "1"});
+    const auto plain = RunSistr({"map", SweepRecording().string(), "--out",
+                                 (dir / "plain").string(), "--max-iterations", "1"});
     ASSERT_EQ(plain.status, 0) << plain.err;
     EXPECT_EQ(plain.err.find("pair_search_rad"), std::string::npos) << plain.err;
 }
@@ -299,7 +322,8 @@ TEST(CliMap, RefusesARecordingWhoseScansAreAllNoReturn) {
     out.close();
     const auto result = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "map").string()});
     EXPECT_EQ(result.status, 1);
-    EXPECT_NE(result.err.find("or more returns (all beams no-return?)"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("or more returns (all beams no-return?)"), std::string::npos)
+        << result.err;
 }
 
 TEST(CliMap, RefusesANaNEncoderPoseNamingTheLine) {

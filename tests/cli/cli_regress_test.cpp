@@ -2,11 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 #include "temp_dir.hpp"
@@ -19,12 +19,15 @@ const std::filesystem::path kStored = std::filesystem::path(SISTR_SOURCE_DIR) / 
 TEST(CliRegress, TheStoredLogsAgreeWithTheirExpectedResults) {
     const CommandResult regress = RunSistr({"regress", kStored.string()});
     EXPECT_EQ(regress.status, 0) << regress.out << regress.err;
-    EXPECT_NE(regress.out.find("3 recordings, 54 checks, 0 regressions, 0 problems"), std::string::npos) << regress.out;
+    EXPECT_NE(regress.out.find("3 recordings, 54 checks, 0 regressions, 0 problems"),
+              std::string::npos)
+        << regress.out;
 }
 
 TEST(CliRegress, AShiftedRangeIsARegressionNamedInTheTable) {
     const TempDir dir("regress");
-    std::filesystem::copy(kStored / "smoke", dir / "smoke", std::filesystem::copy_options::recursive);
+    std::filesystem::copy(kStored / "smoke", dir / "smoke",
+                          std::filesystem::copy_options::recursive);
     // Move every stored smoke range 1 cm further: the mean must come out 1 cm off.
     const auto scans = dir / "smoke/scans.csv";
     std::ifstream in(scans);
@@ -48,12 +51,14 @@ TEST(CliRegress, AShiftedRangeIsARegressionNamedInTheTable) {
     EXPECT_EQ(regress.status, 1);
     EXPECT_NE(regress.out.find("range mean_m"), std::string::npos) << regress.out;
     EXPECT_NE(regress.out.find("REGRESSION"), std::string::npos) << regress.out;
-    EXPECT_EQ(regress.out.find("range sd_m"), std::string::npos) << "the spread did not change:\n" << regress.out;
+    EXPECT_EQ(regress.out.find("range sd_m"), std::string::npos) << "the spread did not change:\n"
+                                                                 << regress.out;
 }
 
 TEST(CliRegress, ARecordingWithoutExpectedResultsIsAProblemUntilBlessed) {
     const TempDir dir("regress-bless");
-    std::filesystem::copy(kStored / "clear", dir / "clear", std::filesystem::copy_options::recursive);
+    std::filesystem::copy(kStored / "clear", dir / "clear",
+                          std::filesystem::copy_options::recursive);
     std::filesystem::remove(dir / "clear/expected.json");
     const CommandResult before = RunSistr({"regress", dir.Path().string()});
     EXPECT_EQ(before.status, 1);
@@ -72,19 +77,41 @@ TEST(CliRegress, ABrokenExpectedFileIsAProblemNamingItNotACrash) {
     nlohmann::json expected;
     std::ifstream(dir / "clear/expected.json") >> expected;
     const std::vector<std::pair<std::string, std::string>> broken = {
-        {"missing field", [&] { auto e = expected; e["results"].erase("tracking"); return e.dump(); }()},
-        {"wrong type", [&] { auto e = expected; e["tolerances"]["count"] = "many"; return e.dump(); }()},
-        {"results not an object", [&] { auto e = expected; e["results"] = 3; return e.dump(); }()},
-        {"format a number", [&] { auto e = expected; e["format"] = 1; return e.dump(); }()},
+        {"missing field",
+         [&] {
+             auto e = expected;
+             e["results"].erase("tracking");
+             return e.dump();
+         }()},
+        {"wrong type",
+         [&] {
+             auto e = expected;
+             e["tolerances"]["count"] = "many";
+             return e.dump();
+         }()},
+        {"results not an object",
+         [&] {
+             auto e = expected;
+             e["results"] = 3;
+             return e.dump();
+         }()},
+        {"format a number",
+         [&] {
+             auto e = expected;
+             e["format"] = 1;
+             return e.dump();
+         }()},
         {"number too large", "{\"format\": 1e99999}"},
     };
     for (const auto& [what, text] : broken) {
         std::ofstream(dir / "clear/expected.json") << text;
         const CommandResult regress = RunSistr({"regress", dir.Path().string(), "--all"});
         EXPECT_EQ(regress.status, 1) << what << "\n" << regress.out << regress.err;
-        EXPECT_NE(regress.out.find("clear/expected.json"), std::string::npos) << what << "\n" << regress.out;
-        EXPECT_NE(regress.out.find("smoke"), std::string::npos) << what << ": the other recording is still compared\n"
-                                                               << regress.out;
+        EXPECT_NE(regress.out.find("clear/expected.json"), std::string::npos) << what << "\n"
+                                                                              << regress.out;
+        EXPECT_NE(regress.out.find("smoke"), std::string::npos)
+            << what << ": the other recording is still compared\n"
+            << regress.out;
     }
 }
 

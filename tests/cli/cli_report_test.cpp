@@ -14,9 +14,11 @@ namespace {
 
 // A sheet 3 m ahead of the middle beam in clear air: the beams within 1 deg of the middle read
 // 300 cm with the seed paper's spread, sd 1.11 cm, within what `scans` scans resolve.
-void ExpectThreeMetresWithTheClearAirSpread(const std::filesystem::path& recording, int scans, double sd_tolerance) {
+void ExpectThreeMetresWithTheClearAirSpread(const std::filesystem::path& recording, int scans,
+                                            double sd_tolerance) {
     const TempDir dir("report");
-    const CommandResult report = RunSistr({"report", recording.string(), "--out", dir.Path().string()});
+    const CommandResult report =
+        RunSistr({"report", recording.string(), "--out", dir.Path().string()});
     ASSERT_EQ(report.status, 0) << report.out << report.err;
     std::ifstream in(dir / "range_statistics.json");
     const auto stats = nlohmann::json::parse(in)["runs"][0];
@@ -35,13 +37,14 @@ TEST(CliReport, TheStoredCharacterisationReadsThreeMetresWithTheClearAirSpread) 
 // Conformance; the independent README says the same: 300 cm, sd about 1.1 cm.
 TEST(CliReport, TheIndependentCharacterisationReadsThreeMetresWithTheClearAirSpread) {
     SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-characterisation-3m");
-    ExpectThreeMetresWithTheClearAirSpread(IndependentExample("null-characterisation-3m"), 500, 0.15);
+    ExpectThreeMetresWithTheClearAirSpread(IndependentExample("null-characterisation-3m"), 500,
+                                           0.15);
 }
 
 TEST(CliReport, ABeamTheSensorDoesNotHaveIsNamed) {
     const TempDir dir("report-beams");
-    const CommandResult report =
-        RunSistr({"report", StoredLog("clear").string(), "--out", dir.Path().string(), "--beams", "300-400"});
+    const CommandResult report = RunSistr({"report", StoredLog("clear").string(), "--out",
+                                           dir.Path().string(), "--beams", "300-400"});
     EXPECT_EQ(report.status, 1);
     EXPECT_NE(report.err.find("beam 400 does not exist"), std::string::npos) << report.err;
 }

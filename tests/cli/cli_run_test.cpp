@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "cli_support.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/scans_csv.hpp"
-#include <nlohmann/json.hpp>
 #include "temp_dir.hpp"
 
 namespace sistr::testing {
@@ -35,7 +35,8 @@ path:
 TEST(CliRun, TheRigSweepExampleRecordsACompleteRecording) {
     const TempDir dir("run-sweep");
     const auto out = dir / "rec";
-    const CommandResult run = RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out", out.string()});
+    const CommandResult run =
+        RunSistr({"run", ExamplePath("rig_sweep.yaml").string(), "--out", out.string()});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     EXPECT_NE(run.out.find("recording: " + out.string()), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("report: "), std::string::npos) << run.out;
@@ -56,7 +57,8 @@ TEST(CliRun, TheRigSweepExampleRecordsACompleteRecording) {
 TEST(CliRun, TheFlightExampleRecordsTheAircraftsGeodeticTrack) {
     const TempDir dir("run-flight");
     const auto out = dir / "rec";
-    const CommandResult run = RunSistr({"run", ExamplePath("flight_urban.yaml").string(), "--out", out.string()});
+    const CommandResult run =
+        RunSistr({"run", ExamplePath("flight_urban.yaml").string(), "--out", out.string()});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     EXPECT_EQ(RecordingError(out), "");
     // The clipped setpoints are flyable: the drives follow them to within the encoder noise
@@ -77,7 +79,9 @@ TEST(CliRun, WallAndAcceleratedClocksGiveTheSameRecording) {
     const TempDir dir("run-clocks");
     const auto file = dir.Write("short.yaml", kShortSweep);
     ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "fast").string()}).status, 0);
-    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "wall").string(), "--clock", "wall"}).status, 0);
+    ASSERT_EQ(RunSistr({"run", file.string(), "--out", (dir / "wall").string(), "--clock", "wall"})
+                  .status,
+              0);
     for (const char* file : {"gantry.csv", "scans.csv"}) {
         std::ifstream fast(dir / "fast" / file), wall(dir / "wall" / file);
         const std::string a((std::istreambuf_iterator<char>(fast)), {});
@@ -96,24 +100,24 @@ std::string BannerPort(const std::string& banner) {
 TEST(CliRun, AFileNamingTheRigsRegisterMapFliesOnAnEmulatorServingThatMap) {
     const TempDir dir("run-register-map");
     ChildProcess emulator({SISTR_CLI_PATH, "rig-emulator", "--port", "0", "--home", "1.0", "1.0",
-                           "2.0", "0", "0", "0", "--command-base", "1000", "--status-base",
-                           "2000", "--position-unit-m", "1e-5"});
+                           "2.0", "0", "0", "0", "--command-base", "1000", "--status-base", "2000",
+                           "--position-unit-m", "1e-5"});
     const auto banner = emulator.ReadLine(seconds(10));
     ASSERT_TRUE(banner.has_value());
     EXPECT_NE(banner->find("command block at 1000, status block at 2000, 1e-05 m per count"),
               std::string::npos)
         << *banner;
     const std::string rig = "rig: {host: 127.0.0.1, port: " + BannerPort(*banner);
-    const auto mapped = dir.Write(
-        "mapped.yaml", std::string(kShortSweep) + rig +
-                           ", register_map: {command_base: 1000, status_base: 2000, "
-                           "position_unit_m: 1.0e-5}}\n");
+    const auto mapped =
+        dir.Write("mapped.yaml", std::string(kShortSweep) + rig +
+                                     ", register_map: {command_base: 1000, status_base: 2000, "
+                                     "position_unit_m: 1.0e-5}}\n");
     const CommandResult run = RunSistr({"run", mapped.string(), "--out", (dir / "rec").string()});
     ASSERT_EQ(run.status, 0) << run.out << run.err;
     EXPECT_EQ(RunField(dir / "rec", "status"), "completed");
     const auto samples = recording::ReadGantryCsv(dir / "rec" / "gantry.csv");
     ASSERT_GT(samples.size(), 50u);  // the 1 s sweep at 100 Hz
-    double worst_off_count = 0.0;  // the setpoints were sent in whole 10 um counts
+    double worst_off_count = 0.0;    // the setpoints were sent in whole 10 um counts
     for (const auto& sample : samples) {
         const double x_counts = sample.commanded[Axis::kX] / 1e-5;
         worst_off_count = std::max(worst_off_count, std::abs(x_counts - std::round(x_counts)));
@@ -171,7 +175,8 @@ TEST(CliRun, CtrlCStopsTheRigInAControlledWayAndKeepsTheDataMarkedInterrupted) {
     const TempDir dir("run-sigint");
     const auto file = dir.Write("long.yaml", kLongSweep);
     const auto out = dir / "rec";
-    ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock", "wall"});
+    ChildProcess run(
+        {SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock", "wall"});
     const auto deadline = std::chrono::steady_clock::now() + seconds(20);
     while (GantryRows(out) < 50 && std::chrono::steady_clock::now() < deadline) {
         std::this_thread::sleep_for(milliseconds(10));

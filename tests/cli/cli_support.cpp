@@ -39,7 +39,8 @@ std::filesystem::path IndependentExample(const std::string& name) {
 }
 
 CommandResult RecordClearCharacterisation(const std::filesystem::path& out) {
-    return RunSistr({"run", ExamplePath("characterisation_clear.yaml").string(), "--out", out.string(), "--no-store"});
+    return RunSistr({"run", ExamplePath("characterisation_clear.yaml").string(), "--out",
+                     out.string(), "--no-store"});
 }
 
 std::filesystem::path StoredLog(const std::string& name) {

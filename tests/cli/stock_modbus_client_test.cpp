@@ -13,10 +13,10 @@ namespace {
 using std::chrono::seconds;
 
 class StockModbusClient : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        emulator_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-            SISTR_CLI_PATH, "rig-emulator", "--port", "0", "--seed", "5"});
+        emulator_ = std::make_unique<ChildProcess>(
+            std::vector<std::string>{SISTR_CLI_PATH, "rig-emulator", "--port", "0", "--seed", "5"});
         const auto banner = emulator_->ReadLine(seconds(10));
         ASSERT_TRUE(banner.has_value());
         std::smatch m;
@@ -24,7 +24,8 @@ protected:
         port_ = m[1];
     }
     CommandResult Mbpoll(const std::vector<std::string>& args) {
-        std::vector<std::string> argv{"/usr/bin/mbpoll", "-m", "tcp", "-p", port_, "-a", "1", "-0", "-1"};
+        std::vector<std::string> argv{
+            "/usr/bin/mbpoll", "-m", "tcp", "-p", port_, "-a", "1", "-0", "-1"};
         argv.insert(argv.end(), args.begin(), args.end());
         return RunCommand(argv, seconds(10));
     }
@@ -40,10 +41,12 @@ TEST_F(StockModbusClient, MbpollCommandsAPoseAndReadsTheEncodersBack) {
     long x_um = 0;
     const auto deadline = std::chrono::steady_clock::now() + seconds(10);
     while (std::chrono::steady_clock::now() < deadline) {
-        const CommandResult read = Mbpoll({"-r", "261", "-c", "1", "-t", "4:int", "-B", "127.0.0.1"});
+        const CommandResult read =
+            Mbpoll({"-r", "261", "-c", "1", "-t", "4:int", "-B", "127.0.0.1"});
         ASSERT_EQ(read.status, 0) << read.out << read.err;
         std::smatch m;
-        ASSERT_TRUE(std::regex_search(read.out, m, std::regex("\\[261\\]:\\s+(-?\\d+)"))) << read.out;
+        ASSERT_TRUE(std::regex_search(read.out, m, std::regex("\\[261\\]:\\s+(-?\\d+)")))
+            << read.out;
         x_um = std::stol(m[1]);
         if (std::abs(x_um - 3200000) < 5000) break;
     }
@@ -62,7 +65,8 @@ TEST_F(StockModbusClient, PymodbusReachesTheCommandedPoseAndIsRefusedAReadOnlyWr
     const auto result = nlohmann::json::parse(py.out);
     const std::vector<long> target{3000000, 2500000, 2200000, 0, 0, 100000};
     for (std::size_t i = 0; i < 6; ++i) {
-        EXPECT_NEAR(result["encoders_um"][i].get<double>(), static_cast<double>(target[i]), 5000.0) << i;
+        EXPECT_NEAR(result["encoders_um"][i].get<double>(), static_cast<double>(target[i]), 5000.0)
+            << i;
     }
     EXPECT_EQ(result["fault"], 0);
     EXPECT_EQ(result["readonly_write_exception"], 2);  // illegal data address

@@ -10,7 +10,8 @@
 namespace sistr::experiments {
 namespace {
 
-const std::filesystem::path kExamples = std::filesystem::path(SISTR_SOURCE_DIR) / "experiments/examples";
+const std::filesystem::path kExamples =
+    std::filesystem::path(SISTR_SOURCE_DIR) / "experiments/examples";
 
 TEST(Campaign, TheSmokeSweepExpandsIntoEveryVisibilityWithEverySeed) {
     const Campaign c = LoadCampaign(kExamples / "smoke_sweep.yaml");
@@ -23,7 +24,8 @@ TEST(Campaign, TheSmokeSweepExpandsIntoEveryVisibilityWithEverySeed) {
     EXPECT_DOUBLE_EQ(c.runs.back().experiment.obscurant.visibility_m, 2.0);
     EXPECT_EQ(c.runs.back().name, "smoke-sweep-030");
     EXPECT_EQ(c.runs.back().experiment.scan_count, 500);  // the base experiment's
-    EXPECT_NE(c.runs[3].conditions.find("visibility_m: 200"), std::string::npos) << c.runs[3].conditions;
+    EXPECT_NE(c.runs[3].conditions.find("visibility_m: 200"), std::string::npos)
+        << c.runs[3].conditions;
 }
 
 TEST(Campaign, ShardsAreDisjointAndTogetherCoverTheCampaign) {
@@ -43,11 +45,15 @@ TEST(Campaign, ShardsAreDisjointAndTogetherCoverTheCampaign) {
 
 TEST(Campaign, ARangeSweepsANestedKey) {
     const sistr::testing::TempDir dir("campaign-range");
-    dir.Write("base.yaml", "name: b\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n"
-                           "obscurant: {type: uniform, visibility_m: 10}\n");
-    const Campaign c = LoadCampaign(dir.Write("c.yaml", "campaign: r\nexperiment: base.yaml\n"
-                                                        "sweep: {key: obscurant.visibility_m, range: {from: 5, to: 20, step: 5}}\n"
-                                                        "repeat: 2\n"));
+    dir.Write(
+        "base.yaml",
+        "name: b\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n"
+        "obscurant: {type: uniform, visibility_m: 10}\n");
+    const Campaign c = LoadCampaign(
+        dir.Write("c.yaml",
+                  "campaign: r\nexperiment: base.yaml\n"
+                  "sweep: {key: obscurant.visibility_m, range: {from: 5, to: 20, step: 5}}\n"
+                  "repeat: 2\n"));
     ASSERT_EQ(c.runs.size(), 4u * 2u);
     EXPECT_DOUBLE_EQ(c.runs[0].experiment.obscurant.visibility_m, 5.0);
     EXPECT_DOUBLE_EQ(c.runs[7].experiment.obscurant.visibility_m, 20.0);
@@ -56,10 +62,14 @@ TEST(Campaign, ARangeSweepsANestedKey) {
 
 TEST(Campaign, AValueThatBreaksTheExperimentNamesTheRunAndTheKey) {
     const sistr::testing::TempDir dir("campaign-bad");
-    dir.Write("base.yaml", "name: b\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n");
+    dir.Write("base.yaml",
+              "name: b\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  "
+              "waypoints: []\n");
     try {
-        LoadCampaign(dir.Write("c.yaml", "campaign: bad\nexperiment: base.yaml\n"
-                                         "sweep: {key: obscurant, values: [{type: uniform, visibility_m: -3}]}\n"));
+        LoadCampaign(
+            dir.Write("c.yaml",
+                      "campaign: bad\nexperiment: base.yaml\n"
+                      "sweep: {key: obscurant, values: [{type: uniform, visibility_m: -3}]}\n"));
         FAIL() << "expected an error";
     } catch (const Error& e) {
         const std::string what = e.what();
@@ -74,14 +84,19 @@ TEST(Campaign, UnknownKeysAndMissingBasesAreErrorsWithTheirLine) {
         LoadCampaign(dir.Write("c.yaml", "campaign: x\nexperiment: nowhere.yaml\n"));
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("c.yaml:2: experiment: no such file"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("c.yaml:2: experiment: no such file"),
+                  std::string::npos)
+            << e.what();
     }
-    dir.Write("base.yaml", "name: b\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n");
+    dir.Write("base.yaml",
+              "name: b\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  "
+              "waypoints: []\n");
     try {
         LoadCampaign(dir.Write("d.yaml", "campaign: x\nexperiment: base.yaml\nsweeps: []\n"));
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("d.yaml:3: sweeps: unknown key"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("d.yaml:3: sweeps: unknown key"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -89,8 +104,9 @@ TEST(Campaign, UnknownKeysAndMissingBasesAreErrorsWithTheirLine) {
 // any run is loaded (found as a slow input by fuzz_experiment_yaml), naming the campaign.
 TEST(Campaign, MoreThanTenThousandRunsIsRefusedBeforeAnyIsLoaded) {
     const sistr::testing::TempDir dir("campaign-huge");
-    dir.Write("base.yaml", "name: b\nkind: rig_sweep\nseed: 1\nnotes: n\nscans: 1\nclip: false\n"
-                           "path:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n");
+    dir.Write("base.yaml",
+              "name: b\nkind: rig_sweep\nseed: 1\nnotes: n\nscans: 1\nclip: false\n"
+              "path:\n  start: {xyz: [1, 1, 2]}\n  hold_s: 1\n  waypoints: []\n");
     std::string sweep = "sweep:\n";
     for (const char* key : {"seed", "notes", "scans", "clip", "path.hold_s"}) {
         sweep += std::string("  - {key: ") + key + ", values: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]}\n";
@@ -100,12 +116,15 @@ TEST(Campaign, MoreThanTenThousandRunsIsRefusedBeforeAnyIsLoaded) {
             LoadCampaign(dir.Write("c.yaml", "campaign: huge\nexperiment: base.yaml\n" + extra));
             FAIL() << extra;
         } catch (const Error& e) {
-            EXPECT_NE(std::string(e.what()).find("c.yaml:1: campaign: its sweep, seeds and repeat make more than 10000 runs"),
-                      std::string::npos)
+            EXPECT_NE(
+                std::string(e.what()).find(
+                    "c.yaml:1: campaign: its sweep, seeds and repeat make more than 10000 runs"),
+                std::string::npos)
                 << e.what();
         }
     }
-    const Campaign fits = LoadCampaign(dir.Write("c.yaml", "campaign: ok\nexperiment: base.yaml\nrepeat: 5000\nseeds: [1, 2]\n"));
+    const Campaign fits = LoadCampaign(
+        dir.Write("c.yaml", "campaign: ok\nexperiment: base.yaml\nrepeat: 5000\nseeds: [1, 2]\n"));
     EXPECT_EQ(fits.runs.size(), 10000u);
 }
 

@@ -1,8 +1,7 @@
-#include "sistr/experiments/experiment.hpp"
-
 #include <gtest/gtest.h>
 
 #include "sistr/core/error.hpp"
+#include "sistr/experiments/experiment.hpp"
 #include "temp_dir.hpp"
 
 namespace sistr::experiments {
@@ -44,8 +43,9 @@ TEST(ExperimentLoader, ReadsTheShippedExamples) {
 
 TEST(ExperimentLoader, ReadsASweepWithDegreesAndDefaults) {
     const sistr::testing::TempDir dir("loader-ok");
-    const Experiment e = LoadExperiment(dir.Write("e.yaml", std::string(kSweep) +
-                                                                "sensor: {mount: {xyz: [0, 0, 0.1], rpy_deg: [0, 90, 0]}}\n"));
+    const Experiment e = LoadExperiment(dir.Write(
+        "e.yaml",
+        std::string(kSweep) + "sensor: {mount: {xyz: [0, 0, 0.1], rpy_deg: [0, 90, 0]}}\n"));
     EXPECT_EQ(e.kind, ExperimentKind::kRigSweep);
     ASSERT_EQ(e.sweep.steps.size(), 1u);
     EXPECT_DOUBLE_EQ(e.sweep.steps[0].move.speed_mps, 0.3);
@@ -60,18 +60,21 @@ TEST(ExperimentLoader, UnknownTopLevelKeyIsAnErrorWithItsLine) {
 }
 
 TEST(ExperimentLoader, UnknownNestedKeyNamesItsPath) {
-    ExpectError("name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  waypoints:\n"
-                "    - {xyz: [2, 1, 2], speed: 0.3, sped: 1}\n",
-                "6", "path.waypoints[0].sped: unknown key");
+    ExpectError(
+        "name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  waypoints:\n"
+        "    - {xyz: [2, 1, 2], speed: 0.3, sped: 1}\n",
+        "6", "path.waypoints[0].sped: unknown key");
 }
 
 TEST(ExperimentLoader, WrongTypeNamesTheExpectedForm) {
-    ExpectError("name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  waypoints:\n"
-                "    - {xyz: [2, 1], speed: 0.3}\n",
-                "6", "path.waypoints[0].xyz: expected a list of 3 numbers");
-    ExpectError("name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  waypoints:\n"
-                "    - {xyz: [2, 1, 2], speed: fast}\n",
-                "6", "path.waypoints[0].speed: expected a finite number, got 'fast'");
+    ExpectError(
+        "name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  waypoints:\n"
+        "    - {xyz: [2, 1], speed: 0.3}\n",
+        "6", "path.waypoints[0].xyz: expected a list of 3 numbers");
+    ExpectError(
+        "name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n  waypoints:\n"
+        "    - {xyz: [2, 1, 2], speed: fast}\n",
+        "6", "path.waypoints[0].speed: expected a finite number, got 'fast'");
 }
 
 TEST(ExperimentLoader, MissingRequiredKeyIsNamed) {
@@ -90,18 +93,20 @@ TEST(ExperimentLoader, SyntaxErrorNamesLineAndColumn) {
 }
 
 TEST(ExperimentLoader, SensorVariantMustBeAnLms200s) {
-    ExpectError(std::string(kSweep) + "sensor:\n  fov_deg: 90\n", "8", "expected an LMS200 variant");
+    ExpectError(std::string(kSweep) + "sensor:\n  fov_deg: 90\n", "8",
+                "expected an LMS200 variant");
 }
 
 TEST(ExperimentLoader, RealRigNeedsHostAndPort) {
     ExpectError(std::string(kSweep) + "rig:\n  host: 10.0.0.5\n", "8", "rig.port: missing");
-    ExpectError(std::string(kSweep) + "rig:\n  host: h\n  port: 70000\n", "9", "rig.port: expected 1-65535");
+    ExpectError(std::string(kSweep) + "rig:\n  host: h\n  port: 70000\n", "9",
+                "rig.port: expected 1-65535");
 }
 
 TEST(ExperimentLoader, RealRigRunsOnTheWallClock) {
     const sistr::testing::TempDir dir("loader-rig");
-    const Experiment e = LoadExperiment(dir.Write("e.yaml", std::string(kSweep) +
-                                                                "rig: {host: 192.0.2.7, port: 502, unit_id: 3}\n"));
+    const Experiment e = LoadExperiment(dir.Write(
+        "e.yaml", std::string(kSweep) + "rig: {host: 192.0.2.7, port: 502, unit_id: 3}\n"));
     ASSERT_TRUE(e.rig.endpoint.has_value());
     EXPECT_EQ(e.rig.endpoint->unit_id, 3);
     EXPECT_EQ(e.rig.controller.clock, rig::ClockMode::kWall);
@@ -118,11 +123,10 @@ TEST(ExperimentLoader, ARealRigWithoutARegisterMapUsesTheDefaultMap) {
 
 TEST(ExperimentLoader, ReadsTheRegisterMapOfARealRig) {
     const sistr::testing::TempDir dir("loader-rig-map");
-    const Experiment e = LoadExperiment(
-        dir.Write("e.yaml", std::string(kSweep) +
-                                "rig:\n  host: h\n  port: 502\n  register_map:\n"
-                                "    command_base: 1000\n    status_base: 0x07D0\n"
-                                "    position_unit_m: 1.0e-5\n"));
+    const Experiment e = LoadExperiment(dir.Write(
+        "e.yaml", std::string(kSweep) + "rig:\n  host: h\n  port: 502\n  register_map:\n"
+                                        "    command_base: 1000\n    status_base: 0x07D0\n"
+                                        "    position_unit_m: 1.0e-5\n"));
     ASSERT_TRUE(e.rig.endpoint.has_value());
     EXPECT_EQ(e.rig.endpoint->layout.command_base, 1000);
     EXPECT_EQ(e.rig.endpoint->layout.status_base, 2000);  // hexadecimal as YAML writes it
@@ -156,34 +160,38 @@ TEST(ExperimentLoader, AnUnusableRegisterMapIsAnErrorAtTheOffendingKey) {
 }
 
 TEST(ExperimentLoader, FlightModeListsMustMatch) {
-    ExpectError("name: f\nkind: flight\nflight:\n  mode: sticks\n  duration_s: 3\n  waypoints:\n"
-                "    - {xyz: [1, 1, 2], speed: 1}\n",
-                "6", "flight.waypoints: not used in mode sticks");
+    ExpectError(
+        "name: f\nkind: flight\nflight:\n  mode: sticks\n  duration_s: 3\n  waypoints:\n"
+        "    - {xyz: [1, 1, 2], speed: 1}\n",
+        "6", "flight.waypoints: not used in mode sticks");
 }
 
 TEST(ExperimentLoader, StickTimesMustIncreaseAndInputsStayInRange) {
-    ExpectError("name: f\nkind: flight\nflight:\n  mode: sticks\n  duration_s: 3\n  sticks:\n"
-                "    - {t: 0, collective: 0.5}\n    - {t: 0, collective: 0.6}\n",
-                "8", "flight.sticks[1].t: times must increase");
-    ExpectError("name: f\nkind: flight\nflight:\n  mode: sticks\n  duration_s: 3\n  sticks:\n"
-                "    - {t: 0, collective: 1.5}\n",
-                "7", "flight.sticks[0].collective: expected [0, 1]");
+    ExpectError(
+        "name: f\nkind: flight\nflight:\n  mode: sticks\n  duration_s: 3\n  sticks:\n"
+        "    - {t: 0, collective: 0.5}\n    - {t: 0, collective: 0.6}\n",
+        "8", "flight.sticks[1].t: times must increase");
+    ExpectError(
+        "name: f\nkind: flight\nflight:\n  mode: sticks\n  duration_s: 3\n  sticks:\n"
+        "    - {t: 0, collective: 1.5}\n",
+        "7", "flight.sticks[0].collective: expected [0, 1]");
 }
 
 TEST(ExperimentLoader, GeodeticWaypointsNeedAnOrigin) {
-    ExpectError("name: f\nkind: flight\nflight:\n  mode: waypoints\n  waypoints:\n"
-                "    - {lla: [39.95, -75.18, 20], speed: 1}\n",
-                "6", "lla positions need flight.geodetic_origin");
+    ExpectError(
+        "name: f\nkind: flight\nflight:\n  mode: waypoints\n  waypoints:\n"
+        "    - {lla: [39.95, -75.18, 20], speed: 1}\n",
+        "6", "lla positions need flight.geodetic_origin");
 }
 
 TEST(ExperimentLoader, GeodeticWaypointBecomesLocalMetres) {
     // 0.001 deg of latitude north of the origin is about 111 m (WGS84 meridian arc at 40 deg).
     const sistr::testing::TempDir dir("loader-lla");
-    const Experiment e = LoadExperiment(dir.Write(
-        "e.yaml",
-        "name: f\nkind: flight\nflight:\n  mode: waypoints\n"
-        "  geodetic_origin: {lat_deg: 40.0, lon_deg: -75.0, height_m: 10}\n"
-        "  waypoints:\n    - {lla: [40.001, -75.0, 20], speed: 1}\n"));
+    const Experiment e = LoadExperiment(
+        dir.Write("e.yaml",
+                  "name: f\nkind: flight\nflight:\n  mode: waypoints\n"
+                  "  geodetic_origin: {lat_deg: 40.0, lon_deg: -75.0, height_m: 10}\n"
+                  "  waypoints:\n    - {lla: [40.001, -75.0, 20], speed: 1}\n"));
     const Eigen::Vector3d p = e.flight.waypoints[0].position_m;
     EXPECT_NEAR(p.y(), 111.03, 0.05);
     EXPECT_NEAR(p.x(), 0.0, 1e-6);
@@ -215,7 +223,8 @@ TEST(ExperimentLoaderSensor, AMissingSceneFileIsNamed) {
 
 TEST(ExperimentLoaderSensor, ASceneWithAnErrorNamesTheSceneFileTheFieldAndTheValue) {
     const sistr::testing::TempDir dir("loader-bad-scene");
-    dir.Write("scene.json", R"({"format": "sistr-scene/1", "boxes": [{"min": [1, 1, 0], "max": [2, 0.5, 1]}]})");
+    dir.Write("scene.json",
+              R"({"format": "sistr-scene/1", "boxes": [{"min": [1, 1, 0], "max": [2, 0.5, 1]}]})");
     const auto file = dir.Write("e.yaml", std::string(kSweep) + "scene: scene.json\n");
     try {
         LoadExperiment(file);
@@ -229,25 +238,32 @@ TEST(ExperimentLoaderSensor, ASceneWithAnErrorNamesTheSceneFileTheFieldAndTheVal
 }
 
 TEST(ExperimentLoaderSensor, ObscurantKeysBelongToTheirType) {
-    ExpectError(std::string(kSweep) + "obscurant:\n  type: uniform\n  visibility_m: 15\n  position: [1, 1, 1]\n",
+    ExpectError(std::string(kSweep) +
+                    "obscurant:\n  type: uniform\n  visibility_m: 15\n  position: [1, 1, 1]\n",
                 "10", "obscurant.position: only for type candle");
-    ExpectError(std::string(kSweep) + "obscurant:\n  type: uniform\n", "8", "obscurant.visibility_m: missing");
-    ExpectError(std::string(kSweep) + "obscurant:\n  type: candle\n  position: [1, 1, 1]\n  candle_fraction: 2\n",
+    ExpectError(std::string(kSweep) + "obscurant:\n  type: uniform\n", "8",
+                "obscurant.visibility_m: missing");
+    ExpectError(std::string(kSweep) +
+                    "obscurant:\n  type: candle\n  position: [1, 1, 1]\n  candle_fraction: 2\n",
                 "10", "obscurant.candle_fraction: expected (0, 1]");
 }
 
 TEST(ExperimentLoaderSensor, TheBaudRateMustBeOneTheLms200Has) {
-    ExpectError(std::string(kSweep) + "sensor:\n  baud: 115200\n", "8", "sensor.baud: expected 9600, 19200, 38400 or 500000");
+    ExpectError(std::string(kSweep) + "sensor:\n  baud: 115200\n", "8",
+                "sensor.baud: expected 9600, 19200, 38400 or 500000");
 }
 
 TEST(ExperimentLoaderSensor, ARealSensorIsADeviceOrAnAddressAndSeesRealAir) {
     const sistr::testing::TempDir dir("loader-real-sensor");
-    const Experiment e = LoadExperiment(dir.Write("e.yaml", std::string(kSweep) + "sensor: {device: /dev/ttyUSB0, baud: 38400}\n"));
+    const Experiment e = LoadExperiment(
+        dir.Write("e.yaml", std::string(kSweep) + "sensor: {device: /dev/ttyUSB0, baud: 38400}\n"));
     EXPECT_EQ(e.sensor_link.type, SensorLinkType::kSerialDevice);
     EXPECT_EQ(e.sensor_link.device, "/dev/ttyUSB0");
     EXPECT_EQ(e.sensor_link.baud, 38400);
-    ExpectError(std::string(kSweep) + "sensor: {host: 192.0.2.9, port: 4001}\nobscurant: {type: uniform, visibility_m: 9}\n",
-                "8", "obscurant: is simulated");
+    ExpectError(
+        std::string(kSweep) +
+            "sensor: {host: 192.0.2.9, port: 4001}\nobscurant: {type: uniform, visibility_m: 9}\n",
+        "8", "obscurant: is simulated");
 }
 
 }  // namespace

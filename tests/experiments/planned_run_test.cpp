@@ -120,11 +120,14 @@ path:
 TEST(SweepSteps, AStepOfNoKnownKindSaysWhatIsExpected) {
     const sistr::testing::TempDir dir("steps-bad");
     try {
-        LoadExperiment(dir.Write("e.yaml", "name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n"
-                                           "  waypoints:\n    - {speed: 0.3}\n"));
+        LoadExperiment(dir.Write("e.yaml",
+                                 "name: s\nkind: rig_sweep\npath:\n  start: {xyz: [1, 1, 2]}\n"
+                                 "  waypoints:\n    - {speed: 0.3}\n"));
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("path.waypoints[0]: expected a step"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("path.waypoints[0]: expected a step"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
@@ -170,7 +173,8 @@ TEST(SweepSteps, AFlyStepApproachesTheMappedFlightThenFliesIt) {
     EXPECT_LT(closest_to_start, 1e-3);
     EXPECT_TRUE(reached_end);
     EXPECT_NEAR(run.setpoints.back().pose[Axis::kX], 1.0, 1e-9);
-    for (std::size_t i = 1; i < run.setpoints.size(); ++i) ASSERT_GT(run.setpoints[i].t, run.setpoints[i - 1].t);
+    for (std::size_t i = 1; i < run.setpoints.size(); ++i)
+        ASSERT_GT(run.setpoints[i].t, run.setpoints[i - 1].t);
 }
 
 TEST(SweepSteps, AFlyStepsErrorsNameTheStepsKeyPath) {
@@ -181,7 +185,8 @@ TEST(SweepSteps, AFlyStepsErrorsNameTheStepsKeyPath) {
         LoadExperiment(dir.Write("e.yaml", text));
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("path.waypoints[1].fly.waypoints[0].speed"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("path.waypoints[1].fly.waypoints[0].speed"),
+                  std::string::npos)
             << e.what();
         EXPECT_NE(std::string(e.what()).find(":12:"), std::string::npos) << e.what();
     }

@@ -141,7 +141,9 @@ TEST(LandingRecordingPointCloud,
         (s0.points_w[0] - Eigen::Vector3d(1.25 + std::sin(yaw), 2.0 - std::cos(yaw), 3.1)).norm(),
         0.0, 1e-12);
     // The window keeps scans with t in [from, to).
-    EXPECT_EQ(ReadRecordingPointCloud(dir.Path(), {0.3, std::nullopt}, ScanPoses::kEncoder).scans.size(), 1u);
+    EXPECT_EQ(
+        ReadRecordingPointCloud(dir.Path(), {0.3, std::nullopt}, ScanPoses::kEncoder).scans.size(),
+        1u);
 }
 
 ProjectedScan FlatScan(double height_m, const std::function<double(double)>& ground) {

@@ -43,8 +43,8 @@ std::vector<Eigen::Vector2d> Scan(const std::vector<Segment>& walls, const Eigen
 }
 
 std::vector<Segment> Room() {
-    return {{{-2, -3}, {8, -3}}, {{8, -3}, {8, 2}}, {{8, 2}, {3, 2}}, {{3, 2}, {3, 6}},
-            {{3, 6}, {-2, 6}}, {{-2, 6}, {-2, -3}}, {{5, -1}, {6, -1}}, {{6, -1}, {6, 0}}};
+    return {{{-2, -3}, {8, -3}}, {{8, -3}, {8, 2}},   {{8, 2}, {3, 2}},   {{3, 2}, {3, 6}},
+            {{3, 6}, {-2, 6}},   {{-2, 6}, {-2, -3}}, {{5, -1}, {6, -1}}, {{6, -1}, {6, 0}}};
 }
 
 MappingInput Trajectory(const std::vector<Segment>& walls, int scans, double odometry_error,
@@ -58,12 +58,14 @@ MappingInput Trajectory(const std::vector<Segment>& walls, int scans, double odo
         const Eigen::Vector3d pose(0.15 * s, 0.3 * std::sin(0.2 * s), 0.05 * s);
         if (s > 0) {
             const Eigen::Vector3d step = pose - truth.back();
-            measured += step + Eigen::Vector3d(odometry_error * normal(rng), odometry_error * normal(rng),
-                                               0.5 * odometry_error * normal(rng));
+            measured +=
+                step + Eigen::Vector3d(odometry_error * normal(rng), odometry_error * normal(rng),
+                                       0.5 * odometry_error * normal(rng));
         }
         truth.push_back(pose);
         input.t.push_back(0.1 * s);
-        input.measured.push_back(Pose::FromXyzRpy(measured.x(), measured.y(), 0, 0, 0, measured.z()));
+        input.measured.push_back(
+            Pose::FromXyzRpy(measured.x(), measured.y(), 0, 0, 0, measured.z()));
         input.points_s.push_back(Scan(walls, pose, rng, 0.01));
     }
     return input;
@@ -98,7 +100,8 @@ TEST_P(MappingAlignmentB, RecoversTheRelativeMotionThatOdometryGotWrong) {
     for (std::size_t s = 1; s < truth.size(); ++s) {
         const Eigen::Isometry3d true_motion = Motion(truth[s - 1], truth[s]);
         const auto error = [&](const std::vector<Pose>& poses) {
-            const Eigen::Isometry3d motion = poses[s - 1].Transform().inverse() * poses[s].Transform();
+            const Eigen::Isometry3d motion =
+                poses[s - 1].Transform().inverse() * poses[s].Transform();
             return (true_motion.inverse() * motion).translation().squaredNorm();
         };
         odometry_sq += error(input.measured);
@@ -122,7 +125,8 @@ TEST(MappingAlignment, FindsATurnThatOdometryMissedByThirtyDegrees) {
         const Eigen::Vector3d yaw_origin = truth[5];
         // The odometry after step 6 turned about the pose of scan 5 by -missed.
         const Eigen::Rotation2Dd turn(-missed);
-        const Eigen::Vector2d p = yaw_origin.head<2>() + turn * (truth[s].head<2>() - yaw_origin.head<2>());
+        const Eigen::Vector2d p =
+            yaw_origin.head<2>() + turn * (truth[s].head<2>() - yaw_origin.head<2>());
         input.measured[s] = Pose::FromXyzRpy(p.x(), p.y(), 0, 0, 0, truth[s].z() - missed);
     }
     const auto step_error = [&](const MappingConfig& config) {
@@ -134,7 +138,8 @@ TEST(MappingAlignment, FindsATurnThatOdometryMissedByThirtyDegrees) {
     MappingConfig local = searched;
     local.pair_search_rad = 0.0;
     EXPECT_LT(step_error(searched), 0.5);
-    EXPECT_GT(step_error(local), 5.0);  // the test can tell: without the search the turn stays wrong
+    EXPECT_GT(step_error(local),
+              5.0);  // the test can tell: without the search the turn stays wrong
 }
 
 TEST(MappingAlignment, KeepsTheFirstPoseWithoutAPrior) {
@@ -155,7 +160,8 @@ TEST(MappingAlignment, RefusesScansThatAreAllNoReturn) {
         AlignScans(input, MappingConfig::Rotorcraft());
         FAIL() << "expected an error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("none of the 4 scans has 5 or more returns"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("none of the 4 scans has 5 or more returns"),
+                  std::string::npos)
             << e.what();
     }
 }
@@ -168,7 +174,8 @@ TEST(MappingAlignment, RefusesANaNPoseNamingTheScanAndAxis) {
         AlignScans(input, MappingConfig::PlanarOdometry());
         FAIL() << "expected an error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("scan 2 (t = 0.2 s): measured pose y is nan"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("scan 2 (t = 0.2 s): measured pose y is nan"),
+                  std::string::npos)
             << e.what();
     }
 }
@@ -180,7 +187,8 @@ TEST(MappingAlignment, WarnsOfAFeaturelessCorridorAndStaysFinite) {
     MappingInput input = Trajectory(corridor, 10, 0.02, truth);
     const MappingResult result = AlignScans(input, MappingConfig::PlanarOdometry());
     ASSERT_FALSE(result.warnings.empty());
-    EXPECT_NE(result.warnings.front().find("featureless"), std::string::npos) << result.warnings.front();
+    EXPECT_NE(result.warnings.front().find("featureless"), std::string::npos)
+        << result.warnings.front();
     for (const Pose& pose : result.poses) {
         for (double v : pose.values) EXPECT_TRUE(std::isfinite(v));
     }
@@ -204,7 +212,7 @@ TEST(MappingAlignment, WorldPointsPlaceAReturnThroughPoseAndMount) {
     input.t = {0.0};
     input.measured = {Pose::FromXyzRpy(1.0, 2.0, 2.0, 0, 0, std::numbers::pi / 2)};
     input.mount = Pose::FromXyzRpy(0, 0, 0, 0, std::numbers::pi / 2, 0);  // downward (spec default)
-    input.points_s = {{Eigen::Vector2d(1.5, 0.0)}};  // the middle beam, 1.5 m
+    input.points_s = {{Eigen::Vector2d(1.5, 0.0)}};                       // the middle beam, 1.5 m
     const auto points = WorldPoints(input, input.measured);
     ASSERT_EQ(points.size(), 1u);
     EXPECT_NEAR((points[0] - Eigen::Vector3d(1.0, 2.0, 0.5)).norm(), 0.0, 1e-12);

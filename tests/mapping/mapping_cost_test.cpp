@@ -26,11 +26,13 @@ std::vector<PointPair> RandomPairs(std::mt19937_64& rng, bool anisotropic) {
     for (int i = 0; i < 60; ++i) {
         // A return in the current sensor plane, expressed in the current carriage frame.
         const Eigen::Vector3d p_s(3.0 + u(rng), 2.0 * u(rng), 0.0);
-        PointPair pair{kMount.Transform() * p_s, Eigen::Vector2d(3.0 + u(rng), 2.0 * u(rng)), Eigen::Matrix2d::Identity() / 0.01};
+        PointPair pair{kMount.Transform() * p_s, Eigen::Vector2d(3.0 + u(rng), 2.0 * u(rng)),
+                       Eigen::Matrix2d::Identity() / 0.01};
         if (anisotropic) {
             const double a = std::numbers::pi * u(rng);
             const Eigen::Vector2d n(std::cos(a), std::sin(a));
-            pair.information = n * n.transpose() / (0.02 * 0.02) + (Eigen::Matrix2d::Identity() - n * n.transpose()) / 0.01;
+            pair.information = n * n.transpose() / (0.02 * 0.02) +
+                               (Eigen::Matrix2d::Identity() - n * n.transpose()) / 0.01;
         }
         pairs.push_back(pair);
     }
@@ -40,7 +42,8 @@ std::vector<PointPair> RandomPairs(std::mt19937_64& rng, bool anisotropic) {
 // sum_i d_i^T W_i d_i with d_i the current point mapped into the previous sensor frame, minus
 // its partner there: eq. 3 written out, one point at a time.
 double DirectSum(const std::vector<PointPair>& pairs, const Pose& previous, const Pose& current) {
-    const Eigen::Isometry3d T = kMount.Transform().inverse() * previous.Transform().inverse() * current.Transform();
+    const Eigen::Isometry3d T =
+        kMount.Transform().inverse() * previous.Transform().inverse() * current.Transform();
     double sum = 0.0;
     for (const PointPair& pair : pairs) {
         const Eigen::Vector2d d = (T * pair.p_current_c).head<2>() - pair.q_previous_s;
@@ -64,13 +67,15 @@ double FactoredSum(const ScanConsistencyCost& cost, const Pose& previous, const 
 
 // At six random pose pairs, the factored cost differs from eq. 3 written out point by point over
 // `pairs` by one constant: the poses move the sum by thousands, the constant must not move.
-void ExpectPointSumUpToAConstant(const ScanConsistencyCost& cost, const std::vector<PointPair>& pairs,
-                                 std::mt19937_64& rng) {
+void ExpectPointSumUpToAConstant(const ScanConsistencyCost& cost,
+                                 const std::vector<PointPair>& pairs, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     double offset = NAN;
     for (int trial = 0; trial < 6; ++trial) {
-        const Pose previous = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
-        const Pose current = Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
+        const Pose previous =
+            Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
+        const Pose current =
+            Pose::FromXyzRpy(u(rng), u(rng), 2.0 + u(rng), 0.1 * u(rng), 0.1 * u(rng), u(rng));
         const double direct = DirectSum(pairs, previous, current);
         const double difference = direct - FactoredSum(cost, previous, current);
         if (trial == 0) offset = difference;
@@ -80,7 +85,8 @@ void ExpectPointSumUpToAConstant(const ScanConsistencyCost& cost, const std::vec
 
 class ScanConsistencyCostB : public ::testing::TestWithParam<bool> {};
 
-INSTANTIATE_TEST_SUITE_P(IsotropicAndPointToLine, ScanConsistencyCostB, ::testing::Values(false, true));
+INSTANTIATE_TEST_SUITE_P(IsotropicAndPointToLine, ScanConsistencyCostB,
+                         ::testing::Values(false, true));
 
 TEST_P(ScanConsistencyCostB, EqualsThePointSumUpToAConstantAtAnyPoses) {
     std::mt19937_64 rng(5);
@@ -104,12 +110,14 @@ TEST(ScanConsistencyCost, ResetLeavesTheNewAssociationsPointSumAndNothingOfTheOl
 
 TEST(PointInformation, IsThinAcrossALineAndIsotropicAtACornerAndOnRepeatedPoints) {
     const double sd = 0.1, sd_n = 0.02, angle = 0.4;
-    const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-std::sin(angle), std::cos(angle));
+    const Eigen::Vector2d along(std::cos(angle), std::sin(angle)),
+        across(-std::sin(angle), std::cos(angle));
     std::vector<Eigen::Vector2d> points;
     for (int k = 0; k < 9; ++k) points.push_back(Eigen::Vector2d(2.0, 1.0) + 0.03 * k * along);
     // A corner: then 5 points at a right angle to the line.
     for (int k = 1; k <= 5; ++k) points.push_back(points[8] + 0.03 * k * across);
-    for (int k = 0; k < 5; ++k) points.push_back(Eigen::Vector2d(5.0, 5.0));  // one spot, five times
+    for (int k = 0; k < 5; ++k)
+        points.push_back(Eigen::Vector2d(5.0, 5.0));  // one spot, five times
 
     const auto W = PointInformation(points, sd, sd_n);
     ASSERT_EQ(W.size(), points.size());
@@ -119,9 +127,10 @@ TEST(PointInformation, IsThinAcrossALineAndIsotropicAtACornerAndOnRepeatedPoints
         EXPECT_NEAR(along.dot(W[j] * along), 1.0 / (sd * sd), 1e-6) << j;
         EXPECT_NEAR(across.dot(W[j] * along), 0.0, 1e-6) << j;
     }
-    EXPECT_TRUE(W[8].isApprox(isotropic)) << W[8];  // the corner
+    EXPECT_TRUE(W[8].isApprox(isotropic)) << W[8];    // the corner
     EXPECT_TRUE(W[16].isApprox(isotropic)) << W[16];  // the repeated points: no direction
-    for (const Eigen::Matrix2d& w : PointInformation(points, sd, 0.0)) EXPECT_TRUE(w.isApprox(isotropic));
+    for (const Eigen::Matrix2d& w : PointInformation(points, sd, 0.0))
+        EXPECT_TRUE(w.isApprox(isotropic));
 }
 
 }  // namespace

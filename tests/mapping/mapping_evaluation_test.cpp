@@ -1,10 +1,10 @@
 // The map's yardsticks: distance to the scene's surfaces and the relation metric of Kuemmerle
 // et al. 2009, against hand-computed values.
+#include "sistr/mapping/mapping_evaluation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
-
-#include "sistr/mapping/mapping_evaluation.hpp"
 
 namespace sistr::mapping {
 namespace {
@@ -14,20 +14,22 @@ TEST(MappingEvaluation, DistanceToSceneIsToTheNearestSurface) {
     scene.boxes.push_back({{1, 1, 0}, {2, 2, 1}, "plywood"});
     scene.cylinders.push_back({{5, 5, 0}, 0.1, 2.0, "steel"});
     scene.wires.push_back({{0, 4, 3}, {2, 4, 3}, 0.003});
-    EXPECT_NEAR(DistanceToScene(scene, {0.5, 0.5, 0.2}), 0.2, 1e-12);   // the floor
-    EXPECT_NEAR(DistanceToScene(scene, {1.5, 1.5, 1.05}), 0.05, 1e-12); // above the box top
-    EXPECT_NEAR(DistanceToScene(scene, {1.5, 1.5, 0.9}), 0.1, 1e-12);   // inside, 0.1 below the top
-    EXPECT_NEAR(DistanceToScene(scene, {5.3, 5.0, 1.0}), 0.2, 1e-12);   // beside the cylinder
-    EXPECT_NEAR(DistanceToScene(scene, {1.0, 4.0, 3.1}), 0.097, 1e-12); // over the wire
+    EXPECT_NEAR(DistanceToScene(scene, {0.5, 0.5, 0.2}), 0.2, 1e-12);    // the floor
+    EXPECT_NEAR(DistanceToScene(scene, {1.5, 1.5, 1.05}), 0.05, 1e-12);  // above the box top
+    EXPECT_NEAR(DistanceToScene(scene, {1.5, 1.5, 0.9}), 0.1, 1e-12);  // inside, 0.1 below the top
+    EXPECT_NEAR(DistanceToScene(scene, {5.3, 5.0, 1.0}), 0.2, 1e-12);  // beside the cylinder
+    EXPECT_NEAR(DistanceToScene(scene, {1.0, 4.0, 3.1}), 0.097, 1e-12);  // over the wire
 }
 
 TEST(MappingEvaluation, RelationErrorIsTheMotionDifference) {
     const std::vector<double> t = {0.0, 1.0, 2.0};
-    const std::vector<Pose> reference = {Pose::FromXyzRpy(0, 0, 0, 0, 0, 0), Pose::FromXyzRpy(1, 0, 0, 0, 0, 0),
+    const std::vector<Pose> reference = {Pose::FromXyzRpy(0, 0, 0, 0, 0, 0),
+                                         Pose::FromXyzRpy(1, 0, 0, 0, 0, 0),
                                          Pose::FromXyzRpy(2, 0, 0, 0, 0, 0)};
     // The estimate is 0.1 m long on the second step and turned 2 deg there.
     const double turn = 2.0 * std::numbers::pi / 180.0;
-    const std::vector<Pose> estimate = {reference[0], reference[1], Pose::FromXyzRpy(2.1, 0, 0, 0, 0, turn)};
+    const std::vector<Pose> estimate = {reference[0], reference[1],
+                                        Pose::FromXyzRpy(2.1, 0, 0, 0, 0, turn)};
     const auto relations = RelationsFromPoses(t, reference, 0.0);
     ASSERT_EQ(relations.size(), 2u);
     const RelationError e = EvaluateRelations(relations, t, estimate);
@@ -41,7 +43,8 @@ TEST(MappingEvaluation, RelationErrorIsTheMotionDifference) {
 
 TEST(MappingEvaluation, ComparePosesReportsPerAxisRms) {
     const std::vector<Pose> reference = {Pose{}, Pose{}};
-    const std::vector<Pose> estimate = {Pose::FromXyzRpy(0.03, 0, 0, 0, 0, 0), Pose::FromXyzRpy(-0.03, 0, 0.04, 0, 0, 0)};
+    const std::vector<Pose> estimate = {Pose::FromXyzRpy(0.03, 0, 0, 0, 0, 0),
+                                        Pose::FromXyzRpy(-0.03, 0, 0.04, 0, 0, 0)};
     const PoseError e = ComparePoses(estimate, reference);
     EXPECT_NEAR(e.rms_xyz_m[0], 0.03, 1e-12);
     EXPECT_NEAR(e.rms_xyz_m[2], std::sqrt(0.0008), 1e-12);

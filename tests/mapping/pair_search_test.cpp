@@ -2,6 +2,8 @@
 // from two poses, the measured motion a quarter radian and centimetres off. The answer must be
 // the constructed motion, to a few millimetres (which the coarse point-to-point stage alone does
 // not reach: the refinement on the pair's score must do its part).
+#include "pair_search.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <random>
 #include <vector>
 
-#include "pair_search.hpp"
 #include "point_information.hpp"
 
 namespace sistr::mapping {
@@ -22,8 +23,8 @@ struct PairSearchTestWall {
 // A 9 x 5 m room with a pillar, in the world plane.
 std::vector<PairSearchTestWall> PairSearchTestRoom() {
     const auto box = [](double x0, double y0, double x1, double y1) {
-        return std::vector<PairSearchTestWall>{{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}},
-                                               {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}};
+        return std::vector<PairSearchTestWall>{
+            {{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}};
     };
     std::vector<PairSearchTestWall> walls = box(-3.0, -1.0, 6.0, 4.0);
     for (const PairSearchTestWall& w : box(2.0, 1.5, 2.6, 2.1)) walls.push_back(w);
@@ -32,7 +33,8 @@ std::vector<PairSearchTestWall> PairSearchTestRoom() {
 
 // 361 beams over the half plane ahead of a sensor at (x, y) facing yaw, in beam order: each
 // return in the sensor frame (x ahead), 5 mm of range noise.
-std::vector<Eigen::Vector2d> PairSearchTestScan(double x, double y, double yaw, std::mt19937_64& rng) {
+std::vector<Eigen::Vector2d> PairSearchTestScan(double x, double y, double yaw,
+                                                std::mt19937_64& rng) {
     std::normal_distribution<double> noise(0.0, 0.005);
     std::vector<Eigen::Vector2d> points;
     for (int beam = 0; beam <= 360; ++beam) {
@@ -59,7 +61,8 @@ TEST(PairSearch, RecoversTheConstructedMotionFromAQuarterRadianAndCentimetresOff
     std::mt19937_64 rng(11);
     const PlanarMotion truth{0.45, 0.12, 0.3};
     const std::vector<Eigen::Vector2d> previous_s = PairSearchTestScan(0.0, 0.0, 0.0, rng);
-    const std::vector<Eigen::Vector2d> current_s = PairSearchTestScan(truth.x, truth.y, truth.yaw, rng);
+    const std::vector<Eigen::Vector2d> current_s =
+        PairSearchTestScan(truth.x, truth.y, truth.yaw, rng);
     // A level mount at the carriage's origin: sensor and carriage frames are one.
     const MountGeometry mount{Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()};
     std::vector<Eigen::Vector3d> previous_c, current_c;
@@ -73,8 +76,8 @@ TEST(PairSearch, RecoversTheConstructedMotionFromAQuarterRadianAndCentimetresOff
         PointInformation(previous_s, settings.point_sd_m, settings.point_normal_sd_m);
     const PlanarMotion measured{truth.x + 0.08, truth.y - 0.06, truth.yaw - 0.25};
 
-    const PlanarMotion found =
-        SearchPairMotion(tree, previous_s, previous_c, information, current_c, measured, mount, settings);
+    const PlanarMotion found = SearchPairMotion(tree, previous_s, previous_c, information,
+                                                current_c, measured, mount, settings);
     EXPECT_NEAR(found.x, truth.x, 0.003);
     EXPECT_NEAR(found.y, truth.y, 0.003);
     EXPECT_NEAR(found.yaw, truth.yaw, 0.001);

@@ -1,5 +1,7 @@
 // The mapper's bounded nearest-neighbour search and the bound it is given, against brute force
 // and against the information matrices themselves: the bound may change no association.
+#include "scan_association.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -12,7 +14,6 @@
 #include <vector>
 
 #include "point_information.hpp"
-#include "scan_association.hpp"
 
 namespace sistr::mapping {
 namespace {
@@ -42,10 +43,12 @@ TEST(ScanTree, NearestWithinIsTheBruteForceNearestInsideTheBoundAndNoneOutside) 
         }
         const double bound = 0.09;  // (0.3 m)^2: about half the queries find a point inside it
         // Started from no guess, the nearest point itself, the second nearest or any point.
-        for (const std::size_t guess : {ScanTree::kNone, best, second, static_cast<std::size_t>(q) % points.size()}) {
+        for (const std::size_t guess :
+             {ScanTree::kNone, best, second, static_cast<std::size_t>(q) % points.size()}) {
             double d2 = -1.0;
-            const std::size_t j = guess == ScanTree::kNone ? tree.NearestWithin(query, bound, d2)
-                                                           : tree.NearestWithin(query, bound, guess, d2);
+            const std::size_t j = guess == ScanTree::kNone
+                                      ? tree.NearestWithin(query, bound, d2)
+                                      : tree.NearestWithin(query, bound, guess, d2);
             if (best_d2 < bound) {
                 inside += guess == ScanTree::kNone;
                 guessed_inside += guess == second && second_d2 < bound;
@@ -74,7 +77,8 @@ TEST(ScanTree, NearestWithinAlongAScanInBeamOrderIsTheBruteForceNearest) {
         double range = 1e9;
         if (u.x() > 1e-12) range = std::min(range, 6.0 / u.x());
         if (std::abs(u.y()) > 1e-12) range = std::min(range, 4.0 / std::abs(u.y()));
-        const std::pair<Eigen::Vector2d, double> pillars[] = {{{3.0, 1.0}, 0.3}, {{2.0, -2.0}, 0.2}};
+        const std::pair<Eigen::Vector2d, double> pillars[] = {{{3.0, 1.0}, 0.3},
+                                                              {{2.0, -2.0}, 0.2}};
         for (const auto& [centre, radius] : pillars) {
             const double along = centre.dot(u), miss2 = centre.squaredNorm() - along * along;
             if (along > 0.0 && miss2 < radius * radius) {
@@ -85,15 +89,18 @@ TEST(ScanTree, NearestWithinAlongAScanInBeamOrderIsTheBruteForceNearest) {
     };
     std::vector<Eigen::Vector2d> points;
     for (int b = 0; b <= 360; ++b) {
-        const double bearing = (b - 180) * 0.5 * M_PI / 180.0;  // -90 to +90 degrees: exactly half a turn
-        if (b != 0 && b != 360 && unit(rng) < 0.1) continue;   // no return
-        points.push_back((range_at(bearing) + noise(rng)) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing)));
+        const double bearing =
+            (b - 180) * 0.5 * M_PI / 180.0;  // -90 to +90 degrees: exactly half a turn
+        if (b != 0 && b != 360 && unit(rng) < 0.1) continue;  // no return
+        points.push_back((range_at(bearing) + noise(rng)) *
+                         Eigen::Vector2d(std::cos(bearing), std::sin(bearing)));
     }
     const ScanTree tree(points);
     ASSERT_TRUE(tree.InBeamOrder());
 
     std::vector<Eigen::Vector2d> queries;
-    for (const auto& [dx, dy, dyaw] : {std::tuple{0.05, -0.02, 0.01}, {0.4, 0.3, -0.1}, {-0.8, 0.5, 0.3}}) {
+    for (const auto& [dx, dy, dyaw] :
+         {std::tuple{0.05, -0.02, 0.01}, {0.4, 0.3, -0.1}, {-0.8, 0.5, 0.3}}) {
         const Eigen::Rotation2Dd R(dyaw);
         for (const auto& p : points) queries.push_back(R * p + Eigen::Vector2d(dx, dy));
     }
@@ -114,7 +121,8 @@ TEST(ScanTree, NearestWithinAlongAScanInBeamOrderIsTheBruteForceNearest) {
             }
         }
         const std::size_t n = points.size();
-        for (const std::size_t guess : {best, (best + 1) % n, (best + n - 3) % n, (best + 8) % n, (q * 37) % n}) {
+        for (const std::size_t guess :
+             {best, (best + 1) % n, (best + n - 3) % n, (best + 8) % n, (q * 37) % n}) {
             const double guess_d2 = (points[guess] - query).squaredNorm();
             const bool walks = guess_d2 < bound && guess_d2 < 0.25 * query.squaredNorm();
             walked += walks;
@@ -140,7 +148,8 @@ TEST(ScanTree, NearestWithinAlongAScanInBeamOrderIsTheBruteForceNearest) {
     std::vector<Eigen::Vector2d> wide = points;
     wide.push_back(Eigen::Vector2d(-1.0, 0.1) * 3.0);
     const auto bearing = [](const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()); };
-    std::sort(wide.begin(), wide.end(), [&](const auto& a, const auto& b) { return bearing(a) < bearing(b); });
+    std::sort(wide.begin(), wide.end(),
+              [&](const auto& a, const auto& b) { return bearing(a) < bearing(b); });
     EXPECT_FALSE(ScanTree(wide).InBeamOrder());
 }
 

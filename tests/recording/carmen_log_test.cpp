@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sistr/core/error.hpp"
 #include "shared_material.hpp"
+#include "sistr/core/error.hpp"
 #include "sistr/recording/carmen_import.hpp"
 #include "temp_dir.hpp"
 
@@ -162,13 +162,15 @@ TEST(CarmenLog, ANonNumberIsAnErrorNamingTheField) {
     std::string text = FlaserLog(180);
     const std::size_t r11 = text.find("1.100000");
     text.replace(r11, 8, "abc");
-    EXPECT_NE(CarmenErrorOf(text).find("bad.log line 4: FLASER field 12 (r_11): 'abc' is not a number"),
-              std::string::npos)
+    EXPECT_NE(
+        CarmenErrorOf(text).find("bad.log line 4: FLASER field 12 (r_11): 'abc' is not a number"),
+        std::string::npos)
         << CarmenErrorOf(text);
     EXPECT_NE(CarmenErrorOf("ODOM 0 0 x 0 0 0 1 h 1\n").find("line 1: ODOM field 3 (theta)"),
               std::string::npos);
-    EXPECT_NE(CarmenErrorOf("ODOM 0 0 0 0 0 1 h 1\n").find("line 1: ODOM has 9 fields, expected 10"),
-              std::string::npos);
+    EXPECT_NE(
+        CarmenErrorOf("ODOM 0 0 0 0 0 1 h 1\n").find("line 1: ODOM has 9 fields, expected 10"),
+        std::string::npos);
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempFile(const std::string& name) {
-    return fs::temp_directory_path() / ("sistr-test-" + name + "-" + std::to_string(::getpid()) + ".csv");
+    return fs::temp_directory_path() /
+           ("sistr-test-" + name + "-" + std::to_string(::getpid()) + ".csv");
 }
 
 std::string GantryCsvErrorOf(const std::string& content) {
@@ -34,7 +35,8 @@ std::string GantryCsvErrorOf(const std::string& content) {
 // Conformance: a gantry log that an independent implementation of the spec wrote.
 TEST(GantryCsv, ReadsTheIndependentImplementationsGantryLog) {
     SISTR_SKIP_WITHOUT_SHARED("examples/independent/null-boxes-x/gantry.csv");
-    const auto samples = ReadGantryCsv(sistr::testing::SharedPath("examples/independent/null-boxes-x/gantry.csv"));
+    const auto samples =
+        ReadGantryCsv(sistr::testing::SharedPath("examples/independent/null-boxes-x/gantry.csv"));
     ASSERT_EQ(samples.size(), 3201u);
     EXPECT_DOUBLE_EQ(samples[0].commanded[Axis::kX], 0.4127);
     EXPECT_DOUBLE_EQ(samples[0].encoder[Axis::kY], 2.51895);
@@ -43,7 +45,8 @@ TEST(GantryCsv, ReadsTheIndependentImplementationsGantryLog) {
 
 TEST(GantryCsv, RoundTripsEveryDoubleExactly) {
     const fs::path file = TempFile("round-trip");
-    GantrySample a{0.0, Pose::FromXyzRpy(0.1, 1.0 / 3.0, 2.1, 0, 1e-17, -M_PI), Pose::FromXyzRpy(0.1000004, 2, 3, 4, 5, 6)};
+    GantrySample a{0.0, Pose::FromXyzRpy(0.1, 1.0 / 3.0, 2.1, 0, 1e-17, -M_PI),
+                   Pose::FromXyzRpy(0.1000004, 2, 3, 4, 5, 6)};
     GantrySample b = a;
     b.t = 0.01;
     {
@@ -71,19 +74,22 @@ TEST(GantryCsv, MissingFieldNamesTheLine) {
 
 TEST(GantryCsv, NotANumberNamesLineAndColumn) {
     const std::string header(kGantryHeader);
-    const std::string e = GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0,0,x,0,0,0,0\n");
+    const std::string e =
+        GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0,0,x,0,0,0,0\n");
     EXPECT_NE(e.find("line 3, column enc_y: 'x' is not a number"), std::string::npos) << e;
 }
 
 TEST(GantryCsv, NanIsRefused) {
     const std::string header(kGantryHeader);
-    const std::string e = GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,nan,0,0,0,0,0,0,0,0,0\n");
+    const std::string e =
+        GantryCsvErrorOf(header + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.01,0,0,nan,0,0,0,0,0,0,0,0,0\n");
     EXPECT_NE(e.find("column cmd_z"), std::string::npos) << e;
 }
 
 TEST(GantryCsv, TimesMustIncrease) {
     const std::string header(kGantryHeader);
-    const std::string e = GantryCsvErrorOf(header + "\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n");
+    const std::string e =
+        GantryCsvErrorOf(header + "\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n0.5,0,0,0,0,0,0,0,0,0,0,0,0\n");
     EXPECT_NE(e.find("line 3, column t"), std::string::npos) << e;
 }
 

@@ -69,13 +69,16 @@ TEST(ScansCsv, AShortRowNamesItsLine) {
 }
 
 TEST(ScansCsv, ARangeThatIsNotAnIntegerNamesLineAndColumn) {
-    EXPECT_NE(ErrorOf(Header(3) + "0,1,2.5,3\n", 3).find("line 2, column r1: '2.5'"), std::string::npos);
-    EXPECT_NE(ErrorOf(Header(3) + "0,1,-2,3\n", 3).find("line 2, column r1: '-2'"), std::string::npos);
+    EXPECT_NE(ErrorOf(Header(3) + "0,1,2.5,3\n", 3).find("line 2, column r1: '2.5'"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(Header(3) + "0,1,-2,3\n", 3).find("line 2, column r1: '-2'"),
+              std::string::npos);
 }
 
 TEST(ScansCsv, NanTimesAndTimesThatDoNotIncreaseAreRefused) {
     EXPECT_NE(ErrorOf(Header(2) + "nan,1,2\n", 2).find("line 2, column t"), std::string::npos);
-    EXPECT_NE(ErrorOf(Header(2) + "0.2,1,2\n0.1,1,2\n", 2).find("line 3, column t: time 0.1 does not increase"),
+    EXPECT_NE(ErrorOf(Header(2) + "0.2,1,2\n0.1,1,2\n", 2)
+                  .find("line 3, column t: time 0.1 does not increase"),
               std::string::npos);
 }
 

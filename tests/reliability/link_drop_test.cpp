@@ -59,9 +59,11 @@ TEST(LinkDrop, AResetMidRunIsNoticedAtOnceTheWatchdogStopsTheRigAndTheRunIsMarke
     ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--rig",
                       "127.0.0.1:" + std::to_string(proxy.Port()), "--no-store"});
     const auto deadline = Clock::now() + seconds(20);
-    while (GantryRows(out) < 50 && Clock::now() < deadline) std::this_thread::sleep_for(milliseconds(10));
+    while (GantryRows(out) < 50 && Clock::now() < deadline)
+        std::this_thread::sleep_for(milliseconds(10));
     ASSERT_GE(GantryRows(out), 50u);
-    RawClient observer(rig_port);  // the operator's own connection to the rig, not through the proxy
+    RawClient observer(
+        rig_port);  // the operator's own connection to the rig, not through the proxy
     ASSERT_GT(std::abs(RawClient::Velocity(observer.ReadStatus(), Axis::kX)), 0.05);  // moving
     proxy.Reset();
     const auto reset = Clock::now();
@@ -71,7 +73,8 @@ TEST(LinkDrop, AResetMidRunIsNoticedAtOnceTheWatchdogStopsTheRigAndTheRunIsMarke
     while (Clock::now() - reset < seconds(2)) {
         const RawClient::Status status = observer.ReadStatus();
         const double since = std::chrono::duration<double>(Clock::now() - reset).count();
-        if (tripped_s < 0.0 && (RawClient::At(status, regs::kStatusWord) & regs::kStatusWatchdogTripped)) {
+        if (tripped_s < 0.0 &&
+            (RawClient::At(status, regs::kStatusWord) & regs::kStatusWatchdogTripped)) {
             tripped_s = since;
         }
         bool still = true;
@@ -98,7 +101,8 @@ TEST(LinkDrop, AResetMidRunIsNoticedAtOnceTheWatchdogStopsTheRigAndTheRunIsMarke
     const std::size_t rows = GantryRows(out);
     EXPECT_EQ(rows, answered);
     EXPECT_EQ(RunField(out, "cycles"), std::to_string(rows));
-    EXPECT_NE(RunField(out, "message").find("cycle " + std::to_string(rows) + " "), std::string::npos)
+    EXPECT_NE(RunField(out, "message").find("cycle " + std::to_string(rows) + " "),
+              std::string::npos)
         << RunField(out, "message");
     EXPECT_EQ(RecordingError(out), "");
 }

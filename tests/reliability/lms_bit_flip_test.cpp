@@ -28,7 +28,7 @@ constexpr std::uint8_t kScanReply = 0xB0;
 
 // Every scan different: value 0 is the sweep count, the others vary with it.
 class CountingSource : public ScanSource {
-public:
+  public:
     bool Measure(double t_s, const LmsVariant& variant, MeasuredScan& scan) override {
         const auto sweep = static_cast<std::uint16_t>(std::lround(t_s * 75.0));
         scan.values.resize(static_cast<std::size_t>(variant.BeamCount()));
@@ -54,8 +54,7 @@ std::vector<SentTelegram> SentScans(const Bytes& stream) {
             ++at;
             continue;
         }
-        const FrameResult frame =
-            DecodeTelegram(std::span(stream).subspan(at), kLmsHostAddress);
+        const FrameResult frame = DecodeTelegram(std::span(stream).subspan(at), kLmsHostAddress);
         if (frame.status != FrameStatus::kOk) break;  // the last one, cut short by the stop
         if (frame.payload[0] == kScanReply) {
             scans.push_back({at, Bytes(stream.begin() + static_cast<long>(at),
@@ -84,7 +83,7 @@ TEST(LmsBitFlips, OnePercentOfBitsFlippedCountsCrcFailuresStoresNoCorruptScanAnd
     std::mt19937_64 rng(20261212);
     std::bernoulli_distribution flip(0.01);
     std::uint64_t flipped_bits = 0, noisy_bits = 0;
-    std::int64_t telegram = -1;        // index of the telegram the framer is in
+    std::int64_t telegram = -1;  // index of the telegram the framer is in
     std::int64_t first_noisy = std::numeric_limits<std::int64_t>::max();
     std::size_t header = 0, body = 0;  // framer: next header byte, body bytes still to come
     testing::TcpProxy proxy(unit_port, [&](std::span<std::uint8_t> bytes, std::uint64_t offset) {
@@ -114,7 +113,8 @@ TEST(LmsBitFlips, OnePercentOfBitsFlippedCountsCrcFailuresStoresNoCorruptScanAnd
             } else {
                 in_telegram = false;  // ACK / NAK between telegrams
             }
-            if (!in_telegram || telegram < first_noisy || telegram >= first_noisy + kNoisyTelegrams) continue;
+            if (!in_telegram || telegram < first_noisy || telegram >= first_noisy + kNoisyTelegrams)
+                continue;
             if (noisy_bits == 0) noisy_from = offset + i;
             noisy_to = offset + i + 1;
             for (int bit = 0; bit < 8; ++bit) {
@@ -157,7 +157,8 @@ TEST(LmsBitFlips, OnePercentOfBitsFlippedCountsCrcFailuresStoresNoCorruptScanAnd
     std::size_t last = 0;
     for (std::size_t d = 0; d < delivered.size(); ++d) {
         const auto found = index_of.find(key(delivered[d]));
-        ASSERT_NE(found, index_of.end()) << "scan " << d << " was never sent: a corrupt scan passed";
+        ASSERT_NE(found, index_of.end())
+            << "scan " << d << " was never sent: a corrupt scan passed";
         if (d > 0) {
             EXPECT_GT(found->second, last) << d;
         }
@@ -184,13 +185,14 @@ TEST(LmsBitFlips, OnePercentOfBitsFlippedCountsCrcFailuresStoresNoCorruptScanAnd
             << "scan " << k << " after the noise was lost";
     }
     EXPECT_GE(after_noise, kScansWanted - kScansBeforeNoise - 5);
-    std::printf("%llu of %llu bits flipped over %zu telegrams; CRC failures %llu, bad lengths %llu, "
-                "garbage bytes %llu, dropped scans %llu, scans delivered %zu (all as sent)\n",
-                static_cast<unsigned long long>(flipped_bits), static_cast<unsigned long long>(noisy_bits),
-                hit, static_cast<unsigned long long>(counters.stream.crc_failures),
-                static_cast<unsigned long long>(counters.stream.bad_lengths),
-                static_cast<unsigned long long>(counters.stream.garbage_bytes),
-                static_cast<unsigned long long>(counters.dropped_scans), delivered.size());
+    std::printf(
+        "%llu of %llu bits flipped over %zu telegrams; CRC failures %llu, bad lengths %llu, "
+        "garbage bytes %llu, dropped scans %llu, scans delivered %zu (all as sent)\n",
+        static_cast<unsigned long long>(flipped_bits), static_cast<unsigned long long>(noisy_bits),
+        hit, static_cast<unsigned long long>(counters.stream.crc_failures),
+        static_cast<unsigned long long>(counters.stream.bad_lengths),
+        static_cast<unsigned long long>(counters.stream.garbage_bytes),
+        static_cast<unsigned long long>(counters.dropped_scans), delivered.size());
     EXPECT_GE(counters.dropped_scans, hit - 2);
     EXPECT_LE(counters.dropped_scans, hit);
 }

@@ -33,7 +33,7 @@ struct Escapes {
 };
 
 class Sandbox {
-public:
+  public:
     Sandbox() : dir_("escape") { fs::create_directories(Root()); }
     fs::path Root() const { return dir_ / "sandbox"; }
     fs::path Out() const { return Root() / "out"; }
@@ -43,9 +43,7 @@ public:
         std::ofstream(file) << text;
         return file;
     }
-    void Snapshot() {
-        before_ = Tree(dir_.Path());
-    }
+    void Snapshot() { before_ = Tree(dir_.Path()); }
     // Files that appeared outside out/ since Snapshot().
     std::set<std::string> Escaped() const {
         std::set<std::string> escaped;
@@ -57,7 +55,7 @@ public:
         return escaped;
     }
 
-private:
+  private:
     TempDir dir_;
     std::set<std::string> before_;
 };
@@ -85,9 +83,8 @@ TEST(PathEscape, AnExperimentNamedWithDotsAndSlashesRecordsOnlyIntoItsOutputDire
         Sandbox box;
         const fs::path file = box.Write("e.yaml", Experiment(name));
         box.Snapshot();
-        const CommandResult run =
-            RunSistr({"run", file.string(), "--out", box.Out().string(), "--store",
-                      (box.Out() / "runs.sqlite").string()});
+        const CommandResult run = RunSistr({"run", file.string(), "--out", box.Out().string(),
+                                            "--store", (box.Out() / "runs.sqlite").string()});
         EXPECT_EQ(run.status, 0) << name << "\n" << run.out << run.err;
         EXPECT_EQ(box.Escaped(), std::set<std::string>{}) << name << ":\n" << Joined(box.Escaped());
         // The report's files carry the name too.
@@ -119,7 +116,8 @@ TEST(PathEscape, ACampaignWhoseNameIsNotAPlainFolderNameIsRefusedBeforeAnythingI
 fs::path RecordInto(Sandbox& box) {
     const fs::path file = box.Write("e.yaml", Experiment("plain"));
     const fs::path recording = box.Root() / "in" / "rec";
-    const CommandResult run = RunSistr({"run", file.string(), "--out", recording.string(), "--no-store"});
+    const CommandResult run =
+        RunSistr({"run", file.string(), "--out", recording.string(), "--no-store"});
     EXPECT_EQ(run.status, 0) << run.out << run.err;
     return recording;
 }
@@ -144,7 +142,8 @@ TEST(PathEscape, ARecordingWhoseFilesPointOutsideItIsRefusedByImport) {
         std::ofstream(box.Root() / "in" / "x.json") << "{}";  // something to find there
         box.Snapshot();
         const fs::path store = box.Out() / "runs.sqlite";
-        const CommandResult import = RunSistr({"import", recording.string(), "--store", store.string()});
+        const CommandResult import =
+            RunSistr({"import", recording.string(), "--store", store.string()});
         EXPECT_EQ(import.status, 1) << to << "\n" << import.out << import.err;
         EXPECT_NE(import.err.find("recording.json"), std::string::npos) << import.err;
         // The report reads no scene: it may run, but writes into its --out only.

@@ -156,8 +156,8 @@ TEST(RandomTrajectories, TenThousandNeverCommandAPoseOutsideTheWorkspaceOrASpeed
         mapping.scale = 0.5 + 1.5 * unit(rng);
         mapping.clip = true;
         const MappedTrajectory mapped = MapToWorkspace(aircraft, mapping, limits);
-        ASSERT_TRUE(mapped.Flyable()) << "trajectory " << n << ": clipping left "
-                                      << mapped.violations.front().Describe();
+        ASSERT_TRUE(mapped.Flyable())
+            << "trajectory " << n << ": clipping left " << mapped.violations.front().Describe();
         if (!mapped.violations.empty()) ++clipped;
         const Trajectory commanded = Commanded(mapped.setpoints);
         const std::string breach = FirstBreach(commanded, limits, 1e-9);
@@ -167,7 +167,8 @@ TEST(RandomTrajectories, TenThousandNeverCommandAPoseOutsideTheWorkspaceOrASpeed
         // has no accelerations; the clipper keeps its assumed ones at the trajectory's own
         // samples, which sampling at another rate can concentrate into one cycle.
         for (const LimitViolation& v : CheckTrajectory(commanded, limits)) {
-            ASSERT_EQ(v.kind, LimitKind::kAcceleration) << "trajectory " << n << ": " << v.Describe();
+            ASSERT_EQ(v.kind, LimitKind::kAcceleration)
+                << "trajectory " << n << ": " << v.Describe();
             if (knot_dt == 0.01) ++accel_at_loop_rate;
         }
 
@@ -194,7 +195,8 @@ TEST(RandomTrajectories, TenThousandNeverCommandAPoseOutsideTheWorkspaceOrASpeed
         }
         for (Axis axis : kAllAxes) {
             const int encoder = regs::EncoderOffset(axis);
-            EXPECT_EQ(RawClient::Counts(flight.later, encoder), RawClient::Counts(flight.after, encoder))
+            EXPECT_EQ(RawClient::Counts(flight.later, encoder),
+                      RawClient::Counts(flight.after, encoder))
                 << "trajectory " << n << ": " << AxisName(axis) << " moved after the e-stop";
         }
         EXPECT_TRUE(RawClient::At(flight.later, regs::kStatusWord) & regs::kStatusEmergencyStop);

@@ -1,7 +1,7 @@
 #pragma once
 // A loopback TCP proxy for fault tests: it accepts clients on 127.0.0.1 one at a time, connects
-// each to an upstream server and forwards both ways on a thread of its own. The bytes going from the
-// server to the client can be altered on the way (bit flips), and the link can be cut with a
+// each to an upstream server and forwards both ways on a thread of its own. The bytes going from
+// the server to the client can be altered on the way (bit flips), and the link can be cut with a
 // TCP reset on both sides while the server itself lives on.
 #include <atomic>
 #include <cstdint>
@@ -14,7 +14,7 @@
 namespace sistr::testing {
 
 class TcpProxy {
-public:
+  public:
     // Alters bytes from the server before the client gets them; `offset` counts every byte
     // the server has sent through the proxy before this chunk.
     using Tamper = std::function<void(std::span<std::uint8_t> bytes, std::uint64_t offset)>;
@@ -36,7 +36,7 @@ public:
     // A copy of every byte the server sent, before any tampering.
     std::vector<std::uint8_t> ServerBytes() const;
 
-private:
+  private:
     void Forward();
     void Pump(int client);
 

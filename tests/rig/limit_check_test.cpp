@@ -14,7 +14,6 @@ using testing::Centre;
 using testing::Distance;
 using testing::Sampled;
 
-
 // Holds at the centre, then moves `axis` at `speed` for `duration_s` from t = 1 s, then holds.
 Trajectory ConstantSpeed(Axis axis, double speed, double duration_s, double rate_hz = 100.0) {
     return Sampled(duration_s + 2.0, rate_hz, [=](double t) {
@@ -35,8 +34,8 @@ TEST(RigLimits, CarriesTheSeedPapersTable1Speeds) {
 }
 
 TEST(CheckTrajectory, ReportsASpeedAboveTheMaximumOnceWithItsSpeed) {
-    const auto violations = CheckTrajectory(ConstantSpeed(Axis::kX, 0.75, 1.0, 1.0),
-                                            RigLimits::Sistr());
+    const auto violations =
+        CheckTrajectory(ConstantSpeed(Axis::kX, 0.75, 1.0, 1.0), RigLimits::Sistr());
     ASSERT_EQ(violations.size(), 1u);
     EXPECT_EQ(violations[0].kind, LimitKind::kSpeedAboveMax);
     EXPECT_EQ(violations[0].axis, Axis::kX);
@@ -67,8 +66,8 @@ TEST(CheckTrajectory, AcceptsSpeedsInsideTable1AndReportsThoseJustOutsideOnEachA
 }
 
 TEST(CheckTrajectory, ReportsAFiveMillimetrePerSecondCreepOnXAsBelowTheMinimumSpeed) {
-    const auto violations = CheckTrajectory(ConstantSpeed(Axis::kX, 0.005, 2.0),
-                                            RigLimits::Sistr());
+    const auto violations =
+        CheckTrajectory(ConstantSpeed(Axis::kX, 0.005, 2.0), RigLimits::Sistr());
     ASSERT_EQ(violations.size(), 1u);
     EXPECT_EQ(violations[0].kind, LimitKind::kSpeedBelowMin);
     EXPECT_EQ(violations[0].axis, Axis::kX);
@@ -85,8 +84,8 @@ TEST(CheckTrajectory, IgnoresACreepThatStaysWithinTheStictionTolerance) {
 // Rest, +0.5 m/s, through zero at the full 1 m/s^2 to -0.5 m/s, rest: sampled at 100 Hz and at
 // 30 Hz (phase changes between samples), on the axis with the highest minimum speed (z).
 TEST(CheckTrajectory, DoesNotReportTheRampThroughZeroSpeedOfATrapezoid) {
-    const std::vector<std::pair<double, double>> phases = {
-        {0.5, 0.0}, {0.5, 1.0}, {1.0, 0.0}, {1.0, -1.0}, {1.0, 0.0}, {0.5, 1.0}};
+    const std::vector<std::pair<double, double>> phases = {{0.5, 0.0},  {0.5, 1.0}, {1.0, 0.0},
+                                                           {1.0, -1.0}, {1.0, 0.0}, {0.5, 1.0}};
     for (double rate_hz : {100.0, 30.0}) {
         const Trajectory trapezoid = Sampled(5.0, rate_hz, [&](double t) {
             Pose p = Centre();
@@ -101,8 +100,7 @@ TEST(CheckTrajectory, DoesNotReportTheRampThroughZeroSpeedOfATrapezoid) {
 
 TEST(CheckTrajectory, ReportsAnInstantaneousSpeedJumpAsAnAcceleration) {
     // 0 to 0.5 m/s between two 10 ms segments: 0.5 / 0.01 = 50 m/s^2, at the sample t = 1 s.
-    const auto violations = CheckTrajectory(ConstantSpeed(Axis::kY, 0.5, 1.0),
-                                            RigLimits::Sistr());
+    const auto violations = CheckTrajectory(ConstantSpeed(Axis::kY, 0.5, 1.0), RigLimits::Sistr());
     ASSERT_EQ(violations.size(), 2u);
     for (const LimitViolation& v : violations) {
         EXPECT_EQ(v.kind, LimitKind::kAcceleration);
@@ -115,11 +113,11 @@ TEST(CheckTrajectory, ReportsAnInstantaneousSpeedJumpAsAnAcceleration) {
 
 TEST(CheckTrajectory, JudgesASpeedChangeBetweenWaypointsOverTheirMeanSegmentDuration) {
     // Waypoints 1 s apart: 0 to 0.5 m/s over 1 s is 0.5 m/s^2, flyable.
-    EXPECT_TRUE(CheckTrajectory(ConstantSpeed(Axis::kX, 0.5, 2.0, 1.0), RigLimits::Sistr())
-                    .empty());
+    EXPECT_TRUE(
+        CheckTrajectory(ConstantSpeed(Axis::kX, 0.5, 2.0, 1.0), RigLimits::Sistr()).empty());
     // Waypoints 0.5 s apart: 0 to 0.6 m/s over 0.5 s is 1.2 m/s^2.
-    const auto violations = CheckTrajectory(ConstantSpeed(Axis::kX, 0.6, 2.0, 2.0),
-                                            RigLimits::Sistr());
+    const auto violations =
+        CheckTrajectory(ConstantSpeed(Axis::kX, 0.6, 2.0, 2.0), RigLimits::Sistr());
     ASSERT_EQ(violations.size(), 2u);
     EXPECT_EQ(violations[0].kind, LimitKind::kAcceleration);
     EXPECT_NEAR(violations[0].value, 1.2, 1e-9);

@@ -23,11 +23,13 @@ const RegisterLayout kDefaultMap;  // the default map
 TEST(ModbusExceptions, AWriteToAReadOnlyStatusRegisterGetsException02) {
     EmulatorProcess emulator;
     RawClient client(emulator.Port());
-    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.StatusAddress(regs::kStatusWord), 1), -1);
+    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.StatusAddress(regs::kStatusWord), 1),
+              -1);
     EXPECT_EQ(errno, EMBXILADD);
     const std::uint16_t values[2] = {0, 0};
-    EXPECT_EQ(modbus_write_registers(client.get(), kDefaultMap.StatusAddress(regs::kEncoders), 2, values),
-              -1);
+    EXPECT_EQ(
+        modbus_write_registers(client.get(), kDefaultMap.StatusAddress(regs::kEncoders), 2, values),
+        -1);
     EXPECT_EQ(errno, EMBXILADD);
 }
 
@@ -39,7 +41,9 @@ TEST(ModbusExceptions, ARequestBeyondTheMapGetsException02) {
     EXPECT_EQ(errno, EMBXILADD);
     EXPECT_EQ(modbus_read_registers(client.get(), 0x0050, 1, &value), -1);  // between the blocks
     EXPECT_EQ(errno, EMBXILADD);
-    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.CommandAddress(regs::kCommandCount), 1), -1);
+    EXPECT_EQ(
+        modbus_write_register(client.get(), kDefaultMap.CommandAddress(regs::kCommandCount), 1),
+        -1);
     EXPECT_EQ(errno, EMBXILADD);
 }
 
@@ -59,12 +63,13 @@ TEST(ModbusExceptions, ACountOverTheProtocolLimitGetsException03) {
 TEST(ModbusExceptions, AnInvalidValueGetsException03AndChangesNothing) {
     EmulatorProcess emulator;
     RawClient client(emulator.Port());
-    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.CommandAddress(regs::kClockMode), 7), -1);
+    EXPECT_EQ(modbus_write_register(client.get(), kDefaultMap.CommandAddress(regs::kClockMode), 7),
+              -1);
     EXPECT_EQ(errno, EMBXILVAL);
     std::uint16_t clock_mode = 99;
-    ASSERT_EQ(
-        modbus_read_registers(client.get(), kDefaultMap.CommandAddress(regs::kClockMode), 1, &clock_mode),
-        1);
+    ASSERT_EQ(modbus_read_registers(client.get(), kDefaultMap.CommandAddress(regs::kClockMode), 1,
+                                    &clock_mode),
+              1);
     EXPECT_EQ(clock_mode, static_cast<std::uint16_t>(regs::ClockModeValue::kFreeRunning));
 }
 

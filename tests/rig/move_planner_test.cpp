@@ -28,15 +28,15 @@ Pose FarStart() { return Pose::FromXyzRpy(4.0, 1.0, 3.0, 0.0, 0.0, 0.0); }
 
 TEST(PlanMove, TakesTheAnalyticTrapezoidTimeForALongSingleAxisMove) {
     // d = 3 m > v^2 / a = 0.372 m: T = d / v + v / a.
-    const Trajectory plan = PlanMove(Centre(), Moved(Axis::kX, -2.0), RigLimits::Sistr(), 0.0,
-                                     kPeriod);
+    const Trajectory plan =
+        PlanMove(Centre(), Moved(Axis::kX, -2.0), RigLimits::Sistr(), 0.0, kPeriod);
     EXPECT_NEAR(plan.back().t, 2.0 / 0.61 + 0.61 / 1.0, 1e-9);
 }
 
 TEST(PlanMove, TakesTheAnalyticTriangleTimeForAShortSingleAxisMove) {
     // d = 0.2 m < v^2 / a: T = 2 sqrt(d / a).
-    const Trajectory plan = PlanMove(Centre(), Moved(Axis::kZ, 0.2), RigLimits::Sistr(), 5.0,
-                                     kPeriod);
+    const Trajectory plan =
+        PlanMove(Centre(), Moved(Axis::kZ, 0.2), RigLimits::Sistr(), 5.0, kPeriod);
     EXPECT_NEAR(plan.back().t - 5.0, 2.0 * std::sqrt(0.2 / 1.0), 1e-9);
 }
 

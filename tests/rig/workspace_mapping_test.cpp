@@ -14,7 +14,6 @@ namespace {
 using testing::Centre;
 using testing::Sampled;
 
-
 WorkspaceMapping Identity(bool clip = false) { return {1.0, Pose{}, clip}; }
 
 TEST(WorkspaceMapping, ScalesTranslationsByTheFactorAndAddsTheOffset) {
@@ -47,9 +46,8 @@ TEST(WorkspaceMapping, LeavesAnglesUnscaledAndAddsTheOffsetAngles) {
 // 5.003 m and passes the z reach (5.80 m) at t = 1.594 s: the first sample beyond is t = 1.60 s,
 // the worst the last, z = 6.003 m at t = 2 s.
 TEST(WorkspaceMapping, ReportsASampleOutsideTheReachWithItsTimeAxisValueAndLimit) {
-    const Trajectory aircraft = Sampled(2.0, 100.0, [](double t) {
-        return Pose::FromXyzRpy(0, 0, 50.03 + 5.0 * t, 0, 0, 0);
-    });
+    const Trajectory aircraft = Sampled(
+        2.0, 100.0, [](double t) { return Pose::FromXyzRpy(0, 0, 50.03 + 5.0 * t, 0, 0, 0); });
     const WorkspaceMapping mapping{0.1, Pose::FromXyzRpy(3, 3, 0, 0, 0, 0), false};
     const MappedTrajectory mapped = MapToWorkspace(aircraft, mapping, RigLimits::Sistr());
     ASSERT_EQ(mapped.violations.size(), 1u);
@@ -64,9 +62,8 @@ TEST(WorkspaceMapping, ReportsASampleOutsideTheReachWithItsTimeAxisValueAndLimit
 }
 
 TEST(WorkspaceMapping, ClipsOnlyWhenAskedAndThenMarksEveryViolationClipped) {
-    const Trajectory world = Sampled(2.0, 100.0, [](double t) {
-        return Pose::FromXyzRpy(3, 3, 5.003 + 0.5 * t, 0, 0, 0);
-    });
+    const Trajectory world = Sampled(
+        2.0, 100.0, [](double t) { return Pose::FromXyzRpy(3, 3, 5.003 + 0.5 * t, 0, 0, 0); });
     const MappedTrajectory refused = MapToWorkspace(world, Identity(false), RigLimits::Sistr());
     EXPECT_FALSE(refused.Flyable());
     EXPECT_DOUBLE_EQ(refused.setpoints.back().pose[Axis::kZ], world.back().pose[Axis::kZ]);
@@ -117,19 +114,19 @@ TEST(WorkspaceMapping, ThrowsNamingTheSampleAndAxisOfANonFinitePose) {
 }
 
 TEST(LimitViolation, DescribesTimeAxisValueAndLimitWithUnits) {
-    EXPECT_EQ((LimitViolation{3.2, Axis::kZ, LimitKind::kSpeedAboveMax, 0.75, 0.61, true})
-                  .Describe(),
-              "t=3.20 s axis z: speed 0.750 m/s above the maximum 0.610 m/s (clipped)");
+    EXPECT_EQ(
+        (LimitViolation{3.2, Axis::kZ, LimitKind::kSpeedAboveMax, 0.75, 0.61, true}).Describe(),
+        "t=3.20 s axis z: speed 0.750 m/s above the maximum 0.610 m/s (clipped)");
     EXPECT_EQ((LimitViolation{1.0, Axis::kZ, LimitKind::kPosition, 6.2, 5.8, false}).Describe(),
               "t=1.00 s axis z: position 6.200 m above the reach 5.800 m");
     EXPECT_EQ((LimitViolation{1.0, Axis::kY, LimitKind::kPosition, 0.1, 0.15, false}).Describe(),
               "t=1.00 s axis y: position 0.100 m below the reach 0.150 m");
-    EXPECT_EQ((LimitViolation{0.5, Axis::kX, LimitKind::kSpeedBelowMin, 0.005, 0.012, false})
-                  .Describe(),
-              "t=0.50 s axis x: moves at 0.005 m/s, below the minimum speed 0.012 m/s "
-              "(Table 1); the rig would not follow");
-    EXPECT_EQ((LimitViolation{2.0, Axis::kYaw, LimitKind::kSpeedAboveMax, std::numbers::pi / 2, std::numbers::pi / 3,
-                              false})
+    EXPECT_EQ(
+        (LimitViolation{0.5, Axis::kX, LimitKind::kSpeedBelowMin, 0.005, 0.012, false}).Describe(),
+        "t=0.50 s axis x: moves at 0.005 m/s, below the minimum speed 0.012 m/s "
+        "(Table 1); the rig would not follow");
+    EXPECT_EQ((LimitViolation{2.0, Axis::kYaw, LimitKind::kSpeedAboveMax, std::numbers::pi / 2,
+                              std::numbers::pi / 3, false})
                   .Describe(),
               "t=2.00 s axis yaw: speed 1.571 rad/s (90.0 deg/s) above the maximum 1.047 rad/s "
               "(60.0 deg/s)");
@@ -139,10 +136,11 @@ TEST(LimitViolation, DescribesTimeAxisValueAndLimitWithUnits) {
 Trajectory EverythingWrong() {
     return Sampled(12.0, 100.0, [](double t) {
         Pose p = Centre();
-        p[Axis::kX] = 3.0 + 3.0 * std::sin(2.0 * std::numbers::pi * t / 10.0);  // out of reach, 1.9 m/s
-        p[Axis::kY] = 3.0 + 0.005 * std::clamp(t - 1.0, 0.0, 3.0);  // 15 mm creep
-        p[Axis::kZ] = t < 2.0 ? 3.0 : 4.0;                          // a 1 m step
-        p[Axis::kYaw] = 0.5 * t;                                   // past 170 deg at 5.9 s
+        p[Axis::kX] =
+            3.0 + 3.0 * std::sin(2.0 * std::numbers::pi * t / 10.0);  // out of reach, 1.9 m/s
+        p[Axis::kY] = 3.0 + 0.005 * std::clamp(t - 1.0, 0.0, 3.0);    // 15 mm creep
+        p[Axis::kZ] = t < 2.0 ? 3.0 : 4.0;                            // a 1 m step
+        p[Axis::kYaw] = 0.5 * t;                                      // past 170 deg at 5.9 s
         return p;
     });
 }
@@ -187,7 +185,8 @@ TEST(WorkspaceMapping, ClippingLeavesAFlyableTrajectoryUnchanged) {
     const MappedTrajectory mapped = MapToWorkspace(world, Identity(true), RigLimits::Sistr());
     EXPECT_TRUE(mapped.violations.empty());
     EXPECT_EQ(mapped.setpoints.size(), world.size());
-    for (std::size_t i = 0; i < world.size(); ++i) EXPECT_EQ(mapped.setpoints[i].pose, world[i].pose);
+    for (std::size_t i = 0; i < world.size(); ++i)
+        EXPECT_EQ(mapped.setpoints[i].pose, world[i].pose);
 }
 
 // A drive ignoring speeds below its minimum holds, then moves at the minimum speed: for a creep
@@ -204,8 +203,8 @@ TEST(WorkspaceMapping, ClippingReplacesACreepByAHoldThenAMoveAtTheMinimumSpeed) 
     EXPECT_EQ(mapped.violations[0].kind, LimitKind::kSpeedBelowMin);
     EXPECT_TRUE(CheckTrajectory(mapped.setpoints, RigLimits::Sistr()).empty());
     EXPECT_DOUBLE_EQ(SampleAt(mapped.setpoints, 2.15)[Axis::kX], 3.0);
-    EXPECT_NEAR(SampleAt(mapped.setpoints, 2.60)[Axis::kX], 3.0 + 0.012 * (2.60 - 3.0 + 0.010 / 0.012),
-                1e-4);
+    EXPECT_NEAR(SampleAt(mapped.setpoints, 2.60)[Axis::kX],
+                3.0 + 0.012 * (2.60 - 3.0 + 0.010 / 0.012), 1e-4);
     EXPECT_NEAR(SampleAt(mapped.setpoints, 3.5)[Axis::kX], 3.010, 1e-9);
 }
 

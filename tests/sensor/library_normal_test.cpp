@@ -1,12 +1,12 @@
 // The smoke fluctuation's normal draws (library_normal.hpp) against the standard library's: the
 // same values bit for bit, zero's sign included, so no recording changes with the switch.
+#include "library_normal.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <random>
-
-#include "library_normal.hpp"
 
 namespace sistr::sensor {
 namespace {
@@ -21,12 +21,14 @@ TEST(LibraryNormal, DrawsWhatStdNormalDistributionDraws) {
             std::normal_distribution<double> fresh(0.0, 1.0);
             for (int cell = 0; cell < 301 + beam % 7; ++cell) {
                 const double a = ours(ours_rng), b = fresh(library_rng);
-                ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << seed << " " << beam << " " << cell << ": " << a << " " << b;
+                ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0)
+                    << seed << " " << beam << " " << cell << ": " << a << " " << b;
             }
         }
         // And one long run of the same two: the engines stayed in step throughout.
         LibraryNormal ours;
-        for (int i = 0; i < 200000; ++i) ASSERT_EQ(ours(ours_rng), library(library_rng)) << seed << " " << i;
+        for (int i = 0; i < 200000; ++i)
+            ASSERT_EQ(ours(ours_rng), library(library_rng)) << seed << " " << i;
         EXPECT_EQ(ours_rng(), library_rng());
     }
 }

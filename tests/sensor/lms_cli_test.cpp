@@ -18,10 +18,12 @@ TEST(LmsCli, LogsFiveScansFromTheStandaloneEmulatorToScansCsv) {
     ASSERT_EQ(line->rfind(prefix, 0), 0u) << *line;
     sistr::testing::TempDir dir("lms_cli");
     const std::string csv = (dir / "scans.csv").string();
-    const auto result = sistr::testing::RunCommand(
-        {SISTR_CLI_PATH, "lms-log", "--tcp", line->substr(prefix.size()), "--scans", "5", "--out", csv});
+    const auto result =
+        sistr::testing::RunCommand({SISTR_CLI_PATH, "lms-log", "--tcp", line->substr(prefix.size()),
+                                    "--scans", "5", "--out", csv});
     EXPECT_EQ(result.status, 0) << result.err;
-    EXPECT_NE(result.out.find("5 scans, 0 dropped, 0 CRC failures"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("5 scans, 0 dropped, 0 CRC failures"), std::string::npos)
+        << result.out;
     std::ifstream in(csv);
     std::string header;
     std::getline(in, header);

@@ -1,11 +1,12 @@
 // The LMS CRC-16 and the frame against the captured telegrams of the team's LMS200 protocol
 // notes ("CRC-16" and "Measured values"), copied here as test vectors.
+#include "sistr/sensor/lms_crc.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "sistr/core/error.hpp"
-#include "sistr/sensor/lms_crc.hpp"
 #include "sistr/sensor/lms_messages.hpp"
 #include "sistr/sensor/lms_telegram.hpp"
 
@@ -31,8 +32,8 @@ const CrcVector kVectors[] = {
 TEST(LmsCrc, MatchesEveryReferenceTestVector) {
     for (const auto& v : kVectors) {
         const std::span<const std::uint8_t> body(v.telegram.data(), v.telegram.size() - 2);
-        const std::uint16_t expected =
-            static_cast<std::uint16_t>(v.telegram[v.telegram.size() - 2] | (v.telegram.back() << 8));
+        const std::uint16_t expected = static_cast<std::uint16_t>(
+            v.telegram[v.telegram.size() - 2] | (v.telegram.back() << 8));
         EXPECT_EQ(LmsCrc16(body), expected) << v.what;
     }
 }
@@ -77,7 +78,8 @@ TEST(LmsTelegram, Reads361MillimetreValuesFromTheCapturedCountWord) {
 
 TEST(LmsTelegram, ReportsEachMalformedFrameAsItsOwnStatus) {
     Bytes good = kVectors[0].telegram;
-    EXPECT_EQ(DecodeTelegram(std::span(good).first(5), kLmsDeviceAddress).status, FrameStatus::kNeedMore);
+    EXPECT_EQ(DecodeTelegram(std::span(good).first(5), kLmsDeviceAddress).status,
+              FrameStatus::kNeedMore);
     EXPECT_EQ(DecodeTelegram(good, kLmsHostAddress).status, FrameStatus::kBadAddress);
     Bytes no_stx = good;
     no_stx[0] = 0x03;
@@ -106,7 +108,8 @@ TEST(LmsValues, RecordsSpecialCodesAsNoReturnAndDropsTheFlags) {
     for (const std::uint16_t special : {kLmsAboveMaximum, kLmsChannelError, kLmsLowSignalToNoise,
                                         kLmsOverflow, kLmsDazzled, kLmsNotValid}) {
         EXPECT_EQ(RecordedRange(special), 0) << special;
-        EXPECT_EQ(RecordedRange(static_cast<std::uint16_t>(special | kLmsFlagFieldB)), 0) << special;
+        EXPECT_EQ(RecordedRange(static_cast<std::uint16_t>(special | kLmsFlagFieldB)), 0)
+            << special;
     }
 }
 

@@ -1,7 +1,7 @@
 // The emulated LMS200's state machine: bytes in, bytes out.
-#include <gtest/gtest.h>
-
 #include "sistr/sensor/lms_device.hpp"
+
+#include <gtest/gtest.h>
 
 namespace sistr::sensor {
 namespace {
@@ -49,11 +49,13 @@ TEST(LmsDevice, AnswersARequestWithABadCrcWithNak) {
 
 TEST(LmsDevice, EntersInstallationModeOnlyWithThePassword) {
     LmsDevice device;
-    const auto wrong = DecodeModeReply(Reply(device, Encode(ModeChange{kLmsModeInstallation, "SICK_LMX", {}})));
+    const auto wrong =
+        DecodeModeReply(Reply(device, Encode(ModeChange{kLmsModeInstallation, "SICK_LMX", {}})));
     ASSERT_TRUE(wrong);
     EXPECT_EQ(wrong.value.result, kLmsModeBadPassword);
     EXPECT_EQ(device.Mode(), kLmsModeOnRequest);
-    const auto right = DecodeModeReply(Reply(device, Encode(ModeChange{kLmsModeInstallation, "SICK_LMS", {}})));
+    const auto right =
+        DecodeModeReply(Reply(device, Encode(ModeChange{kLmsModeInstallation, "SICK_LMS", {}})));
     ASSERT_TRUE(right);
     EXPECT_EQ(right.value.result, kLmsModeOk);
     EXPECT_EQ(device.Mode(), kLmsModeInstallation);
@@ -96,9 +98,11 @@ TEST(LmsDevice, SwitchesBaudAfterTheReplyAtTheOldRate) {
 
 TEST(LmsDevice, AcceptsTheFiveVariantsAndRefusesOthers) {
     LmsDevice device;
-    for (const auto& [angle, res] : {std::pair{100, 25}, {100, 50}, {100, 100}, {180, 50}, {180, 100}}) {
-        const auto r = DecodeVariantReply(Reply(device, Encode(VariantRequest{
-            static_cast<std::uint16_t>(angle), static_cast<std::uint16_t>(res)})));
+    for (const auto& [angle, res] :
+         {std::pair{100, 25}, {100, 50}, {100, 100}, {180, 50}, {180, 100}}) {
+        const auto r = DecodeVariantReply(
+            Reply(device, Encode(VariantRequest{static_cast<std::uint16_t>(angle),
+                                                static_cast<std::uint16_t>(res)})));
         ASSERT_TRUE(r);
         EXPECT_TRUE(r.value.accepted) << angle << "/" << res;
         EXPECT_EQ(device.Variant().BeamCount(), angle * 100 / res + 1);

@@ -2,12 +2,12 @@
 // emulator with the demo scan source in a process of its own, for the tests that drive it
 // from another process. Prints "lms emulator: pty PATH" or "lms emulator: tcp 127.0.0.1:PORT"
 // and serves until SIGTERM / SIGINT.
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <string>
-
-#include <unistd.h>
 
 #include "sistr/sensor/lms_demo_source.hpp"
 #include "sistr/sensor/lms_emulator.hpp"
@@ -25,10 +25,14 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-        if (arg == "--pty") pty = true;
-        else if (arg == "--tcp") port = std::atoi(next().c_str());
-        else if (arg == "--baud") config.device.power_on_baud = std::atoi(next().c_str());
-        else if (arg == "--cm") config.device.variant.millimetres = false;
+        if (arg == "--pty")
+            pty = true;
+        else if (arg == "--tcp")
+            port = std::atoi(next().c_str());
+        else if (arg == "--baud")
+            config.device.power_on_baud = std::atoi(next().c_str());
+        else if (arg == "--cm")
+            config.device.variant.millimetres = false;
         else if (arg == "--variant") {
             const std::string v = next();
             const auto slash = v.find('/');

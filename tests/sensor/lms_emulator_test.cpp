@@ -1,10 +1,11 @@
 // Emulator and logger in one process over loopback TCP, on the accelerated clock: timestamps
 // from the real-time index, the serial line's throughput limit, the variants, NAK.
+#include "sistr/sensor/lms_emulator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sistr/sensor/lms_emulator.hpp"
 #include "sistr/sensor/lms_logger.hpp"
 
 namespace sistr::sensor {
@@ -12,7 +13,7 @@ namespace {
 
 // Writes its own sweep count t * 75 into value 0, so each received scan says when it was taken.
 class SweepStampSource : public ScanSource {
-public:
+  public:
     bool Measure(double t_s, const LmsVariant& variant, MeasuredScan& scan) override {
         scan.values.assign(static_cast<std::size_t>(variant.BeamCount()), 1500);
         scan.values[0] = static_cast<std::uint16_t>(std::lround(t_s * 75.0));
@@ -70,8 +71,7 @@ TEST(LmsEmulatorLogger, At38400BaudTheLineCarriesAboutFiveOf37Point5ScansPerSeco
     const double wire_s = 733.0 * 10.0 / 38400.0;
     const double rate = 29.0 / (r.scans.back().t_s - r.scans.front().t_s);
     EXPECT_NEAR(rate, 1.0 / wire_s, 0.25);  // 5.24 scans/s of run time
-    const double missing =
-        (r.scans.back().values[0] - r.scans.front().values[0]) / 2.0 - 29.0;
+    const double missing = (r.scans.back().values[0] - r.scans.front().values[0]) / 2.0 - 29.0;
     EXPECT_EQ(static_cast<double>(r.counters.dropped_scans), missing);
     EXPECT_GT(r.counters.dropped_scans, 29u * 5u);
 }

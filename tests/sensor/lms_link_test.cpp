@@ -1,8 +1,9 @@
 // The logger's links: a device path that does not exist, a file that is not a serial device, a
 // TCP port nobody listens on: typed errors naming the place.
+#include "sistr/sensor/lms_link.hpp"
+
 #include <gtest/gtest.h>
 
-#include "sistr/sensor/lms_link.hpp"
 #include "sistr/sensor/lms_logger.hpp"
 #include "temp_dir.hpp"
 

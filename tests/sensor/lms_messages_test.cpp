@@ -1,7 +1,8 @@
 // Encode/decode round trips of every LMS telegram type, and the typed errors of malformed ones.
+#include "sistr/sensor/lms_messages.hpp"
+
 #include <gtest/gtest.h>
 
-#include "sistr/sensor/lms_messages.hpp"
 #include "sistr/sensor/lms_telegram.hpp"
 
 namespace sistr::sensor {
@@ -18,11 +19,13 @@ Bytes OverTheWire(const Bytes& payload) {
 }
 
 TEST(LmsMessages, ModeChangesRoundTripWithPasswordAndParameters) {
-    const auto install = DecodeModeChange(OverTheWire(Encode(ModeChange{kLmsModeInstallation, "SICK_LMS", {}})));
+    const auto install =
+        DecodeModeChange(OverTheWire(Encode(ModeChange{kLmsModeInstallation, "SICK_LMS", {}})));
     ASSERT_TRUE(install);
     EXPECT_EQ(install.value.mode, kLmsModeInstallation);
     EXPECT_EQ(install.value.password, "SICK_LMS");
-    const auto sub = DecodeModeChange(OverTheWire(Encode(ModeChange{kLmsModeSubRange, "", {1, 0, 100, 0}})));
+    const auto sub =
+        DecodeModeChange(OverTheWire(Encode(ModeChange{kLmsModeSubRange, "", {1, 0, 100, 0}})));
     ASSERT_TRUE(sub);
     EXPECT_EQ(sub.value.parameters, (Bytes{1, 0, 100, 0}));
     const auto baud = DecodeModeChange(OverTheWire(Encode(ModeChange{kLmsModeBaud38400, "", {}})));
@@ -101,7 +104,8 @@ TEST(LmsMessages, MeasuredValuesCarryCountWordFlagsAndOptionalRealTimeIndex) {
     MeasuredValues m;
     m.interlace_index = 2;
     m.millimetres = false;
-    m.values = {100, static_cast<std::uint16_t>(200 | kLmsFlagFieldA), kLmsAboveMaximum, kLmsDazzled};
+    m.values = {100, static_cast<std::uint16_t>(200 | kLmsFlagFieldA), kLmsAboveMaximum,
+                kLmsDazzled};
     m.real_time_index = 0xAB;
     m.status = 0x10;
     const Bytes payload = Encode(m);
@@ -132,7 +136,8 @@ TEST(LmsMessages, MalformedPayloadsAreTypedErrors) {
     EXPECT_EQ(DecodeModeChange(Bytes{0x20, 0x00, 'S', 'I'}).error, MessageError::kBadSize);
     EXPECT_EQ(DecodeStatusReply(Bytes{0xB1, 0x10}).error, MessageError::kBadSize);
     EXPECT_EQ(DecodeConfigReply(Bytes(10, 0xF4)).error, MessageError::kBadSize);
-    EXPECT_EQ(DecodeVariantReply(Bytes{0xBB, 0x07, 0xB4, 0, 0x32, 0, 0x10}).error, MessageError::kBadValue);
+    EXPECT_EQ(DecodeVariantReply(Bytes{0xBB, 0x07, 0xB4, 0, 0x32, 0, 0x10}).error,
+              MessageError::kBadValue);
     EXPECT_EQ(DecodeTypeReply(Bytes{0xBA}).error, MessageError::kBadSize);
 }
 

@@ -34,10 +34,12 @@ Logged LogFromChild(const std::string& transport, std::uint64_t n) {
     LmsLogger logger(config);
     logger.Handshake();
     Logged logged;
-    logger.Run([&](const MeasuredScan& s, const LmsScanInfo& i) {
-        logged.scans.push_back(s);
-        logged.infos.push_back(i);
-    }, n, 5.0);
+    logger.Run(
+        [&](const MeasuredScan& s, const LmsScanInfo& i) {
+            logged.scans.push_back(s);
+            logged.infos.push_back(i);
+        },
+        n, 5.0);
     logged.counters = logger.Counters();
     child.Signal(SIGTERM);
     EXPECT_EQ(child.Wait(std::chrono::seconds(10)), std::optional<int>(0));
@@ -51,7 +53,8 @@ void ExpectCleanFloorStream(const Logged& logged, std::uint64_t n) {
         EXPECT_NEAR(logged.scans[k].t_s - logged.scans[k - 1].t_s, period_s, 1e-9) << k;
     }
     // The mirror paces the stream: n scans cannot arrive faster than (n - 1) periods.
-    EXPECT_GT(logged.infos.back().arrival_s - logged.infos.front().arrival_s, 0.8 * static_cast<double>(n - 1) * period_s);
+    EXPECT_GT(logged.infos.back().arrival_s - logged.infos.front().arrival_s,
+              0.8 * static_cast<double>(n - 1) * period_s);
     EXPECT_EQ(logged.counters.dropped_scans, 0u);
     EXPECT_EQ(logged.counters.stream.crc_failures, 0u);
     EXPECT_EQ(logged.counters.stream.garbage_bytes, 0u);

@@ -1,12 +1,13 @@
 // The resynchronising stream decoder: garbage, truncated and oversize telegrams, wrong CRCs,
 // random bit flips, arbitrary chunking.
+#include "sistr/sensor/lms_stream.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "sistr/sensor/lms_messages.hpp"
-#include "sistr/sensor/lms_stream.hpp"
 
 namespace sistr::sensor {
 namespace {
@@ -15,7 +16,8 @@ using Bytes = std::vector<std::uint8_t>;
 
 Bytes ScanPayload(std::uint16_t first, std::size_t n = 361) {
     MeasuredValues m;
-    for (std::size_t i = 0; i < n; ++i) m.values.push_back(static_cast<std::uint16_t>((first + i) % 8000));
+    for (std::size_t i = 0; i < n; ++i)
+        m.values.push_back(static_cast<std::uint16_t>((first + i) % 8000));
     return Encode(m);
 }
 
@@ -40,7 +42,8 @@ TEST(LmsStream, FindsEveryTelegramBetweenGarbageInAnyChunking) {
         AppendTelegram(kLmsHostAddress, sent.back(), stream);
         stream.insert(stream.end(), {0x55, 0x02});
     }
-    for (const std::size_t chunk : {std::size_t{1}, std::size_t{7}, std::size_t{733}, stream.size()}) {
+    for (const std::size_t chunk :
+         {std::size_t{1}, std::size_t{7}, std::size_t{733}, stream.size()}) {
         LmsStreamDecoder decoder;
         EXPECT_EQ(DecodeAll(decoder, stream, chunk), sent) << "chunk " << chunk;
         EXPECT_EQ(decoder.Counters().telegrams, 5u);
@@ -57,7 +60,8 @@ TEST(LmsStream, SkipsTruncatedOversizeAndWrongCrcTelegramsAndStaysInSync) {
     const Bytes truncated(good_a.begin(), good_a.begin() + 100);
     const Bytes oversize{0x02, 0x80, 0xFF, 0x7F, 0xB0, 0x00};  // LEN 32767 > 812
     Bytes stream;
-    for (const Bytes* part : std::initializer_list<const Bytes*>{&good_a, &truncated, &wrong_crc, &oversize, &good_b}) {
+    for (const Bytes* part :
+         std::initializer_list<const Bytes*>{&good_a, &truncated, &wrong_crc, &oversize, &good_b}) {
         stream.insert(stream.end(), part->begin(), part->end());
     }
     LmsStreamDecoder decoder;
@@ -128,7 +132,8 @@ TEST(LmsStream, OnePercentBitFlipsCostOnlyTheHitTelegramsAndKeepTheDecoderInStep
         if (next_intact < intact.size() && p == intact[next_intact]) {
             ++next_intact;
         } else {
-            EXPECT_NE(std::find(sent_corrupted.begin(), sent_corrupted.end(), p), sent_corrupted.end());
+            EXPECT_NE(std::find(sent_corrupted.begin(), sent_corrupted.end(), p),
+                      sent_corrupted.end());
             ++passed_corrupted;
         }
     }

@@ -33,12 +33,12 @@ TEST(ObscurantExtinction, UniformObscurantFillsOnlyItsBox) {
 
 // Two slabs along x: [1, 2] m at V = 10 m and [2.5, 4] m at V = 5 m.
 class TwoSlabs final : public ObscurantField {
-public:
+  public:
     double ExtinctionPerM(const Eigen::Vector3d& p_w, double t_s) const override {
         return near_.ExtinctionPerM(p_w, t_s) + far_.ExtinctionPerM(p_w, t_s);
     }
 
-private:
+  private:
     UniformObscurant near_{10.0, ObscurantBox{{1, -1, -1}, {2, 1, 1}}};
     UniformObscurant far_{5.0, ObscurantBox{{2.5, -1, -1}, {4, 1, 1}}};
 };

@@ -143,30 +143,37 @@ TEST(SceneCaster, FanCastOfRaysWithinASpreadOfTheBeamsEqualsCast) {
             for (int i = 0; i < sensor.BeamCount(); ++i) {
                 const Vector3d d = sensor.BeamDirection(i);
                 // Turned by the full spread about a random axis normal to the beam.
-                const Vector3d axis = d.cross(Vector3d(u(pose_rng) - 0.5, u(pose_rng) - 0.5, u(pose_rng) - 0.5)).normalized();
+                const Vector3d axis =
+                    d.cross(Vector3d(u(pose_rng) - 0.5, u(pose_rng) - 0.5, u(pose_rng) - 0.5))
+                        .normalized();
                 centres.push_back(T_ws.linear() * d);
                 dirs.push_back(T_ws.linear() * (Eigen::AngleAxisd(spread, axis) * d));
             }
-            const double first = sensor.BeamAngleDeg(0) * M_PI / 180.0, step = sensor.res_deg * M_PI / 180.0;
+            const double first = sensor.BeamAngleDeg(0) * M_PI / 180.0,
+                         step = sensor.res_deg * M_PI / 180.0;
             std::vector<SurfaceHit> hits(dirs.size()), centre_hits(dirs.size());
-            caster.CastFan(BeamFan{T_ws.translation(), T_ws.linear(), first, step, dirs, spread}, 8.0, rng, hits);
-            caster.CastFan(BeamFan{T_ws.translation(), T_ws.linear(), first, step, centres}, 8.0, rng, centre_hits);
+            caster.CastFan(BeamFan{T_ws.translation(), T_ws.linear(), first, step, dirs, spread},
+                           8.0, rng, hits);
+            caster.CastFan(BeamFan{T_ws.translation(), T_ws.linear(), first, step, centres}, 8.0,
+                           rng, centre_hits);
             for (std::size_t i = 0; i < dirs.size(); ++i) {
                 const SurfaceHit one = caster.Cast(T_ws.translation(), dirs[i], 8.0, rng);
-                ASSERT_EQ(hits[i].range_m, one.range_m) << "spread " << spread << " scan " << scan << " beam " << i;
+                ASSERT_EQ(hits[i].range_m, one.range_m)
+                    << "spread " << spread << " scan " << scan << " beam " << i;
                 ASSERT_EQ(hits[i].reflectivity, one.reflectivity);
                 hits_seen += (one.range_m != kNoHit && one.reflectivity != kFloorReflectivity);
                 differ_from_centre += (one.reflectivity != centre_hits[i].reflectivity);
             }
         }
         EXPECT_GT(hits_seen, 1000);
-        EXPECT_GT(differ_from_centre, 10) << spread;  // the turned rays do cross edges the beams do not
+        EXPECT_GT(differ_from_centre, 10)
+            << spread;  // the turned rays do cross edges the beams do not
     }
 }
 
 // The first solid along a ray by testing every primitive of the scene, no culling at all.
-SurfaceHit EveryPrimitiveFirstHit(const recording::Scene& scene, const Vector3d& o, const Vector3d& d,
-                                  double max_range_m) {
+SurfaceHit EveryPrimitiveFirstHit(const recording::Scene& scene, const Vector3d& o,
+                                  const Vector3d& d, double max_range_m) {
     SurfaceHit best{RayFloor(o, d, scene.floor_z), kFloorReflectivity};
     const auto consider = [&](const RayInterval& iv, double reflectivity) {
         const double t = FirstCrossing(iv);
@@ -176,7 +183,8 @@ SurfaceHit EveryPrimitiveFirstHit(const recording::Scene& scene, const Vector3d&
         consider(RayBox(o, d, d.cwiseInverse(), b.min, b.max), MaterialReflectivity(b.material));
     }
     for (const recording::SceneCylinder& c : scene.cylinders) {
-        consider(RayVerticalCylinder(o, d, c.base.x(), c.base.y(), c.radius, c.base.z(), c.base.z() + c.height),
+        consider(RayVerticalCylinder(o, d, c.base.x(), c.base.y(), c.radius, c.base.z(),
+                                     c.base.z() + c.height),
                  MaterialReflectivity(c.material));
     }
     for (const recording::SceneWire& w : scene.wires) {
@@ -198,7 +206,8 @@ TEST(SceneCaster, CastAmongABundlesCandidatesEqualsTestingEveryPrimitive) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const auto random_unit = [&] {
         Vector3d v;
-        do v = Vector3d(2 * u(rng) - 1, 2 * u(rng) - 1, 2 * u(rng) - 1); while (v.norm() > 1.0 || v.norm() < 0.1);
+        do v = Vector3d(2 * u(rng) - 1, 2 * u(rng) - 1, 2 * u(rng) - 1);
+        while (v.norm() > 1.0 || v.norm() < 0.1);
         return Vector3d(v.normalized());
     };
     std::size_t candidates = 0, bundles = 0;
@@ -210,23 +219,28 @@ TEST(SceneCaster, CastAmongABundlesCandidatesEqualsTestingEveryPrimitive) {
                 // From 0.3 to 2.5 m up, looking anywhere but mostly down, as a rig's scanner does.
                 Vector3d axis = random_unit();
                 if (n % 4 != 0) axis.z() = -std::abs(axis.z());
-                const RayBundle bundle{Vector3d(5.79 * u(rng), 5.49 * u(rng), 0.3 + 2.2 * u(rng)), axis, radius, angle};
+                const RayBundle bundle{Vector3d(5.79 * u(rng), 5.49 * u(rng), 0.3 + 2.2 * u(rng)),
+                                       axis, radius, angle};
                 caster.BundleCandidates(bundle, 8.0, among);
                 candidates += among.size();
                 ++bundles;
                 for (int r = 0; r < 20; ++r) {
                     // The bundle's edges most of all: the full radius and the full angle.
-                    const Vector3d o = bundle.origin_w + radius * (r % 2 ? 1.0 : u(rng)) * random_unit();
+                    const Vector3d o =
+                        bundle.origin_w + radius * (r % 2 ? 1.0 : u(rng)) * random_unit();
                     const Vector3d turn_axis = axis.cross(random_unit()).normalized();
-                    const Vector3d d = Eigen::AngleAxisd(angle * (r % 3 ? 1.0 : u(rng)), turn_axis) * axis;
+                    const Vector3d d =
+                        Eigen::AngleAxisd(angle * (r % 3 ? 1.0 : u(rng)), turn_axis) * axis;
                     const SurfaceHit expected = EveryPrimitiveFirstHit(scene, o, d, 8.0);
                     const SurfaceHit among_hit = caster.CastAmong(among, o, d, 8.0, rng);
                     const SurfaceHit all_hit = caster.Cast(o, d, 8.0, rng);
-                    ASSERT_EQ(among_hit.range_m, expected.range_m) << radius << " " << angle << " " << n << " " << r;
+                    ASSERT_EQ(among_hit.range_m, expected.range_m)
+                        << radius << " " << angle << " " << n << " " << r;
                     ASSERT_EQ(among_hit.reflectivity, expected.reflectivity);
                     ASSERT_EQ(all_hit.range_m, expected.range_m);
                     ASSERT_EQ(all_hit.reflectivity, expected.reflectivity);
-                    objects_seen += expected.range_m != kNoHit && expected.reflectivity != kFloorReflectivity;
+                    objects_seen +=
+                        expected.range_m != kNoHit && expected.reflectivity != kFloorReflectivity;
                     misses_seen += expected.range_m == kNoHit;
                 }
             }

@@ -14,12 +14,14 @@ namespace {
 namespace fs = std::filesystem;
 
 // Imports `original`, lists it, exports it by `name` to tmp/out and returns `sistr runs`' text.
-std::string ImportListAndExport(const TempDir& tmp, const fs::path& original, const std::string& name) {
+std::string ImportListAndExport(const TempDir& tmp, const fs::path& original,
+                                const std::string& name) {
     const std::string store = (tmp / "runs.sqlite").string();
     const auto imported = RunSistr({"import", original.string(), "--store", store});
     EXPECT_EQ(imported.status, 0) << imported.err;
     EXPECT_EQ(imported.out, "1\n");
-    const auto exported = RunSistr({"export", name, "--out", (tmp / "out").string(), "--store", store});
+    const auto exported =
+        RunSistr({"export", name, "--out", (tmp / "out").string(), "--store", store});
     EXPECT_EQ(exported.status, 0) << exported.err;
     EXPECT_EQ(FileBytes(original / "scene.json"), FileBytes(tmp / "out/scene.json"));
     const auto runs = RunSistr({"runs", "--store", store});
@@ -90,13 +92,14 @@ TEST(StoreCli, MergeCopiesRunsBitForBitAndRefusesACorruptShardLeavingTheStoreAsI
     const std::string shard = (tmp / "shard.sqlite").string();
     ASSERT_EQ(RunSistr({"import", original.string(), "--store", shard}).status, 0);
     const std::string target = (tmp / "all.sqlite").string();
-    ASSERT_EQ(RunSistr({"import", CopyStoredLog("sweep", tmp.Path()).string(), "--store", target})
-                  .status,
-              0);
+    ASSERT_EQ(
+        RunSistr({"import", CopyStoredLog("sweep", tmp.Path()).string(), "--store", target}).status,
+        0);
     const auto merged = RunSistr({"merge", shard, "--store", target});
     ASSERT_EQ(merged.status, 0) << merged.err;
     EXPECT_NE(merged.out.find("merged as 2"), std::string::npos) << merged.out;
-    ASSERT_EQ(RunSistr({"export", "2", "--out", (tmp / "out").string(), "--store", target}).status, 0);
+    ASSERT_EQ(RunSistr({"export", "2", "--out", (tmp / "out").string(), "--store", target}).status,
+              0);
     for (const char* file : {"gantry.csv", "scans.csv", "recording.json", "scene.json"}) {
         EXPECT_EQ(FileBytes(original / file), FileBytes(tmp / "out" / file)) << file;
     }

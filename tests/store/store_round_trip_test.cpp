@@ -6,13 +6,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "shared_material.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/scans_csv.hpp"
 #include "sistr/store/interchange.hpp"
 #include "sistr/store/run_store.hpp"
 #include "sistr/store/run_writer.hpp"
-#include "shared_material.hpp"
 #include "store_test_support.hpp"
 #include "temp_dir.hpp"
 

@@ -6,10 +6,10 @@
 #include <random>
 #include <vector>
 
+#include "shared_material.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scans_csv.hpp"
-#include "shared_material.hpp"
 #include "sistr/recording/scene.hpp"
 
 namespace sistr::testing {
@@ -24,7 +24,8 @@ fs::path CopyIndependentRecording(const std::string& name, const fs::path& dir) 
 
 fs::path CopyStoredLog(const std::string& name, const fs::path& dir) {
     const fs::path to = dir / name;
-    fs::copy(fs::path(SISTR_SOURCE_DIR) / "tests/regression" / name, to, fs::copy_options::recursive);
+    fs::copy(fs::path(SISTR_SOURCE_DIR) / "tests/regression" / name, to,
+             fs::copy_options::recursive);
     fs::remove(to / "expected.json");  // sistr regress's, not part of the recording
     return to;
 }

@@ -11,7 +11,7 @@
 namespace sistr::testing {
 
 class ChildProcess {
-public:
+  public:
     // Starts `argv[0]` with its arguments. Throws std::runtime_error if it cannot be started.
     explicit ChildProcess(const std::vector<std::string>& argv);
     ~ChildProcess();  // kills (SIGKILL) and reaps a child still running
@@ -29,7 +29,7 @@ public:
     std::string DrainStderr();
     pid_t Pid() const { return pid_; }
 
-private:
+  private:
     pid_t pid_ = -1;
     int stdout_fd_ = -1;
     int stderr_fd_ = -1;

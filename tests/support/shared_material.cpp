@@ -9,9 +9,9 @@ std::filesystem::path SharedPath(const std::string& relative) {
 std::string SharedMissing(const std::string& relative) {
     const std::filesystem::path path = SharedPath(relative);
     if (std::filesystem::exists(path)) return "";
-    return "conformance test against ../shared/" + relative + " (the team's contract material, laid " +
-           "beside the project in CI): not found at " + path.string() +
-           "; configure with -DSISTR_SHARED_DIR=PATH to run it";
+    return "conformance test against ../shared/" + relative +
+           " (the team's contract material, laid " + "beside the project in CI): not found at " +
+           path.string() + "; configure with -DSISTR_SHARED_DIR=PATH to run it";
 }
 
 std::filesystem::path TestData(const std::string& relative) {

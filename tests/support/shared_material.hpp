@@ -21,7 +21,7 @@ std::filesystem::path TestData(const std::string& relative);
 }  // namespace sistr::testing
 
 // First statement of a conformance test: skips it, saying why, when ../shared lacks `relative`.
-#define SISTR_SKIP_WITHOUT_SHARED(relative)                                           \
+#define SISTR_SKIP_WITHOUT_SHARED(relative)                                                 \
     if (const std::string sistr_shared_missing = ::sistr::testing::SharedMissing(relative); \
-        !sistr_shared_missing.empty())                                                \
+        !sistr_shared_missing.empty())                                                      \
     GTEST_SKIP() << sistr_shared_missing

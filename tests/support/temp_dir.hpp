@@ -7,7 +7,7 @@
 namespace sistr::testing {
 
 class TempDir {
-public:
+  public:
     explicit TempDir(const std::string& name);
     ~TempDir();
     TempDir(const TempDir&) = delete;
@@ -18,7 +18,7 @@ public:
     // Writes `content` to a file in the directory and returns its path.
     std::filesystem::path Write(const std::string& file, const std::string& content) const;
 
-private:
+  private:
     std::filesystem::path path_;
 };
 

@@ -44,7 +44,7 @@ struct VelocityTarget {
 };
 
 class Autopilot {
-public:
+  public:
     explicit Autopilot(const RotorcraftParams& params, const AutopilotGains& gains = {});
 
     // Sticks for the next dt_s > 0 (the integral advances by dt_s).
@@ -55,7 +55,7 @@ public:
     Eigen::Vector3d ArrivalVelocity(const Eigen::Vector3d& position_m,
                                     const Eigen::Vector3d& target_m, double speed_mps) const;
 
-private:
+  private:
     RotorcraftParams params_;
     AutopilotGains gains_;
     Eigen::Vector3d integral_mps_ = Eigen::Vector3d::Zero();  // integral of velocity error

@@ -35,7 +35,7 @@ struct GeodeticPose {
 };
 
 class GeodeticFrame {
-public:
+  public:
     explicit GeodeticFrame(const Geodetic& activation_point);
     GeodeticFrame(const GeodeticFrame& other);
     GeodeticFrame& operator=(const GeodeticFrame& other);
@@ -56,7 +56,7 @@ public:
 
     const Geodetic& activation_point() const { return activation_point_; }
 
-private:
+  private:
     struct Impl;  // holds the GeographicLib::LocalCartesian, kept out of this header
     Geodetic activation_point_;
     std::unique_ptr<Impl> impl_;

@@ -33,7 +33,7 @@ struct RotorcraftState {
 using RotorcraftStateRate = RotorcraftState;
 
 class RotorcraftDynamics {
-public:
+  public:
     // Throws sistr::Error if params are invalid.
     explicit RotorcraftDynamics(const RotorcraftParams& params);
 
@@ -44,7 +44,7 @@ public:
 
     const RotorcraftParams& params() const { return params_; }
 
-private:
+  private:
     RotorcraftParams params_;
     double mass_kg_;
     double max_thrust_n_;

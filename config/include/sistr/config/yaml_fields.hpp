@@ -14,7 +14,7 @@
 namespace sistr::config {
 
 class YamlFields {
-public:
+  public:
     explicit YamlFields(std::filesystem::path file) : file_(std::move(file)) {}
 
     // Parses the file; syntax errors name the line and column.
@@ -53,7 +53,7 @@ public:
 
     const std::filesystem::path& File() const { return file_; }
 
-private:
+  private:
     std::filesystem::path file_;
 };
 

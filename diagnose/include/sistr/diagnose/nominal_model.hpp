@@ -23,11 +23,11 @@ struct NominalModel {
         double scale = 0.001;
         double drift_amplitude_m = 0.005;
         double noise_ratio = 0.1;          // |sd / nominal - 1|
-        double latency_s = 0.012;  // more than one 100 Hz rig sample
+        double latency_s = 0.012;          // more than one 100 Hz rig sample
         double misalignment_rad = 0.0035;  // 0.2 deg
         double divergence_rad = 0.002;
         double lag_time_constant_s = 0.02;
-        double speed_ratio = 0.1;          // velocity_limit below, stiction above, by this fraction
+        double speed_ratio = 0.1;  // velocity_limit below, stiction above, by this fraction
         double half_angle_deg = 2.0;
     } min_effect;
     std::filesystem::path file;  // where it was read from; empty: the built-in values

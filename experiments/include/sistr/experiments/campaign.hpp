@@ -21,7 +21,8 @@ struct CampaignRun {
 struct Campaign {
     std::filesystem::path file;
     std::string name;
-    std::vector<CampaignRun> runs;  // in the order the file implies: sweep values, then seeds, then repeats
+    std::vector<CampaignRun>
+        runs;  // in the order the file implies: sweep values, then seeds, then repeats
 };
 
 // True for a YAML file whose top level has the key `campaign`.
@@ -37,7 +38,9 @@ struct Shard {
     int count = 1;
     // "K/N"; throws sistr::Error naming the text.
     static Shard Parse(const std::string& text);
-    bool Owns(std::size_t run) const { return static_cast<int>(run % static_cast<std::size_t>(count)) == index - 1; }
+    bool Owns(std::size_t run) const {
+        return static_cast<int>(run % static_cast<std::size_t>(count)) == index - 1;
+    }
 };
 
 }  // namespace sistr::experiments

@@ -37,10 +37,11 @@ struct DownwashConfig {  // the rotor's downwash clears a cone beneath the carri
 struct ObscurantConfig {
     ObscurantType type = ObscurantType::kNone;
     double visibility_m = 15.0;  // kUniform: meteorological visibility (Koschmieder)
-    std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> region;  // kUniform: a box; none = everywhere
+    std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>
+        region;  // kUniform: a box; none = everywhere
     Eigen::Vector3d candle_position = Eigen::Vector3d::Zero();  // kCandle
-    double ignite_s = 0.0;          // kCandle: run time of ignition
-    double candle_fraction = 0.2;   // kCandle: fraction of a #3C candle burnt
+    double ignite_s = 0.0;                                      // kCandle: run time of ignition
+    double candle_fraction = 0.2;  // kCandle: fraction of a #3C candle burnt
     std::optional<DownwashConfig> downwash;
 };
 
@@ -94,8 +95,9 @@ struct SensorLink {
     std::string device;  // kSerialDevice: e.g. /dev/ttyUSB0
     std::string host;    // kTcp: a serial-to-Ethernet converter
     int port = 0;
-    int baud = 500000;   // 9600, 19200, 38400 or 500000
-    bool link_given = false;  // the file chose the emulator's link: insist on it even with a real rig
+    int baud = 500000;  // 9600, 19200, 38400 or 500000
+    bool link_given =
+        false;  // the file chose the emulator's link: insist on it even with a real rig
 };
 
 struct Experiment {

@@ -17,10 +17,10 @@ struct ObscurantChange {
 };
 
 struct PlannedRun {
-    Trajectory setpoints;                          // world frame, from t = 0
-    std::vector<rig::LimitViolation> violations;   // clipped or not flyable
-    Trajectory aircraft_track;                     // flights only: local frame of the aircraft
-    std::vector<ObscurantChange> obscurants;       // the first at t = 0: the experiment's own
+    Trajectory setpoints;                         // world frame, from t = 0
+    std::vector<rig::LimitViolation> violations;  // clipped or not flyable
+    Trajectory aircraft_track;                    // flights only: local frame of the aircraft
+    std::vector<ObscurantChange> obscurants;      // the first at t = 0: the experiment's own
 
     bool Flyable() const;
 };

@@ -15,23 +15,24 @@
 namespace sistr::experiments {
 
 struct RunOptions {
-    std::filesystem::path out_dir;                    // the recording directory (created)
-    std::filesystem::path store_file;                 // the native store to record into too ("" : none)
+    std::filesystem::path out_dir;     // the recording directory (created)
+    std::filesystem::path store_file;  // the native store to record into too ("" : none)
     const std::atomic<bool>* stop_requested = nullptr;  // e.g. set by SIGINT
-    std::function<void(const std::string&)> log;      // progress lines for the operator
+    std::function<void(const std::string&)> log;        // progress lines for the operator
     // Called after every gantry cycle with the run time done and the run's length (s).
     std::function<void(double done_s, double total_s)> progress;
 };
 
 // What the LMS200 side of a run did.
 struct SensorSummary {
-    std::string unit;                 // "built-in LMS200 emulator on tcp 127.0.0.1:P", "/dev/ttyUSB0"
-    std::string type;                 // the unit's type string ("LMS200;30106")
+    std::string unit;  // "built-in LMS200 emulator on tcp 127.0.0.1:P", "/dev/ttyUSB0"
+    std::string type;  // the unit's type string ("LMS200;30106")
     std::uint64_t scans_recorded = 0;
     std::uint64_t crc_failures = 0;
-    std::uint64_t dropped_scans = 0;  // gaps in the unit's scan counter (busy line or lost telegrams)
+    std::uint64_t dropped_scans =
+        0;  // gaps in the unit's scan counter (busy line or lost telegrams)
     std::uint64_t garbage_bytes = 0;
-    std::string problem;              // "" when the sensor side ended cleanly
+    std::string problem;  // "" when the sensor side ended cleanly
 };
 
 struct RunResult {
@@ -40,11 +41,13 @@ struct RunResult {
     std::filesystem::path recording_dir;
     std::string rig_description;  // "built-in emulator on 127.0.0.1:40123" or "rig at host:port"
     SensorSummary sensor;
-    std::int64_t store_run_id = 0;   // the run's id in the native store (0: not stored)
-    std::string store_problem;       // "" unless the store failed during the run
-    std::string recording_problem;   // "" unless recording.json could not be finished
+    std::int64_t store_run_id = 0;  // the run's id in the native store (0: not stored)
+    std::string store_problem;      // "" unless the store failed during the run
+    std::string recording_problem;  // "" unless recording.json could not be finished
 
-    bool Complete() const { return outcome.status == rig::RunStatus::kCompleted && recording_problem.empty(); }
+    bool Complete() const {
+        return outcome.status == rig::RunStatus::kCompleted && recording_problem.empty();
+    }
 };
 
 // Throws sistr::Error before any motion when the plan cannot be flown (listing every place),

@@ -68,22 +68,22 @@ struct MappingConfig {
 
 // The pose measurements and scans, one entry per scan, in time order.
 struct MappingInput {
-    std::vector<double> t;          // s, strictly increasing
-    std::vector<Pose> measured;     // y_t: carriage in W; yaw unwrapped (continuous)
+    std::vector<double> t;       // s, strictly increasing
+    std::vector<Pose> measured;  // y_t: carriage in W; yaw unwrapped (continuous)
     // Returns of scan t as (x, y) in its sensor frame S (the scan plane, z = 0), metres.
     std::vector<std::vector<Eigen::Vector2d>> points_s;
-    Pose mount;                     // sensor S in carriage C
+    Pose mount;  // sensor S in carriage C
 };
 
 struct MappingIteration {
-    double nll = 0.0;            // eq. 5 at the poses before this step's minimisation
-    double nll_prior = 0.0;      // its eq. 1 part
+    double nll = 0.0;        // eq. 5 at the poses before this step's minimisation
+    double nll_prior = 0.0;  // its eq. 1 part
     double nll_differential = 0.0;
     double nll_scans = 0.0;
-    std::size_t inliers = 0;     // associations below alpha
+    std::size_t inliers = 0;  // associations below alpha
     std::size_t outliers = 0;
-    double association_s = 0.0;  // wall time of this step's association
-    double optimisation_s = 0.0; // and of its minimisation (0 for the last, converged one)
+    double association_s = 0.0;   // wall time of this step's association
+    double optimisation_s = 0.0;  // and of its minimisation (0 for the last, converged one)
 };
 
 struct MappingResult {
@@ -92,8 +92,9 @@ struct MappingResult {
     bool converged = false;
     double association_s = 0.0;  // totals
     double optimisation_s = 0.0;
-    double pair_search_s = 0.0;         // the planar initial guess (pair_search_rad)
-    std::size_t pairs_reoriented = 0;   // pairs whose initial yaw moved > pair_search_step_rad / 2 off the measured
+    double pair_search_s = 0.0;  // the planar initial guess (pair_search_rad)
+    std::size_t pairs_reoriented =
+        0;  // pairs whose initial yaw moved > pair_search_step_rad / 2 off the measured
     std::vector<std::string> warnings;  // featureless stretches, scans without returns
 };
 

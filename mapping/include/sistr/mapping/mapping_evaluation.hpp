@@ -15,7 +15,7 @@ namespace sistr::mapping {
 struct PoseError {
     double rms_translation_m = 0.0;  // sqrt(mean |p - p_ref|^2)
     double rms_xyz_m[3] = {0.0, 0.0, 0.0};
-    double rms_rotation_rad = 0.0;   // angle of R_ref^T R
+    double rms_rotation_rad = 0.0;  // angle of R_ref^T R
 };
 PoseError ComparePoses(const std::vector<Pose>& estimate, const std::vector<Pose>& reference);
 
@@ -29,7 +29,8 @@ struct MapError {
     double p95_m = 0.0;
     double mean_m = 0.0;
 };
-MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w, const recording::Scene& scene);
+MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w,
+                        const recording::Scene& scene);
 
 // A relation (t1, t2, reference motion from the pose at t1 to the pose at t2, in the frame of
 // the pose at t1): one line `t1 t2 x y z roll pitch yaw` of a .relations file.
@@ -43,8 +44,8 @@ struct Relation {
 std::vector<Relation> ReadRelations(const std::filesystem::path& file);
 // Relations from reference poses at scan times t: every pair of scans one step apart
 // (max_dt_s <= 0), or every pair with 0 < t2 - t1 <= max_dt_s.
-std::vector<Relation> RelationsFromPoses(const std::vector<double>& t, const std::vector<Pose>& reference,
-                                         double max_dt_s);
+std::vector<Relation> RelationsFromPoses(const std::vector<double>& t,
+                                         const std::vector<Pose>& reference, double max_dt_s);
 
 struct RelationError {
     std::size_t relations = 0;
@@ -58,7 +59,8 @@ struct RelationError {
 // motion; its translation norm and rotation angle, as mean and standard deviation. The estimate's
 // pose at each relation time is the one whose time is within tolerance_s; a relation time with
 // none is an error naming it.
-RelationError EvaluateRelations(const std::vector<Relation>& relations, const std::vector<double>& t,
-                                const std::vector<Pose>& estimate, double tolerance_s = 1e-3);
+RelationError EvaluateRelations(const std::vector<Relation>& relations,
+                                const std::vector<double>& t, const std::vector<Pose>& estimate,
+                                double tolerance_s = 1e-3);
 
 }  // namespace sistr::mapping

@@ -2,10 +2,9 @@
 // What `sistr map` writes (docs/mapping.md): the corrected poses, the point cloud and the
 // elevation image. World frame W, metres; image row 0 is the largest y (north up), column 0 the
 // smallest x.
+#include <Eigen/Core>
 #include <filesystem>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "sistr/core/pose.hpp"
 
@@ -15,7 +14,8 @@ namespace sistr::mapping {
 void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>& t,
                    const std::vector<Pose>& poses);
 // Reads a poses.csv as WritePosesCsv writes it; errors name file, line and column.
-void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t, std::vector<Pose>& poses);
+void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t,
+                  std::vector<Pose>& poses);
 
 // Binary little-endian PLY, float x y z per vertex (CloudCompare, PCL's pcl::io::loadPLYFile).
 void WritePly(const std::filesystem::path& file, const std::vector<Eigen::Vector3d>& points_w);

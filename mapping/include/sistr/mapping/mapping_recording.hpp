@@ -24,12 +24,14 @@ struct RecordingMappingInput {
 RecordingMappingInput MappingInputFromRecording(const recording::Recording& recording);
 
 // The carriage's encoder poses at the given times, yaw unwrapped (the mapper's y_t).
-std::vector<Pose> EncoderPosesAt(const std::vector<GantrySample>& gantry, const std::vector<double>& t);
+std::vector<Pose> EncoderPosesAt(const std::vector<GantrySample>& gantry,
+                                 const std::vector<double>& t);
 
 // Adds Gaussian noise to enc_x, enc_y, enc_z of every sample: a first-order Gauss-Markov process
 // per axis with standard deviation sigma_m (m) and correlation time tau_s (s; 0: independent per
 // sample), seeded. A rotorcraft's GPS/INS position wanders rather than jitters: tau_s > 0 is the
 // premise of eq. 2 (differential measurements more accurate than absolute ones).
-void AddPositionNoise(std::vector<GantrySample>& gantry, double sigma_m, double tau_s, std::uint64_t seed);
+void AddPositionNoise(std::vector<GantrySample>& gantry, double sigma_m, double tau_s,
+                      std::uint64_t seed);
 
 }  // namespace sistr::mapping

@@ -18,7 +18,8 @@ namespace sistr::mapping {
 // Command-line overrides of the configuration's defaults (MappingConfig::Rotorcraft() for 6-DOF,
 // PlanarOdometry() for planar); unset keeps the default.
 struct MappingOverrides {
-    std::optional<MappingDof> dof;  // unset: planar when the recording is level (mapping_recording.hpp)
+    std::optional<MappingDof>
+        dof;  // unset: planar when the recording is level (mapping_recording.hpp)
     std::optional<bool> use_pose_prior;
     std::optional<double> prior_sd_m, prior_sd_rad;
     std::optional<double> differential_sd_m, differential_sd_rad;
@@ -38,13 +39,14 @@ struct MappedRecording {
     std::vector<Pose> clean_encoder;  // the encoder poses at the scans before noise was added
     MappingConfig config;
     MappingResult result;
-    double total_s = 0.0;             // wall time of AlignScans
+    double total_s = 0.0;  // wall time of AlignScans
 };
 
 MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& overrides);
 
 // Throws sistr::Error for anything ReadRecording or AlignScans refuses.
-MappedRecording MapRecording(const std::filesystem::path& dir, const MappingOverrides& overrides = {},
+MappedRecording MapRecording(const std::filesystem::path& dir,
+                             const MappingOverrides& overrides = {},
                              const PositionNoise& noise = {});
 
 }  // namespace sistr::mapping

@@ -2,8 +2,8 @@
 // gantry.csv (spec section 3): a header line, then one row per rig sample with strictly
 // increasing times: t, the commanded pose cmd_*, the encoder pose enc_*.
 #include <cstdio>
-#include <memory>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "sistr/core/gantry_sample.hpp"
@@ -18,7 +18,7 @@ inline constexpr std::string_view kGantryHeader =
 // Appends rows as the rig delivers them; Flush() pushes them to the file system so a run that
 // dies keeps every row flushed before it.
 class GantryCsvWriter {
-public:
+  public:
     explicit GantryCsvWriter(const std::filesystem::path& file);  // truncates; writes the header
     ~GantryCsvWriter();
     GantryCsvWriter(const GantryCsvWriter&) = delete;
@@ -29,7 +29,7 @@ public:
     // Rows written; after a write failed, the rows the file kept (it is cut back to whole rows).
     std::size_t Rows() const;
 
-private:
+  private:
     std::filesystem::path path_;
     std::unique_ptr<LineFile> file_;
     std::size_t rows_ = 0;

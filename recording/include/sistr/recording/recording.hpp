@@ -22,7 +22,7 @@ struct Recording {
 };
 
 struct ReadOptions {
-    bool read_scene = true;  // mapping and landing zones must never look at the scene
+    bool read_scene = true;   // mapping and landing zones must never look at the scene
     bool need_scans = false;  // a missing scans.csv is then an error naming the file
 };
 
@@ -31,7 +31,7 @@ struct ReadOptions {
 Recording ReadRecording(const std::filesystem::path& dir, const ReadOptions& options = {});
 
 // DIR/relative, refusing absolute paths and ".." (recording.json's `field` is named).
-std::filesystem::path PathInsideRecording(const std::filesystem::path& dir, const std::string& relative,
-                                          const char* field);
+std::filesystem::path PathInsideRecording(const std::filesystem::path& dir,
+                                          const std::string& relative, const char* field);
 
 }  // namespace sistr::recording

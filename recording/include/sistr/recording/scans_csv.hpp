@@ -3,8 +3,8 @@
 // seconds (strictly increasing) and N integer ranges in the sensor's units, 0 = no return.
 #include <cstdint>
 #include <cstdio>
-#include <memory>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -20,12 +20,13 @@ struct ScanTable {
 
     std::size_t Scans() const { return t.size(); }
     std::span<const std::int32_t> Row(std::size_t scan) const {
-        return {ranges.data() + scan * static_cast<std::size_t>(beams), static_cast<std::size_t>(beams)};
+        return {ranges.data() + scan * static_cast<std::size_t>(beams),
+                static_cast<std::size_t>(beams)};
     }
 };
 
 class ScansCsvWriter {
-public:
+  public:
     ScansCsvWriter(const std::filesystem::path& file, int beams);  // truncates; writes the header
     ~ScansCsvWriter();
     ScansCsvWriter(const ScansCsvWriter&) = delete;
@@ -39,7 +40,7 @@ public:
     // Rows written; after a write failed, the rows the file kept (it is cut back to whole rows).
     std::size_t Rows() const;
 
-private:
+  private:
     void WriteRow(double t, const std::string& row);
     std::filesystem::path path_;
     std::unique_ptr<LineFile> file_;

@@ -12,7 +12,8 @@ namespace sistr::reports {
 
 // Writes into `out_dir` (created); returns the HTML page's path. Throws sistr::Error when a file
 // cannot be written.
-std::filesystem::path WriteDiagnosisReport(const diagnose::Diagnosis& diagnosis, const std::string& recording_name,
+std::filesystem::path WriteDiagnosisReport(const diagnose::Diagnosis& diagnosis,
+                                           const std::string& recording_name,
                                            const std::filesystem::path& out_dir);
 
 }  // namespace sistr::reports

@@ -55,8 +55,9 @@ LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,
 // One raster overhead, metres equal on both axes, coloured over colour_range (values outside it
 // clamped, unknown cells grey) with its colour bar labelled `label`: two rasters drawn over one
 // range compare cell by cell (`sistr map`'s elevation before and after alignment).
-void WriteRasterFigure(const LandingRaster& raster, const std::string& title, const std::string& label,
-                       const std::filesystem::path& png, const std::pair<double, double>& colour_range);
+void WriteRasterFigure(const LandingRaster& raster, const std::string& title,
+                       const std::string& label, const std::filesystem::path& png,
+                       const std::pair<double, double>& colour_range);
 // The range the panels colour a raster over: its least known value to its 98th percentile, at
 // least 0.01 wide.
 std::pair<double, double> RasterColourRange(const LandingRaster& raster);

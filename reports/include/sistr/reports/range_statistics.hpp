@@ -20,14 +20,14 @@ struct BeamSpan {
 BeamSpan ParseBeamSpan(const std::string& text);
 
 struct RangeStatistics {
-    std::string name;         // the recording's name
+    std::string name;  // the recording's name
     std::filesystem::path recording;
     int beam_first = 0;
     int beam_last = 0;
-    std::size_t samples = 0;     // beam readings in the span, returns and no-returns
-    std::size_t no_returns = 0;  // readings of 0
-    double mean_m = 0.0;         // over the returns
-    double sd_m = 0.0;           // sample standard deviation over the returns
+    std::size_t samples = 0;       // beam readings in the span, returns and no-returns
+    std::size_t no_returns = 0;    // readings of 0
+    double mean_m = 0.0;           // over the returns
+    double sd_m = 0.0;             // sample standard deviation over the returns
     std::vector<double> ranges_m;  // every return, in recording order
 
     double NoReturnFraction() const {

@@ -9,10 +9,10 @@
 namespace sistr::rig {
 
 struct AxisLimits {
-    double min_position = 0.0;  // m or rad
-    double max_position = 0.0;  // m or rad
-    double min_speed = 0.0;     // m/s or rad/s: commanded motion slower than this does not move
-    double max_speed = 0.0;     // m/s or rad/s
+    double min_position = 0.0;      // m or rad
+    double max_position = 0.0;      // m or rad
+    double min_speed = 0.0;         // m/s or rad/s: commanded motion slower than this does not move
+    double max_speed = 0.0;         // m/s or rad/s
     double max_acceleration = 0.0;  // m/s^2 or rad/s^2
 };
 

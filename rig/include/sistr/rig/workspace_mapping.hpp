@@ -25,21 +25,21 @@ std::string_view LimitKindName(LimitKind kind);
 
 // One place where a trajectory leaves what the rig can fly.
 struct LimitViolation {
-    double t = 0.0;         // s, start of the offending sample or segment
+    double t = 0.0;  // s, start of the offending sample or segment
     Axis axis = Axis::kX;
     LimitKind kind = LimitKind::kPosition;
     // The worst offending value of the run: the signed position, or the speed or acceleration
     // magnitude; for kSpeedBelowMin the run's mean speed (path length / duration).
     double value = 0.0;
-    double limit = 0.0;     // the limit it breaks (the reach end, max or min speed, max accel)
-    bool clipped = false;   // true when the mapping clipped it (the trajectory is then flyable)
+    double limit = 0.0;    // the limit it breaks (the reach end, max or min speed, max accel)
+    bool clipped = false;  // true when the mapping clipped it (the trajectory is then flyable)
 
     // "t=3.20 s axis z: speed 0.750 m/s above the maximum 0.610 m/s (clipped)"
     std::string Describe() const;
 };
 
 struct MappedTrajectory {
-    Trajectory setpoints;  // world frame, same times as the input
+    Trajectory setpoints;                    // world frame, same times as the input
     std::vector<LimitViolation> violations;  // every place clipped or not flyable
 
     // True when no violation remains unclipped.

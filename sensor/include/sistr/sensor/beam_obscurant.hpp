@@ -9,7 +9,7 @@
 namespace sistr::sensor {
 
 struct BeamRay {
-    Eigen::Vector3d origin_w = Eigen::Vector3d::Zero();     // world frame, m
+    Eigen::Vector3d origin_w = Eigen::Vector3d::Zero();      // world frame, m
     Eigen::Vector3d direction_w = Eigen::Vector3d::UnitX();  // unit vector
     double t_s = 0.0;                                        // run clock
 };
@@ -26,12 +26,12 @@ struct BeamOutcome {
 };
 
 class BeamObscurant {
-public:
+  public:
     virtual ~BeamObscurant() = default;
     // target_range_m: distance to the first surface along the ray (infinity when none within
     // the scanner's reach); target_reflectivity: that surface's diffuse reflectivity in [0, 1].
-    virtual BeamOutcome Apply(const BeamRay& ray, double target_range_m,
-                              double target_reflectivity, std::mt19937_64& rng) const = 0;
+    virtual BeamOutcome Apply(const BeamRay& ray, double target_range_m, double target_reflectivity,
+                              std::mt19937_64& rng) const = 0;
 };
 
 }  // namespace sistr::sensor

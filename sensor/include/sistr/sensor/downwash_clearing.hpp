@@ -23,7 +23,7 @@ struct DownwashCone {
 };
 
 class DownwashClearing final : public ObscurantField {
-public:
+  public:
     // Throws sistr::Error on a null field, a zero axis, or parameters out of range.
     DownwashClearing(std::shared_ptr<const ObscurantField> inner, DownwashCone cone);
 
@@ -31,7 +31,7 @@ public:
     // The factor (in [1 - clearing, 1]) applied to the inner field's extinction at p_w, t_s.
     double TransmissionFactor(const Eigen::Vector3d& p_w, double t_s = 0.0) const;
 
-private:
+  private:
     std::shared_ptr<const ObscurantField> inner_;
     DownwashCone cone_;
 };

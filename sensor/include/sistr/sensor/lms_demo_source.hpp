@@ -12,11 +12,12 @@
 namespace sistr::sensor {
 
 class LmsDemoSource : public ScanSource {
-public:
-    explicit LmsDemoSource(double height_m = 2.0, std::uint64_t seed = 1, double noise_sd_m = 0.0111);
+  public:
+    explicit LmsDemoSource(double height_m = 2.0, std::uint64_t seed = 1,
+                           double noise_sd_m = 0.0111);
     bool Measure(double t_s, const LmsVariant& variant, MeasuredScan& scan) override;
 
-private:
+  private:
     double height_m_;
     double noise_sd_m_;
     std::mt19937_64 rng_;

@@ -18,10 +18,10 @@
 namespace sistr::sensor {
 
 struct LmsDeviceConfig {
-    LmsVariant variant;              // angle, resolution and units at power-on
-    int power_on_baud = 9600;        // reference: "Power-on baud rate 9600"
+    LmsVariant variant;        // angle, resolution and units at power-on
+    int power_on_baud = 9600;  // reference: "Power-on baud rate 9600"
     std::string type = "LMS200;30106";
-    std::uint8_t availability = 0;   // configuration block C at power-on
+    std::uint8_t availability = 0;  // configuration block C at power-on
 };
 
 struct LmsDeviceOutput {
@@ -35,7 +35,7 @@ struct LmsDeviceCounters {
 };
 
 class LmsDevice {
-public:
+  public:
     explicit LmsDevice(LmsDeviceConfig config = {});
 
     LmsDeviceOutput Receive(std::span<const std::uint8_t> host_bytes);
@@ -47,18 +47,21 @@ public:
     bool Streaming() const { return mode_ == kLmsModeContinuous; }
     LmsVariant Variant() const;  // angle and resolution, units from the configuration
     const LmsConfig& Config() const { return config_; }
-    bool SendsRealTimeIndex() const { return (config_.availability & kLmsAvailabilityRealTimeIndices) != 0; }
+    bool SendsRealTimeIndex() const {
+        return (config_.availability & kLmsAvailabilityRealTimeIndices) != 0;
+    }
     const LmsDeviceCounters& Counters() const { return counters_; }
     const LmsStreamCounters& InputCounters() const { return input_.Counters(); }
 
     // The framed 0xB0 telegram for one complete scan (values in the variant's units, special
     // codes applied); the real-time index is appended when the configuration asks for it.
     // Throws sistr::Error when the scan does not have the variant's beam count.
-    std::vector<std::uint8_t> ScanTelegram(const MeasuredScan& scan, std::uint8_t real_time_index) const;
+    std::vector<std::uint8_t> ScanTelegram(const MeasuredScan& scan,
+                                           std::uint8_t real_time_index) const;
     // The scan a 0x30 request is answered with (none yet: every value 8191, not valid).
     void SetLatestScan(const MeasuredScan& scan, std::uint8_t real_time_index);
 
-private:
+  private:
     void Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& out);
     ModeReply ChangeMode(const ModeChange& change, LmsDeviceOutput& out);
     void Reply(std::span<const std::uint8_t> payload, LmsDeviceOutput& out);

@@ -47,7 +47,7 @@ struct LmsEmulatorCounters {
 };
 
 class LmsEmulator {
-public:
+  public:
     // `source` must outlive the emulator; Stop() waits for a Measure() in progress to return.
     LmsEmulator(ScanSource& source, LmsEmulatorConfig config = {});
     ~LmsEmulator();
@@ -63,7 +63,7 @@ public:
     bool SourceFinished() const { return finished_.load(); }  // Measure returned false
     LmsEmulatorCounters Counters() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::atomic<bool> finished_{false};

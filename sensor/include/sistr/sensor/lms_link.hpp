@@ -25,21 +25,21 @@ enum class LmsErrorKind {
 const char* LmsErrorKindName(LmsErrorKind kind);
 
 class LmsError : public Error {
-public:
+  public:
     LmsError(LmsErrorKind kind, const std::string& message) : Error(message), kind_(kind) {}
     LmsErrorKind Kind() const { return kind_; }
 
-private:
+  private:
     LmsErrorKind kind_;
 };
 
 class ByteLink {
-public:
+  public:
     virtual ~ByteLink() = default;
     virtual void Write(std::span<const std::uint8_t> bytes) = 0;  // all of them, or LmsError
     // Up to bytes.size() bytes; 0 when none arrived within timeout_s. LmsError(kIo) on EOF.
     virtual std::size_t Read(std::span<std::uint8_t> bytes, double timeout_s) = 0;
-    virtual void SetBaud(int baud) = 0;  // 9600, 19200, 38400, 500000
+    virtual void SetBaud(int baud) = 0;           // 9600, 19200, 38400, 500000
     virtual const std::string& Name() const = 0;  // the path or host:port, for messages
 };
 

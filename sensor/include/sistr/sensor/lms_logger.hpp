@@ -52,12 +52,12 @@ struct LmsAnchor {
 
 struct LmsLoggerConfig {
     LmsEndpoint endpoint;
-    int baud = 500000;                 // session baud: 9600, 19200, 38400, 500000
-    LmsVariant variant;                // angle, resolution and units to set
-    bool real_time_indices = true;     // enable them in the configuration
+    int baud = 500000;              // session baud: 9600, 19200, 38400, 500000
+    LmsVariant variant;             // angle, resolution and units to set
+    bool real_time_indices = true;  // enable them in the configuration
     LmsAnchor anchor;
-    std::function<double()> clock;     // the run's clock, s (default: steady time since construction)
-    bool unwrap_by_arrival = true;     // resolve index wraps from arrival times (wall-clock links)
+    std::function<double()> clock;  // the run's clock, s (default: steady time since construction)
+    bool unwrap_by_arrival = true;  // resolve index wraps from arrival times (wall-clock links)
     // Reply timeouts (reference: 1 s, 3 s for a mode change, 15 s for a configuration write).
     double reply_timeout_s = 1.0;
     double mode_timeout_s = 3.0;
@@ -84,34 +84,36 @@ struct LmsScanInfo {
 };
 
 struct LmsLoggerCounters {
-    LmsStreamCounters stream;          // telegrams, CRC failures, bad lengths, garbage bytes
-    std::uint64_t scans = 0;           // delivered
-    std::uint64_t dropped_scans = 0;   // gaps in the real-time index
-    std::uint64_t malformed_scans = 0; // 0xB0 telegrams with a valid CRC that did not decode
-    std::uint64_t other_telegrams = 0; // valid telegrams that were not scans
+    LmsStreamCounters stream;           // telegrams, CRC failures, bad lengths, garbage bytes
+    std::uint64_t scans = 0;            // delivered
+    std::uint64_t dropped_scans = 0;    // gaps in the real-time index
+    std::uint64_t malformed_scans = 0;  // 0xB0 telegrams with a valid CRC that did not decode
+    std::uint64_t other_telegrams = 0;  // valid telegrams that were not scans
 };
 
 enum class LmsRunEnd { kScanCount, kStopped, kSilent };
 
 class LmsLogger {
-public:
+  public:
     using ScanCallback = std::function<void(const MeasuredScan&, const LmsScanInfo&)>;
 
     explicit LmsLogger(LmsLoggerConfig config);
     ~LmsLogger();
 
-    void Connect();                    // throws LmsError (kNoSuchDevice, kNotSerial, kConnect)
-    const LmsHandshake& Handshake();   // throws LmsError (kTimeout, kNak, kRejected, ...)
+    void Connect();                   // throws LmsError (kNoSuchDevice, kNotSerial, kConnect)
+    const LmsHandshake& Handshake();  // throws LmsError (kTimeout, kNak, kRejected, ...)
     // Decodes scans until max_scans (0: no limit) were delivered, Stop() was called, or no
     // telegram came for idle_timeout_s. MeasuredScan::values: the 13 range bits (flags dropped,
     // special codes kept; RecordedRange maps them for the recording).
-    LmsRunEnd Run(const ScanCallback& on_scan, std::uint64_t max_scans = 0, double idle_timeout_s = 2.0);
-    void Stop() { stop_ = true; }      // from any thread
+    LmsRunEnd Run(const ScanCallback& on_scan, std::uint64_t max_scans = 0,
+                  double idle_timeout_s = 2.0);
+    void Stop() { stop_ = true; }  // from any thread
     LmsLoggerCounters Counters() const;
 
-private:
+  private:
     std::vector<std::uint8_t> Transact(const std::vector<std::uint8_t>& request, double timeout_s);
-    void Deliver(const MeasuredValues& values, std::span<const std::uint8_t> payload, const ScanCallback& on_scan);
+    void Deliver(const MeasuredValues& values, std::span<const std::uint8_t> payload,
+                 const ScanCallback& on_scan);
     double Now() const;
 
     LmsLoggerConfig config_;

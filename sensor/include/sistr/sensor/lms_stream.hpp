@@ -12,10 +12,10 @@
 namespace sistr::sensor {
 
 struct LmsStreamCounters {
-    std::uint64_t telegrams = 0;     // frames with a valid CRC
-    std::uint64_t crc_failures = 0;  // complete frames whose CRC did not match
-    std::uint64_t bad_lengths = 0;   // STX + address followed by LEN < 1 or > 812
-    std::uint64_t garbage_bytes = 0; // bytes skipped while searching for a frame
+    std::uint64_t telegrams = 0;      // frames with a valid CRC
+    std::uint64_t crc_failures = 0;   // complete frames whose CRC did not match
+    std::uint64_t bad_lengths = 0;    // STX + address followed by LEN < 1 or > 812
+    std::uint64_t garbage_bytes = 0;  // bytes skipped while searching for a frame
     std::uint64_t acks = 0;
     std::uint64_t naks = 0;
 };
@@ -28,7 +28,7 @@ struct LmsEvent {
 };
 
 class LmsStreamDecoder {
-public:
+  public:
     // expected_address: kLmsHostAddress for what a sensor sends, kLmsDeviceAddress for what a
     // host sends.
     explicit LmsStreamDecoder(std::uint8_t expected_address = kLmsHostAddress);
@@ -41,7 +41,7 @@ public:
     const LmsStreamCounters& Counters() const { return counters_; }
     void Reset();  // drops buffered bytes (e.g. after a baud change); counters are kept
 
-private:
+  private:
     std::uint8_t address_;
     std::vector<std::uint8_t> buffer_;
     std::size_t start_ = 0;

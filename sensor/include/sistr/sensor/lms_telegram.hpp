@@ -10,14 +10,14 @@
 
 namespace sistr::sensor {
 
-inline constexpr std::uint8_t kLmsStx = 0x02;             // start of text
-inline constexpr std::uint8_t kLmsAck = 0x06;             // request accepted, reply follows
-inline constexpr std::uint8_t kLmsNak = 0x15;             // request refused (unknown, bad CRC)
-inline constexpr std::uint8_t kLmsDeviceAddress = 0x00;   // host to sensor (default address)
-inline constexpr std::uint8_t kLmsHostAddress = 0x80;     // sensor to host: device address | 0x80
-inline constexpr std::uint8_t kLmsReplyBit = 0x80;        // reply code = request code + 0x80
-inline constexpr std::size_t kLmsMaxPayload = 812;        // largest LEN (reference, "Frame")
-inline constexpr std::size_t kLmsHeaderSize = 4;          // STX, ADDR, LEN (2)
+inline constexpr std::uint8_t kLmsStx = 0x02;            // start of text
+inline constexpr std::uint8_t kLmsAck = 0x06;            // request accepted, reply follows
+inline constexpr std::uint8_t kLmsNak = 0x15;            // request refused (unknown, bad CRC)
+inline constexpr std::uint8_t kLmsDeviceAddress = 0x00;  // host to sensor (default address)
+inline constexpr std::uint8_t kLmsHostAddress = 0x80;    // sensor to host: device address | 0x80
+inline constexpr std::uint8_t kLmsReplyBit = 0x80;       // reply code = request code + 0x80
+inline constexpr std::size_t kLmsMaxPayload = 812;       // largest LEN (reference, "Frame")
+inline constexpr std::size_t kLmsHeaderSize = 4;         // STX, ADDR, LEN (2)
 inline constexpr std::size_t kLmsCrcSize = 2;
 inline constexpr std::size_t kLmsFrameOverhead = kLmsHeaderSize + kLmsCrcSize;
 inline constexpr std::size_t kLmsMaxTelegram = kLmsMaxPayload + kLmsFrameOverhead;
@@ -26,7 +26,8 @@ inline constexpr std::size_t kLmsMaxTelegram = kLmsMaxPayload + kLmsFrameOverhea
 // than kLmsMaxPayload (a bug in the caller, not a wire failure).
 void AppendTelegram(std::uint8_t address, std::span<const std::uint8_t> payload,
                     std::vector<std::uint8_t>& out);
-std::vector<std::uint8_t> EncodeTelegram(std::uint8_t address, std::span<const std::uint8_t> payload);
+std::vector<std::uint8_t> EncodeTelegram(std::uint8_t address,
+                                         std::span<const std::uint8_t> payload);
 
 enum class FrameStatus {
     kOk,
@@ -40,9 +41,9 @@ const char* FrameStatusName(FrameStatus status);
 
 struct FrameResult {
     FrameStatus status = FrameStatus::kNeedMore;
-    std::size_t size = 0;                    // bytes of the frame (kOk, kBadCrc)
+    std::size_t size = 0;  // bytes of the frame (kOk, kBadCrc)
     std::uint8_t address = 0;
-    std::span<const std::uint8_t> payload;   // into the caller's bytes (kOk only)
+    std::span<const std::uint8_t> payload;  // into the caller's bytes (kOk only)
 };
 
 // Decodes the telegram that starts at bytes[0], addressed to `expected_address`. LEN is checked

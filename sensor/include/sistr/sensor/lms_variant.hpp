@@ -6,9 +6,9 @@
 namespace sistr::sensor {
 
 struct LmsVariant {
-    int fov_deg = 180;             // 100 or 180
-    int resolution_cdeg = 50;      // 25, 50 or 100 (hundredths of a degree)
-    bool millimetres = true;       // false: centimetres
+    int fov_deg = 180;         // 100 or 180
+    int resolution_cdeg = 50;  // 25, 50 or 100 (hundredths of a degree)
+    bool millimetres = true;   // false: centimetres
 
     int BeamCount() const { return fov_deg * 100 / resolution_cdeg + 1; }
     double ResolutionDeg() const { return resolution_cdeg / 100.0; }

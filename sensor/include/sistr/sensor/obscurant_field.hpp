@@ -17,7 +17,7 @@ struct ObscurantBox {
 };
 
 class ObscurantField {
-public:
+  public:
     virtual ~ObscurantField() = default;
     // Extinction coefficient (1/m, >= 0) at p_w (m, world) at t_s (s, run clock).
     virtual double ExtinctionPerM(const Eigen::Vector3d& p_w, double t_s) const = 0;

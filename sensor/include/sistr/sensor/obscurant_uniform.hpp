@@ -8,7 +8,7 @@
 namespace sistr::sensor {
 
 class UniformObscurant final : public ObscurantField {
-public:
+  public:
     // visibility_m > 0 (MOR, m); region_w: the box it fills, or everywhere when empty.
     // Throws sistr::Error on a non-positive visibility or an inverted box.
     explicit UniformObscurant(double visibility_m,
@@ -17,7 +17,7 @@ public:
     double ExtinctionPerM(const Eigen::Vector3d& p_w, double t_s) const override;
     double VisibilityM() const { return visibility_m_; }
 
-private:
+  private:
     double visibility_m_;
     double extinction_per_m_;
     std::optional<ObscurantBox> region_w_;

@@ -47,7 +47,7 @@ struct CandlePlumeConfig {
 };
 
 class CandlePlume final : public ObscurantField {
-public:
+  public:
     // Throws sistr::Error on f outside (0, 1], non-positive volumes or time constants.
     explicit CandlePlume(CandlePlumeConfig config = {});
 
@@ -62,7 +62,7 @@ public:
     double ColumnConcentration() const;
     double ExtinctionPerNominalDensity() const { return extinction_per_nominal_density_per_m_; }
 
-private:
+  private:
     CandlePlumeConfig config_;
     double extinction_per_nominal_density_per_m_;
 };

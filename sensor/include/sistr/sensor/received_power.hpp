@@ -36,7 +36,7 @@ struct EchoPeak {
 };
 
 class ReceivedPowerModel {
-public:
+  public:
     // Throws sistr::Error on non-positive pulse width, ramp or r1 = r2 - ramp < 0.
     explicit ReceivedPowerModel(ReceivedPowerConfig config = {});
 
@@ -55,7 +55,7 @@ public:
     // The soft return's global maximum (power 0 when the profile is clear before the target).
     EchoPeak SoftPeak(const ExtinctionProfile& profile, double target_range_m) const;
 
-private:
+  private:
     ReceivedPowerConfig config_;
 };
 

@@ -18,7 +18,7 @@ struct MeasuredScan {
 };
 
 class ScanSource {
-public:
+  public:
     virtual ~ScanSource() = default;
     // The scan taken at t_s (s on the run's clock). May block until the source can answer
     // (e.g. until the carriage pose at t_s is known); returns false when the run is over and no

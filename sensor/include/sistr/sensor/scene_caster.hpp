@@ -66,7 +66,8 @@ class SceneCaster {
     // the bundle's reach of its axis before every ray of it has met the floor. So CastAmong on
     // them gives each ray of the bundle Cast's answer, and the same foliage draws. `out` is
     // replaced (its capacity kept: a diagnosis asks once a straddling beam).
-    void BundleCandidates(const RayBundle& bundle, double max_range_m, std::vector<std::uint32_t>& out) const;
+    void BundleCandidates(const RayBundle& bundle, double max_range_m,
+                          std::vector<std::uint32_t>& out) const;
     SurfaceHit CastAmong(std::span<const std::uint32_t> candidates, const Eigen::Vector3d& origin_w,
                          const Eigen::Vector3d& direction_w, double max_range_m,
                          std::mt19937_64& rng) const;
@@ -104,8 +105,9 @@ class SceneCaster {
                          const Eigen::Vector3d& inv_direction) const;
     double SolidReflectivity(Kind kind, std::uint32_t index) const;
     // Cast's step for one primitive: `best` becomes its hit when that is nearer.
-    void Consider(const Bound& bound, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                  const Eigen::Vector3d& inv_direction, std::mt19937_64& rng, SurfaceHit& best) const;
+    void Consider(const Bound& bound, const Eigen::Vector3d& origin,
+                  const Eigen::Vector3d& direction, const Eigen::Vector3d& inv_direction,
+                  std::mt19937_64& rng, SurfaceHit& best) const;
 
     double floor_z_;
     std::vector<Box> boxes_;

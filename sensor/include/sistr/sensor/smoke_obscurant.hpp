@@ -44,7 +44,7 @@ struct SmokeObscurantConfig {
 SmokeObscurantConfig CalibratedSmokeObscurantConfig();
 
 class SmokeObscurant final : public BeamObscurant {
-public:
+  public:
     // Throws sistr::Error on a null field or invalid configuration.
     explicit SmokeObscurant(std::shared_ptr<const ObscurantField> field,
                             SmokeObscurantConfig config = CalibratedSmokeObscurantConfig());
@@ -61,7 +61,7 @@ public:
 
     const SmokeObscurantConfig& Config() const { return config_; }
 
-private:
+  private:
     BeamOutcome Detect(const ExtinctionProfile& profile, double target_range_m,
                        double target_reflectivity) const;
 

@@ -55,7 +55,7 @@ enum class OpenMode { kCreateIfMissing, kExistingOnly };
 // One run of another store as `MergeFrom` found it.
 struct MergedRun {
     std::int64_t source_id = 0;
-    std::int64_t id = 0;          // its id here (the existing one when it was already here)
+    std::int64_t id = 0;  // its id here (the existing one when it was already here)
     std::string name;
     bool already_present = false;  // same name, start time and recording.json: not copied again
 };
