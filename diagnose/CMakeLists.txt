@@ -1,6 +1,15 @@
 # Diagnosis (spec sections 5 and 6): a recording predicted with the nominal model, where it
 # departs located, and the effects that explain it chosen by BIC. Reads recordings only; the
 # scene caster and obscurant physics are the sensor's.
+#
+# The nominal model and every threshold diagnose decides with live in
+# experiments/models/nominal.yaml, embedded into the library at configure time (the built-in
+# model); `sistr diagnose --model FILE` reads a file of that form over it.
+set(SISTR_NOMINAL_MODEL_FILE ${PROJECT_SOURCE_DIR}/experiments/models/nominal.yaml)
+file(READ ${SISTR_NOMINAL_MODEL_FILE} SISTR_NOMINAL_MODEL_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SISTR_NOMINAL_MODEL_FILE})
+configure_file(src/nominal_model_embedded.hpp.in
+    ${CMAKE_CURRENT_BINARY_DIR}/generated/nominal_model_embedded.hpp @ONLY)
 sistr_add_library(diagnose SOURCES
     src/nominal_model.cpp
     src/scan_geometry.cpp
@@ -19,6 +28,7 @@ sistr_add_library(diagnose SOURCES
     src/explain.cpp
     src/diagnose.cpp
     src/diagnosis_json.cpp)
+target_include_directories(sistr_diagnose PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sistr_diagnose
     PUBLIC sistr::recording
     PRIVATE sistr::core sistr::config sistr::sensor Ceres::ceres nlohmann_json::nlohmann_json)

@@ -38,6 +38,15 @@ YAML::Node YamlFields::Load() const {
     }
 }
 
+YAML::Node YamlFields::LoadText(const std::string& text) const {
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        throw Error(file_.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                    std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    }
+}
+
 void YamlFields::Fail(const YAML::Node& node, const std::string& key_path,
                       const std::string& what) const {
     std::string where = file_.string();

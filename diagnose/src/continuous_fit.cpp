@@ -10,6 +10,8 @@
 namespace sistr::diagnose {
 namespace {
 
+// The solver's own settings: they decide how exactly an optimum is found, never whether an
+// effect is named (that is the nominal model file's diagnose section), so they stay here.
 constexpr double kDifferenceStep = 1e-3;  // in units of each parameter's step
 // The ray-cast likelihoods are step-like at the difference step's scale (each beam that crosses
 // an edge jumps), so their gradients are noisy and the Wolfe search's curvature test keeps
@@ -17,7 +19,7 @@ constexpr double kDifferenceStep = 1e-3;  // in units of each parameter's step
 // evaluations with Ceres' default of 20, 220-340 with 5; all 33 catalogue cases still pass).
 constexpr int kLineSearchTrials = 5;
 // An iteration that lowers the full data's NLL by less than this ends the fit: a BIC change of
-// 1, a hundredth of the smallest effect reported (diagnose.min_delta_bic, -100 by default).
+// 1, a hundredth of the smallest effect reported (diagnose.min_delta_bic, -100 built in).
 constexpr double kNllTolerance = 0.5;
 
 // The likelihood in scaled coordinates u (x = x0 + step * u), its gradient by central differences.

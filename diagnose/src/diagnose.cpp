@@ -32,14 +32,15 @@ Located Locate(DiagnoseState& s, const FullModel& model) {
     Located l;
     l.evaluation = s.Evaluate(model, &l.sample_nll, &l.residual_m);
     if (s.HasScans()) {
-        l.scans = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry),
-                                    l.sample_nll, l.residual_m, model.range.sd_m);
+        l.scans =
+            LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), l.sample_nll,
+                              l.residual_m, model.range.sd_m, s.Nominal().locate);
     }
     l.axis_residuals.resize(kAxisCount);
     for (int a = 0; a < kAxisCount; ++a) {
         ScoreAxis(s.Gantry(), a, model.axes[a], s.AxisSd(a), &l.axis_residuals[a]);
-        for (DiagnosisRegion& r :
-             LocateGantryRegions(s.Gantry(), a, l.axis_residuals[a], s.AxisSd(a))) {
+        for (DiagnosisRegion& r : LocateGantryRegions(s.Gantry(), a, l.axis_residuals[a],
+                                                      s.AxisSd(a), s.Nominal().locate)) {
             l.gantry.push_back(r);
         }
     }
@@ -86,11 +87,11 @@ bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel&
     if (c.name == "range_bias") return std::abs(p.at("bias_m") - n.range_bias_m) >= e.bias_m;
     if (c.name == "range_scale") return std::abs(p.at("scale")) >= e.scale;
     if (c.name == "warmup_drift") {
-        // A time constant of half the recording or more is a constant offset: range_bias's.
+        // A time constant of a large share of the recording is a constant offset: range_bias's.
         const double duration =
             s.HasScans() ? s.Observations().t.back() - s.Observations().t.front() : 0.0;
         return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m &&
-               p.at("time_constant_s") < 0.5 * duration;
+               p.at("time_constant_s") < e.drift_time_constant_fraction * duration;
     }
     if (c.name == "noise_level")
         return std::abs(p.at("sd_m") / n.range_sd_m - 1.0) >= e.noise_ratio;
@@ -106,7 +107,7 @@ bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel&
     if (c.name == "stiction") {
         const double nominal =
             *c.axis < 3 ? n.min_speed_mps[static_cast<std::size_t>(*c.axis)] : 0.0;
-        return p.at("v_min") >= nominal * (1.0 + e.speed_ratio) + 1e-3;
+        return p.at("v_min") >= nominal * (1.0 + e.speed_ratio) + e.stiction_margin_mps;
     }
     if (c.name == "downwash_clearing") return p.at("half_angle_deg") >= e.half_angle_deg;
     return true;
@@ -163,6 +164,7 @@ std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& mo
 
 ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m,
                     const std::vector<float>& sample_nll, double sd) {
+    const double improbable_nll = s.Nominal().locate.improbable_nll;
     ResidualImage img;
     if (!s.HasScans()) return img;
     const ScanObservations& obs = s.Observations();
@@ -181,8 +183,9 @@ ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m
             const float e = residual_m[j * beams + b];
             // An improbable outcome without a residual (a lost or unexpected return) shows as the
             // clamp.
-            const double z =
-                std::isfinite(e) ? e / sd : (sample_nll[j * beams + b] > 6.5 ? -10.0 : NAN);
+            const double z = std::isfinite(e)
+                                 ? e / sd
+                                 : (sample_nll[j * beams + b] > improbable_nll ? -10.0 : NAN);
             if (!std::isfinite(z)) continue;
             sum[row * beams + b] += std::clamp(z, -10.0, 10.0);
             ++n[row * beams + b];
@@ -319,7 +322,11 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             }
         }
         bool accepted = false;
-        for (std::size_t i = 0; i < std::min<std::size_t>(3, candidates.size()) && !accepted; ++i) {
+        for (std::size_t i = 0;
+             i < std::min<std::size_t>(static_cast<std::size_t>(options.model.candidates_tried),
+                                       candidates.size()) &&
+             !accepted;
+             ++i) {
             Candidate& c = candidates[i];
             if (2 * c.delta_nll + c.parameters * log_n > options.model.min_delta_bic) break;
             if (!LargeEnough(c, s, options.model)) {
@@ -361,7 +368,7 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             std::vector<float> nll, residual;
             s.Evaluate(model, &nll, &residual);
             scan_regions = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry),
-                                             nll, residual, model.range.sd_m);
+                                             nll, residual, model.range.sd_m, s.Nominal().locate);
         }
     }
     // Said last, from the final parameters (the stepwise refits may have moved them), each

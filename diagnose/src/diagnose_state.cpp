@@ -2,14 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "sistr/core/error.hpp"
 
 namespace sistr::diagnose {
 namespace {
-constexpr std::size_t kFitScans = 360;
+std::string Seconds(double v) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g s", v);
+    return text;
 }
+
+// The continuous fits run on this many evenly spaced scans (the whole recording is scored before
+// an effect is accepted): a cost of the optimiser's, which the acceptance on all the data does not
+// depend on, so not a threshold of the model file.
+constexpr std::size_t kFitScans = 360;
+}  // namespace
 
 bool SameGeometry(const GeometryParams& a, const GeometryParams& b) {
     return a.latency_s == b.latency_s && a.roll == b.roll && a.pitch == b.pitch && a.yaw == b.yaw &&
@@ -19,17 +29,19 @@ bool SameGeometry(const GeometryParams& a, const GeometryParams& b) {
 DiagnoseState::DiagnoseState(const recording::Recording& r, const NominalModel& nominal)
     : nominal_(nominal) {
     const std::string where = r.dir.string();
-    if (r.gantry.size() < 2 || r.gantry.back().t - r.gantry.front().t < 2.0) {
+    if (r.gantry.size() < 2 || r.gantry.back().t - r.gantry.front().t < nominal.min_duration_s) {
         throw Error(
             where + ": too short to decide: the gantry data spans " +
             std::to_string(r.gantry.empty() ? 0.0 : r.gantry.back().t - r.gantry.front().t) +
-            " s; diagnose needs at least 2 s");
+            " s; diagnose needs at least " + Seconds(nominal.min_duration_s) +
+            " (diagnose.min_duration_s)");
     }
     gantry_ = ToSeries(r.gantry);
     if (r.has_scans) {
-        if (r.scans.Scans() < 20) {
+        if (r.scans.Scans() < static_cast<std::size_t>(nominal.min_scans)) {
             throw Error((r.dir / "scans.csv").string() + ": too short to decide: " +
-                        std::to_string(r.scans.Scans()) + " scans; diagnose needs at least 20");
+                        std::to_string(r.scans.Scans()) + " scans; diagnose needs at least " +
+                        std::to_string(nominal.min_scans) + " (diagnose.min_scans)");
         }
         geometry_ = std::make_unique<ScanGeometry>(r);  // throws when there is no scene
         const recording::SensorInfo& s = r.metadata.sensor;

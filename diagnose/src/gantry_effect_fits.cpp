@@ -26,13 +26,15 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
     const AxisModel now = cur.axes[axis];
     const double base = AxisNll(s, axis, now);
     const std::string an = AxisName(axis);
+    const NominalModel::Search& search = s.Nominal().search;
     if (!taken.count("servo_lag:" + an)) {
         auto nll = [&](double log_tau) {
             AxisModel m = now;
             m.lag_time_constant_s = std::exp(log_tau);
             return AxisNll(s, axis, m);
         };
-        double start = MinimiseOnInterval(nll, std::log(0.003), std::log(5.0), 40);
+        double start =
+            MinimiseOnInterval(nll, std::log(search.lag_min_s), std::log(search.lag_max_s), 40);
         const auto fit =
             FitContinuous([&](std::span<const double> x) { return nll(x[0]); }, {start}, {0.02});
         FullModel m = cur;
@@ -49,7 +51,8 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
             m.v_max = v;
             return AxisNll(s, axis, m);
         };
-        const double v = MinimiseOnInterval(nll, 0.002, vmax_cmd * 1.05, 50);
+        const double v = MinimiseOnInterval(nll, search.velocity_min,
+                                            vmax_cmd * search.velocity_over_command, 50);
         const double f = nll(v), h = std::max(1e-4, 0.002 * v);
         const double curvature = (nll(v - h) - 2 * f + nll(v + h)) / (h * h);
         FullModel m = cur;

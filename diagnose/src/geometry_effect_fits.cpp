@@ -79,7 +79,9 @@ Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base,
 
 Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) {
     double best = cur.geometry.latency_s, best_nll = std::numeric_limits<double>::infinity();
-    for (double l = -0.3; l <= 0.3001; l += 0.02) {
+    // A starting grid 20 ms apart over the search range (diagnose.search.latency_s), ends included.
+    const double range = s.Nominal().search.latency_s;
+    for (double l = -range; l <= range + 1e-4; l += 0.02) {
         GeometryParams g = cur.geometry;
         g.latency_s = cur.geometry.latency_s + l;
         const double v = GeometryNll(s, cur, g);
@@ -94,9 +96,10 @@ Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) 
 Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double base) {
     // A coarse start per angle (the likelihood is flat far from the answer), then all three.
     std::vector<double> x0{cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw};
+    const double range = s.Nominal().search.misalignment_rad;
     for (int axis = 0; axis < 3; ++axis) {
         double best = x0[axis], best_nll = std::numeric_limits<double>::infinity();
-        for (double d = -0.06; d <= 0.0601; d += 0.02) {
+        for (double d = -range; d <= range + 1e-4; d += 0.02) {
             GeometryParams g = cur.geometry;
             double* angle = axis == 0 ? &g.roll : axis == 1 ? &g.pitch : &g.yaw;
             *angle = x0[axis] + d;
@@ -120,11 +123,11 @@ namespace {
 // least (a real footprint: more than half), and far more often than the outliers would.
 std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
                                    const GeometryParams& g) {
-    constexpr double kMinShare = 0.25;
+    const NominalModel::MixedPixels& t = s.Nominal().mixed_pixels;
     const ScanPrediction p = s.Predict(g, s.FitScans());
     const ScanObservations& obs = s.Observations();
     const auto beams = static_cast<std::size_t>(obs.beams);
-    const double margin = 4 * cur.range.sd_m;
+    const double margin = t.between_margin_sd * cur.range.sd_m;
     double between = 0.0, by_chance = 0.0;
     for (const MixedPixelSpread& x : p.mixed) {
         const double lo = x.near_m + margin, hi = x.far_m - margin;
@@ -134,7 +137,9 @@ std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
         by_chance += cur.range.outlier_fraction * (hi - lo) / obs.max_range_m;
     }
     const auto straddling = static_cast<double>(p.mixed.size());
-    if (between >= kMinShare * straddling && between > 3 * by_chance + 10) return {};
+    if (between >= t.min_between_share * straddling &&
+        between > t.chance_factor * by_chance + t.chance_extra)
+        return {};
     char why[160];
     std::snprintf(why, sizeof why,
                   "only %.0f of %.0f beams straddling an edge read between its surfaces", between,
@@ -146,6 +151,8 @@ std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
 
 Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base) {
     double best = 0.0, best_nll = std::numeric_limits<double>::infinity();
+    // A starting grid for the golden-section refinement around its best; the smallest footprint
+    // named is diagnose.min_effect.divergence_rad.
     for (double d : {0.003, 0.006, 0.01, 0.015, 0.02, 0.025, 0.03, 0.04, 0.05, 0.065}) {
         GeometryParams g = cur.geometry;
         g.divergence_rad = d;

@@ -7,14 +7,10 @@
 namespace sistr::diagnose {
 namespace {
 
-constexpr int kBeamsPerBlock = 8;
-constexpr double kBlockSeconds = 1.0;
-constexpr int kMinScansPerBlock = 8;
-constexpr double kImprobableNll = 6.5;       // -log density beyond ~4.5 sigma of the noise
-constexpr double kNominalImprobable = 3e-4;  // the rate of such readings the model allows
-constexpr double kSigmas = 6.0;
-constexpr double kSpreadRatio = 2.5;
-constexpr std::size_t kMinBlocks = 3;
+// The mean and spread tests use residuals within 4.5 sd, whose truncated normal has variance
+// 0.9997 sd^2: a pair that is one formula, not a threshold (the thresholds are diagnose.locate).
+constexpr double kTruncationSd = 4.5;
+constexpr double kTruncatedVariance = 0.9997;
 
 struct Block {
     std::size_t n = 0, improbable = 0, n_z = 0;
@@ -35,27 +31,30 @@ std::string Metres(double v) {
 
 std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, const ScanPrediction& p,
                                                const std::vector<float>& sample_nll,
-                                               const std::vector<float>& residual_m, double sd) {
+                                               const std::vector<float>& residual_m, double sd,
+                                               const NominalModel::Locate& t) {
     const std::size_t scans = p.scans.size();
+    const auto beams_per_block = static_cast<std::size_t>(t.block_beams);
     const auto beams = static_cast<std::size_t>(obs.beams);
     if (scans == 0) return {};
     const double duration = obs.t[p.scans.back()] - obs.t[p.scans.front()];
     const double rate = duration > 0 ? static_cast<double>(scans - 1) / duration : 1.0;
-    const std::size_t scans_per_block = std::max<std::size_t>(
-        kMinScansPerBlock, static_cast<std::size_t>(std::lround(kBlockSeconds * rate)));
+    const std::size_t scans_per_block =
+        std::max<std::size_t>(static_cast<std::size_t>(t.block_min_scans),
+                              static_cast<std::size_t>(std::lround(t.block_s * rate)));
     const std::size_t rows = (scans + scans_per_block - 1) / scans_per_block;
-    const std::size_t cols = (beams + kBeamsPerBlock - 1) / kBeamsPerBlock;
+    const std::size_t cols = (beams + beams_per_block - 1) / beams_per_block;
     std::vector<Block> blocks(rows * cols);
     std::vector<double> shared(cols);
     for (std::size_t j = 0; j < scans; ++j) {
         std::fill(shared.begin(), shared.end(), 0.0);
         for (std::size_t b = 0; b < beams; ++b) {
-            Block& k = blocks[(j / scans_per_block) * cols + b / kBeamsPerBlock];
+            Block& k = blocks[(j / scans_per_block) * cols + b / beams_per_block];
             const std::size_t s = j * beams + b;
             ++k.n;
-            if (sample_nll[s] > kImprobableNll) ++k.improbable;
+            if (sample_nll[s] > t.improbable_nll) ++k.improbable;
             const float e = residual_m[s];
-            if (std::isfinite(e) && std::abs(e) < 4.5 * sd) {
+            if (std::isfinite(e) && std::abs(e) < kTruncationSd * sd) {
                 const double z = e / sd;
                 k.sum_z += z;
                 k.sum_z2 += z * z;
@@ -63,27 +62,28 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                 const double pose = p.pose_sd_m.empty() ? 0.0 : p.pose_sd_m[s];
                 const double total2 = sd * sd + pose * pose;
                 k.var_sum_z += sd * sd / total2;
-                shared[b / kBeamsPerBlock] += pose / std::sqrt(total2);
+                shared[b / beams_per_block] += pose / std::sqrt(total2);
             }
         }
         for (std::size_t c = 0; c < cols; ++c)
             blocks[(j / scans_per_block) * cols + c].var_sum_z += shared[c] * shared[c];
     }
     for (Block& k : blocks) {
-        const double expected = static_cast<double>(k.n) * kNominalImprobable;
-        const bool many_improbable =
-            k.improbable >= 4 && static_cast<double>(k.improbable) >
-                                     expected + kSigmas * std::sqrt(expected + 1.0) + 2.0;
+        const double expected = static_cast<double>(k.n) * t.improbable_rate;
+        const bool many_improbable = k.improbable >= static_cast<std::size_t>(t.min_improbable) &&
+                                     static_cast<double>(k.improbable) >
+                                         expected + t.sigmas * std::sqrt(expected + 1.0) + 2.0;
         bool shifted = false, spread = false;
-        if (k.n_z >= 16) {
+        if (k.n_z >= static_cast<std::size_t>(t.min_residuals)) {
             const double mean = k.sum_z / static_cast<double>(k.n_z);
             // The spread test uses the truncated normal's variance (|z| < 4.5: 0.9997).
             const double var = k.sum_z2 / static_cast<double>(k.n_z) - mean * mean;
-            shifted = std::abs(k.sum_z) > kSigmas * std::sqrt(k.var_sum_z);
+            shifted = std::abs(k.sum_z) > t.sigmas * std::sqrt(k.var_sum_z);
             // Only a clearly wider spread: the pose part of the model's spread is approximate (a
-            // linearisation), so up to 2.5 times the variance is model detail, not noise.
-            spread = var > kSpreadRatio &&
-                     var - 0.9997 > kSigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
+            // linearisation), so up to spread_ratio times the variance is model detail, not noise.
+            spread =
+                var > t.spread_ratio &&
+                var - kTruncatedVariance > t.sigmas * std::sqrt(2.0 / static_cast<double>(k.n_z));
         }
         k.flagged = many_improbable || shifted || spread;
     }
@@ -119,9 +119,10 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
         // the scene's geometry (a wire or an edge within the encoders' noise) unless most of
         // their readings are improbable.
         const bool overwhelming = std::any_of(members.begin(), members.end(), [&](std::size_t m) {
-            return blocks[m].improbable * 3 >= blocks[m].n;
+            return blocks[m].improbable * static_cast<std::size_t>(t.overwhelming_ratio) >=
+                   blocks[m].n;
         });
-        if (members.size() < kMinBlocks && !overwhelming) {
+        if (members.size() < static_cast<std::size_t>(t.min_blocks) && !overwhelming) {
             label[start] = -2;  // isolated outliers: not a region
             continue;
         }
@@ -135,8 +136,8 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
         ScanRegionStats stats;
         const std::size_t j0 = r0 * scans_per_block,
                           j1 = std::min(scans - 1, (r1 + 1) * scans_per_block - 1);
-        const std::size_t b0 = c0 * kBeamsPerBlock,
-                          b1 = std::min(beams - 1, (c1 + 1) * kBeamsPerBlock - 1);
+        const std::size_t b0 = c0 * beams_per_block,
+                          b1 = std::min(beams - 1, (c1 + 1) * beams_per_block - 1);
         stats.region.channel = "scans";
         stats.region.t0 = obs.t[p.scans[j0]];
         stats.region.t1 = obs.t[p.scans[j1]];
@@ -157,7 +158,7 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                 } else if (std::isfinite(residual_m[s])) {
                     sum_e += residual_m[s];
                     ++n_e;
-                    if (residual_m[s] < -5 * sd) shorts.push_back(measured[b]);
+                    if (residual_m[s] < -t.short_sigmas * sd) shorts.push_back(measured[b]);
                 }
             }
         }
@@ -177,7 +178,7 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
         }
         stats.area =
             (stats.region.t1 - stats.region.t0 + 1.0 / rate) * static_cast<double>(b1 - b0 + 1);
-        if (stats.short_fraction + stats.lost_fraction > 0.2) {
+        if (stats.short_fraction + stats.lost_fraction > t.short_fraction) {
             stats.region.what = "readings short (" +
                                 std::to_string(static_cast<int>(100 * stats.short_fraction)) +
                                 " %, around " + Metres(stats.median_short_m) + ") or lost (" +
@@ -193,11 +194,12 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
 }
 
 std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis,
-                                                 const std::vector<float>& e, double sd) {
+                                                 const std::vector<float>& e, double sd,
+                                                 const NominalModel::Locate& t) {
     std::vector<DiagnosisRegion> out;
     const std::size_t n = g.t.size();
     if (n < 2) return out;
-    const double window = 0.5;
+    const double window = t.gantry_window_s;
     std::size_t start = 0;
     double open_t0 = -1.0, open_t1 = -1.0, worst = 0.0;
     auto close = [&]() {
@@ -218,11 +220,11 @@ std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis
         std::size_t beyond = 0;
         double w = 0.0;
         for (std::size_t k = start; k < end; ++k) {
-            if (std::abs(e[k]) > 5 * sd) ++beyond;
+            if (std::abs(e[k]) > t.gantry_sigmas * sd) ++beyond;
             w = std::max(w, static_cast<double>(std::abs(e[k])));
         }
-        if (beyond >= 3) {
-            if (open_t0 >= 0 && g.t[start] - open_t1 > 1.0) close();
+        if (beyond >= static_cast<std::size_t>(t.gantry_min_beyond)) {
+            if (open_t0 >= 0 && g.t[start] - open_t1 > t.gantry_join_s) close();
             if (open_t0 < 0) open_t0 = g.t[start];
             open_t1 = g.t[end - 1];
             worst = std::max(worst, w);

@@ -3,7 +3,8 @@
 // cut into blocks of time x beams, a block is flagged when it holds more improbable readings than
 // the model allows (binomial), or its residuals' mean or spread departs at six sigma; flagged
 // blocks joined by adjacency are a region unless it is one block of a few odd readings. Gantry
-// axes likewise, in half-second windows of encoder residuals beyond five sigma.
+// axes likewise, in half-second windows of encoder residuals beyond five sigma. The numbers are
+// the nominal model file's diagnose.locate.
 #include <vector>
 
 #include "gantry_model.hpp"
@@ -26,10 +27,12 @@ struct ScanRegionStats {
 std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs,
                                                const ScanPrediction& prediction,
                                                const std::vector<float>& sample_nll,
-                                               const std::vector<float>& residual_m, double sd_m);
+                                               const std::vector<float>& residual_m, double sd_m,
+                                               const NominalModel::Locate& thresholds);
 
 // Per axis, from the encoder residuals (m or rad) under the model.
 std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis,
-                                                 const std::vector<float>& residuals, double sd);
+                                                 const std::vector<float>& residuals, double sd,
+                                                 const NominalModel::Locate& thresholds);
 
 }  // namespace sistr::diagnose

@@ -13,10 +13,13 @@ namespace sistr::diagnose {
 
 namespace {
 
-const ScanRegionStats* SmokeRegion(const std::vector<ScanRegionStats>& regions) {
+// The largest region whose readings are short or lost often enough to be smoke
+// (diagnose.search.smoke_min_fraction).
+const ScanRegionStats* SmokeRegion(const std::vector<ScanRegionStats>& regions,
+                                   double min_fraction) {
     const ScanRegionStats* best = nullptr;
     for (const ScanRegionStats& r : regions) {
-        if (r.short_fraction + r.lost_fraction < 0.15) continue;
+        if (r.short_fraction + r.lost_fraction < min_fraction) continue;
         if (best == nullptr || r.area * (r.short_fraction + r.lost_fraction) >
                                    best->area * (best->short_fraction + best->lost_fraction)) {
             best = &r;
@@ -72,6 +75,7 @@ void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& 
 void FitSmokeReturns(const DiagnoseState& s, const ScanPrediction& p, RangeModel& r) {
     const ScanObservations& obs = s.Observations();
     const auto beams = static_cast<std::size_t>(obs.beams);
+    const double short_sigmas = s.Nominal().locate.short_sigmas;
     std::vector<double> shorts;
     std::size_t lost = 0;
     for (std::size_t j = 0; j < p.scans.size(); ++j) {
@@ -82,7 +86,7 @@ void FitSmokeReturns(const DiagnoseState& s, const ScanPrediction& p, RangeModel
             const float tr = p.true_m[j * beams + b];
             if (m == 0.0f) {
                 if (std::isfinite(tr) && tr < obs.max_range_m) ++lost;
-            } else if (!std::isfinite(tr) || m < tr - 5 * r.sd_m) {
+            } else if (!std::isfinite(tr) || m < tr - short_sigmas * r.sd_m) {
                 shorts.push_back(m);
             }
         }
@@ -175,14 +179,15 @@ class SmokePlacements {
 
 std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur,
                                       const std::vector<ScanRegionStats>& regions) {
-    const ScanRegionStats* found = SmokeRegion(regions);
+    const NominalModel::Search& search = s.Nominal().search;
+    const ScanRegionStats* found = SmokeRegion(regions, search.smoke_min_fraction);
     if (found == nullptr) return std::nullopt;
     // Smoke cleared in the middle (downwash) splits into regions side by side: join those that
     // share its time.
     ScanRegionStats joined = *found;
     ScanRegionStats* region = &joined;
     for (const ScanRegionStats& other : regions) {
-        if (other.short_fraction + other.lost_fraction < 0.15) continue;
+        if (other.short_fraction + other.lost_fraction < search.smoke_min_fraction) continue;
         if (std::min(other.region.t1, joined.region.t1) -
                 std::max(other.region.t0, joined.region.t0) <=
             0)
@@ -192,7 +197,7 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur,
         joined.region.beam0 = std::min(*joined.region.beam0, *other.region.beam0);
         joined.region.beam1 = std::max(*joined.region.beam1, *other.region.beam1);
     }
-    const double margin = 3.0;
+    const double margin = search.smoke_margin_s;
     const ScanPrediction p = s.Predict(
         cur.geometry, s.ScansBetween(region->region.t0 - margin, region->region.t1 + margin));
     if (p.scans.empty()) return std::nullopt;
@@ -278,7 +283,8 @@ std::optional<Candidate> FitDownwash(DiagnoseState& s, const FullModel& cur) {
     m.range.clear_half_angle_deg = best;
     // The cleared sector no longer counts as smoke that let the echo through: the visibility again.
     const ScanPrediction region =
-        s.Predict(cur.geometry, s.ScansBetween(cur.range.t0 - 3.0, cur.range.t1 + 3.0));
+        s.Predict(cur.geometry, s.ScansBetween(cur.range.t0 - s.Nominal().search.smoke_margin_s,
+                                               cur.range.t1 + s.Nominal().search.smoke_margin_s));
     FitSmokeReturns(s, region, m.range);
     FitVisibility(s, region, m.range, nullptr, true);
     best_nll = ScanNll(s, p, m.range);

@@ -1,6 +1,7 @@
-# The nominal model of the interchange contract, section 5 (docs/recording-format.md): what `sistr diagnose`
-# compares a recording against unless `--model FILE` names another file of this form.
-# Every key is optional; a missing key keeps the value shown here (the spec's).
+# The nominal model of the interchange contract, section 5 (docs/recording-format.md), and every
+# threshold `sistr diagnose` decides with. This file is compiled into the program (the built-in
+# model); `--model FILE` names a file of this form whose keys replace these one by one.
+# Every key of a --model file is optional; a missing key keeps the value shown here.
 range:
   sd_m: 0.0111        # clear-air LMS200 noise (seed paper: sd 1.11 cm at 3 m), Gaussian
   bias_m: 0.0         # no bias; readings rounded half-up to the sensor's unit
@@ -8,22 +9,66 @@ gantry:
   encoder_sd_m: 0.001     # x, y, z
   encoder_sd_rad: 0.001   # roll, pitch, yaw
   # Table 1 of the seed paper: a commanded speed below an axis's minimum does not move it.
+  # (Its upper speed, 0.61 m/s, needs no key: the rig's planner clips every setpoint to it
+  # before it is sent and recorded, so no recorded command exceeds it; a drive slower than its
+  # setpoints is the velocity_limit effect.)
   min_speed_mps: {x: 0.012, y: 0.019, z: 0.021}
-  max_speed_mps: {x: 0.61, y: 0.61, z: 0.61}
 # How diagnose decides (not physics).
 diagnose:
+  min_duration_s: 2.0        # gantry data spanning less is refused: too short to decide
+  min_scans: 20              # a recording with fewer scans is refused: too short to decide
   outlier_fraction: 1.0e-4   # isolated readings anywhere in [0, max range] the model tolerates
   min_delta_bic: -100        # an effect is reported only when it lowers BIC by more than this
   max_effects: 4             # effects named at most (greedy selection stops earlier)
+  candidates_tried: 3        # per round, the best candidates (by estimated delta BIC) tried on
+                             # the whole recording before the round gives up
   # The smallest effect named: below these a BIC gain is model detail, not physics.
   min_effect:
     bias_m: 0.003
     scale: 0.001
     drift_amplitude_m: 0.005
+    drift_time_constant_fraction: 0.5  # a warmup_drift settling in this share of the recording
+                                       # or more is a constant offset: range_bias's
     noise_ratio: 0.1          # |sd / nominal sd - 1|
     latency_s: 0.012          # more than one 100 Hz rig sample: below it the data do not resolve it
     misalignment_rad: 0.0035  # 0.2 deg, largest of roll, pitch, yaw
     divergence_rad: 0.002
     lag_time_constant_s: 0.02
     speed_ratio: 0.1          # velocity_limit 10 % below the commanded speed, stiction above the minimum
+    stiction_margin_mps: 0.001  # and stiction at least this far above it (m/s or rad/s)
     half_angle_deg: 2.0
+  # Where a recording departs (docs/diagnose.md, "Locate"): scans cut into blocks of time x beams.
+  locate:
+    block_beams: 8              # beams per block
+    block_s: 1.0                # seconds of scans per block
+    block_min_scans: 8          # scans per block at least (slow scan rates)
+    improbable_nll: 6.5         # a reading is improbable beyond this -log density (~4.5 sigma)
+    improbable_rate: 3.0e-4     # the rate of improbable readings the nominal model allows
+    min_improbable: 4           # a block is flagged for improbable readings only with this many
+    sigmas: 6.0                 # a block's improbable count, residual mean or spread departs at this
+    spread_ratio: 2.5           # residual variance (in sd^2) below this is the pose model's detail
+    min_residuals: 16           # residuals a block needs for the mean and spread tests
+    min_blocks: 3               # fewer joined blocks are a local oddity of the scene, not a region,
+    overwhelming_ratio: 3       # unless one of them has an improbable reading in this many or fewer
+    short_sigmas: 5.0           # a reading this many range sd below the model's is short
+    short_fraction: 0.2         # a region with more short or lost readings is described as such
+    gantry_window_s: 0.5        # encoder residuals judged in windows of this length
+    gantry_sigmas: 5.0          # a residual beyond this many encoder sd is off its setpoint
+    gantry_min_beyond: 3        # a window with this many such residuals departs
+    gantry_join_s: 1.0          # departing windows closer than this are one region
+  # Where the effects can be found: the ranges the searches cover (a value outside is not found).
+  search:
+    smoke_min_fraction: 0.15    # a region whose readings are this share short or lost may be smoke
+    smoke_margin_s: 3.0         # the smoke is fitted on the scans this far around its region
+    latency_s: 0.3              # pose_latency searched within +-this of the current latency
+    misalignment_rad: 0.06      # each mount angle searched within +-this of the current one
+    lag_min_s: 0.003            # servo_lag time constants searched from this
+    lag_max_s: 5.0              # to this
+    velocity_min: 0.002         # velocity_limit searched from this (m/s or rad/s)
+    velocity_over_command: 1.05  # to this times the fastest commanded speed
+  # mixed_pixels is named only when the beams straddling an edge read between its surfaces:
+  mixed_pixels:
+    min_between_share: 0.25     # in this share of them at least (a real footprint: over half),
+    between_margin_sd: 4.0      # counted this many range sd inside the surfaces,
+    chance_factor: 3.0          # and this many times more often than the outliers would
+    chance_extra: 10.0          # plus this many readings

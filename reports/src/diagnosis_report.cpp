@@ -31,10 +31,10 @@ std::string Fixed(const char* format, double v) {
 }
 
 // The final model's sd is all the Diagnosis keeps; it is still the nominal one unless the
-// noise_level effect was accepted, and then the spec's nominal (NominalModel's default) is drawn.
+// noise_level effect was accepted, and then the built-in nominal model's is drawn.
 double NominalRangeSd(const Diagnosis& d) {
     for (const auto& e : d.effects)
-        if (e.name == "noise_level") return diagnose::NominalModel{}.range_sd_m;
+        if (e.name == "noise_level") return diagnose::BuiltInNominalModel().range_sd_m;
     return d.fitted_range_sd_m;
 }
 

@@ -7,6 +7,8 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "temp_dir.hpp"
@@ -116,6 +118,83 @@ TEST(CliDiagnose, ADescentThroughSmokeClearedByDownwashNamesBoth) {
     const double half = d["effects"][1]["params"]["half_angle_deg"].get<double>();
     EXPECT_GT(half, 1.0) << run.out;
     EXPECT_LT(half, 25.0) << run.out;
+}
+
+// `from` with every return of scans.csv read `offset_mm` long (the recording's unit is mm): a
+// range offset the recording writer never made, on a carriage that holds still at 3 m.
+void CopyWithRangeOffset(const std::filesystem::path& from, const std::filesystem::path& to,
+                         int offset_mm) {
+    std::filesystem::copy(from, to);
+    std::ifstream in(from / "scans.csv");
+    std::ofstream out(to / "scans.csv");
+    std::string line;
+    std::getline(in, line);
+    out << line << "\n";
+    while (std::getline(in, line)) {
+        std::size_t at = line.find(',');
+        std::string shifted = line.substr(0, at);
+        while (at != std::string::npos) {
+            const std::size_t next = line.find(',', at + 1);
+            const int mm = std::stoi(line.substr(at + 1, next - at - 1));
+            shifted += "," + std::to_string(mm > 0 ? mm + offset_mm : mm);
+            at = next;
+        }
+        out << shifted << "\n";
+    }
+}
+
+nlohmann::json DiagnoseWith(const std::filesystem::path& rec, const std::filesystem::path& out,
+                            const std::string& model = "") {
+    std::vector<std::string> args{"diagnose", rec.string(), "--json", out.string()};
+    if (!model.empty()) args.insert(args.end(), {"--model", model});
+    const CommandResult run = RunSistr(args);
+    EXPECT_EQ(run.status, 0) << run.err;
+    return ReadJson(out);
+}
+
+std::vector<std::string> EffectNames(const nlohmann::json& d) {
+    std::vector<std::string> names;
+    for (const auto& e : d["effects"]) names.push_back(e["name"]);
+    return names;
+}
+
+// An 8 mm offset at a constant 3 m is as much a range scale (+0.27 %) as a bias, and the built-in
+// model names the scale; a model file whose smallest scale named is above it names the bias
+// instead, and one that also raises the smallest bias named above 8 mm names neither and leaves
+// the region unexplained. Each step changes one key of the file.
+TEST(CliDiagnose, AModelFileWithOneThresholdRaisedChangesWhatIsNamed) {
+    const TempDir dir("diagnose-model");
+    ASSERT_EQ(RecordClearCharacterisation(dir / "clear").status, 0);
+    CopyWithRangeOffset(dir / "clear", dir / "rec", 8);
+    const auto out = dir / "d.json";
+
+    const auto built_in = DiagnoseWith(dir / "rec", out);
+    ASSERT_EQ(EffectNames(built_in), std::vector<std::string>{"range_scale"});
+    EXPECT_NEAR(built_in["effects"][0]["params"]["scale"].get<double>(), 0.008 / 3.0, 0.0005);
+
+    const auto scale = dir.Write("scale.yaml", "diagnose:\n  min_effect:\n    scale: 0.005\n");
+    const auto bias_named = DiagnoseWith(dir / "rec", out, scale.string());
+    ASSERT_EQ(EffectNames(bias_named), std::vector<std::string>{"range_bias"});
+    EXPECT_NEAR(bias_named["effects"][0]["params"]["bias_m"].get<double>(), 0.008, 0.001);
+
+    const auto both =
+        dir.Write("both.yaml", "diagnose:\n  min_effect:\n    scale: 0.005\n    bias_m: 0.012\n");
+    const auto none_named = DiagnoseWith(dir / "rec", out, both.string());
+    EXPECT_TRUE(none_named["effects"].empty()) << none_named.dump(2);
+    EXPECT_TRUE(none_named["mismatch"].get<bool>());
+    EXPECT_EQ(none_named["unexplained"].size(), 1u) << none_named.dump(2);
+}
+
+TEST(CliDiagnose, AModelFileWithAnUnknownKeyIsRefusedNamingFileLineAndKey) {
+    const TempDir dir("diagnose-model-bad");
+    ASSERT_EQ(RecordClearCharacterisation(dir / "rec").status, 0);
+    const auto model = dir.Write("m.yaml", "diagnose:\n  min_efect:\n    bias_m: 0.01\n");
+    const CommandResult run = RunSistr({"diagnose", (dir / "rec").string(), "--json",
+                                        (dir / "d.json").string(), "--model", model.string()});
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.err.find(model.string() + ":2: diagnose.min_efect: unknown key"),
+              std::string::npos)
+        << run.err;
 }
 
 TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {

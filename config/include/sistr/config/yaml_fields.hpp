@@ -19,6 +19,8 @@ class YamlFields {
 
     // Parses the file; syntax errors name the line and column.
     YAML::Node Load() const;
+    // Parses `text` as if it were the file's contents (a file compiled into the program).
+    YAML::Node LoadText(const std::string& text) const;
 
     [[noreturn]] void Fail(const YAML::Node& node, const std::string& key_path,
                            const std::string& what) const;

@@ -81,7 +81,7 @@ struct Diagnosis {
 };
 
 struct DiagnoseOptions {
-    NominalModel model;
+    NominalModel model = BuiltInNominalModel();
     std::function<void(const std::string&)> log;  // progress lines; may be empty
     // Fit every effect even when nothing departs from the nominal model (the benchmark's
     // worst case; the result is the same, only slower).
@@ -89,7 +89,8 @@ struct DiagnoseOptions {
 };
 
 // Throws sistr::Error when the recording cannot be diagnosed: no scene while it has scans
-// (nothing to predict from), too short to decide (fewer than 2 s or 20 scans).
+// (nothing to predict from), too short to decide (the model's diagnose.min_duration_s and
+// diagnose.min_scans).
 Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions& options);
 
 std::string DiagnosisJson(const Diagnosis& diagnosis);  // spec section 6
