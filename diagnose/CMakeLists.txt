@@ -11,6 +11,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SISTR_NOMINAL_M
 configure_file(src/nominal_model_embedded.hpp.in
     ${CMAKE_CURRENT_BINARY_DIR}/generated/nominal_model_embedded.hpp @ONLY)
 sistr_add_library(diagnose SOURCES
+    src/effect.cpp
     src/nominal_model.cpp
     src/scan_geometry.cpp
     src/smoke_table.cpp

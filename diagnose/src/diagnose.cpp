@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <set>
 
+#include "delta_bic.hpp"
 #include "diagnose_state.hpp"
 #include "effect_fits.hpp"
 #include "explain.hpp"
@@ -57,14 +58,17 @@ std::optional<int> RegionOf(const Candidate& c, const std::vector<DiagnosisRegio
     for (std::size_t i = 0; i < regions.size(); ++i) {
         const DiagnosisRegion& r = regions[i];
         double score = 0.0;
-        if (c.axis) {
-            if (r.channel == "gantry" && r.axis == AxisName(*c.axis)) score = r.t1 - r.t0 + 1e-3;
-        } else if (r.channel == "scans") {
+        const Effect effect = EffectOf(c.params);
+        if (const std::optional<Axis> axis = AxisOf(c.params)) {
+            if (r.channel == Channel::kGantry && r.axis == AxisName(Index(*axis)))
+                score = r.t1 - r.t0 + 1e-3;
+        } else if (r.channel == Channel::kScans) {
             const double beams = r.beam1 ? *r.beam1 - *r.beam0 + 1 : 1;
-            if (c.name == "obscurant" || c.name == "downwash_clearing") {
-                const auto& p = c.params;
-                const double t0 = c.name == "obscurant" ? p.at("t0") : c.model.range.t0;
-                const double t1 = c.name == "obscurant" ? p.at("t1") : c.model.range.t1;
+            if (effect == Effect::kObscurant || effect == Effect::kDownwashClearing) {
+                // The smoke's span: the obscurant's own, or (downwash) the one it clears.
+                const auto* smoke = std::get_if<ObscurantParams>(&c.params);
+                const double t0 = smoke ? smoke->t0 : c.model.range.t0;
+                const double t1 = smoke ? smoke->t1 : c.model.range.t1;
                 const double b0 = c.model.range.beam0, b1 = c.model.range.beam1;
                 score = Overlap(t0, t1, r.t0, r.t1) * Overlap(b0, b1 + 1, *r.beam0, *r.beam1 + 1);
             } else {
@@ -81,45 +85,75 @@ std::optional<int> RegionOf(const Candidate& c, const std::vector<DiagnosisRegio
 
 // An effect is named only when it is larger than the smallest a lab would act on (the nominal
 // model file's diagnose.min_effect): a BIC gain from a 1 ms latency is model detail, not physics.
-bool LargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel& n) {
-    const auto& p = c.params;
-    const auto& e = n.min_effect;
-    if (c.name == "range_bias") return std::abs(p.at("bias_m") - n.range_bias_m) >= e.bias_m;
-    if (c.name == "range_scale") return std::abs(p.at("scale")) >= e.scale;
-    if (c.name == "warmup_drift") {
+struct LargeEnough {
+    const DiagnoseState& s;
+    const NominalModel& n;
+    const NominalModel::MinEffect& e = n.min_effect;
+
+    bool operator()(const ObscurantParams&) const { return true; }
+    bool operator()(const DownwashClearingParams& p) const {
+        return p.half_angle_deg >= e.half_angle_deg;
+    }
+    bool operator()(const RangeBiasParams& p) const {
+        return std::abs(p.bias_m - n.range_bias_m) >= e.bias_m;
+    }
+    bool operator()(const RangeScaleParams& p) const { return std::abs(p.scale) >= e.scale; }
+    bool operator()(const WarmupDriftParams& p) const {
         // A time constant of a large share of the recording is a constant offset: range_bias's.
         const double duration =
             s.HasScans() ? s.Observations().t.back() - s.Observations().t.front() : 0.0;
-        return std::abs(p.at("amplitude_m")) >= e.drift_amplitude_m &&
-               p.at("time_constant_s") < e.drift_time_constant_fraction * duration;
+        return std::abs(p.amplitude_m) >= e.drift_amplitude_m &&
+               p.time_constant_s < e.drift_time_constant_fraction * duration;
     }
-    if (c.name == "noise_level")
-        return std::abs(p.at("sd_m") / n.range_sd_m - 1.0) >= e.noise_ratio;
-    if (c.name == "pose_latency") return std::abs(p.at("latency_s")) >= e.latency_s;
-    if (c.name == "mount_misalignment") {
-        return std::max({std::abs(p.at("roll")), std::abs(p.at("pitch")), std::abs(p.at("yaw"))}) >=
+    bool operator()(const NoiseLevelParams& p) const {
+        return std::abs(p.sd_m / n.range_sd_m - 1.0) >= e.noise_ratio;
+    }
+    bool operator()(const MountMisalignmentParams& p) const {
+        return std::max({std::abs(p.roll), std::abs(p.pitch), std::abs(p.yaw)}) >=
                e.misalignment_rad;
     }
-    if (c.name == "mixed_pixels") return p.at("beam_divergence_rad") >= e.divergence_rad;
-    if (c.name == "servo_lag") return p.at("time_constant_s") >= e.lag_time_constant_s;
-    if (c.name == "velocity_limit")
-        return p.at("v_max") <= (1.0 - e.speed_ratio) * s.Gantry().max_commanded_speed[*c.axis];
-    if (c.name == "stiction") {
-        const double nominal =
-            *c.axis < 3 ? n.min_speed_mps[static_cast<std::size_t>(*c.axis)] : 0.0;
-        return p.at("v_min") >= nominal * (1.0 + e.speed_ratio) + e.stiction_margin_mps;
+    bool operator()(const PoseLatencyParams& p) const {
+        return std::abs(p.latency_s) >= e.latency_s;
     }
-    if (c.name == "downwash_clearing") return p.at("half_angle_deg") >= e.half_angle_deg;
-    return true;
+    bool operator()(const MixedPixelsParams& p) const {
+        return p.beam_divergence_rad >= e.divergence_rad;
+    }
+    bool operator()(const ServoLagParams& p) const {
+        return p.time_constant_s >= e.lag_time_constant_s;
+    }
+    bool operator()(const VelocityLimitParams& p) const {
+        return p.v_max <= (1.0 - e.speed_ratio) * s.Gantry().max_commanded_speed[Index(p.axis)];
+    }
+    bool operator()(const StictionParams& p) const {
+        const double nominal =
+            IsAngular(p.axis) ? 0.0 : n.min_speed_mps[static_cast<std::size_t>(Index(p.axis))];
+        return p.v_min >= nominal * (1.0 + e.speed_ratio) + e.stiction_margin_mps;
+    }
+};
+
+bool IsLargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel& n) {
+    return std::visit(LargeEnough{s, n}, c.params);
 }
 
-std::string Taken(const Candidate& c) { return c.axis ? c.name + ":" + AxisName(*c.axis) : c.name; }
+std::pair<Effect, std::optional<Axis>> TakenKey(const EffectParams& p) {
+    return {EffectOf(p), AxisOf(p)};
+}
+
+// "servo_lag:x" for the log.
+std::string Taken(const Candidate& c) {
+    std::string name(EffectName(EffectOf(c.params)));
+    if (const std::optional<Axis> axis = AxisOf(c.params)) {
+        name += ':';
+        name += AxisName(Index(*axis));
+    }
+    return name;
+}
 
 // Pearson correlation of a region's residuals with what they might depend on.
 std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& model,
                                            const Located& l, const DiagnosisRegion& r) {
     std::map<std::string, double> out;
-    if (r.channel != "scans") return out;
+    if (r.channel != Channel::kScans) return out;
     const ScanObservations& obs = s.Observations();
     const ScanPrediction& p = s.FullPrediction(model.geometry);
     const auto beams = static_cast<std::size_t>(obs.beams);
@@ -219,7 +253,7 @@ FullModel RefitOtherEffects(DiagnoseState& s, FullModel m, const Diagnosis& d, s
                             std::vector<Refitted>& refitted) {
     for (std::size_t k = 0; k < d.effects.size(); ++k) {
         if (k == except) continue;
-        std::optional<Candidate> c = RefitEffect(s, m, d.effects[k].name);
+        std::optional<Candidate> c = RefitEffect(s, m, EffectOf(d.effects[k].params));
         if (!c) continue;
         m = c->model;
         refitted.push_back({k, std::move(*c)});
@@ -232,16 +266,17 @@ FullModel RefitOtherEffects(DiagnoseState& s, FullModel m, const Diagnosis& d, s
 // its place by the BIC margin, against the model without it and the others refitted, or has
 // shrunk below the smallest effect reported, is dropped.
 void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& current,
-             std::set<std::string>& taken, double log_n, const DiagnoseOptions& options) {
+             TakenEffects& taken, double log_n, const DiagnoseOptions& options) {
     for (std::size_t i = 0; i + 1 < d.effects.size();) {
         DiagnosedEffect& e = d.effects[i];
-        const std::optional<Candidate> refit = RefitEffect(s, model, e.name);
+        const Effect effect = EffectOf(e.params);
+        const std::optional<Candidate> refit = RefitEffect(s, model, effect);
         if (!refit) {
             ++i;
             continue;
         }
         const Evaluation with_it = s.Evaluate(refit->model);
-        FullModel without = WithoutEffect(s, refit->model, e.name);
+        FullModel without = WithoutEffect(s, refit->model, effect);
         Evaluation without_it = s.Evaluate(without);
         std::vector<Refitted> refitted;
         const FullModel others_refitted = RefitOtherEffects(s, without, d, i, refitted);
@@ -251,18 +286,19 @@ void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& curre
             without = others_refitted;
             without_it = others_refitted_it;
         }
-        const double keep_gain = 2 * (with_it.Nll() - without_it.Nll()) + refit->parameters * log_n;
-        if (keep_gain > options.model.min_delta_bic || !LargeEnough(*refit, s, options.model)) {
+        const double keep_gain =
+            DeltaBic(with_it.Nll() - without_it.Nll(), refit->parameters, log_n);
+        if (keep_gain > options.model.min_delta_bic || !IsLargeEnough(*refit, s, options.model)) {
             if (options.log)
-                options.log("dropped " + e.name + ": no longer needed (delta BIC " +
-                            std::to_string(keep_gain) + ")");
+                options.log("dropped " + std::string(EffectName(effect)) +
+                            ": no longer needed (delta BIC " + std::to_string(keep_gain) + ")");
             if (use_refitted) {
                 for (const Refitted& r : refitted) {
                     d.effects[r.effect].params = r.fit.params;
                     d.effects[r.effect].stderr_ = r.fit.stderr_;
                 }
             }
-            taken.erase(e.name);
+            taken.erase(TakenKey(e.params));
             d.effects.erase(d.effects.begin() + static_cast<std::ptrdiff_t>(i));
             model = without;
             current = without_it;
@@ -304,21 +340,21 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     const double log_n = std::log(static_cast<double>(s.SampleCount()));
     Evaluation current = base.evaluation;
     std::vector<ScanRegionStats> scan_regions = base.scans;
-    std::set<std::string> taken;
+    TakenEffects taken;
     const bool anything_located = !d.regions.empty() || options.always_try_effects;
     for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
         std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
         std::sort(candidates.begin(), candidates.end(),
                   [&](const Candidate& a, const Candidate& b) {
-                      return 2 * a.delta_nll + a.parameters * log_n <
-                             2 * b.delta_nll + b.parameters * log_n;
+                      return DeltaBic(a.delta_nll, a.parameters, log_n) <
+                             DeltaBic(b.delta_nll, b.parameters, log_n);
                   });
         if (options.log) {
             for (const Candidate& c : candidates) {
                 char took[32];
                 std::snprintf(took, sizeof took, " (%.2f s)", c.seconds);
                 log("  fitted " + Taken(c) + ": estimated delta BIC " +
-                    std::to_string(2 * c.delta_nll + c.parameters * log_n) + took);
+                    std::to_string(DeltaBic(c.delta_nll, c.parameters, log_n)) + took);
             }
         }
         bool accepted = false;
@@ -328,8 +364,8 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
              !accepted;
              ++i) {
             Candidate& c = candidates[i];
-            if (2 * c.delta_nll + c.parameters * log_n > options.model.min_delta_bic) break;
-            if (!LargeEnough(c, s, options.model)) {
+            if (DeltaBic(c.delta_nll, c.parameters, log_n) > options.model.min_delta_bic) break;
+            if (!IsLargeEnough(c, s, options.model)) {
                 log("candidate " + Taken(c) + ": below the smallest effect reported");
                 continue;
             }
@@ -338,26 +374,24 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
                 continue;
             }
             const Evaluation after = s.Evaluate(c.model);
-            const double delta_bic = 2 * (after.Nll() - current.Nll()) + c.parameters * log_n;
+            const double delta_bic = DeltaBic(after.Nll() - current.Nll(), c.parameters, log_n);
             log("candidate " + Taken(c) + ": delta BIC " + std::to_string(delta_bic));
             if (delta_bic > options.model.min_delta_bic) continue;
             DiagnosedEffect e;
-            e.name = c.name;
             e.params = c.params;
-            if (c.axis) e.axis = AxisName(*c.axis);
             e.stderr_ = c.stderr_;
             e.region = RegionOf(c, d.regions);
             e.delta_bic = delta_bic;
             e.after = after.fit;
-            if (c.name == "downwash_clearing") {
+            if (EffectOf(c.params) == Effect::kDownwashClearing) {
                 // The obscurant's visibility was refitted with the sector cleared.
                 for (DiagnosedEffect& o : d.effects) {
-                    if (o.name == "obscurant")
-                        o.params["visibility_m"] = c.model.range.visibility_m;
+                    if (auto* smoke = std::get_if<ObscurantParams>(&o.params))
+                        smoke->visibility_m = c.model.range.visibility_m;
                 }
             }
             d.effects.push_back(e);
-            taken.insert(Taken(c));
+            taken.insert(TakenKey(c.params));
             model = c.model;
             current = after;
             accepted = true;

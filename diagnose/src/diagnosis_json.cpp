@@ -12,20 +12,20 @@ using Json = nlohmann::ordered_json;
 
 Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-Json Channel(const ChannelFit& c) {
+Json ChannelJson(const ChannelFit& c) {
     return Json{
         {"n", c.n}, {"rms_m", Number(c.rms_m)}, {"nll_per_sample", Number(c.nll_per_sample)}};
 }
 
 Json Fit(const ModelFit& f) {
     Json j = Json::object();
-    if (f.has_scans) j["scans"] = Channel(f.scans);
-    j["gantry"] = Channel(f.gantry);
+    if (f.has_scans) j["scans"] = ChannelJson(f.scans);
+    j["gantry"] = ChannelJson(f.gantry);
     return j;
 }
 
 Json Region(const DiagnosisRegion& r) {
-    return Json{{"channel", r.channel},
+    return Json{{"channel", std::string(ChannelName(r.channel))},
                 {"t0", r.t0},
                 {"t1", r.t1},
                 {"beam0", r.beam0 ? Json(*r.beam0) : Json(nullptr)},
@@ -34,10 +34,17 @@ Json Region(const DiagnosisRegion& r) {
                 {"what", r.what}};
 }
 
-// Integer-valued parameters (beams) are written as integers.
-Json Param(const std::string& key, double v) {
-    if (key == "beam0" || key == "beam1") return Json(static_cast<long long>(std::llround(v)));
-    return Number(v);
+// The parameters under their JSON keys: the axis first, then the struct's fields in its table's
+// order; integer-valued ones (beams) as integers.
+Json Params(const EffectParams& p) {
+    Json params = Json::object();
+    if (const std::optional<Axis> axis = AxisOf(p))
+        params["axis"] = std::string(sistr::AxisName(*axis));
+    for (const ParamValue& v : ParamValues(p)) {
+        params[std::string(v.key)] =
+            v.integer ? Json(static_cast<long long>(std::llround(v.value))) : Number(v.value);
+    }
+    return params;
 }
 
 std::string Fixed(const char* format, double v) {
@@ -57,13 +64,10 @@ std::string DiagnosisJson(const Diagnosis& d) {
     for (const DiagnosisRegion& r : d.regions) j["regions"].push_back(Region(r));
     j["effects"] = Json::array();
     for (const DiagnosedEffect& e : d.effects) {
-        Json params = Json::object();
-        if (e.axis) params["axis"] = *e.axis;
-        for (const auto& [k, v] : e.params) params[k] = Param(k, v);
         Json err = Json::object();
         for (const auto& [k, v] : e.stderr_) err[k] = Number(v);
-        j["effects"].push_back(Json{{"name", e.name},
-                                    {"params", params},
+        j["effects"].push_back(Json{{"name", std::string(EffectName(EffectOf(e.params)))},
+                                    {"params", Params(e.params)},
                                     {"stderr", err},
                                     {"region", e.region ? Json(*e.region) : Json(nullptr)},
                                     {"delta_bic", Number(e.delta_bic)},
@@ -100,8 +104,8 @@ std::string FormatDiagnosis(const Diagnosis& d) {
     if (!d.regions.empty()) {
         line("regions where the recording departs from the nominal model:");
         for (const DiagnosisRegion& r : d.regions) {
-            std::string where =
-                "  " + r.channel + " " + Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
+            std::string where = "  " + std::string(ChannelName(r.channel)) + " " +
+                                Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
             if (r.beam0)
                 where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
             if (r.axis) where += ", axis " + *r.axis;
@@ -111,7 +115,9 @@ std::string FormatDiagnosis(const Diagnosis& d) {
     if (!d.effects.empty()) {
         line("effects (most important first):       delta BIC   nll/sample after (scans, gantry)");
         for (const DiagnosedEffect& e : d.effects) {
-            std::string name = e.name + (e.axis ? " (" + *e.axis + ")" : "");
+            std::string name(EffectName(EffectOf(e.params)));
+            if (const std::optional<Axis> axis = AxisOf(e.params))
+                name += " (" + std::string(sistr::AxisName(*axis)) + ")";
             name.resize(std::max<std::size_t>(name.size(), 36), ' ');
             line("  " + name + Fixed("%12.0f", e.delta_bic) + "   " +
                  (e.after.has_scans ? Fixed("%.3f", e.after.scans.nll_per_sample)
@@ -121,8 +127,8 @@ std::string FormatDiagnosis(const Diagnosis& d) {
         for (const DiagnosedEffect& e : d.effects) line("- " + e.explanation);
     }
     for (const UnexplainedRegion& u : d.unexplained) {
-        std::string where = "unexplained: " + u.region.channel + " " + Fixed("%.1f", u.region.t0) +
-                            "-" + Fixed("%.1f", u.region.t1) + " s";
+        std::string where = "unexplained: " + std::string(ChannelName(u.region.channel)) + " " +
+                            Fixed("%.1f", u.region.t0) + "-" + Fixed("%.1f", u.region.t1) + " s";
         if (u.region.beam0)
             where += ", beams " + std::to_string(*u.region.beam0) + "-" +
                      std::to_string(*u.region.beam1);

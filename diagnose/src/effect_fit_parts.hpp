@@ -18,7 +18,7 @@ double Median(std::vector<double> v);
 // within 25 cm, outside any smoke (robust starting points for the range effects).
 void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& m,
                std::vector<double>& e, std::vector<double>& truth, std::vector<double>& t);
-Candidate Make(std::string name, const FullModel& model, double delta_nll, int parameters);
+Candidate Make(EffectParams params, const FullModel& model, double delta_nll, int parameters);
 
 // Range effects; `base` is the current model's NLL on `p` (the fit subset).
 Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
@@ -30,8 +30,7 @@ Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullMo
 Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
                    double base);
 // A range effect fitted again with everything else held; nullopt for other effects.
-std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur,
-                                          const std::string& name);
+std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur, Effect effect);
 
 // Geometry effects, on every other scan of the fit subset; `base` is GeometryNll of the current
 // model.
@@ -42,7 +41,7 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
 // pose_latency or mount_misalignment fitted again from where it is (a local fit, no coarse
 // search); nullopt for other effects (mixed pixels' step-like likelihood needs its search).
 std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur,
-                                             const std::string& name);
+                                             Effect effect);
 
 // The obscurant (from the located regions) and, once it is in the model, the downwash clearing.
 std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur,
@@ -51,6 +50,6 @@ std::optional<Candidate> FitDownwash(DiagnoseState& s, const FullModel& cur);
 
 // Gantry effects of one axis not yet `taken`.
 std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis,
-                               const std::set<std::string>& taken);
+                               const TakenEffects& taken);
 
 }  // namespace sistr::diagnose

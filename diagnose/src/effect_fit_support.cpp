@@ -40,9 +40,9 @@ void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel
     }
 }
 
-Candidate Make(std::string name, const FullModel& model, double delta_nll, int parameters) {
+Candidate Make(EffectParams params, const FullModel& model, double delta_nll, int parameters) {
     Candidate c;
-    c.name = std::move(name);
+    c.params = std::move(params);
     c.model = model;
     c.delta_nll = delta_nll;
     c.parameters = parameters;

@@ -33,7 +33,7 @@ void AddTimed(std::vector<Candidate>& out, Fit&& fit) {
 }  // namespace
 
 std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur,
-                                     const std::set<std::string>& taken,
+                                     const TakenEffects& taken,
                                      const std::vector<ScanRegionStats>& regions) {
     std::vector<Candidate> out;
     // The geometry effects re-cast the scans at every evaluation: they run on a thread of their
@@ -43,25 +43,27 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur,
         geometric = std::async(std::launch::async, [&s, &cur, &taken] {
             std::vector<Candidate> found;
             const double geo_base = GeometryNll(s, cur, cur.geometry);
-            if (!taken.count("pose_latency"))
+            if (!IsTaken(taken, Effect::kPoseLatency))
                 AddTimed(found, [&] { return FitLatency(s, cur, geo_base); });
-            if (!taken.count("mount_misalignment"))
+            if (!IsTaken(taken, Effect::kMountMisalignment))
                 AddTimed(found, [&] { return FitMisalignment(s, cur, geo_base); });
-            if (!taken.count("mixed_pixels"))
+            if (!IsTaken(taken, Effect::kMixedPixels))
                 AddTimed(found, [&] { return FitMixedPixels(s, cur, geo_base); });
             return found;
         });
         const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
         const double base = ScanNll(s, fit, cur.range);
-        if (!taken.count("range_bias")) AddTimed(out, [&] { return FitBias(s, fit, cur, base); });
-        if (!taken.count("range_scale"))
+        if (!IsTaken(taken, Effect::kRangeBias))
+            AddTimed(out, [&] { return FitBias(s, fit, cur, base); });
+        if (!IsTaken(taken, Effect::kRangeScale))
             AddTimed(out, [&] { return FitScaleEffect(s, fit, cur, base); });
-        if (!taken.count("warmup_drift"))
+        if (!IsTaken(taken, Effect::kWarmupDrift))
             AddTimed(out, [&] { return FitDrift(s, fit, cur, base); });
-        if (!taken.count("noise_level")) AddTimed(out, [&] { return FitNoise(s, fit, cur, base); });
-        if (!taken.count("obscurant")) {
+        if (!IsTaken(taken, Effect::kNoiseLevel))
+            AddTimed(out, [&] { return FitNoise(s, fit, cur, base); });
+        if (!IsTaken(taken, Effect::kObscurant)) {
             AddTimed(out, [&] { return FitObscurant(s, cur, regions); });
-        } else if (!taken.count("downwash_clearing")) {
+        } else if (!IsTaken(taken, Effect::kDownwashClearing)) {
             AddTimed(out, [&] { return FitDownwash(s, cur); });
         }
     }
@@ -74,20 +76,35 @@ std::vector<Candidate> FitCandidates(DiagnoseState& s, const FullModel& cur,
     return out;
 }
 
-std::optional<Candidate> RefitEffect(DiagnoseState& s, const FullModel& cur,
-                                     const std::string& name) {
-    if (std::optional<Candidate> c = RefitRangeEffect(s, cur, name)) return c;
-    return RefitGeometryEffect(s, cur, name);
+std::optional<Candidate> RefitEffect(DiagnoseState& s, const FullModel& cur, Effect effect) {
+    if (std::optional<Candidate> c = RefitRangeEffect(s, cur, effect)) return c;
+    return RefitGeometryEffect(s, cur, effect);
 }
 
-FullModel WithoutEffect(const DiagnoseState& s, const FullModel& cur, const std::string& name) {
+FullModel WithoutEffect(const DiagnoseState& s, const FullModel& cur, Effect effect) {
     FullModel m = cur;
-    if (name == "range_bias") m.range.bias_m = s.Nominal().range_bias_m;
-    if (name == "range_scale") m.range.scale = 0.0;
-    if (name == "warmup_drift") m.range.drift_amplitude_m = 0.0;
-    if (name == "noise_level") m.range.sd_m = s.Nominal().range_sd_m;
-    if (name == "pose_latency") m.geometry.latency_s = 0.0;
-    if (name == "mount_misalignment") m.geometry.roll = m.geometry.pitch = m.geometry.yaw = 0.0;
+    switch (effect) {
+        case Effect::kRangeBias:
+            m.range.bias_m = s.Nominal().range_bias_m;
+            break;
+        case Effect::kRangeScale:
+            m.range.scale = 0.0;
+            break;
+        case Effect::kWarmupDrift:
+            m.range.drift_amplitude_m = 0.0;
+            break;
+        case Effect::kNoiseLevel:
+            m.range.sd_m = s.Nominal().range_sd_m;
+            break;
+        case Effect::kPoseLatency:
+            m.geometry.latency_s = 0.0;
+            break;
+        case Effect::kMountMisalignment:
+            m.geometry.roll = m.geometry.pitch = m.geometry.yaw = 0.0;
+            break;
+        default:
+            break;  // not one RefitEffect takes
+    }
     return m;
 }
 

@@ -15,10 +15,9 @@
 namespace sistr::diagnose {
 
 struct Candidate {
-    std::string name;
-    std::optional<int> axis;
+    EffectParams params;  // which effect (EffectOf), and its fitted values
     FullModel model;
-    std::map<std::string, double> params, stderr_;
+    std::map<std::string, double> stderr_;  // by parameter key (ParamValue::key)
     int parameters = 1;
     double delta_nll = 0.0;  // estimated for the whole recording; negative = better
     double seconds = 0.0;    // the fit's wall time (--verbose prints it); axis effects share theirs
@@ -26,21 +25,24 @@ struct Candidate {
         veto;  // why the data contradict the effect's physics despite the gain ("": they do not)
 };
 
-// Every effect not yet in the model (`taken` holds names, "servo_lag:x" for axis effects).
+// The effects in the model so far: the gantry effects once per axis.
+using TakenEffects = std::set<std::pair<Effect, std::optional<Axis>>>;
+inline bool IsTaken(const TakenEffects& taken, Effect effect, std::optional<Axis> axis = {}) {
+    return taken.count({effect, axis}) > 0;
+}
+
+// Every effect not yet in the model.
 std::vector<Candidate> FitCandidates(DiagnoseState& state, const FullModel& current,
-                                     const std::set<std::string>& taken,
+                                     const TakenEffects& taken,
                                      const std::vector<ScanRegionStats>& regions);
 
 // An effect already in `current` fitted again with everything else held: after a later effect
 // joins, an earlier one that absorbed part of it is corrected. The range effects (range_bias,
 // range_scale, warmup_drift, noise_level) and the continuous geometry ones (pose_latency,
 // mount_misalignment); nullopt for the others.
-std::optional<Candidate> RefitEffect(DiagnoseState& state, const FullModel& current,
-                                     const std::string& name);
+std::optional<Candidate> RefitEffect(DiagnoseState& state, const FullModel& current, Effect effect);
 
-// `current` without the effect `name` (its parameters back to nominal), for those RefitEffect
-// takes.
-FullModel WithoutEffect(const DiagnoseState& state, const FullModel& current,
-                        const std::string& name);
+// `current` without `effect` (its parameters back to nominal), for those RefitEffect takes.
+FullModel WithoutEffect(const DiagnoseState& state, const FullModel& current, Effect effect);
 
 }  // namespace sistr::diagnose

@@ -18,16 +18,16 @@ double AxisNll(const DiagnoseState& s, int axis, const AxisModel& m) {
 }  // namespace
 
 std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int axis,
-                               const std::set<std::string>& taken) {
+                               const TakenEffects& taken) {
     std::vector<Candidate> out;
     const GantrySeries& g = s.Gantry();
     const double vmax_cmd = g.max_commanded_speed[axis];
     if (!(vmax_cmd > 0)) return out;
     const AxisModel now = cur.axes[axis];
     const double base = AxisNll(s, axis, now);
-    const std::string an = AxisName(axis);
+    const auto named = static_cast<Axis>(axis);
     const NominalModel::Search& search = s.Nominal().search;
-    if (!taken.count("servo_lag:" + an)) {
+    if (!IsTaken(taken, Effect::kServoLag, named)) {
         auto nll = [&](double log_tau) {
             AxisModel m = now;
             m.lag_time_constant_s = std::exp(log_tau);
@@ -39,13 +39,12 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
             FitContinuous([&](std::span<const double> x) { return nll(x[0]); }, {start}, {0.02});
         FullModel m = cur;
         m.axes[axis].lag_time_constant_s = std::exp(fit.x[0]);
-        Candidate c = Make("servo_lag", m, fit.nll - base, 2);
-        c.axis = axis;
-        c.params["time_constant_s"] = m.axes[axis].lag_time_constant_s;
+        Candidate c =
+            Make(ServoLagParams{named, m.axes[axis].lag_time_constant_s}, m, fit.nll - base, 2);
         c.stderr_["time_constant_s"] = fit.stderr_[0] * m.axes[axis].lag_time_constant_s;
         out.push_back(c);
     }
-    if (!taken.count("velocity_limit:" + an)) {
+    if (!IsTaken(taken, Effect::kVelocityLimit, named)) {
         auto nll = [&](double v) {
             AxisModel m = now;
             m.v_max = v;
@@ -57,13 +56,11 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
         const double curvature = (nll(v - h) - 2 * f + nll(v + h)) / (h * h);
         FullModel m = cur;
         m.axes[axis].v_max = v;
-        Candidate c = Make("velocity_limit", m, f - base, 2);
-        c.axis = axis;
-        c.params["v_max"] = v;
+        Candidate c = Make(VelocityLimitParams{named, v}, m, f - base, 2);
         c.stderr_["v_max"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
         out.push_back(c);
     }
-    if (!taken.count("stiction:" + an)) {
+    if (!IsTaken(taken, Effect::kStiction, named)) {
         // The threshold can only be told apart between commanded speeds that occur: try each gap.
         std::vector<double> speeds;
         for (std::size_t k = 1; k < g.t.size(); ++k) {
@@ -96,9 +93,7 @@ std::vector<Candidate> FitAxis(const DiagnoseState& s, const FullModel& cur, int
         if (best > now.v_min) {
             FullModel m = cur;
             m.axes[axis].v_min = best;
-            Candidate c = Make("stiction", m, best_nll - base, 2);
-            c.axis = axis;
-            c.params["v_min"] = best;
+            Candidate c = Make(StictionParams{named, best}, m, best_nll - base, 2);
             c.stderr_["v_min"] = (hi - lo) / std::sqrt(12.0);
             out.push_back(c);
         }

@@ -44,8 +44,7 @@ Candidate LatencyFrom(const DiagnoseState& s, const FullModel& cur, double base,
         {start}, {0.005}, GeoScale(s));
     FullModel m = cur;
     m.geometry.latency_s = fit.x[0];
-    Candidate c = Make("pose_latency", m, (fit.nll - base) * GeoScale(s), 1);
-    c.params["latency_s"] = fit.x[0];
+    Candidate c = Make(PoseLatencyParams{fit.x[0]}, m, (fit.nll - base) * GeoScale(s), 1);
     c.stderr_["latency_s"] = fit.stderr_[0];
     return c;
 }
@@ -66,12 +65,10 @@ Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base,
     m.geometry.roll = fit.x[0];
     m.geometry.pitch = fit.x[1];
     m.geometry.yaw = fit.x[2];
-    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * GeoScale(s), 3);
-    const char* names[] = {"roll", "pitch", "yaw"};
-    for (std::size_t i = 0; i < 3; ++i) {
-        c.params[names[i]] = fit.x[i];
-        c.stderr_[names[i]] = fit.stderr_[i];
-    }
+    Candidate c = Make(MountMisalignmentParams{fit.x[0], fit.x[1], fit.x[2]}, m,
+                       (fit.nll - base) * GeoScale(s), 3);
+    const char* keys[] = {"roll", "pitch", "yaw"};
+    for (std::size_t i = 0; i < 3; ++i) c.stderr_[keys[i]] = fit.stderr_[i];
     return c;
 }
 
@@ -175,21 +172,18 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
     const double curvature = (lo - 2 * v + hi) / (h * h) * GeoScale(s);
     FullModel m = cur;
     m.geometry.divergence_rad = refined;
-    Candidate c = Make("mixed_pixels", m, (v - base) * GeoScale(s), 1);
-    c.params["beam_divergence_rad"] = refined;
+    Candidate c = Make(MixedPixelsParams{refined}, m, (v - base) * GeoScale(s), 1);
     c.stderr_["beam_divergence_rad"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
     c.veto = BetweenTheSurfacesVeto(s, cur, m.geometry);
     return c;
 }
 
 std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur,
-                                             const std::string& name) {
+                                             Effect effect) {
+    if (effect != Effect::kPoseLatency && effect != Effect::kMountMisalignment) return std::nullopt;
     const double base = GeometryNll(s, cur, cur.geometry);
-    if (name == "pose_latency") return LatencyFrom(s, cur, base, cur.geometry.latency_s);
-    if (name == "mount_misalignment") {
-        return MountFrom(s, cur, base, {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw});
-    }
-    return std::nullopt;
+    if (effect == Effect::kPoseLatency) return LatencyFrom(s, cur, base, cur.geometry.latency_s);
+    return MountFrom(s, cur, base, {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw});
 }
 
 }  // namespace sistr::diagnose

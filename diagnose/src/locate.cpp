@@ -138,7 +138,7 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                           j1 = std::min(scans - 1, (r1 + 1) * scans_per_block - 1);
         const std::size_t b0 = c0 * beams_per_block,
                           b1 = std::min(beams - 1, (c1 + 1) * beams_per_block - 1);
-        stats.region.channel = "scans";
+        stats.region.channel = Channel::kScans;
         stats.region.t0 = obs.t[p.scans[j0]];
         stats.region.t1 = obs.t[p.scans[j1]];
         stats.region.beam0 = static_cast<int>(b0);
@@ -205,7 +205,7 @@ std::vector<DiagnosisRegion> LocateGantryRegions(const GantrySeries& g, int axis
     auto close = [&]() {
         if (open_t0 < 0) return;
         DiagnosisRegion r;
-        r.channel = "gantry";
+        r.channel = Channel::kGantry;
         r.axis = AxisName(axis);
         r.t0 = open_t0;
         r.t1 = open_t1;

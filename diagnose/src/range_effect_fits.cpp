@@ -11,10 +11,12 @@ namespace sistr::diagnose {
 
 namespace {
 
-// A range effect of one parameter: `field` of the range model fitted from `start`.
+// A range effect of one parameter: `field` of the range model fitted from `start`, reported as
+// `param` of its parameter struct (JSON key `key`).
+template <class Params>
 Candidate FitRangeParameter(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
-                            double base, const char* name, const char* key,
-                            double RangeModel::*field, double start, double step) {
+                            double base, double RangeModel::*field, double Params::*param,
+                            const char* key, double start, double step) {
     const auto fit = FitContinuous(
         [&](std::span<const double> x) {
             RangeModel r = cur.range;
@@ -24,8 +26,9 @@ Candidate FitRangeParameter(const DiagnoseState& s, const ScanPrediction& p, con
         {start}, {step}, s.FitScale());
     FullModel m = cur;
     m.range.*field = fit.x[0];
-    Candidate c = Make(name, m, (fit.nll - base) * s.FitScale(), 1);
-    c.params[key] = fit.x[0];
+    Params fitted;
+    fitted.*param = fit.x[0];
+    Candidate c = Make(fitted, m, (fit.nll - base) * s.FitScale(), 1);
     c.stderr_[key] = fit.stderr_[0];
     return c;
 }
@@ -36,8 +39,8 @@ Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullMod
                   double base) {
     std::vector<double> e, truth, t;
     Residuals(s, p, cur.range, e, truth, t);
-    return FitRangeParameter(s, p, cur, base, "range_bias", "bias_m", &RangeModel::bias_m,
-                             cur.range.bias_m + Median(e), 0.002);
+    return FitRangeParameter(s, p, cur, base, &RangeModel::bias_m, &RangeBiasParams::bias_m,
+                             "bias_m", cur.range.bias_m + Median(e), 0.002);
 }
 
 Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,
@@ -47,7 +50,7 @@ Candidate FitScaleEffect(const DiagnoseState& s, const ScanPrediction& p, const 
     for (std::size_t i = 0; i < e.size(); ++i) {
         if (truth[i] > 0.3) ratio.push_back(e[i] / truth[i]);
     }
-    return FitRangeParameter(s, p, cur, base, "range_scale", "scale", &RangeModel::scale,
+    return FitRangeParameter(s, p, cur, base, &RangeModel::scale, &RangeScaleParams::scale, "scale",
                              cur.range.scale + Median(ratio), 0.001);
 }
 
@@ -89,9 +92,8 @@ Candidate FitDrift(const DiagnoseState& s, const ScanPrediction& p, const FullMo
         {best_amp, std::log(best_tau)}, {0.002, 0.05}, s.FitScale());
     m.range.drift_amplitude_m = fit.x[0];
     m.range.drift_time_constant_s = std::exp(fit.x[1]);
-    Candidate c = Make("warmup_drift", m, (fit.nll - base) * s.FitScale(), 2);
-    c.params["amplitude_m"] = fit.x[0];
-    c.params["time_constant_s"] = m.range.drift_time_constant_s;
+    Candidate c = Make(WarmupDriftParams{fit.x[0], m.range.drift_time_constant_s}, m,
+                       (fit.nll - base) * s.FitScale(), 2);
     c.stderr_["amplitude_m"] = fit.stderr_[0];
     c.stderr_["time_constant_s"] = fit.stderr_[1] * m.range.drift_time_constant_s;
     return c;
@@ -112,21 +114,21 @@ Candidate FitNoise(const DiagnoseState& s, const ScanPrediction& p, const FullMo
         },
         {std::log(start)}, {0.01}, s.FitScale());
     m.range.sd_m = std::exp(fit.x[0]);
-    Candidate c = Make("noise_level", m, (fit.nll - base) * s.FitScale(), 1);
-    c.params["sd_m"] = m.range.sd_m;
+    Candidate c = Make(NoiseLevelParams{m.range.sd_m}, m, (fit.nll - base) * s.FitScale(), 1);
     c.stderr_["sd_m"] = fit.stderr_[0] * m.range.sd_m;
     return c;
 }
 
-std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur,
-                                          const std::string& name) {
+std::optional<Candidate> RefitRangeEffect(DiagnoseState& s, const FullModel& cur, Effect effect) {
+    if (effect != Effect::kRangeBias && effect != Effect::kRangeScale &&
+        effect != Effect::kWarmupDrift && effect != Effect::kNoiseLevel)
+        return std::nullopt;
     const ScanPrediction fit = s.Predict(cur.geometry, s.FitScans());
     const double base = ScanNll(s, fit, cur.range);
-    if (name == "range_bias") return FitBias(s, fit, cur, base);
-    if (name == "range_scale") return FitScaleEffect(s, fit, cur, base);
-    if (name == "warmup_drift") return FitDrift(s, fit, cur, base);
-    if (name == "noise_level") return FitNoise(s, fit, cur, base);
-    return std::nullopt;
+    if (effect == Effect::kRangeBias) return FitBias(s, fit, cur, base);
+    if (effect == Effect::kRangeScale) return FitScaleEffect(s, fit, cur, base);
+    if (effect == Effect::kWarmupDrift) return FitDrift(s, fit, cur, base);
+    return FitNoise(s, fit, cur, base);
 }
 
 }  // namespace sistr::diagnose

@@ -250,12 +250,8 @@ std::optional<Candidate> FitObscurant(DiagnoseState& s, const FullModel& cur,
     const double v0 = ScanNll(s, p, r);
     FullModel m = cur;
     m.range = r;
-    Candidate c = Make("obscurant", m, v0 - base, 5);
-    c.params = {{"visibility_m", r.visibility_m},
-                {"t0", r.t0},
-                {"t1", r.t1},
-                {"beam0", r.beam0},
-                {"beam1", r.beam1}};
+    Candidate c =
+        Make(ObscurantParams{r.visibility_m, r.t0, r.t1, r.beam0, r.beam1}, m, v0 - base, 5);
     c.stderr_["visibility_m"] = stderr_v;
     return c;
 }
@@ -288,8 +284,7 @@ std::optional<Candidate> FitDownwash(DiagnoseState& s, const FullModel& cur) {
     FitSmokeReturns(s, region, m.range);
     FitVisibility(s, region, m.range, nullptr, true);
     best_nll = ScanNll(s, p, m.range);
-    Candidate c = Make("downwash_clearing", m, best_nll - base, 1);
-    c.params["half_angle_deg"] = best;
+    Candidate c = Make(DownwashClearingParams{best}, m, best_nll - base, 1);
     c.stderr_["half_angle_deg"] =
         res / std::sqrt(12.0);  // a discrete search: the grid's resolution
     return c;

@@ -34,7 +34,8 @@ std::string Fixed(const char* format, double v) {
 // noise_level effect was accepted, and then the built-in nominal model's is drawn.
 double NominalRangeSd(const Diagnosis& d) {
     for (const auto& e : d.effects)
-        if (e.name == "noise_level") return diagnose::BuiltInNominalModel().range_sd_m;
+        if (std::holds_alternative<diagnose::NoiseLevelParams>(e.params))
+            return diagnose::BuiltInNominalModel().range_sd_m;
     return d.fitted_range_sd_m;
 }
 
@@ -82,17 +83,20 @@ void Regions(std::ostream& html, const Diagnosis& d) {
             "thead><tbody>\n";
     for (std::size_t i = 0; i < d.regions.size(); ++i) {
         const auto& r = d.regions[i];
-        html << "<tr><td class=\"n\">" << i << "</td><td>" << EscapeHtml(r.channel) << "</td><td>"
-             << EscapeHtml(Where(r)) << "</td><td>" << EscapeHtml(r.what) << "</td></tr>\n";
+        html << "<tr><td class=\"n\">" << i << "</td><td>" << diagnose::ChannelName(r.channel)
+             << "</td><td>" << EscapeHtml(Where(r)) << "</td><td>" << EscapeHtml(r.what)
+             << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
 
 std::string Parameters(const diagnose::DiagnosedEffect& e) {
-    std::string text = e.axis ? "axis = " + *e.axis : "";
-    for (const auto& [key, value] : e.params) {
+    const std::optional<Axis> axis = diagnose::AxisOf(e.params);
+    std::string text = axis ? "axis = " + std::string(AxisName(*axis)) : "";
+    for (const diagnose::ParamValue& p : diagnose::ParamValues(e.params)) {
+        const std::string key(p.key);
         if (!text.empty()) text += "; ";
-        text += key + " = " + Fixed("%.4g", value);
+        text += key + " = " + Fixed("%.4g", p.value);
         const auto err = e.stderr_.find(key);
         // A parameter found by search, or at a bound, has no standard error (NaN): said so.
         if (err != e.stderr_.end()) {
@@ -101,6 +105,11 @@ std::string Parameters(const diagnose::DiagnosedEffect& e) {
         }
     }
     return text;
+}
+
+// The spec's names are plain words: no HTML to escape.
+std::string_view EffectName(const diagnose::DiagnosedEffect& e) {
+    return diagnose::EffectName(diagnose::EffectOf(e.params));
 }
 
 std::string After(const diagnose::ChannelFit& c, const char* rms_format) {
@@ -118,7 +127,7 @@ void Effects(std::ostream& html, const Diagnosis& d) {
             "<th>after: gantry rms / nll</th></tr></thead><tbody>\n";
     for (std::size_t i = 0; i < d.effects.size(); ++i) {
         const auto& e = d.effects[i];
-        html << "<tr><td class=\"n\">" << i + 1 << "</td><td>" << EscapeHtml(e.name) << "</td><td>"
+        html << "<tr><td class=\"n\">" << i + 1 << "</td><td>" << EffectName(e) << "</td><td>"
              << EscapeHtml(Parameters(e)) << "</td><td>"
              << (e.region ? Fixed("#%.0f", *e.region) : "-") << "</td><td class=\"n\">"
              << Fixed("%.1f", e.delta_bic) << "</td><td class=\"n\">"
@@ -127,8 +136,7 @@ void Effects(std::ostream& html, const Diagnosis& d) {
     }
     html << "</tbody></table>\n<ol>\n";
     for (const auto& e : d.effects) {
-        html << "<li><b>" << EscapeHtml(e.name) << "</b>: " << EscapeHtml(e.explanation)
-             << "</li>\n";
+        html << "<li><b>" << EffectName(e) << "</b>: " << EscapeHtml(e.explanation) << "</li>\n";
     }
     html << "</ol>\n";
 }
@@ -146,7 +154,7 @@ void Unexplained(std::ostream& html, const Diagnosis& d) {
         for (const auto& [key, r] : u.correlations) {
             correlations += (correlations.empty() ? "" : ", ") + key + " " + Fixed("%.2f", r);
         }
-        html << "<tr><td>" << EscapeHtml(u.region.channel) << "</td><td>"
+        html << "<tr><td>" << diagnose::ChannelName(u.region.channel) << "</td><td>"
              << EscapeHtml(Where(u.region)) << "</td><td>" << EscapeHtml(u.what) << "</td><td>"
              << EscapeHtml(correlations.empty() ? "-" : correlations) << "</td></tr>\n";
     }

@@ -53,24 +53,27 @@ Diagnosis HandMadeDiagnosis() {
     d.baseline.has_scans = true;
     d.baseline.scans = {6000, 0.0342, 3.91};
     d.baseline.gantry = {6006, 0.00211, 1.27};
-    d.regions.push_back(
-        {"gantry", 1.0, 9.0, std::nullopt, std::nullopt, "x", "the x encoder trails its command"});
+    d.regions.push_back({diagnose::Channel::kGantry, 1.0, 9.0, std::nullopt, std::nullopt, "x",
+                         "the x encoder trails its command"});
     diagnose::DiagnosedEffect lag;
-    lag.name = "servo_lag";
-    lag.axis = "x";
-    lag.params["tau_s"] = 0.123;
-    lag.stderr_["tau_s"] = 0.004;
-    lag.params["gain"] = 0.97;
-    lag.stderr_["gain"] = NAN;  // found by search
+    lag.params = diagnose::ServoLagParams{Axis::kX, 0.123};
+    lag.stderr_["time_constant_s"] = 0.004;
     lag.region = 0;
     lag.delta_bic = -512.3;
     lag.after = d.baseline;
     lag.after.gantry = {6006, 0.00102, -0.52};
     lag.explanation = "The x axis follows its command 123 ms late (a first-order servo).";
     d.effects.push_back(lag);
-    d.unexplained.push_back({{"scans", 2.0, 4.0, 20, 29, std::nullopt, "short readings"},
-                             {{"range", 0.81}, {"time", -0.12}},
-                             "short readings"});
+    diagnose::DiagnosedEffect limit = lag;
+    limit.params = diagnose::VelocityLimitParams{Axis::kYaw, 0.97};
+    limit.stderr_ = {{"v_max", NAN}};  // found by search
+    limit.region.reset();
+    limit.explanation = "The yaw axis turns no faster than 0.97 rad/s.";
+    d.effects.push_back(limit);
+    d.unexplained.push_back(
+        {{diagnose::Channel::kScans, 2.0, 4.0, 20, 29, std::nullopt, "short readings"},
+         {{"range", 0.81}, {"time", -0.12}},
+         "short readings"});
     d.timings = {{"predict", 0.25}, {"explain", 1.5}};
     d.residual_before = Image(true);
     d.residual_after = Image(false);
@@ -129,7 +132,8 @@ TEST(CliDiagnoseReport, WritesEveryFigureAndThePageEmbedsThemAndNamesTheEffect) 
     EXPECT_NE(html.find("hand &lt;made&gt;"), std::string::npos);
     EXPECT_NE(html.find("Mismatch: yes"), std::string::npos);
     EXPECT_NE(html.find("<td>servo_lag</td>"), std::string::npos);
-    EXPECT_NE(html.find("axis = x; gain = 0.97 (no standard error); tau_s = 0.123 \xC2\xB1 0.004"),
+    EXPECT_NE(html.find("axis = x; time_constant_s = 0.123 \xC2\xB1 0.004"), std::string::npos);
+    EXPECT_NE(html.find("<td>velocity_limit</td><td>axis = yaw; v_max = 0.97 (no standard error)"),
               std::string::npos);
     EXPECT_NE(html.find("-512.3"), std::string::npos);
     EXPECT_NE(html.find("123 ms late (a first-order servo)"), std::string::npos);

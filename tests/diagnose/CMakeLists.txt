@@ -2,8 +2,9 @@
 # and the checker, and `sistr diagnose` on the whole concealed-effect catalogue. Cases listed in
 # known_failures.txt are reported but do not fail it; any other failing case does. Two tests are
 # conformance tests against ../shared (its recording checker, its independent recordings).
-# The nominal model file diagnose reads (built in, and --model), as a unit test.
-sistr_add_test(diagnose_tests SOURCES nominal_model_test.cpp
+# The nominal model file diagnose reads (built in, and --model) and its effect vocabulary, as unit
+# tests.
+sistr_add_test(diagnose_tests SOURCES nominal_model_test.cpp effect_test.cpp
     LIBS sistr::diagnose sistr::core sistr_test_support)
 add_test(NAME diagnose_truth_checker_self_test
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/self_test.py

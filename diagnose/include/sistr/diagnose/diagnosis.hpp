@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sistr/diagnose/effect.hpp"
 #include "sistr/diagnose/nominal_model.hpp"
 #include "sistr/recording/recording.hpp"
 
@@ -27,7 +28,7 @@ struct ModelFit {
 };
 
 struct DiagnosisRegion {
-    std::string channel;  // "scans" or "gantry"
+    Channel channel = Channel::kScans;
     double t0 = 0.0, t1 = 0.0;
     std::optional<int> beam0, beam1;  // scans
     std::optional<std::string> axis;  // gantry
@@ -35,10 +36,8 @@ struct DiagnosisRegion {
 };
 
 struct DiagnosedEffect {
-    std::string name;
-    std::map<std::string, double> params;  // numeric parameters
-    std::optional<std::string> axis;       // servo_lag, velocity_limit, stiction
-    std::map<std::string, double> stderr_;
+    EffectParams params;                    // which effect (EffectOf), and its fitted values
+    std::map<std::string, double> stderr_;  // by parameter key (ParamValue::key); NaN: none
     std::optional<int> region;
     double delta_bic = 0.0;
     ModelFit after;
