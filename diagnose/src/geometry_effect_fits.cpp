@@ -44,8 +44,7 @@ Candidate LatencyFrom(const DiagnoseState& s, const FullModel& cur, double base,
         {start}, {0.005}, GeoScale(s));
     FullModel m = cur;
     m.geometry.latency_s = fit.x[0];
-    Candidate c = Make("pose_latency", m, (fit.nll - base) * GeoScale(s), 1);
-    c.params["latency_s"] = fit.x[0];
+    Candidate c = Make(PoseLatencyParams{fit.x[0]}, m, (fit.nll - base) * GeoScale(s), 1);
     c.stderr_["latency_s"] = fit.stderr_[0];
     return c;
 }
@@ -66,12 +65,10 @@ Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base,
     m.geometry.roll = fit.x[0];
     m.geometry.pitch = fit.x[1];
     m.geometry.yaw = fit.x[2];
-    Candidate c = Make("mount_misalignment", m, (fit.nll - base) * GeoScale(s), 3);
-    const char* names[] = {"roll", "pitch", "yaw"};
-    for (std::size_t i = 0; i < 3; ++i) {
-        c.params[names[i]] = fit.x[i];
-        c.stderr_[names[i]] = fit.stderr_[i];
-    }
+    Candidate c = Make(MountMisalignmentParams{fit.x[0], fit.x[1], fit.x[2]}, m,
+                       (fit.nll - base) * GeoScale(s), 3);
+    const char* keys[] = {"roll", "pitch", "yaw"};
+    for (std::size_t i = 0; i < 3; ++i) c.stderr_[keys[i]] = fit.stderr_[i];
     return c;
 }
 
@@ -79,7 +76,9 @@ Candidate MountFrom(const DiagnoseState& s, const FullModel& cur, double base,
 
 Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) {
     double best = cur.geometry.latency_s, best_nll = std::numeric_limits<double>::infinity();
-    for (double l = -0.3; l <= 0.3001; l += 0.02) {
+    // A starting grid 20 ms apart over the search range (diagnose.search.latency_s), ends included.
+    const double range = s.Nominal().search.latency_s;
+    for (double l = -range; l <= range + 1e-4; l += 0.02) {
         GeometryParams g = cur.geometry;
         g.latency_s = cur.geometry.latency_s + l;
         const double v = GeometryNll(s, cur, g);
@@ -94,9 +93,10 @@ Candidate FitLatency(const DiagnoseState& s, const FullModel& cur, double base) 
 Candidate FitMisalignment(const DiagnoseState& s, const FullModel& cur, double base) {
     // A coarse start per angle (the likelihood is flat far from the answer), then all three.
     std::vector<double> x0{cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw};
+    const double range = s.Nominal().search.misalignment_rad;
     for (int axis = 0; axis < 3; ++axis) {
         double best = x0[axis], best_nll = std::numeric_limits<double>::infinity();
-        for (double d = -0.06; d <= 0.0601; d += 0.02) {
+        for (double d = -range; d <= range + 1e-4; d += 0.02) {
             GeometryParams g = cur.geometry;
             double* angle = axis == 0 ? &g.roll : axis == 1 ? &g.pitch : &g.yaw;
             *angle = x0[axis] + d;
@@ -120,11 +120,11 @@ namespace {
 // least (a real footprint: more than half), and far more often than the outliers would.
 std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
                                    const GeometryParams& g) {
-    constexpr double kMinShare = 0.25;
+    const NominalModel::MixedPixels& t = s.Nominal().mixed_pixels;
     const ScanPrediction p = s.Predict(g, s.FitScans());
     const ScanObservations& obs = s.Observations();
     const auto beams = static_cast<std::size_t>(obs.beams);
-    const double margin = 4 * cur.range.sd_m;
+    const double margin = t.between_margin_sd * cur.range.sd_m;
     double between = 0.0, by_chance = 0.0;
     for (const MixedPixelSpread& x : p.mixed) {
         const double lo = x.near_m + margin, hi = x.far_m - margin;
@@ -134,7 +134,9 @@ std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
         by_chance += cur.range.outlier_fraction * (hi - lo) / obs.max_range_m;
     }
     const auto straddling = static_cast<double>(p.mixed.size());
-    if (between >= kMinShare * straddling && between > 3 * by_chance + 10) return {};
+    if (between >= t.min_between_share * straddling &&
+        between > t.chance_factor * by_chance + t.chance_extra)
+        return {};
     char why[160];
     std::snprintf(why, sizeof why,
                   "only %.0f of %.0f beams straddling an edge read between its surfaces", between,
@@ -146,6 +148,8 @@ std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
 
 Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double base) {
     double best = 0.0, best_nll = std::numeric_limits<double>::infinity();
+    // A starting grid for the golden-section refinement around its best; the smallest footprint
+    // named is diagnose.min_effect.divergence_rad.
     for (double d : {0.003, 0.006, 0.01, 0.015, 0.02, 0.025, 0.03, 0.04, 0.05, 0.065}) {
         GeometryParams g = cur.geometry;
         g.divergence_rad = d;
@@ -168,21 +172,18 @@ Candidate FitMixedPixels(const DiagnoseState& s, const FullModel& cur, double ba
     const double curvature = (lo - 2 * v + hi) / (h * h) * GeoScale(s);
     FullModel m = cur;
     m.geometry.divergence_rad = refined;
-    Candidate c = Make("mixed_pixels", m, (v - base) * GeoScale(s), 1);
-    c.params["beam_divergence_rad"] = refined;
+    Candidate c = Make(MixedPixelsParams{refined}, m, (v - base) * GeoScale(s), 1);
     c.stderr_["beam_divergence_rad"] = curvature > 0 ? 1.0 / std::sqrt(curvature) : NAN;
     c.veto = BetweenTheSurfacesVeto(s, cur, m.geometry);
     return c;
 }
 
 std::optional<Candidate> RefitGeometryEffect(const DiagnoseState& s, const FullModel& cur,
-                                             const std::string& name) {
+                                             Effect effect) {
+    if (effect != Effect::kPoseLatency && effect != Effect::kMountMisalignment) return std::nullopt;
     const double base = GeometryNll(s, cur, cur.geometry);
-    if (name == "pose_latency") return LatencyFrom(s, cur, base, cur.geometry.latency_s);
-    if (name == "mount_misalignment") {
-        return MountFrom(s, cur, base, {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw});
-    }
-    return std::nullopt;
+    if (effect == Effect::kPoseLatency) return LatencyFrom(s, cur, base, cur.geometry.latency_s);
+    return MountFrom(s, cur, base, {cur.geometry.roll, cur.geometry.pitch, cur.geometry.yaw});
 }
 
 }  // namespace sistr::diagnose
