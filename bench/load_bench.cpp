@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "sistr/core/statistics.hpp"
 #include "sistr/rig/drive_emulator_server.hpp"
 #include "sistr/rig/gantry_controller.hpp"
 #include "sistr/rig/register_map.hpp"
@@ -35,9 +36,7 @@ using sistr::rig::RigEndpoint;
 using sistr::rig::RunStatus;
 
 double Percentile(std::vector<double> values, double q) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
+    return values.empty() ? 0.0 : sistr::LowerQuantile(std::move(values), q);
 }
 
 struct LoopFigures {

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
 #include "lms_cli_options.hpp"
 #include "signals.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/recording/csv_fields.hpp"
+#include "sistr/recording/csv_writer.hpp"
 #include "sistr/sensor/lms_logger.hpp"
 
 namespace sistr::cli {
@@ -69,13 +70,12 @@ Command AddLmsLogCommand(CLI::App& app) {
                 config.baud = args->baud;
                 config.variant = ParseLmsVariant(args->variant, args->units);
                 config.anchor = sensor::LmsAnchor::AtFirstArrival();
-                std::ofstream csv;
+                std::optional<recording::CsvWriter> csv;
                 if (!args->out.empty()) {
-                    csv.open(args->out);
-                    if (!csv) throw Error("lms-log: cannot write " + args->out);
-                    csv << 't';
-                    for (int i = 0; i < config.variant.BeamCount(); ++i) csv << ",r" << i;
-                    csv << '\n';
+                    std::string header = "t";
+                    for (int i = 0; i < config.variant.BeamCount(); ++i)
+                        header += ",r" + std::to_string(i);
+                    csv.emplace(args->out, header);
                 }
                 sensor::LmsLogger logger(config);
                 static sensor::LmsLogger* g_logger = nullptr;
@@ -91,11 +91,12 @@ Command AddLmsLogCommand(CLI::App& app) {
                               << std::endl;
                     const auto end = logger.Run(
                         [&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo&) {
-                            if (!csv.is_open()) return;
-                            csv << recording::FormatNumber(scan.t_s);
+                            if (!csv) return;
+                            recording::CsvRow row;
+                            row.Number(scan.t_s);
                             for (const std::uint16_t v : scan.values)
-                                csv << ',' << sensor::RecordedRange(v);
-                            csv << '\n';
+                                row.Integer(sensor::RecordedRange(v));
+                            csv->Write(row);
                         },
                         args->scans, 5.0);
                     if (end == sensor::LmsRunEnd::kSilent)
@@ -106,6 +107,7 @@ Command AddLmsLogCommand(CLI::App& app) {
                     return kExitIncomplete;
                 }
                 g_logger = nullptr;
+                if (csv) csv->Close();
                 const auto c = logger.Counters();
                 std::cout << "lms-log: " << c.scans << " scans, " << c.dropped_scans << " dropped, "
                           << c.stream.crc_failures << " CRC failures, " << c.stream.bad_lengths

@@ -13,7 +13,10 @@
 #include "commands.hpp"
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/core/number_format.hpp"
 #include "sistr/landing/landing_pass.hpp"
+#include "sistr/recording/csv_writer.hpp"
+#include "sistr/recording/ply_points.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/reports/landing_figures.hpp"
 #include "sistr/reports/section_page.hpp"
@@ -25,12 +28,6 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using landing::LandingPass;
 using landing::LandingZone;
-
-std::string Fixed(double value, int digits) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", digits, value);
-    return text;
-}
 
 reports::LandingRaster Raster(const landing::ElevationGrid& grid,
                               const std::vector<double>& values) {
@@ -164,17 +161,26 @@ Json FlatnessJson(const LandingPass& pass) {
 
 void WriteFlatness(const LandingPass& pass, const fs::path& dir, const fs::path& page_dir,
                    double half_width_m, reports::PageSection& section) {
-    std::ofstream csv(dir / "scan_flatness.csv");
-    csv << "t,sensor_x,sensor_y,sensor_z,flat,returns_beneath,slope_deg,max_residual_m\n";
+    recording::CsvWriter csv(
+        dir / "scan_flatness.csv",
+        "t,sensor_x,sensor_y,sensor_z,flat,returns_beneath,slope_deg,max_residual_m");
     reports::FlatnessStrip strip{pass.label + ": per-scan flatness", {}, {}};
     for (std::size_t i = 0; i < pass.flatness.size(); ++i) {
         const auto& f = pass.flatness[i];
         const Eigen::Vector3d& p = pass.cloud.scans[i].sensor_w;
-        csv << f.t << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << f.flat << ','
-            << f.points_beneath << ',' << f.slope_deg << ',' << f.max_residual_m << '\n';
+        csv.Write(recording::CsvRow()
+                      .Number(f.t)
+                      .Number(p.x())
+                      .Number(p.y())
+                      .Number(p.z())
+                      .Integer(f.flat ? 1 : 0)
+                      .Integer(static_cast<long long>(f.points_beneath))
+                      .Number(f.slope_deg)
+                      .Number(f.max_residual_m));
         strip.along_m.push_back(p.x());
         strip.flat.push_back(f.flat ? 1 : 0);
     }
+    csv.Close();
     reports::WriteFlatnessStripFigure(strip, dir / "lz_flatness_strip.png");
     const auto& hover = pass.flatness[pass.hover_scan];
     reports::ScanProfile profile{pass.label + ": scan at t = " + Fixed(hover.t, 2) + " s",
@@ -283,7 +289,7 @@ Command AddLzCommand(CLI::App& app) {
             std::vector<reports::PageSection> sections;
             Json summary;
             if (!ply.empty()) {
-                const std::vector<Eigen::Vector3d> points = landing::ReadPlyPoints(ply);
+                const std::vector<Eigen::Vector3d> points = recording::ReadPlyPoints(ply);
                 std::string rule = "given";
                 if (!config.cell_m)
                     config.cell_m = config.platform.rotor_diameter_m / 40.0, rule = "rotor / 40";

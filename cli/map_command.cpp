@@ -161,7 +161,7 @@ Command AddMapCommand(CLI::App& app) {
             const auto points_before =
                 mapping::WorldPoints(mapped.source.input, mapped.source.input.measured);
             mapping::WritePosesCsv(out / "poses.csv", mapped.source.input.t, mapped.result.poses);
-            mapping::WritePly(out / "map.ply", points);
+            mapping::WriteMapPly(out / "map.ply", points);
             const bool planar = mapped.config.dof == mapping::MappingDof::kPlanar;
             const double cell = args->cell_m > 0.0 ? args->cell_m : (planar ? 0.05 : 0.02);
             const mapping::ElevationMap elevation = mapping::ComputeElevation(points, cell);

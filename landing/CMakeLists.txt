@@ -7,7 +7,6 @@ sistr_add_library(landing SOURCES
     src/hazard_clearance.cpp
     src/landing_site_selection.cpp
     src/landing_zone.cpp
-    src/ply_points.cpp
     src/recording_point_cloud.cpp
     src/landing_scan_flatness.cpp
     src/landing_pass.cpp)

@@ -6,6 +6,8 @@ sistr_add_library(recording SOURCES
     src/line_file.cpp
     src/gantry_csv.cpp
     src/csv_fields.cpp
+    src/csv_writer.cpp
+    src/ply_points.cpp
     src/scene.cpp
     src/scans_csv.cpp
     src/recording.cpp

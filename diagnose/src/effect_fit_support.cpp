@@ -5,6 +5,7 @@
 
 #include "continuous_fit.hpp"
 #include "effect_fit_parts.hpp"
+#include "sistr/core/statistics.hpp"
 
 namespace sistr::diagnose {
 
@@ -12,11 +13,7 @@ double ScanNll(const DiagnoseState& s, const ScanPrediction& p, const RangeModel
     return ScoreScans(s.Observations(), p, m).nll;
 }
 
-double Median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-}
+double Median(std::vector<double> v) { return v.empty() ? 0.0 : sistr::Median(std::move(v)); }
 
 // Residuals (reading - model mean) and true ranges of readings with a return on both sides
 // within 5 sd (robust starting points for the range effects).

@@ -8,7 +8,7 @@
 
 #include "sistr/aircraft_model/geodetic_frame.hpp"
 #include "sistr/core/error.hpp"
-#include "sistr/recording/csv_fields.hpp"
+#include "sistr/recording/csv_writer.hpp"
 #include "sistr/recording/scene.hpp"
 
 namespace sistr::experiments {
@@ -76,26 +76,22 @@ RecordingDirectory::RecordingDirectory(const std::filesystem::path& dir, const E
 }
 
 void RecordingDirectory::WriteAircraftTrack(const Trajectory& track, const Experiment& e) {
-    std::ofstream out(dir_ / "aircraft.csv");
-    out << "t,x,y,z,roll,pitch,yaw";
     std::optional<aircraft::GeodeticFrame> frame;
-    if (e.geodetic_origin) {
-        frame.emplace(*e.geodetic_origin);
-        out << ",lat_deg,lon_deg,height_m";
-    }
-    out << '\n';
+    if (e.geodetic_origin) frame.emplace(*e.geodetic_origin);
+    recording::CsvWriter csv(
+        dir_ / "aircraft.csv",
+        frame ? "t,x,y,z,roll,pitch,yaw,lat_deg,lon_deg,height_m" : "t,x,y,z,roll,pitch,yaw");
     for (const TimedPose& p : track) {
-        out << recording::FormatNumber(p.t);
-        for (double v : p.pose.values) out << ',' << recording::FormatNumber(v);
+        recording::CsvRow row;
+        row.Number(p.t);
+        for (double v : p.pose.values) row.Number(v);
         if (frame) {
             const aircraft::Geodetic g = frame->ToGeodetic(p.pose.Translation());
-            out << ',' << recording::FormatNumber(g.latitude_deg) << ','
-                << recording::FormatNumber(g.longitude_deg) << ','
-                << recording::FormatNumber(g.height_m);
+            row.Number(g.latitude_deg).Number(g.longitude_deg).Number(g.height_m);
         }
-        out << '\n';
+        csv.Write(row);
     }
-    if (!out.flush()) throw Error((dir_ / "aircraft.csv").string() + ": write failed");
+    csv.Close();
 }
 
 void RecordingDirectory::Append(const GantrySample& sample) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "sistr/core/error.hpp"
+#include "sistr/core/statistics.hpp"
 
 namespace sistr::mapping {
 namespace {
@@ -155,10 +156,7 @@ std::vector<std::string> ScanWarnings(const MappingInput& input, const MappingCo
     }
     std::vector<double> steps;
     for (std::size_t s = 1; s < n; ++s) steps.push_back(input.t[s] - input.t[s - 1]);
-    std::vector<double> sorted = steps;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                     sorted.end());
-    const double median = sorted[sorted.size() / 2];
+    const double median = Median(steps);
     std::vector<bool> gap(n, false);
     std::size_t gaps = 0;
     for (std::size_t s = 1; s < n; ++s) {

@@ -6,8 +6,10 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "sistr/core/error.hpp"
+#include "sistr/core/statistics.hpp"
 
 namespace sistr::mapping {
 namespace {
@@ -95,10 +97,7 @@ MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w,
     const double n = static_cast<double>(d.size());
     error.mean_m = sum / n;
     error.rms_m = std::sqrt(sq / n);
-    const std::size_t k95 =
-        std::min(d.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * n)) - 1);
-    std::nth_element(d.begin(), d.begin() + static_cast<long>(k95), d.end());
-    error.p95_m = d[k95];
+    error.p95_m = NearestRankPercentile(std::move(d), 0.95);
     return error;
 }
 

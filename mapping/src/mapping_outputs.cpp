@@ -1,7 +1,6 @@
 #include "sistr/mapping/mapping_outputs.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,20 +12,22 @@
 
 #include "pose_math.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/recording/csv_writer.hpp"
+#include "sistr/recording/ply_points.hpp"
 
 namespace sistr::mapping {
 
 void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>& t,
                    const std::vector<Pose>& poses) {
-    std::FILE* out = std::fopen(file.c_str(), "w");
-    if (!out) throw Error(file.string() + ": cannot write: " + std::strerror(errno));
-    std::fprintf(out, "t,x,y,z,roll,pitch,yaw\n");
+    recording::CsvWriter csv(file, "t,x,y,z,roll,pitch,yaw");
     for (std::size_t s = 0; s < poses.size(); ++s) {
         const auto& v = poses[s].values;
-        std::fprintf(out, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f\n", t[s], v[0], v[1], v[2],
-                     mapping::WrapAngle(v[3]), mapping::WrapAngle(v[4]), mapping::WrapAngle(v[5]));
+        recording::CsvRow row;
+        row.Number(t[s]).Number(v[0]).Number(v[1]).Number(v[2]);
+        for (int k = 3; k < 6; ++k) row.Number(mapping::WrapAngle(v[k]));
+        csv.Write(row);
     }
-    if (std::fclose(out) != 0) throw Error(file.string() + ": write failed");
+    csv.Close();
 }
 
 void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t,
@@ -65,24 +66,9 @@ void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t,
     }
 }
 
-void WritePly(const std::filesystem::path& file, const std::vector<Eigen::Vector3d>& points_w) {
-    std::ofstream out(file, std::ios::binary);
-    if (!out) throw Error(file.string() + ": cannot write");
-    out << "ply\nformat binary_little_endian 1.0\ncomment sistr map: world frame W, metres\n"
-        << "element vertex " << points_w.size() << "\nproperty float x\nproperty float y\n"
-        << "property float z\nend_header\n";
-    std::vector<float> buffer;
-    buffer.reserve(points_w.size() * 3);
-    for (const Eigen::Vector3d& p : points_w) {
-        buffer.push_back(static_cast<float>(p.x()));
-        buffer.push_back(static_cast<float>(p.y()));
-        buffer.push_back(static_cast<float>(p.z()));
-    }
-    static_assert(std::endian::native == std::endian::little,
-                  "the PLY writer assumes a little-endian host");
-    out.write(reinterpret_cast<const char*>(buffer.data()),
-              static_cast<std::streamsize>(buffer.size() * sizeof(float)));
-    if (!out) throw Error(file.string() + ": write failed");
+void WriteMapPly(const std::filesystem::path& file, const std::vector<Eigen::Vector3d>& points_w) {
+    recording::WritePlyPoints(file, points_w, recording::PlyEncoding::kBinaryFloat,
+                              "sistr map: world frame W, metres");
 }
 
 bool ElevationMap::CellOf(double x, double y, int& row, int& col) const {

@@ -9,6 +9,7 @@
 
 #include "sistr/core/error.hpp"
 #include "sistr/recording/csv_fields.hpp"
+#include "sistr/recording/csv_writer.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 
 namespace sistr::recording {
@@ -268,17 +269,11 @@ void WriteCarmenRecording(const CarmenRecording& recording, const std::filesyste
             scans.Append(recording.scans.t[i], recording.scans.Row(i));
         }
         scans.Flush();
-        std::FILE* poses = std::fopen((partial / "carmen_poses.csv").c_str(), "w");
-        if (poses == nullptr)
-            throw Error((partial / "carmen_poses.csv").string() + ": cannot create");
-        std::string text = "t,x,y,theta\n";
-        for (const ReferencePose& p : recording.reference_poses) {
-            text += FormatNumber(p.t) + ',' + FormatNumber(p.pose.x) + ',' +
-                    FormatNumber(p.pose.y) + ',' + FormatNumber(p.pose.theta) + '\n';
-        }
-        const bool written = std::fwrite(text.data(), 1, text.size(), poses) == text.size();
-        if (std::fclose(poses) != 0 || !written)
-            throw Error(dir.string() + ": cannot write carmen_poses.csv");
+        CsvWriter poses(partial / "carmen_poses.csv", "t,x,y,theta");
+        for (const ReferencePose& p : recording.reference_poses)
+            poses.Write(
+                CsvRow().Number(p.t).Number(p.pose.x).Number(p.pose.y).Number(p.pose.theta));
+        poses.Close();
     } catch (...) {
         fs::remove_all(partial);
         throw;

@@ -7,6 +7,7 @@
 
 #include "plplot_canvas.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/core/statistics.hpp"
 
 namespace sistr::reports {
 namespace {
@@ -83,13 +84,8 @@ struct Span {
 Span DrawnSpanCm(std::vector<double> all, double sd_cm) {
     Span s{-6.0 * sd_cm, 6.0 * sd_cm};
     if (all.empty()) return s;
-    const auto at = [&](double q) {
-        const auto it =
-            all.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(all.size() - 1));
-        std::nth_element(all.begin(), it, all.end());
-        return *it;
-    };
-    const double q_lo = at(0.005), q_hi = at(0.995), margin = 0.1 * (q_hi - q_lo);
+    const double q_lo = LowerQuantile(all, 0.005), q_hi = LowerQuantile(std::move(all), 0.995);
+    const double margin = 0.1 * (q_hi - q_lo);
     return {std::min(s.lo, q_lo - margin), std::max(s.hi, q_hi + margin)};
 }
 

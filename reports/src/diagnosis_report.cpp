@@ -11,6 +11,7 @@
 #include "diagnosis_figures.hpp"
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/core/number_format.hpp"
 
 namespace sistr::reports {
 namespace {
@@ -24,9 +25,10 @@ struct FigureFile {
     std::string png, caption;
 };
 
-std::string Fixed(const char* format, double v) {
+// printf's %.Ng: N significant digits, the exponent form for very large or small values.
+std::string Significant(double v, int digits) {
     char text[64];
-    std::snprintf(text, sizeof(text), format, v);
+    std::snprintf(text, sizeof(text), "%.*g", digits, v);
     return text;
 }
 
@@ -45,7 +47,7 @@ void WriteText(const std::filesystem::path& file, const std::string& text) {
 }
 
 std::string Where(const diagnose::DiagnosisRegion& r) {
-    std::string where = Fixed("%.1f", r.t0) + "-" + Fixed("%.1f", r.t1) + " s";
+    std::string where = Fixed(r.t0, 1) + "-" + Fixed(r.t1, 1) + " s";
     if (r.beam0 && r.beam1)
         where += ", beams " + std::to_string(*r.beam0) + "-" + std::to_string(*r.beam1);
     if (r.axis) where += ", axis " + *r.axis;
@@ -55,12 +57,12 @@ std::string Where(const diagnose::DiagnosisRegion& r) {
 void FitRows(std::ostream& html, const std::string& label, const diagnose::ModelFit& f) {
     if (f.has_scans) {
         html << "<tr><td>" << EscapeHtml(label) << "</td><td>scans</td><td class=\"n\">"
-             << f.scans.n << "</td><td class=\"n\">" << Fixed("%.4f", f.scans.rms_m)
-             << "</td><td class=\"n\">" << Fixed("%.3f", f.scans.nll_per_sample) << "</td></tr>\n";
+             << f.scans.n << "</td><td class=\"n\">" << Fixed(f.scans.rms_m, 4)
+             << "</td><td class=\"n\">" << Fixed(f.scans.nll_per_sample, 3) << "</td></tr>\n";
     }
     html << "<tr><td>" << EscapeHtml(label) << "</td><td>gantry</td><td class=\"n\">" << f.gantry.n
-         << "</td><td class=\"n\">" << Fixed("%.5f", f.gantry.rms_m) << "</td><td class=\"n\">"
-         << Fixed("%.3f", f.gantry.nll_per_sample) << "</td></tr>\n";
+         << "</td><td class=\"n\">" << Fixed(f.gantry.rms_m, 5) << "</td><td class=\"n\">"
+         << Fixed(f.gantry.nll_per_sample, 3) << "</td></tr>\n";
 }
 
 void Baseline(std::ostream& html, const Diagnosis& d) {
@@ -92,19 +94,19 @@ std::string Parameters(const diagnose::DiagnosedEffect& e) {
     std::string text = e.axis ? "axis = " + *e.axis : "";
     for (const auto& [key, value] : e.params) {
         if (!text.empty()) text += "; ";
-        text += key + " = " + Fixed("%.4g", value);
+        text += key + " = " + Significant(value, 4);
         const auto err = e.stderr_.find(key);
         // A parameter found by search, or at a bound, has no standard error (NaN): said so.
         if (err != e.stderr_.end()) {
-            text += std::isfinite(err->second) ? " \xC2\xB1 " + Fixed("%.2g", err->second)
+            text += std::isfinite(err->second) ? " \xC2\xB1 " + Significant(err->second, 2)
                                                : " (no standard error)";
         }
     }
     return text;
 }
 
-std::string After(const diagnose::ChannelFit& c, const char* rms_format) {
-    return Fixed(rms_format, c.rms_m) + " / " + Fixed("%.3f", c.nll_per_sample);
+std::string After(const diagnose::ChannelFit& c, int rms_digits) {
+    return Fixed(c.rms_m, rms_digits) + " / " + Fixed(c.nll_per_sample, 3);
 }
 
 void Effects(std::ostream& html, const Diagnosis& d) {
@@ -120,10 +122,10 @@ void Effects(std::ostream& html, const Diagnosis& d) {
         const auto& e = d.effects[i];
         html << "<tr><td class=\"n\">" << i + 1 << "</td><td>" << EscapeHtml(e.name) << "</td><td>"
              << EscapeHtml(Parameters(e)) << "</td><td>"
-             << (e.region ? Fixed("#%.0f", *e.region) : "-") << "</td><td class=\"n\">"
-             << Fixed("%.1f", e.delta_bic) << "</td><td class=\"n\">"
-             << (e.after.has_scans ? After(e.after.scans, "%.4f") : "-") << "</td><td class=\"n\">"
-             << After(e.after.gantry, "%.5f") << "</td></tr>\n";
+             << (e.region ? std::string("#").append(std::to_string(*e.region)) : "-")
+             << "</td><td class=\"n\">" << Fixed(e.delta_bic, 1) << "</td><td class=\"n\">"
+             << (e.after.has_scans ? After(e.after.scans, 4) : "-") << "</td><td class=\"n\">"
+             << After(e.after.gantry, 5) << "</td></tr>\n";
     }
     html << "</tbody></table>\n<ol>\n";
     for (const auto& e : d.effects) {
@@ -144,7 +146,7 @@ void Unexplained(std::ostream& html, const Diagnosis& d) {
     for (const auto& u : d.unexplained) {
         std::string correlations;
         for (const auto& [key, r] : u.correlations) {
-            correlations += (correlations.empty() ? "" : ", ") + key + " " + Fixed("%.2f", r);
+            correlations += (correlations.empty() ? "" : ", ") + key + " " + Fixed(r, 2);
         }
         html << "<tr><td>" << EscapeHtml(u.region.channel) << "</td><td>"
              << EscapeHtml(Where(u.region)) << "</td><td>" << EscapeHtml(u.what) << "</td><td>"
@@ -158,11 +160,11 @@ void Timings(std::ostream& html, const Diagnosis& d) {
             "stage</h2>\n<table><thead><tr><th>stage</th><th>s</th></tr></thead><tbody>\n";
     double total = 0.0;
     for (const auto& t : d.timings) {
-        html << "<tr><td>" << EscapeHtml(t.stage) << "</td><td class=\"n\">"
-             << Fixed("%.2f", t.seconds) << "</td></tr>\n";
+        html << "<tr><td>" << EscapeHtml(t.stage) << "</td><td class=\"n\">" << Fixed(t.seconds, 2)
+             << "</td></tr>\n";
         total += t.seconds;
     }
-    html << "<tr><th>total</th><th class=\"n\">" << Fixed("%.2f", total)
+    html << "<tr><th>total</th><th class=\"n\">" << Fixed(total, 2)
          << "</th></tr>\n</tbody></table>\n";
 }
 
@@ -197,11 +199,11 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
                            "Scan residual against time and beam before the effects, in units of "
                            "the nominal range "
                            "sd " +
-                               Fixed("%.4f", nominal_sd) +
+                               Fixed(nominal_sd, 4) +
                                " m (blue: reading short of the model; grey: no value)"});
         figures.push_back({"residuals_after.png",
                            "The same after the effects, in units of the final model's range sd " +
-                               Fixed("%.4f", d.fitted_range_sd_m) + " m"});
+                               Fixed(d.fitted_range_sd_m, 4) + " m"});
     } else {
         notes.push_back("The recording has no scans: no residual images.");
     }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sistr/core/error.hpp"
+#include "sistr/core/number_format.hpp"
 
 namespace sistr::reports {
 namespace {
@@ -35,15 +36,15 @@ void Conditions(std::ostream& html, const RunConditions& c) {
 }
 
 void Tracking(std::ostream& html, const TrackingReport& t) {
-    html << "<p>" << t.samples << " gantry samples over " << FormatFixed(t.duration_s, 2)
+    html << "<p>" << t.samples << " gantry samples over " << Fixed(t.duration_s, 2)
          << " s; encoder minus commanded:</p>\n<table><thead><tr><th>axis</th><th>unit</th>"
             "<th>mean</th><th>rms</th><th>max |e|</th></tr></thead><tbody>\n";
     for (Axis axis : kAllAxes) {
         const AxisTracking& a = t.axes[Index(axis)];
         html << "<tr><td>" << AxisName(axis) << "</td><td>" << (IsAngular(axis) ? "mrad" : "mm")
-             << "</td><td class=\"n\">" << FormatFixed(a.mean * 1000.0, 3)
-             << "</td><td class=\"n\">" << FormatFixed(a.rms * 1000.0, 3) << "</td><td class=\"n\">"
-             << FormatFixed(a.max_abs * 1000.0, 3) << "</td></tr>\n";
+             << "</td><td class=\"n\">" << Fixed(a.mean * 1000.0, 3) << "</td><td class=\"n\">"
+             << Fixed(a.rms * 1000.0, 3) << "</td><td class=\"n\">" << Fixed(a.max_abs * 1000.0, 3)
+             << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
@@ -56,10 +57,9 @@ void Statistics(std::ostream& html, const Report& report) {
         const RangeStatistics& r = *run.ranges;
         html << "<tr><td>" << EscapeHtml(r.name) << "</td><td>" << r.beam_first << "-"
              << r.beam_last << "</td><td class=\"n\">" << r.ranges_m.size()
-             << "</td><td class=\"n\">" << FormatFixed(r.mean_m * 100.0, 2)
-             << "</td><td class=\"n\">" << FormatFixed(r.sd_m * 100.0, 2) << "</td><td class=\"n\">"
-             << FormatFixed(100.0 * r.NoReturnFraction(), 1) << " % of " << r.samples
-             << "</td></tr>\n";
+             << "</td><td class=\"n\">" << Fixed(r.mean_m * 100.0, 2) << "</td><td class=\"n\">"
+             << Fixed(r.sd_m * 100.0, 2) << "</td><td class=\"n\">"
+             << Fixed(100.0 * r.NoReturnFraction(), 1) << " % of " << r.samples << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
@@ -70,12 +70,6 @@ std::string ReadFigureBytes(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw Error(file.string() + ": cannot read the figure to embed it");
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string FormatFixed(double value, int digits) {
-    char text[64];
-    std::snprintf(text, sizeof(text), "%.*f", digits, value);
-    return text;
 }
 
 std::string EncodeBase64(std::string_view bytes) {

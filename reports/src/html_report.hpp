@@ -26,9 +26,6 @@ std::string EscapeHtml(std::string_view text);
 // The bytes of a figure to embed; an Error naming the file when it cannot be read.
 std::string ReadFigureBytes(const std::filesystem::path& file);
 
-// `value` with `digits` decimals.
-std::string FormatFixed(double value, int digits);
-
 // Writes OUT/report.html, embedding the PNGs `report` names from OUT.
 void WriteHtmlReport(const Report& report, const std::filesystem::path& out_dir);
 

@@ -6,6 +6,7 @@
 
 #include "plplot_canvas.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/core/statistics.hpp"
 
 namespace sistr::reports {
 namespace {
@@ -40,11 +41,8 @@ std::pair<double, double> ColourRange(const std::vector<double>& values) {
     for (double v : values)
         if (std::isfinite(v)) known.push_back(v);
     if (known.empty()) return {0.0, 1.0};
-    const auto top =
-        known.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(known.size() - 1));
-    std::nth_element(known.begin(), top, known.end());
-    const double hi = *top;
     const double lo = *std::min_element(known.begin(), known.end());
+    const double hi = LowerQuantile(std::move(known), 0.98);
     return {lo, std::max(hi, lo + 0.01)};
 }
 

@@ -5,6 +5,7 @@
 
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/core/number_format.hpp"
 #include "sistr/reports/section_page.hpp"
 
 namespace sistr::reports {
@@ -39,18 +40,18 @@ PageSection Alignment(const json& s) {
         {"eq. 5 alternation",
          std::to_string(Field(s, "/iterations").size()) + " iterations, " +
              (Field(s, "/converged").get<bool>() ? "converged" : "not converged (max iterations)")},
-        {"time", FormatFixed(Number(s, "/timing/total_s"), 2) + " s, " +
-                     FormatFixed(Number(s, "/timing/scans_per_s"), 0) + " scans/s (pair search " +
-                     FormatFixed(Number(s, "/timing/pair_search_s"), 2) + " s, association " +
-                     FormatFixed(Number(s, "/timing/association_s"), 2) + " s, optimisation " +
-                     FormatFixed(Number(s, "/timing/optimisation_s"), 2) + " s)"}};
+        {"time", Fixed(Number(s, "/timing/total_s"), 2) + " s, " +
+                     Fixed(Number(s, "/timing/scans_per_s"), 0) + " scans/s (pair search " +
+                     Fixed(Number(s, "/timing/pair_search_s"), 2) + " s, association " +
+                     Fixed(Number(s, "/timing/association_s"), 2) + " s, optimisation " +
+                     Fixed(Number(s, "/timing/optimisation_s"), 2) + " s)"}};
     if (planar)
         section.facts.push_back({"pairs re-oriented by the yaw search",
                                  std::to_string(Field(s, "/pairs_reoriented").get<std::size_t>())});
     if (s.contains("added_position_noise")) {
         section.facts.push_back({"noise added to the encoder positions",
                                  "Gaussian, sigma " +
-                                     FormatFixed(Number(s, "/added_position_noise/sigma_m"), 4) +
+                                     Fixed(Number(s, "/added_position_noise/sigma_m"), 4) +
                                      " m, seed " + Field(s, "/added_position_noise/seed").dump()});
     }
     return section;
@@ -59,8 +60,8 @@ PageSection Alignment(const json& s) {
 // A before/after row of the evaluation's `group` ("/evaluation/map_error_vs_scene").
 std::vector<std::string> Row(const std::string& label, const json& s, const std::string& group,
                              const std::string& key, double scale, int digits) {
-    return {label, FormatFixed(scale * Number(s, group + "/before/" + key), digits),
-            FormatFixed(scale * Number(s, group + "/after/" + key), digits)};
+    return {label, Fixed(scale * Number(s, group + "/before/" + key), digits),
+            Fixed(scale * Number(s, group + "/after/" + key), digits)};
 }
 
 PageSection Accuracy(const json& s) {
@@ -108,13 +109,12 @@ PageSection Iterations(const json& s) {
     const std::size_t iterations = Field(s, "/iterations").size();
     for (std::size_t k = 0; k < iterations; ++k) {
         const std::string it = "/iterations/" + std::to_string(k) + "/";
-        table.rows.push_back({std::to_string(k + 1), FormatFixed(Number(s, it + "nll"), 1),
-                              FormatFixed(Number(s, it + "nll_prior"), 1),
-                              FormatFixed(Number(s, it + "nll_differential"), 1),
-                              FormatFixed(Number(s, it + "nll_scans"), 1),
-                              Field(s, it + "inliers").dump(), Field(s, it + "outliers").dump(),
-                              FormatFixed(Number(s, it + "association_s"), 3),
-                              FormatFixed(Number(s, it + "optimisation_s"), 3)});
+        table.rows.push_back(
+            {std::to_string(k + 1), Fixed(Number(s, it + "nll"), 1),
+             Fixed(Number(s, it + "nll_prior"), 1), Fixed(Number(s, it + "nll_differential"), 1),
+             Fixed(Number(s, it + "nll_scans"), 1), Field(s, it + "inliers").dump(),
+             Field(s, it + "outliers").dump(), Fixed(Number(s, it + "association_s"), 3),
+             Fixed(Number(s, it + "optimisation_s"), 3)});
     }
     section.tables.push_back(std::move(table));
     section.notes.push_back(

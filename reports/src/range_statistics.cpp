@@ -84,6 +84,7 @@ RangeStatistics ComputeRangeStatistics(const recording::RecordingMetadata& meta,
 #include <nlohmann/json.hpp>
 
 #include "sistr/recording/csv_fields.hpp"
+#include "sistr/recording/csv_writer.hpp"
 
 namespace sistr::reports {
 
@@ -109,21 +110,22 @@ void WriteRangeStatisticsJson(const std::vector<RangeStatistics>& runs,
 
 void WriteRangeStatisticsCsv(const std::vector<RangeStatistics>& runs,
                              const std::filesystem::path& csv_file) {
-    std::ofstream out(csv_file);
-    out << "name,beam_first,beam_last,samples,returns,no_returns,no_return_fraction,mean_m,sd_m\n";
+    recording::CsvWriter csv(
+        csv_file,
+        "name,beam_first,beam_last,samples,returns,no_returns,no_return_fraction,mean_m,sd_m");
     for (const RangeStatistics& r : runs) {
-        std::string name = r.name;
-        if (name.find_first_of(",\"\n") != std::string::npos) {
-            std::string quoted = "\"";
-            for (char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-            name = quoted + "\"";
-        }
-        out << name << ',' << r.beam_first << ',' << r.beam_last << ',' << r.samples << ','
-            << r.ranges_m.size() << ',' << r.no_returns << ','
-            << recording::FormatNumber(r.NoReturnFraction()) << ','
-            << recording::FormatNumber(r.mean_m) << ',' << recording::FormatNumber(r.sd_m) << '\n';
+        csv.Write(recording::CsvRow()
+                      .Text(r.name)
+                      .Integer(static_cast<long long>(r.beam_first))
+                      .Integer(static_cast<long long>(r.beam_last))
+                      .Integer(static_cast<long long>(r.samples))
+                      .Integer(static_cast<long long>(r.ranges_m.size()))
+                      .Integer(static_cast<long long>(r.no_returns))
+                      .Number(r.NoReturnFraction())
+                      .Number(r.mean_m)
+                      .Number(r.sd_m));
     }
-    if (!out.flush()) throw Error(csv_file.string() + ": cannot write");
+    csv.Close();
 }
 
 }  // namespace sistr::reports

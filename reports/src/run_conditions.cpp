@@ -6,6 +6,7 @@
 
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/core/number_format.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scene.hpp"
 
@@ -24,7 +25,7 @@ std::string SceneSummary(const recording::Scene& s) {
            Count(s.cylinders.size(), "cylinder", "cylinders") + ", " +
            Count(s.wires.size(), "wire", "wires") + ", " +
            Count(s.foliage.size(), "foliage volume", "foliage volumes") +
-           "; floor at z = " + FormatFixed(s.floor_z, 3) + " m";
+           "; floor at z = " + Fixed(s.floor_z, 3) + " m";
 }
 
 std::string SceneRow(const recording::RecordingMetadata& meta, const std::filesystem::path& dir) {
@@ -63,17 +64,16 @@ RunConditions ReadRunConditions(const std::filesystem::path& dir) {
     Rows& rows = c.rows;
     rows.emplace_back("name", meta.name);
     rows.emplace_back("recording", dir.string());
-    rows.emplace_back("sensor", s.model + ", " + FormatFixed(s.fov_deg, 1) + " deg at " +
-                                    FormatFixed(s.res_deg, 2) + " deg (" +
-                                    std::to_string(s.BeamCount()) + " beams)");
+    rows.emplace_back("sensor", s.model + ", " + Fixed(s.fov_deg, 1) + " deg at " +
+                                    Fixed(s.res_deg, 2) + " deg (" + std::to_string(s.BeamCount()) +
+                                    " beams)");
     rows.emplace_back("sensor units", std::string(recording::RangeUnitName(s.units)) +
-                                          ", max range " + FormatFixed(s.max_range_m, 2) + " m");
+                                          ", max range " + Fixed(s.max_range_m, 2) + " m");
     const Pose& m = s.mount;
     rows.emplace_back("sensor mount",
-                      "xyz (" + FormatFixed(m[Axis::kX], 3) + ", " + FormatFixed(m[Axis::kY], 3) +
-                          ", " + FormatFixed(m[Axis::kZ], 3) + ") m, rpy (" +
-                          FormatFixed(m[Axis::kRoll], 4) + ", " + FormatFixed(m[Axis::kPitch], 4) +
-                          ", " + FormatFixed(m[Axis::kYaw], 4) + ") rad");
+                      "xyz (" + Fixed(m[Axis::kX], 3) + ", " + Fixed(m[Axis::kY], 3) + ", " +
+                          Fixed(m[Axis::kZ], 3) + ") m, rpy (" + Fixed(m[Axis::kRoll], 4) + ", " +
+                          Fixed(m[Axis::kPitch], 4) + ", " + Fixed(m[Axis::kYaw], 4) + ") rad");
     rows.emplace_back("scene", SceneRow(meta, dir));
     if (!meta.notes.empty()) rows.emplace_back("notes", meta.notes);
     const Json sensor_unknown = Json::parse(meta.sensor_unknown_json);

@@ -7,6 +7,7 @@
 
 #include "sistr/core/error.hpp"
 #include "sistr/recording/csv_fields.hpp"
+#include "sistr/recording/csv_writer.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 
@@ -89,17 +90,18 @@ void WriteTrackingReport(const TrackingReport& r, const std::filesystem::path& o
 namespace sistr::reports {
 
 void WriteTrackingCsv(const TrackingReport& r, const std::filesystem::path& csv_file) {
-    std::ofstream out(csv_file);
-    out << "axis,unit,mean,rms,max_abs\n";
+    recording::CsvWriter csv(csv_file, "axis,unit,mean,rms,max_abs");
     for (Axis axis : kAllAxes) {
         const AxisTracking& a = r.axes[Index(axis)];
         constexpr double kMilli = 1000.0;
-        out << AxisName(axis) << ',' << (IsAngular(axis) ? "mrad" : "mm") << ','
-            << recording::FormatNumber(a.mean * kMilli) << ','
-            << recording::FormatNumber(a.rms * kMilli) << ','
-            << recording::FormatNumber(a.max_abs * kMilli) << '\n';
+        csv.Write(recording::CsvRow()
+                      .Text(AxisName(axis))
+                      .Text(IsAngular(axis) ? "mrad" : "mm")
+                      .Number(a.mean * kMilli)
+                      .Number(a.rms * kMilli)
+                      .Number(a.max_abs * kMilli));
     }
-    if (!out.flush()) throw Error(csv_file.string() + ": cannot write");
+    csv.Close();
 }
 
 }  // namespace sistr::reports

@@ -1,22 +1,14 @@
 #pragma once
 // Where the landing-zone analysis gets its world point cloud (W, m): a PLY map (the mapper's
-// map.ply, or any standard PLY with float or double x y z vertex properties, ASCII or binary),
-// or a recording whose scans are projected into W (spec sections 1-2).
+// map.ply, or any standard PLY with float or double x y z vertex properties, ASCII or binary,
+// read by recording/ply_points.hpp), or a recording whose scans are projected into W (spec
+// sections 1-2).
 #include <Eigen/Core>
 #include <filesystem>
 #include <optional>
 #include <vector>
 
 namespace sistr::landing {
-
-// Reads the vertices' x, y, z of a PLY file (format ascii 1.0, binary_little_endian 1.0 or
-// binary_big_endian 1.0; other elements and properties are skipped). Throws sistr::Error naming
-// the file, the header line or the vertex, and what was expected.
-std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply);
-
-// Writes points as a binary little-endian PLY with double x, y, z (tests, and maps made here).
-void WritePlyPoints(const std::filesystem::path& ply, const std::vector<Eigen::Vector3d>& points_w,
-                    bool ascii = false);
 
 // One scan of a recording projected into W.
 struct ProjectedScan {

@@ -10,15 +10,17 @@
 
 namespace sistr::mapping {
 
-// poses.csv: header `t,x,y,z,roll,pitch,yaw`, one row per scan, angles in (-pi, pi].
+// poses.csv: header `t,x,y,z,roll,pitch,yaw`, one row per scan, angles in (-pi, pi], every number
+// in the shortest form that reads back to the same double.
 void WritePosesCsv(const std::filesystem::path& file, const std::vector<double>& t,
                    const std::vector<Pose>& poses);
 // Reads a poses.csv as WritePosesCsv writes it; errors name file, line and column.
 void ReadPosesCsv(const std::filesystem::path& file, std::vector<double>& t,
                   std::vector<Pose>& poses);
 
-// Binary little-endian PLY, float x y z per vertex (CloudCompare, PCL's pcl::io::loadPLYFile).
-void WritePly(const std::filesystem::path& file, const std::vector<Eigen::Vector3d>& points_w);
+// map.ply: binary little-endian PLY, float x y z per vertex (CloudCompare, PCL's
+// pcl::io::loadPLYFile), written by recording/ply_points.hpp.
+void WriteMapPly(const std::filesystem::path& file, const std::vector<Eigen::Vector3d>& points_w);
 
 // Mean z of the points in each cell of a regular x-y grid; NaN where no point fell.
 struct ElevationMap {

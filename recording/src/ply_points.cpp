@@ -1,15 +1,17 @@
+#include "sistr/recording/ply_points.hpp"
+
 #include <bit>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "sistr/core/error.hpp"
-#include "sistr/landing/landing_point_cloud.hpp"
 
-namespace sistr::landing {
+namespace sistr::recording {
 namespace {
 
 enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
@@ -195,24 +197,35 @@ std::vector<Eigen::Vector3d> ReadPlyPoints(const std::filesystem::path& ply) {
 }
 
 void WritePlyPoints(const std::filesystem::path& ply, const std::vector<Eigen::Vector3d>& points_w,
-                    bool ascii) {
+                    PlyEncoding encoding, std::string_view comment) {
     std::ofstream out(ply, std::ios::binary);
     if (!out) Fail(ply, "cannot write the PLY file");
-    out << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian")
-        << " 1.0\ncomment sistr point cloud, W frame, m\n"
-        << "element vertex " << points_w.size()
-        << "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
-    if (ascii) {
+    const char* type = encoding == PlyEncoding::kBinaryFloat ? "float" : "double";
+    out << "ply\nformat " << (encoding == PlyEncoding::kAscii ? "ascii" : "binary_little_endian")
+        << " 1.0\ncomment " << comment << "\nelement vertex " << points_w.size() << "\nproperty "
+        << type << " x\nproperty " << type << " y\nproperty " << type << " z\nend_header\n";
+    static_assert(std::endian::native == std::endian::little,
+                  "the PLY writer assumes a little-endian host");
+    if (encoding == PlyEncoding::kAscii) {
+        // 17 significant digits read back to the same double.
         out.precision(17);
         for (const Eigen::Vector3d& p : points_w)
             out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-    } else {
-        static_assert(std::endian::native == std::endian::little,
-                      "the writer assumes a little-endian host");
+    } else if (encoding == PlyEncoding::kBinaryDouble) {
         for (const Eigen::Vector3d& p : points_w)
             out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
+    } else {
+        std::vector<float> buffer;
+        buffer.reserve(points_w.size() * 3);
+        for (const Eigen::Vector3d& p : points_w) {
+            buffer.push_back(static_cast<float>(p.x()));
+            buffer.push_back(static_cast<float>(p.y()));
+            buffer.push_back(static_cast<float>(p.z()));
+        }
+        out.write(reinterpret_cast<const char*>(buffer.data()),
+                  static_cast<std::streamsize>(buffer.size() * sizeof(float)));
     }
-    if (!out) Fail(ply, "writing failed");
+    if (!out.flush()) Fail(ply, "writing failed");
 }
 
-}  // namespace sistr::landing
+}  // namespace sistr::recording
