@@ -7,6 +7,9 @@ sistr_add_library(landing SOURCES
     src/hazard_clearance.cpp
     src/landing_site_selection.cpp
     src/landing_zone.cpp
+    src/landing_zone_result.cpp
+    src/landing_zone_json.cpp
+    src/landing_zone_run.cpp
     src/recording_point_cloud.cpp
     src/landing_scan_flatness.cpp
     src/landing_pass.cpp)

@@ -14,7 +14,8 @@ sistr_add_library(reports SOURCES
     src/diagnosis_report.cpp
     src/diagnosis_figures.cpp src/diagnosis_gantry_figure.cpp
     src/landing_figures.cpp
+    src/landing_zone_page.cpp
     src/section_page.cpp
     src/map_report.cpp)
-target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::diagnose
+target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::diagnose sistr::landing
     nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLplot)
