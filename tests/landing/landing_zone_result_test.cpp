@@ -5,9 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "file_text.hpp"
 #include "landing_terrain.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/landing/landing_zone_run.hpp"
@@ -17,14 +16,8 @@
 namespace sistr::landing {
 namespace {
 
+using sistr::testing::FileText;
 using sistr::testing::TempDir;
-
-std::string Contents(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 // Doubles compared exactly (the JSON keeps them exact); NaN equals NaN.
 void ExpectSame(double a, double b, const char* what) {
@@ -107,7 +100,7 @@ TEST(LandingZoneResult, AMapsZoneReadsBackAsTheResultItWasWrittenFrom) {
     const LandingZoneResult read = ReadLandingZoneJson(file);
     ExpectSameResult(read, written);
     WriteLandingZoneJson(read, dir / "again.json");
-    EXPECT_EQ(Contents(dir / "again.json"), Contents(file));
+    EXPECT_EQ(FileText(dir / "again.json"), FileText(file));
 }
 
 TEST(LandingZoneResult, APassWithoutASiteAndANanSlopeReadsBack) {
@@ -139,7 +132,7 @@ TEST(LandingZoneResult, AMissingOrMistypedFieldIsNamedWithTheFile) {
     LandingZoneResult r;
     r.site.reason = "none";
     WriteLandingZoneJson(r, dir / "good.json");
-    std::string text = Contents(dir / "good.json");
+    std::string text = FileText(dir / "good.json");
     const auto no_cell =
         dir.Write("a.json", std::string(text).replace(text.find("\"cell_m\""), 8, "\"cell_mm\""));
     try {

@@ -6,24 +6,18 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <random>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "sistr/core/error.hpp"
 #include "temp_dir.hpp"
 
 namespace sistr::recording {
 namespace {
 
+using sistr::testing::FileText;
 using sistr::testing::TempDir;
-
-std::string Contents(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 TEST(CsvWriter, EveryNumberReadsBackToTheSameDouble) {
     TempDir dir("csv");
@@ -38,7 +32,7 @@ TEST(CsvWriter, EveryNumberReadsBackToTheSameDouble) {
         for (double v : values) csv.Write(CsvRow().Number(v));
         csv.Close();
     }
-    std::istringstream lines(Contents(dir / "n.csv"));
+    std::istringstream lines(FileText(dir / "n.csv"));
     std::string line;
     std::getline(lines, line);
     EXPECT_EQ(line, "v");
@@ -56,7 +50,7 @@ TEST(CsvWriter, TextIsQuotedOnlyWhenItHoldsACommaAQuoteOrALineBreak) {
     CsvWriter csv(dir / "t.csv", "a,b,c,d");
     csv.Write(CsvRow().Text("plain").Text("a,b").Text("say \"hi\"").Integer(-3));
     csv.Close();
-    EXPECT_EQ(Contents(dir / "t.csv"), "a,b,c,d\nplain,\"a,b\",\"say \"\"hi\"\"\",-3\n");
+    EXPECT_EQ(FileText(dir / "t.csv"), "a,b,c,d\nplain,\"a,b\",\"say \"\"hi\"\"\",-3\n");
 }
 
 TEST(CsvWriter, AFullDiskIsAnErrorNamingTheFile) {
