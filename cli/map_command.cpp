@@ -162,8 +162,9 @@ Command AddMapCommand(CLI::App& app) {
                 mapping::WorldPoints(mapped.source.input, mapped.source.input.measured);
             mapping::WritePosesCsv(out / "poses.csv", mapped.source.input.t, mapped.result.poses);
             mapping::WriteMapPly(out / "map.ply", points);
-            const bool planar = mapped.config.dof == mapping::MappingDof::kPlanar;
-            const double cell = args->cell_m > 0.0 ? args->cell_m : (planar ? 0.05 : 0.02);
+            const double cell = args->cell_m > 0.0
+                                    ? args->cell_m
+                                    : mapping::DefaultElevationCell(mapped.config.dof);
             const mapping::ElevationMap elevation = mapping::ComputeElevation(points, cell);
             double z_min = 0.0, z_max = 0.0;
             mapping::WriteElevationImages(elevation, out / "elevation.png", out / "elevation.tiff",

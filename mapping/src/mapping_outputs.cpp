@@ -71,6 +71,8 @@ void WriteMapPly(const std::filesystem::path& file, const std::vector<Eigen::Vec
                               "sistr map: world frame W, metres");
 }
 
+double DefaultElevationCell(MappingDof dof) { return dof == MappingDof::kPlanar ? 0.05 : 0.02; }
+
 bool ElevationMap::CellOf(double x, double y, int& row, int& col) const {
     const double c = std::floor((x - origin_x) / cell_m);
     const double r = std::floor((origin_y + rows * cell_m - y) / cell_m);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sistr/core/pose.hpp"
+#include "sistr/mapping/mapping.hpp"
 
 namespace sistr::mapping {
 
@@ -35,6 +36,10 @@ struct ElevationMap {
     // The cell holding (x, y); false outside the grid.
     bool CellOf(double x, double y, int& row, int& col) const;
 };
+
+// The elevation image's cell (m) when none is given: 2 cm for a 6-DOF map (the rig's few metres),
+// 5 cm for a planar one (a robot's floor plan spans tens of metres).
+double DefaultElevationCell(MappingDof dof);
 
 // Grid over the points' x-y extent; the cell is enlarged (doubled) until the grid has at most
 // max_cells cells.
