@@ -7,19 +7,12 @@
 
 #include "shared_material.hpp"
 #include "sistr/core/error.hpp"
+#include "temp_dir.hpp"
 
 namespace sistr::recording {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TempDir(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("sistr-test-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 // Conformance: recording.json as an independent implementation of the spec wrote it.
 TEST(RecordingMetadata, ReadsTheIndependentImplementationsRecording) {
@@ -41,7 +34,8 @@ TEST(RecordingMetadata, MiddleBeamOfTheDefaultVariantLooksAlongSensorX) {
 }
 
 TEST(RecordingMetadata, KeepsUnknownKeysOnRewrite) {
-    const fs::path dir = TempDir("unknown-keys");
+    const sistr::testing::TempDir tmp("unknown-keys");
+    const fs::path dir = tmp.Path();
     std::ofstream(dir / "recording.json") << R"({"format": "sistr-recording/1", "name": "n",
       "sensor": {"model": "LMS200", "fov_deg": 100, "res_deg": 0.25, "units": "cm",
                  "max_range_m": 80, "mount": {"xyz": [0, 0, 0.1], "rpy": [0, 0, 0]},
@@ -56,11 +50,11 @@ TEST(RecordingMetadata, KeepsUnknownKeysOnRewrite) {
     EXPECT_EQ(again.unknown_json, R"({"lab":{"operator":"kws","room":3}})");
     EXPECT_EQ(again.sensor_unknown_json, R"({"serial":"LMS-42"})");
     EXPECT_EQ(again.scene_inline_json, meta.scene_inline_json);
-    fs::remove_all(dir);
 }
 
 TEST(RecordingMetadata, NamesTheMissingField) {
-    const fs::path dir = TempDir("missing-field");
+    const sistr::testing::TempDir tmp("missing-field");
+    const fs::path dir = tmp.Path();
     std::ofstream(dir / "recording.json") << R"({"format": "sistr-recording/1",
       "sensor": {"fov_deg": 180, "res_deg": 0.5, "max_range_m": 8, "mount": {"xyz": [0,0,0], "rpy": [0,0,0]}}})";
     try {
@@ -70,14 +64,13 @@ TEST(RecordingMetadata, NamesTheMissingField) {
         EXPECT_NE(std::string(e.what()).find("sensor.units"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("recording.json"), std::string::npos) << e.what();
     }
-    fs::remove_all(dir);
 }
 
 TEST(RecordingMetadata, RejectsAnotherFormat) {
-    const fs::path dir = TempDir("format");
+    const sistr::testing::TempDir tmp("format");
+    const fs::path dir = tmp.Path();
     std::ofstream(dir / "recording.json") << R"({"format": "sistr-recording/2"})";
     EXPECT_THROW(ReadRecordingMetadata(dir), Error);
-    fs::remove_all(dir);
 }
 
 }  // namespace
