@@ -45,3 +45,14 @@ function(sistr_add_conformance_test)
         set_tests_properties(${ARG_NAME} PROPERTIES SKIP_RETURN_CODE 77)
     endif()
 endfunction()
+
+# sistr_embed_file(PREFIX FILE TEMPLATE): a committed data file compiled into a library.
+# TEMPLATE (src/NAME.hpp.in) becomes generated/NAME.hpp in the binary directory, with
+# @PREFIX_FILE@ the file's path and @PREFIX_TEXT@ its contents; editing the file reconfigures.
+function(sistr_embed_file prefix file template)
+    set(${prefix}_FILE ${file})
+    file(READ ${file} ${prefix}_TEXT)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+    get_filename_component(name ${template} NAME_WLE)
+    configure_file(${template} ${CMAKE_CURRENT_BINARY_DIR}/generated/${name} @ONLY)
+endfunction()

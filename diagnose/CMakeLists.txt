@@ -5,11 +5,8 @@
 # The nominal model and every threshold diagnose decides with live in
 # experiments/models/nominal.yaml, embedded into the library at configure time (the built-in
 # model); `sistr diagnose --model FILE` reads a file of that form over it.
-set(SISTR_NOMINAL_MODEL_FILE ${PROJECT_SOURCE_DIR}/experiments/models/nominal.yaml)
-file(READ ${SISTR_NOMINAL_MODEL_FILE} SISTR_NOMINAL_MODEL_YAML)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SISTR_NOMINAL_MODEL_FILE})
-configure_file(src/nominal_model_embedded.hpp.in
-    ${CMAKE_CURRENT_BINARY_DIR}/generated/nominal_model_embedded.hpp @ONLY)
+sistr_embed_file(SISTR_NOMINAL_MODEL ${PROJECT_SOURCE_DIR}/experiments/models/nominal.yaml
+    src/nominal_model_embedded.hpp.in)
 sistr_add_library(diagnose SOURCES
     src/effect.cpp
     src/nominal_model.cpp

@@ -5,11 +5,8 @@
 #
 # The obscurant model's fitted parameters live in data/obscurant_calibration.json, embedded into
 # the library at configure time; `sistr calibrate-smoke --write` regenerates it.
-set(SISTR_OBSCURANT_CALIBRATION_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/obscurant_calibration.json)
-file(READ ${SISTR_OBSCURANT_CALIBRATION_FILE} SISTR_OBSCURANT_CALIBRATION_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SISTR_OBSCURANT_CALIBRATION_FILE})
-configure_file(src/calibration_embedded.hpp.in
-    ${CMAKE_CURRENT_BINARY_DIR}/generated/calibration_embedded.hpp @ONLY)
+sistr_embed_file(SISTR_OBSCURANT_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/data/obscurant_calibration.json
+    src/calibration_embedded.hpp.in)
 
 sistr_add_library(sensor SOURCES
     src/lms_crc.cpp
