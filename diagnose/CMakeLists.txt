@@ -24,6 +24,8 @@ sistr_add_library(diagnose SOURCES
     src/smoke_effect_fits.cpp
     src/gantry_effect_fits.cpp
     src/explain.cpp
+    src/unexplained_correlations.cpp
+    src/residual_figures.cpp
     src/diagnose.cpp
     src/diagnosis_json.cpp)
 target_include_directories(sistr_diagnose PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

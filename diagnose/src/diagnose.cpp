@@ -11,15 +11,14 @@
 #include "effect_fits.hpp"
 #include "explain.hpp"
 #include "locate.hpp"
+#include "residual_figures.hpp"
 #include "sistr/diagnose/diagnosis.hpp"
+#include "unexplained_correlations.hpp"
 
 namespace sistr::diagnose {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-constexpr int kImageRows = 300;
-constexpr std::size_t kHistogramSamples = 200000;
 
 struct Located {
     std::vector<ScanRegionStats> scans;
@@ -147,97 +146,6 @@ std::string Taken(const Candidate& c) {
         name += AxisName(Index(*axis));
     }
     return name;
-}
-
-// Pearson correlation of a region's residuals with what they might depend on.
-std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& model,
-                                           const Located& l, const DiagnosisRegion& r) {
-    std::map<std::string, double> out;
-    if (r.channel != Channel::kScans) return out;
-    const ScanObservations& obs = s.Observations();
-    const ScanPrediction& p = s.FullPrediction(model.geometry);
-    const auto beams = static_cast<std::size_t>(obs.beams);
-    std::vector<std::array<double, 4>> x;
-    std::vector<double> y;
-    for (std::size_t j = 0; j < p.scans.size(); ++j) {
-        const double t = obs.t[p.scans[j]];
-        if (t < r.t0 || t > r.t1) continue;
-        const Pose a = s.Geometry().CarriageAt(p.scans[j], 0.0);
-        const Pose b = s.Geometry().CarriageAt(
-            std::min(p.scans[j] + 1, static_cast<std::uint32_t>(p.scans.size() - 1)), 0.0);
-        const double dt = j + 1 < p.scans.size() ? obs.t[p.scans[j + 1]] - t : 1.0;
-        const double speed = (b.Translation() - a.Translation()).norm() / std::max(dt, 1e-6);
-        for (std::size_t bb = static_cast<std::size_t>(*r.beam0);
-             bb <= static_cast<std::size_t>(*r.beam1); ++bb) {
-            const float e = l.residual_m[j * beams + bb];
-            if (!std::isfinite(e)) continue;
-            x.push_back({p.true_m[j * beams + bb], obs.beam_angle_deg[bb], speed, t});
-            y.push_back(e);
-        }
-    }
-    const char* names[] = {"range", "beam_angle", "speed", "time"};
-    for (int k = 0; k < 4; ++k) {
-        double mx = 0, my = 0;
-        for (std::size_t i = 0; i < y.size(); ++i) {
-            mx += x[i][k];
-            my += y[i];
-        }
-        if (y.size() < 3) break;
-        mx /= static_cast<double>(y.size());
-        my /= static_cast<double>(y.size());
-        double sxy = 0, sxx = 0, syy = 0;
-        for (std::size_t i = 0; i < y.size(); ++i) {
-            sxy += (x[i][k] - mx) * (y[i] - my);
-            sxx += (x[i][k] - mx) * (x[i][k] - mx);
-            syy += (y[i] - my) * (y[i] - my);
-        }
-        out[names[k]] = sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
-    }
-    return out;
-}
-
-ResidualImage Image(const DiagnoseState& s, const std::vector<float>& residual_m,
-                    const std::vector<float>& sample_nll, double sd) {
-    const double improbable_nll = s.Nominal().locate.improbable_nll;
-    ResidualImage img;
-    if (!s.HasScans()) return img;
-    const ScanObservations& obs = s.Observations();
-    const std::size_t scans = obs.t.size();
-    const auto beams = static_cast<std::size_t>(obs.beams);
-    img.rows = static_cast<int>(std::min<std::size_t>(kImageRows, scans));
-    img.cols = obs.beams;
-    img.t0 = obs.t.front();
-    img.t1 = obs.t.back();
-    img.values.assign(static_cast<std::size_t>(img.rows) * beams, NAN);
-    std::vector<double> sum(img.values.size(), 0.0);
-    std::vector<int> n(img.values.size(), 0);
-    for (std::size_t j = 0; j < scans; ++j) {
-        const std::size_t row = j * static_cast<std::size_t>(img.rows) / scans;
-        for (std::size_t b = 0; b < beams; ++b) {
-            const float e = residual_m[j * beams + b];
-            // An improbable outcome without a residual (a lost or unexpected return) shows as the
-            // clamp.
-            const double z = std::isfinite(e)
-                                 ? e / sd
-                                 : (sample_nll[j * beams + b] > improbable_nll ? -10.0 : NAN);
-            if (!std::isfinite(z)) continue;
-            sum[row * beams + b] += std::clamp(z, -10.0, 10.0);
-            ++n[row * beams + b];
-        }
-    }
-    for (std::size_t i = 0; i < sum.size(); ++i) {
-        if (n[i] > 0) img.values[i] = static_cast<float>(sum[i] / n[i]);
-    }
-    return img;
-}
-
-std::vector<float> Sampled(const std::vector<float>& residual_m) {
-    std::vector<float> out;
-    const std::size_t stride = std::max<std::size_t>(1, residual_m.size() / kHistogramSamples);
-    for (std::size_t i = 0; i < residual_m.size(); i += stride) {
-        if (std::isfinite(residual_m[i])) out.push_back(residual_m[i]);
-    }
-    return out;
 }
 
 struct Refitted {
@@ -421,7 +329,7 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         UnexplainedRegion u;
         u.region = r.region;
         u.what = r.region.what;
-        u.correlations = Correlations(s, model, final_state, r.region);
+        u.correlations = Correlations(s, model, final_state.residual_m, r.region);
         d.unexplained.push_back(u);
     }
     for (const DiagnosisRegion& r : final_state.gantry) d.unexplained.push_back({r, {}, r.what});
