@@ -14,6 +14,7 @@
 #include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/mapping/mapping_outputs.hpp"
 #include "sistr/mapping/mapping_run.hpp"
+#include "sistr/recording/json_fields.hpp"
 #include "sistr/recording/scene.hpp"
 #include "sistr/reports/map_report.hpp"
 
@@ -197,7 +198,7 @@ Command AddMapCommand(CLI::App& app) {
                     {"sigma_m", noise.sigma_m}, {"tau_s", noise.tau_s}, {"seed", noise.seed}};
             }
             summary["evaluation"] = Evaluation(mapped, noise, points_before, points);
-            WriteJsonFile(out / "map.json", summary);
+            recording::WriteJsonFile(out / "map.json", summary);
             const mapping::ElevationMap elevation_before =
                 mapping::ComputeElevation(points_before, elevation.cell_m);
             reports::WriteMapReport(out, summary, Raster(elevation_before), Raster(elevation));

@@ -15,6 +15,7 @@
 #include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/mapping/mapping_outputs.hpp"
 #include "sistr/mapping/mapping_run.hpp"
+#include "sistr/recording/json_fields.hpp"
 
 namespace sistr::cli {
 namespace {
@@ -146,7 +147,7 @@ Command AddMapEvalCommand(CLI::App& app) {
                     odometry_error.abs_rot_mean_deg);
             }
             out["results"] = results;
-            WriteJsonFile(args->json_out, out);
+            recording::WriteJsonFile(args->json_out, out);
             return kExitOk;
         }};
 }

@@ -92,10 +92,4 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
         ->check(CLI::NonNegativeNumber);
 }
 
-void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json) {
-    std::ofstream out(file);
-    out << json.dump(2) << "\n";
-    if (!out) throw Error(file.string() + ": write failed");
-}
-
 }  // namespace sistr::cli

@@ -28,6 +28,5 @@ void AddMapOptions(CLI::App& command, MapOptions& options);
 
 // The mapping block of map.json (config, iterations, timing, warnings).
 nlohmann::json MappingSummaryJson(const mapping::MappedRecording& mapped);
-void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json);
 
 }  // namespace sistr::cli

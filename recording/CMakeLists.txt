@@ -8,6 +8,7 @@ sistr_add_library(recording SOURCES
     src/csv_fields.cpp
     src/csv_writer.cpp
     src/ply_points.cpp
+    src/json_fields.cpp
     src/scene.cpp
     src/scans_csv.cpp
     src/recording.cpp
@@ -15,4 +16,4 @@ sistr_add_library(recording SOURCES
     src/carmen_log.cpp
     src/carmen_clock.cpp
     src/carmen_import.cpp)
-target_link_libraries(sistr_recording PUBLIC sistr::core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(sistr_recording PUBLIC sistr::core nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)

@@ -1,16 +1,16 @@
-// landing_zone.json (sistr-landing-zone/1) written from and read into LandingZoneResult. The keys
-// are sorted (nlohmann::json's objects are ordered maps), so the bytes depend on the values only.
-#include <fstream>
-#include <limits>
+// landing_zone.json (sistr-landing-zone/1) written from and read into LandingZoneResult, the
+// one way sistr writes and reads its result files (recording/json_fields.hpp).
 #include <nlohmann/json.hpp>
 
 #include "sistr/core/error.hpp"
 #include "sistr/landing/landing_zone_result.hpp"
+#include "sistr/recording/json_fields.hpp"
 
 namespace sistr::landing {
 namespace {
 
 using Json = nlohmann::json;
+using recording::JsonFields;
 
 Json SideJson(const LandingPass::SideObstacles& side) {
     return {
@@ -82,55 +82,12 @@ Json ResultJson(const LandingZoneResult& r) {
     return j;
 }
 
-// Reads the JSON's fields by pointer, every error naming the file and the field.
-class Fields {
-  public:
-    Fields(const Json& root, std::string file) : root_(root), file_(std::move(file)) {}
-
-    template <typename T>
-    T Get(const std::string& pointer) const {
-        const Json& v = At(pointer);
-        // nlohmann::json writes a NaN as null (JSON has no NaN): a slope of no returns, say.
-        if constexpr (std::is_same_v<T, double>) {
-            if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-        }
-        try {
-            return v.get<T>();
-        } catch (const Json::exception&) {
-            throw Error(file_ + ": " + pointer + " is " + v.dump() + ", expected " + Expected<T>());
-        }
-    }
-    bool Has(const std::string& pointer) const {
-        return root_.contains(Json::json_pointer(pointer));
-    }
-
-  private:
-    const Json& At(const std::string& pointer) const {
-        const Json::json_pointer p(pointer);
-        if (!root_.contains(p)) throw Error(file_ + ": " + pointer + " is missing");
-        return root_.at(p);
-    }
-    template <typename T>
-    static const char* Expected() {
-        if constexpr (std::is_same_v<T, bool>)
-            return "true or false";
-        else if constexpr (std::is_same_v<T, std::string>)
-            return "a string";
-        else if constexpr (std::is_same_v<T, std::vector<std::string>>)
-            return "a list of strings";
-        else
-            return "a number";
-    }
-    const Json& root_;
-    std::string file_;
-};
-
-LandingPass::SideObstacles ReadSide(const Fields& f, const std::string& at) {
+LandingPass::SideObstacles ReadSide(const JsonFields& f, const std::string& at) {
     return {f.Get<int>(at + "/returns"), f.Get<double>(at + "/nearest_m"),
             f.Get<double>(at + "/tallest_m")};
 }
 
-PassSummary ReadPass(const Fields& f) {
+PassSummary ReadPass(const JsonFields& f) {
     PassSummary p;
     p.t_from_s = f.Get<double>("/t_from_s");
     p.t_to_s = f.Get<double>("/t_to_s");
@@ -154,21 +111,12 @@ PassSummary ReadPass(const Fields& f) {
 }  // namespace
 
 void WriteLandingZoneJson(const LandingZoneResult& result, const std::filesystem::path& file) {
-    std::ofstream out(file);
-    out << ResultJson(result).dump(2) << '\n';
-    if (!out.flush()) throw Error(file.string() + ": cannot write");
+    recording::WriteJsonFile(file, ResultJson(result));
 }
 
 LandingZoneResult ReadLandingZoneJson(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) throw Error(file.string() + ": cannot open");
-    Json root;
-    try {
-        root = Json::parse(in);
-    } catch (const Json::parse_error& e) {
-        throw Error(file.string() + ": not JSON: " + e.what());
-    }
-    const Fields f(root, file.string());
+    const Json root = recording::ReadJsonFile(file);
+    const JsonFields f(root, file.string());
     const std::string format = f.Get<std::string>("/format");
     if (format != kLandingZoneFormat) {
         throw Error(file.string() + ": /format is \"" + format + "\", expected \"" +

@@ -148,7 +148,7 @@ TEST(LandingZoneResult, AMissingOrMistypedFieldIsNamedWithTheFile) {
         FAIL() << "read a string for /grid/rows";
     } catch (const Error& e) {
         EXPECT_EQ(std::string(e.what()),
-                  text_rows.string() + ": /grid/rows is \"3\", expected a number");
+                  text_rows.string() + ": /grid/rows is \"3\", expected a whole number");
     }
 }
 
