@@ -12,6 +12,7 @@
 #include "map_options.hpp"
 #include "run_source.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/mapping/map_result.hpp"
 #include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/mapping/mapping_outputs.hpp"
 #include "sistr/mapping/mapping_run.hpp"
@@ -116,7 +117,7 @@ Command AddMapEvalCommand(CLI::App& app) {
                 estimate = mapped.result.poses;
                 odometry = mapped.source.input.measured;
                 out["estimate"] = "sistr map";
-                out["mapping"] = MappingSummaryJson(mapped);
+                out["mapping"] = mapping::AlignmentSummaryJson(mapping::SummariseAlignment(mapped));
             }
 
             std::vector<std::pair<std::string, std::vector<mapping::Relation>>> sets;

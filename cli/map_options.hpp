@@ -2,7 +2,6 @@
 // The mapper's command-line options, shared by `sistr map` and `sistr map-eval`.
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -25,8 +24,5 @@ struct MapOptions {
 };
 
 void AddMapOptions(CLI::App& command, MapOptions& options);
-
-// The mapping block of map.json (config, iterations, timing, warnings).
-nlohmann::json MappingSummaryJson(const mapping::MappedRecording& mapped);
 
 }  // namespace sistr::cli

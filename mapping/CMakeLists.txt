@@ -3,6 +3,8 @@
 # The mapper's elevation image (PNG, 32-bit TIFF).
 find_package(OpenCVComponents REQUIRED COMPONENTS core imgproc imgcodecs)
 sistr_add_library(mapping SOURCES
+    src/map_and_write.cpp
+    src/map_json.cpp
     src/mapping_checks.cpp
     src/mapping_evaluation.cpp
     src/mapping_outputs.cpp

@@ -18,4 +18,5 @@ sistr_add_library(reports SOURCES
     src/section_page.cpp
     src/map_report.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::diagnose sistr::landing
+    sistr::mapping
     nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLplot)

@@ -4,94 +4,88 @@
 #include <vector>
 
 #include "html_report.hpp"
-#include "sistr/core/error.hpp"
 #include "sistr/core/number_format.hpp"
+#include "sistr/reports/landing_figures.hpp"
 #include "sistr/reports/section_page.hpp"
 
 namespace sistr::reports {
 namespace {
 
-using nlohmann::json;
+using mapping::MapResult;
 
-// summary at a JSON pointer ("/timing/total_s"); an Error naming it when it is missing.
-const json& Field(const json& summary, const std::string& pointer) {
-    const json::json_pointer at(pointer);
-    if (!summary.contains(at))
-        throw Error("map.json" + pointer + ": missing from the mapping summary");
-    return summary[at];
-}
-
-double Number(const json& summary, const std::string& pointer) {
-    const json& value = Field(summary, pointer);
-    if (!value.is_number())
-        throw Error("map.json" + pointer + ": expected a number, got " + value.dump());
-    return value.get<double>();
-}
-
-PageSection Alignment(const json& s) {
+PageSection Alignment(const MapResult& r) {
+    const mapping::AlignmentSummary& a = r.alignment;
+    const mapping::MapTiming& t = a.timing;
     PageSection section;
     section.heading = "Alignment (eqs. 1-5)";
-    const bool planar = Field(s, "/config/dof") == "planar";
+    const bool planar = a.config.dof == mapping::MappingDof::kPlanar;
     section.facts = {
-        {"recording", Field(s, "/recording").get<std::string>()},
-        {"scans, map points", std::to_string(Field(s, "/scans").get<std::size_t>()) + ", " +
-                                  std::to_string(Field(s, "/points").get<std::size_t>())},
+        {"recording", r.recording},
+        {"scans, map points", std::to_string(a.scans) + ", " + std::to_string(r.points)},
         {"poses", planar ? "planar: x, y, yaw" : "6-DOF: x, y, z, roll, pitch, yaw"},
-        {"eq. 5 alternation",
-         std::to_string(Field(s, "/iterations").size()) + " iterations, " +
-             (Field(s, "/converged").get<bool>() ? "converged" : "not converged (max iterations)")},
-        {"time", Fixed(Number(s, "/timing/total_s"), 2) + " s, " +
-                     Fixed(Number(s, "/timing/scans_per_s"), 0) + " scans/s (pair search " +
-                     Fixed(Number(s, "/timing/pair_search_s"), 2) + " s, association " +
-                     Fixed(Number(s, "/timing/association_s"), 2) + " s, optimisation " +
-                     Fixed(Number(s, "/timing/optimisation_s"), 2) + " s)"}};
+        {"eq. 5 alternation", std::to_string(a.iterations.size()) + " iterations, " +
+                                  (a.converged ? "converged" : "not converged (max iterations)")},
+        {"time", Fixed(t.total_s, 2) + " s, " + Fixed(t.scans_per_s, 0) + " scans/s (pair search " +
+                     Fixed(t.pair_search_s, 2) + " s, association " + Fixed(t.association_s, 2) +
+                     " s, optimisation " + Fixed(t.optimisation_s, 2) + " s)"}};
     if (planar)
-        section.facts.push_back({"pairs re-oriented by the yaw search",
-                                 std::to_string(Field(s, "/pairs_reoriented").get<std::size_t>())});
-    if (s.contains("added_position_noise")) {
+        section.facts.push_back(
+            {"pairs re-oriented by the yaw search", std::to_string(a.pairs_reoriented)});
+    if (const auto& noise = r.added_position_noise) {
         section.facts.push_back({"noise added to the encoder positions",
-                                 "Gaussian, sigma " +
-                                     Fixed(Number(s, "/added_position_noise/sigma_m"), 4) +
-                                     " m, seed " + Field(s, "/added_position_noise/seed").dump()});
+                                 "Gaussian, sigma " + Fixed(noise->sigma_m, 4) + " m, seed " +
+                                     std::to_string(noise->seed)});
     }
     return section;
 }
 
-// A before/after row of the evaluation's `group` ("/evaluation/map_error_vs_scene").
-std::vector<std::string> Row(const std::string& label, const json& s, const std::string& group,
-                             const std::string& key, double scale, int digits) {
-    return {label, Fixed(scale * Number(s, group + "/before/" + key), digits),
-            Fixed(scale * Number(s, group + "/after/" + key), digits)};
+template <typename T>
+std::vector<std::string> Row(const std::string& label, const mapping::BeforeAfter<T>& values,
+                             double (*field)(const T&), double scale, int digits) {
+    return {label, Fixed(scale * field(values.before), digits),
+            Fixed(scale * field(values.after), digits)};
 }
 
-PageSection Accuracy(const json& s) {
+PageSection Accuracy(const MapResult& r) {
     PageSection section;
     section.heading = "Accuracy before and after alignment (Fig. 2)";
-    const json& evaluation = Field(s, "/evaluation");
-    if (evaluation.empty()) {
+    const mapping::MapEvaluation& evaluation = r.evaluation;
+    if (!evaluation.pose_error_vs_encoders && !evaluation.map_error_vs_scene) {
         section.notes.push_back(
             "No evaluation: the recording has no scene and no noise was added to its poses. "
             "For a log with reference poses, sistr map-eval gives the relation metric.");
         return section;
     }
+    using mapping::MapError;
+    using mapping::PoseError;
     PageTable table{{"", "before (measured poses)", "after (aligned)"}, {}};
-    if (evaluation.contains("pose_error_vs_encoders")) {
-        const std::string pose = "/evaluation/pose_error_vs_encoders";
-        table.rows.push_back(
-            Row("pose error RMS, translation (m)", s, pose, "rms_translation_m", 1.0, 4));
-        table.rows.push_back(Row("pose error RMS, x (m)", s, pose, "rms_x_m", 1.0, 4));
-        table.rows.push_back(Row("pose error RMS, y (m)", s, pose, "rms_y_m", 1.0, 4));
-        table.rows.push_back(Row("pose error RMS, z (m)", s, pose, "rms_z_m", 1.0, 4));
-        table.rows.push_back(
-            Row("pose error RMS, rotation (mrad)", s, pose, "rms_rotation_rad", 1e3, 2));
+    if (const auto& pose = evaluation.pose_error_vs_encoders) {
+        table.rows.push_back(Row<PoseError>(
+            "pose error RMS, translation (m)", *pose,
+            [](const PoseError& e) { return e.rms_translation_m; }, 1.0, 4));
+        table.rows.push_back(Row<PoseError>(
+            "pose error RMS, x (m)", *pose, [](const PoseError& e) { return e.rms_xyz_m[0]; }, 1.0,
+            4));
+        table.rows.push_back(Row<PoseError>(
+            "pose error RMS, y (m)", *pose, [](const PoseError& e) { return e.rms_xyz_m[1]; }, 1.0,
+            4));
+        table.rows.push_back(Row<PoseError>(
+            "pose error RMS, z (m)", *pose, [](const PoseError& e) { return e.rms_xyz_m[2]; }, 1.0,
+            4));
+        table.rows.push_back(Row<PoseError>(
+            "pose error RMS, rotation (mrad)", *pose,
+            [](const PoseError& e) { return e.rms_rotation_rad; }, 1e3, 2));
         section.notes.push_back(
             "Pose error: against the recording's encoder poses without the added noise.");
     }
-    if (evaluation.contains("map_error_vs_scene")) {
-        const std::string map = "/evaluation/map_error_vs_scene";
-        table.rows.push_back(Row("map error RMS (m)", s, map, "rms_m", 1.0, 4));
-        table.rows.push_back(Row("map error, 95th percentile (m)", s, map, "p95_m", 1.0, 4));
-        table.rows.push_back(Row("map error, mean (m)", s, map, "mean_m", 1.0, 4));
+    if (const auto& map = evaluation.map_error_vs_scene) {
+        table.rows.push_back(Row<MapError>(
+            "map error RMS (m)", *map, [](const MapError& e) { return e.rms_m; }, 1.0, 4));
+        table.rows.push_back(Row<MapError>(
+            "map error, 95th percentile (m)", *map, [](const MapError& e) { return e.p95_m; }, 1.0,
+            4));
+        table.rows.push_back(Row<MapError>(
+            "map error, mean (m)", *map, [](const MapError& e) { return e.mean_m; }, 1.0, 4));
         section.notes.push_back(
             "Map error: each map point's distance to the nearest surface of the recording's "
             "scene, read for this evaluation only (the mapper never sees it).");
@@ -100,21 +94,18 @@ PageSection Accuracy(const json& s) {
     return section;
 }
 
-PageSection Iterations(const json& s) {
+PageSection Iterations(const MapResult& r) {
     PageSection section;
     section.heading = "Eq. 5 per iteration";
     PageTable table{{"iteration", "eq. 5", "eq. 1 (prior)", "eq. 2 (differential)", "eq. 3 (scans)",
                      "inliers", "outliers", "association (s)", "optimisation (s)"},
                     {}};
-    const std::size_t iterations = Field(s, "/iterations").size();
-    for (std::size_t k = 0; k < iterations; ++k) {
-        const std::string it = "/iterations/" + std::to_string(k) + "/";
-        table.rows.push_back(
-            {std::to_string(k + 1), Fixed(Number(s, it + "nll"), 1),
-             Fixed(Number(s, it + "nll_prior"), 1), Fixed(Number(s, it + "nll_differential"), 1),
-             Fixed(Number(s, it + "nll_scans"), 1), Field(s, it + "inliers").dump(),
-             Field(s, it + "outliers").dump(), Fixed(Number(s, it + "association_s"), 3),
-             Fixed(Number(s, it + "optimisation_s"), 3)});
+    for (std::size_t k = 0; k < r.alignment.iterations.size(); ++k) {
+        const mapping::MappingIteration& it = r.alignment.iterations[k];
+        table.rows.push_back({std::to_string(k + 1), Fixed(it.nll, 1), Fixed(it.nll_prior, 1),
+                              Fixed(it.nll_differential, 1), Fixed(it.nll_scans, 1),
+                              std::to_string(it.inliers), std::to_string(it.outliers),
+                              Fixed(it.association_s, 3), Fixed(it.optimisation_s, 3)});
     }
     section.tables.push_back(std::move(table));
     section.notes.push_back(
@@ -123,47 +114,62 @@ PageSection Iterations(const json& s) {
     return section;
 }
 
-PageSection Configuration(const json& s) {
+// The configuration as map.json writes it, key by key.
+PageSection Configuration(const MapResult& r) {
     PageSection section;
     section.heading = "Configuration";
-    for (const auto& [key, value] : Field(s, "/config").items())
+    const nlohmann::json alignment = mapping::AlignmentSummaryJson(r.alignment);
+    for (const auto& [key, value] : alignment.at("config").items())
         section.facts.push_back({key, value.dump()});
     return section;
 }
 
+// The report's raster (row 0 the smallest y) of an elevation image (row 0 the largest y).
+LandingRaster Raster(const mapping::ElevationMap& map) {
+    LandingRaster raster{map.rows,
+                         map.cols,
+                         map.cell_m,
+                         map.origin_x + 0.5 * map.cols * map.cell_m,
+                         map.origin_y + 0.5 * map.rows * map.cell_m,
+                         {}};
+    raster.values.reserve(map.z.size());
+    for (int row = map.rows - 1; row >= 0; --row) {
+        for (int c = 0; c < map.cols; ++c) raster.values.push_back(map.At(row, c));
+    }
+    return raster;
+}
+
 }  // namespace
 
-MapReportFiles WriteMapReport(const std::filesystem::path& out_dir, const json& summary,
-                              const LandingRaster& elevation_before,
-                              const LandingRaster& elevation_after) {
-    MapReportFiles files;
-    std::vector<PageSection> sections = {Alignment(summary), Accuracy(summary)};
+void WriteMapReport(const std::filesystem::path& out_dir, const MapResult& result,
+                    const mapping::ElevationMap& elevation_before,
+                    const mapping::ElevationMap& elevation_after) {
+    const mapping::MapFiles& files = result.files;
+    std::vector<PageSection> sections = {Alignment(result), Accuracy(result)};
 
     // One colour range, the aligned map's, so the two compare cell by cell.
-    const auto range = RasterColourRange(elevation_after);
-    WriteRasterFigure(elevation_before, "before: on the measured poses", "elevation (m)",
-                      out_dir / files.before, range);
-    WriteRasterFigure(elevation_after, "after: on the aligned poses", "elevation (m)",
-                      out_dir / files.after, range);
+    const LandingRaster before = Raster(elevation_before), after = Raster(elevation_after);
+    const auto range = RasterColourRange(after);
+    WriteRasterFigure(before, "before: on the measured poses", "elevation (m)",
+                      out_dir / files.report_before_png, range);
+    WriteRasterFigure(after, "after: on the aligned poses", "elevation (m)",
+                      out_dir / files.report_after_png, range);
     PageSection maps;
     maps.heading = "Elevation";
-    maps.figures = {{files.before, "mean z per cell, the scans placed on the measured poses"},
-                    {files.after, "the same on the aligned poses"}};
+    maps.figures = {
+        {files.report_before_png, "mean z per cell, the scans placed on the measured poses"},
+        {files.report_after_png, "the same on the aligned poses"}};
     sections.push_back(std::move(maps));
 
-    sections.push_back(Iterations(summary));
-    const json& warnings = Field(summary, "/warnings");
-    if (!warnings.empty()) {
+    sections.push_back(Iterations(result));
+    if (!result.alignment.warnings.empty()) {
         PageSection section;
         section.heading = "Warnings";
-        for (const json& w : warnings) section.notes.push_back(w.get<std::string>());
+        section.notes = result.alignment.warnings;
         sections.push_back(std::move(section));
     }
-    sections.push_back(Configuration(summary));
-    WriteSectionPage(out_dir / files.page,
-                     "Map: " + Field(summary, "/recording").get<std::string>(), sections,
-                     "map report");
-    return files;
+    sections.push_back(Configuration(result));
+    WriteSectionPage(out_dir / files.report, "Map: " + result.recording, sections, "map report");
 }
 
 }  // namespace sistr::reports

@@ -14,9 +14,9 @@
 
 #include "cli_support.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/mapping/map_result.hpp"
 #include "sistr/mapping/mapping_evaluation.hpp"
 #include "sistr/mapping/mapping_run.hpp"
-#include "sistr/reports/map_report.hpp"
 #include "temp_dir.hpp"
 
 namespace sistr::testing {
@@ -120,25 +120,16 @@ TEST(CliMap, Fig2NoisyPassIsReconstructedWithSmallerPoseAndMapError) {
               PngSize(out / "map" / map["files"]["report_after_png"].get<std::string>()));
 }
 
-TEST(CliMap, TheReportNamesAMissingSummaryField) {
-    TempDir out("cli-map-report-field");
-    const reports::LandingRaster raster{2, 2, 0.1, 0.0, 0.0, {0.0, 0.1, 0.2, 0.3}};
-    json summary = {{"recording", "r"},
-                    {"scans", 2},
-                    {"points", 4},
-                    {"config", {{"dof", "6dof"}}},
-                    {"iterations", json::array()},
-                    {"converged", true}};
-    try {
-        reports::WriteMapReport(out.Path(), summary, raster, raster);
-        FAIL() << "a summary without timing was drawn";
-    } catch (const Error& e) {
-        const std::string message = e.what();
-        // One of timing's fields, named in full (which one the report reads first is not fixed).
-        EXPECT_EQ(message.rfind("map.json/timing/", 0), 0u) << message;
-        EXPECT_NE(message.find("_s: missing from the mapping summary"), std::string::npos)
-            << message;
-    }
+TEST(CliMap, MapJsonReadsBackToTheSameBytes) {
+    TempDir out("cli-map-read-back");
+    const auto run = RunSistr({"map", SweepRecording().string(), "--out", (out / "map").string(),
+                               "--max-iterations", "2"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const mapping::MapResult result = mapping::ReadMapJson(out / "map" / "map.json");
+    EXPECT_EQ(result.alignment.config.dof, mapping::MappingDof::kSixDof);
+    EXPECT_TRUE(result.evaluation.map_error_vs_scene.has_value());
+    mapping::WriteMapJson(result, out / "again.json");
+    EXPECT_EQ(ReadText(out / "again.json"), ReadText(out / "map" / "map.json"));
 }
 
 // RMS over 2 cm cells of the mat ridge (x 1.25-1.45, y 0.35-1.45, top 24 mm) of the cell's mean z
