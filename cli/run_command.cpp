@@ -13,6 +13,7 @@
 #include "sistr/experiments/campaign.hpp"
 #include "sistr/experiments/experiment.hpp"
 #include "sistr/experiments/run_experiment.hpp"
+#include "sistr/recording/json_fields.hpp"
 #include "sistr/reports/report.hpp"
 #include "sistr/reports/tracking_report.hpp"
 
@@ -153,10 +154,10 @@ int RunCampaign(const RunArguments& args) {
                                  {"conditions", campaign.runs[i].conditions},
                                  {"recording", campaign.runs[i].name},
                                  {"exit_status", code}});
-        std::ofstream(out / "campaign.json") << index.dump(2) << '\n';
+        recording::WriteJsonFile(out / "campaign.json", index);
         if (code == kExitInterrupted) break;
     }
-    std::ofstream(out / "campaign.json") << index.dump(2) << '\n';
+    recording::WriteJsonFile(out / "campaign.json", index);
     std::cout << "campaign " << campaign.name << ": " << index["runs"].size() << " runs in "
               << out.string() << " (index: " << (out / "campaign.json").string() << ")\n";
     return worst;

@@ -67,7 +67,9 @@ RecordingDirectory::RecordingDirectory(const std::filesystem::path& dir, const E
     if (e.scene_file) {
         recording::WriteScene(dir / "scene.json", e.scene);
     } else {
-        std::ofstream(dir / "scene.json") << kEmptyScene;
+        std::ofstream scene(dir / "scene.json");
+        scene << kEmptyScene;
+        if (!scene.flush()) throw Error((dir / "scene.json").string() + ": cannot write");
     }
     std::filesystem::copy_file(e.file, dir / "experiment.yaml",
                                std::filesystem::copy_options::overwrite_existing);

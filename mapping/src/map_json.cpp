@@ -71,10 +71,14 @@ Json ResultJson(const MapResult& r) {
                   {"report_before_png", f.report_before_png},
                   {"report_after_png", f.report_after_png}};
     const ElevationSummary& e = r.elevation;
-    j["elevation"] = {{"cell_m", e.cell_m},          {"cols", e.cols},
-                      {"rows", e.rows},              {"origin_x_m", e.origin_x_m},
-                      {"origin_y_m", e.origin_y_m},  {"z_min_m", e.z_min_m},
-                      {"z_max_m", e.z_max_m},        {"png", kElevationPng},
+    j["elevation"] = {{"cell_m", e.cell_m},
+                      {"cols", e.cols},
+                      {"rows", e.rows},
+                      {"origin_x_m", e.origin_x_m},
+                      {"origin_y_m", e.origin_y_m},
+                      {"z_min_m", e.z_min_m},
+                      {"z_max_m", e.z_max_m},
+                      {"png", kElevationPng},
                       {"tiff", kElevationTiff}};
     if (const auto& noise = r.added_position_noise) {
         j["added_position_noise"] = {
@@ -88,7 +92,8 @@ MappingConfig ReadConfig(const JsonFields& f) {
     MappingConfig c;
     const std::string dof = f.Get<std::string>("/config/dof");
     if (dof != "planar" && dof != "6dof")
-        throw Error(f.Where("/config/dof") + " is \"" + dof + "\", expected \"6dof\" or \"planar\"");
+        throw Error(f.Where("/config/dof") + " is \"" + dof +
+                    "\", expected \"6dof\" or \"planar\"");
     c.dof = dof == "planar" ? MappingDof::kPlanar : MappingDof::kSixDof;
     c.use_pose_prior = f.Get<bool>("/config/pose_prior");
     c.prior_sd_m = f.Get<double>("/config/prior_sd_m");
@@ -202,8 +207,7 @@ MapResult ReadMapJson(const std::filesystem::path& file) {
     const JsonFields f(root, file.string());
     const std::string format = f.Get<std::string>("/format");
     if (format != kMapFormat) {
-        throw Error(f.Where("/format") + " is \"" + format + "\", expected \"" + kMapFormat +
-                    "\"");
+        throw Error(f.Where("/format") + " is \"" + format + "\", expected \"" + kMapFormat + "\"");
     }
     MapResult r;
     r.recording = f.Get<std::string>("/recording");

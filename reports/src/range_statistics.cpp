@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sistr/core/error.hpp"
+#include "sistr/recording/json_fields.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scans_csv.hpp"
 
@@ -103,9 +104,7 @@ void WriteRangeStatisticsJson(const std::vector<RangeStatistics>& runs,
                                 {"mean_m", r.mean_m},
                                 {"sd_m", r.sd_m}});
     }
-    std::ofstream out(json_file);
-    out << root.dump(2) << '\n';
-    if (!out.flush()) throw Error(json_file.string() + ": cannot write");
+    recording::WriteJsonFile(json_file, root);
 }
 
 void WriteRangeStatisticsCsv(const std::vector<RangeStatistics>& runs,

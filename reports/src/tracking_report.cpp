@@ -9,6 +9,7 @@
 #include "sistr/recording/csv_fields.hpp"
 #include "sistr/recording/csv_writer.hpp"
 #include "sistr/recording/gantry_csv.hpp"
+#include "sistr/recording/json_fields.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 
 namespace sistr::reports {
@@ -79,7 +80,7 @@ void WriteTrackingReport(const TrackingReport& r, const std::filesystem::path& o
         json["tracking"][std::string(AxisName(axis))] = {
             {"unit", AxisUnit(axis)}, {"mean", a.mean}, {"rms", a.rms}, {"max_abs", a.max_abs}};
     }
-    std::ofstream(out_dir / "tracking.json") << json.dump(2) << '\n';
+    recording::WriteJsonFile(out_dir / "tracking.json", json);
     std::ofstream summary(out_dir / "summary.txt");
     summary << FormatTrackingSummary(r);
     if (!summary.flush()) throw Error((out_dir / "summary.txt").string() + ": write failed");

@@ -59,6 +59,7 @@ void WriteObscurantCalibration(const ObscurantCalibration& c, const std::string&
     std::ofstream out(path);
     if (!out) throw Error(path + ": cannot write");
     out << std::setw(2) << j << "\n";
+    if (!out.flush()) throw Error(path + ": cannot write");
 }
 
 const ObscurantCalibration& EmbeddedObscurantCalibration() {
