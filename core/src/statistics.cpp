@@ -34,4 +34,32 @@ double NearestRankPercentile(std::vector<double> values, double p) {
     return ElementOfSorted(values, k);
 }
 
+double MidpointMedianInPlace(std::span<double> values) {
+    assert(!values.empty());
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    const double upper = *middle;
+    if (values.size() % 2 != 0) return upper;
+    return 0.5 * (upper + *std::max_element(values.begin(), middle));
+}
+
+double PearsonCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
+    assert(x.size() == y.size() && x.size() >= 2);
+    const double n = static_cast<double>(x.size());
+    double mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= n;
+    my /= n;
+    double sxy = 0.0, sxx = 0.0, syy = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sxy += (x[i] - mx) * (y[i] - my);
+        sxx += (x[i] - mx) * (x[i] - mx);
+        syy += (y[i] - my) * (y[i] - my);
+    }
+    return sxx > 0.0 && syy > 0.0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+}
+
 }  // namespace sistr

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sistr/core/statistics.hpp"
+
 namespace sistr::diagnose {
 namespace {
 
@@ -170,11 +172,13 @@ std::vector<ScanRegionStats> LocateScanRegions(const ScanObservations& obs, cons
                                                      static_cast<double>(expected_return)
                                                : 0.0;
         if (!shorts.empty()) {
-            std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
-            stats.median_short_m = shorts[shorts.size() / 2];
-            for (float& v : shorts) v = std::abs(v - static_cast<float>(stats.median_short_m));
-            std::nth_element(shorts.begin(), shorts.begin() + shorts.size() / 2, shorts.end());
-            stats.mad_short_m = 1.4826 * shorts[shorts.size() / 2];
+            stats.median_short_m = Median(std::vector<double>(shorts.begin(), shorts.end()));
+            // The deviations in float, as the readings are.
+            std::vector<double> deviations;
+            deviations.reserve(shorts.size());
+            for (const float v : shorts)
+                deviations.push_back(std::abs(v - static_cast<float>(stats.median_short_m)));
+            stats.mad_short_m = 1.4826 * Median(std::move(deviations));
         }
         stats.area =
             (stats.region.t1 - stats.region.t0 + 1.0 / rate) * static_cast<double>(b1 - b0 + 1);

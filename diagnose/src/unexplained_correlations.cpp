@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include "sistr/core/statistics.hpp"
+
 namespace sistr::diagnose {
 
 std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& model,
@@ -16,7 +18,7 @@ std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& mo
     const ScanObservations& obs = s.Observations();
     const ScanPrediction& p = s.FullPrediction(model.geometry);
     const auto beams = static_cast<std::size_t>(obs.beams);
-    std::vector<std::array<double, 4>> x;
+    std::array<std::vector<double>, 4> x;  // range, beam angle, speed, time
     std::vector<double> y;
     for (std::size_t j = 0; j < p.scans.size(); ++j) {
         const double t = obs.t[p.scans[j]];
@@ -30,28 +32,16 @@ std::map<std::string, double> Correlations(DiagnoseState& s, const FullModel& mo
              bb <= static_cast<std::size_t>(*r.beam1); ++bb) {
             const float e = residual_m[j * beams + bb];
             if (!std::isfinite(e)) continue;
-            x.push_back({p.true_m[j * beams + bb], obs.beam_angle_deg[bb], speed, t});
+            x[0].push_back(p.true_m[j * beams + bb]);
+            x[1].push_back(obs.beam_angle_deg[bb]);
+            x[2].push_back(speed);
+            x[3].push_back(t);
             y.push_back(e);
         }
     }
+    if (y.size() < 3) return out;
     const char* names[] = {"range", "beam_angle", "speed", "time"};
-    for (int k = 0; k < 4; ++k) {
-        double mx = 0, my = 0;
-        for (std::size_t i = 0; i < y.size(); ++i) {
-            mx += x[i][k];
-            my += y[i];
-        }
-        if (y.size() < 3) break;
-        mx /= static_cast<double>(y.size());
-        my /= static_cast<double>(y.size());
-        double sxy = 0, sxx = 0, syy = 0;
-        for (std::size_t i = 0; i < y.size(); ++i) {
-            sxy += (x[i][k] - mx) * (y[i] - my);
-            sxx += (x[i][k] - mx) * (x[i][k] - mx);
-            syy += (y[i] - my) * (y[i] - my);
-        }
-        out[names[k]] = sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
-    }
+    for (int k = 0; k < 4; ++k) out[names[k]] = PearsonCorrelation(x[k], y);
     return out;
 }
 

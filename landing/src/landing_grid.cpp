@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
 #include <string>
 
 #include "sistr/core/error.hpp"
+#include "sistr/core/statistics.hpp"
 #include "summed_area_table.hpp"
 
 namespace sistr::landing {
@@ -129,7 +131,7 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
         }
     } else {
         // Counting sort of the heights by cell, then each cell's median (the mean of the two
-        // middle values for an even count).
+        // middle values for an even count), in place.
         std::vector<std::uint32_t> start(count.begin(), count.end());
         for (std::size_t i = 1; i <= n; ++i) start[i] += start[i - 1];
         std::vector<double> z(points_w.size());
@@ -138,12 +140,7 @@ ElevationGrid BuildElevationGrid(const std::vector<Eigen::Vector3d>& points_w,
         for (std::size_t i = 0; i < n; ++i) {
             const std::size_t k = count[i + 1];
             if (k == 0) continue;
-            const auto first = z.begin() + start[i],
-                       middle = first + static_cast<std::ptrdiff_t>(k / 2);
-            std::nth_element(first, middle, first + static_cast<std::ptrdiff_t>(k));
-            double median = *middle;
-            if (k % 2 == 0) median = 0.5 * (median + *std::max_element(first, middle));
-            grid.z_m[i] = median;
+            grid.z_m[i] = MidpointMedianInPlace(std::span<double>(z).subspan(start[i], k));
             grid.measured[i] = 1;
         }
     }

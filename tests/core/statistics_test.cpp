@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <span>
 
 namespace sistr {
 namespace {
@@ -39,6 +40,25 @@ TEST(Statistics, QuantilesPickTheSortedSamplesIndexOfTheirRule) {
     for (int i = 20; i >= 1; --i) twenty.push_back(i);
     EXPECT_EQ(NearestRankPercentile(twenty, 0.95), 19.0);
     EXPECT_EQ(LowerQuantile(twenty, 0.5), 10.0);
+}
+
+TEST(Statistics, TheMidpointMedianAveragesTheTwoMiddleValuesInPlace) {
+    std::vector<double> values = {9.0, 4.0, 1.0, 3.0, 2.0, 8.0};
+    // Two groups of one array, as the landing grid's cells: {9, 4, 1, 3} and {2, 8}.
+    EXPECT_EQ(MidpointMedianInPlace(std::span<double>(values).subspan(0, 4)), 3.5);
+    EXPECT_EQ(MidpointMedianInPlace(std::span<double>(values).subspan(4, 2)), 5.0);
+    std::vector<double> odd = {5.0, 1.0, 3.0};
+    EXPECT_EQ(MidpointMedianInPlace(odd), 3.0);
+    std::vector<double> one = {7.0};
+    EXPECT_EQ(MidpointMedianInPlace(one), 7.0);
+}
+
+TEST(Statistics, PearsonsCorrelationIsOneForALineAndZeroWithoutSpread) {
+    EXPECT_DOUBLE_EQ(PearsonCorrelation({1.0, 2.0, 3.0, 4.0}, {3.0, 5.0, 7.0, 9.0}), 1.0);
+    EXPECT_DOUBLE_EQ(PearsonCorrelation({1.0, 2.0, 3.0, 4.0}, {4.0, 3.0, 2.0, 1.0}), -1.0);
+    EXPECT_EQ(PearsonCorrelation({1.0, 2.0, 3.0}, {2.0, 2.0, 2.0}), 0.0);
+    // x = (1, 2, 3), y = (1, 3, 2): r = 0.5 (sxy 1, sxx 2, syy 2).
+    EXPECT_DOUBLE_EQ(PearsonCorrelation({1.0, 2.0, 3.0}, {1.0, 3.0, 2.0}), 0.5);
 }
 
 }  // namespace
