@@ -27,7 +27,8 @@ void WriteJsonFile(const std::filesystem::path& file, const nlohmann::json& json
 class JsonFields {
   public:
     // `root` must outlive the reader.
-    JsonFields(const nlohmann::json& root, std::string file) : root_(root), file_(std::move(file)) {}
+    JsonFields(const nlohmann::json& root, std::string file)
+        : root_(root), file_(std::move(file)) {}
 
     template <typename T>
     T Get(const std::string& pointer) const {
@@ -36,7 +37,8 @@ class JsonFields {
         if constexpr (std::is_same_v<T, double>) {
             if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
         }
-        if (!Holds<T>(v)) throw Error(Where(pointer) + " is " + v.dump() + ", expected " + Expected<T>());
+        if (!Holds<T>(v))
+            throw Error(Where(pointer) + " is " + v.dump() + ", expected " + Expected<T>());
         return v.get<T>();
     }
     bool Has(const std::string& pointer) const {
@@ -57,11 +59,11 @@ class JsonFields {
         else if constexpr (std::is_same_v<T, std::string>)
             return v.is_string();
         else if constexpr (std::is_same_v<T, std::vector<std::string>>)
-            return v.is_array() && std::all_of(v.begin(), v.end(),
-                                               [](const auto& e) { return e.is_string(); });
+            return v.is_array() &&
+                   std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_string(); });
         else if constexpr (std::is_same_v<T, std::vector<double>>)
-            return v.is_array() && std::all_of(v.begin(), v.end(),
-                                               [](const auto& e) { return e.is_number(); });
+            return v.is_array() &&
+                   std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_number(); });
         else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>)
             return v.is_number_unsigned() ||
                    (v.is_number_integer() && v.template get<long long>() >= 0);
