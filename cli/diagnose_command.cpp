@@ -1,12 +1,10 @@
 // sistr diagnose RECORDING [--model NOMINAL.yaml] --json OUT.json [--report DIR]: where the
 // recording departs from the nominal model, which effects of spec section 6 explain it, and what
 // is left. Exit status 0 whenever the diagnosis completed, whatever it found.
-#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
 #include "run_source.hpp"
-#include "sistr/core/error.hpp"
 #include "sistr/diagnose/diagnosis.hpp"
 #include "sistr/reports/diagnosis_report.hpp"
 
@@ -50,9 +48,7 @@ Command AddDiagnoseCommand(CLI::App& app) {
                 const RunSource source(args->run, args->store);
                 const recording::Recording recording = recording::ReadRecording(source.Dir());
                 const diagnose::Diagnosis diagnosis = diagnose::Diagnose(recording, options);
-                std::ofstream out(args->json);
-                out << diagnose::DiagnosisJson(diagnosis);
-                if (!out.flush()) throw Error(args->json + ": cannot write");
+                diagnose::WriteDiagnosisJson(diagnosis, args->json);
                 std::cout << diagnose::FormatDiagnosis(diagnosis);
                 if (!args->report.empty()) {
                     const auto page = reports::WriteDiagnosisReport(

@@ -27,7 +27,8 @@ sistr_add_library(diagnose SOURCES
     src/unexplained_correlations.cpp
     src/residual_figures.cpp
     src/diagnose.cpp
-    src/diagnosis_json.cpp)
+    src/diagnosis_json.cpp
+    src/diagnosis_json_reader.cpp)
 target_include_directories(sistr_diagnose PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sistr_diagnose
     PUBLIC sistr::recording

@@ -1,8 +1,11 @@
-// The diagnosis as spec section 6's JSON, and as the terminal summary.
+// The diagnosis as spec section 6's JSON (and that written to a file), and as the terminal
+// summary. diagnosis_json_reader.cpp reads the JSON back.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sistr/core/error.hpp"
 #include "sistr/diagnose/diagnosis.hpp"
 
 namespace sistr::diagnose {
@@ -86,6 +89,14 @@ std::string DiagnosisJson(const Diagnosis& d) {
     for (const StageTime& t : d.timings) timing[t.stage] = t.seconds;
     j["timing_s"] = timing;
     return j.dump(2) + "\n";
+}
+
+void WriteDiagnosisJson(const Diagnosis& diagnosis, const std::filesystem::path& file) {
+    const std::string text = DiagnosisJson(diagnosis);
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw Error(file.string() + ": cannot write");
 }
 
 std::string FormatDiagnosis(const Diagnosis& d) {

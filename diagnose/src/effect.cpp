@@ -1,8 +1,11 @@
-// The names of spec section 6 (one table) and each parameter struct's field table.
+// The names of spec section 6 (one table per enum) and each parameter struct's field table.
 #include "sistr/diagnose/effect.hpp"
 
 #include <array>
 #include <cassert>
+#include <cmath>
+#include <concepts>
+#include <type_traits>
 #include <utility>
 
 namespace sistr::diagnose {
@@ -14,39 +17,58 @@ constexpr std::array<std::string_view, kEffectCount> kEffectNames = {
     "warmup_drift", "noise_level",       "mount_misalignment", "pose_latency",
     "mixed_pixels", "servo_lag",         "velocity_limit",     "stiction"};
 
+// Indexed by Channel.
+constexpr std::array<std::string_view, kChannelCount> kChannelNames = {"scans", "gantry"};
+
 static_assert(std::variant_size_v<EffectParams> == kEffectCount,
               "one parameter struct per effect, in Effect's order");
 
-// Each struct's fields with their JSON keys, in the order the diagnosis has always written them
-// (alphabetical: the parameters were a sorted map before they were typed).
-std::vector<ParamValue> Fields(const ObscurantParams& p) {
-    return {{"beam0", static_cast<double>(p.beam0), true},
-            {"beam1", static_cast<double>(p.beam1), true},
-            {"t0", p.t0},
-            {"t1", p.t1},
-            {"visibility_m", p.visibility_m}};
+// Each struct's fields under their JSON keys, in the order the diagnosis has always written them
+// (alphabetical: the parameters were a sorted map before they were typed): the one table that
+// ParamValues reads and SetParamValue writes through. `field(key, member)` is called per field;
+// an integer member is a whole-number parameter (beams).
+template <typename P, typename Params>
+concept IsParams = std::same_as<std::remove_const_t<P>, Params>;
+
+void Fields(IsParams<ObscurantParams> auto& p, auto&& field) {
+    field("beam0", p.beam0);
+    field("beam1", p.beam1);
+    field("t0", p.t0);
+    field("t1", p.t1);
+    field("visibility_m", p.visibility_m);
 }
-std::vector<ParamValue> Fields(const DownwashClearingParams& p) {
-    return {{"half_angle_deg", p.half_angle_deg}};
+void Fields(IsParams<DownwashClearingParams> auto& p, auto&& field) {
+    field("half_angle_deg", p.half_angle_deg);
 }
-std::vector<ParamValue> Fields(const RangeBiasParams& p) { return {{"bias_m", p.bias_m}}; }
-std::vector<ParamValue> Fields(const RangeScaleParams& p) { return {{"scale", p.scale}}; }
-std::vector<ParamValue> Fields(const WarmupDriftParams& p) {
-    return {{"amplitude_m", p.amplitude_m}, {"time_constant_s", p.time_constant_s}};
+void Fields(IsParams<RangeBiasParams> auto& p, auto&& field) { field("bias_m", p.bias_m); }
+void Fields(IsParams<RangeScaleParams> auto& p, auto&& field) { field("scale", p.scale); }
+void Fields(IsParams<WarmupDriftParams> auto& p, auto&& field) {
+    field("amplitude_m", p.amplitude_m);
+    field("time_constant_s", p.time_constant_s);
 }
-std::vector<ParamValue> Fields(const NoiseLevelParams& p) { return {{"sd_m", p.sd_m}}; }
-std::vector<ParamValue> Fields(const MountMisalignmentParams& p) {
-    return {{"pitch", p.pitch}, {"roll", p.roll}, {"yaw", p.yaw}};
+void Fields(IsParams<NoiseLevelParams> auto& p, auto&& field) { field("sd_m", p.sd_m); }
+void Fields(IsParams<MountMisalignmentParams> auto& p, auto&& field) {
+    field("pitch", p.pitch);
+    field("roll", p.roll);
+    field("yaw", p.yaw);
 }
-std::vector<ParamValue> Fields(const PoseLatencyParams& p) { return {{"latency_s", p.latency_s}}; }
-std::vector<ParamValue> Fields(const MixedPixelsParams& p) {
-    return {{"beam_divergence_rad", p.beam_divergence_rad}};
+void Fields(IsParams<PoseLatencyParams> auto& p, auto&& field) { field("latency_s", p.latency_s); }
+void Fields(IsParams<MixedPixelsParams> auto& p, auto&& field) {
+    field("beam_divergence_rad", p.beam_divergence_rad);
 }
-std::vector<ParamValue> Fields(const ServoLagParams& p) {
-    return {{"time_constant_s", p.time_constant_s}};
+void Fields(IsParams<ServoLagParams> auto& p, auto&& field) {
+    field("time_constant_s", p.time_constant_s);
 }
-std::vector<ParamValue> Fields(const VelocityLimitParams& p) { return {{"v_max", p.v_max}}; }
-std::vector<ParamValue> Fields(const StictionParams& p) { return {{"v_min", p.v_min}}; }
+void Fields(IsParams<VelocityLimitParams> auto& p, auto&& field) { field("v_max", p.v_max); }
+void Fields(IsParams<StictionParams> auto& p, auto&& field) { field("v_min", p.v_min); }
+
+// EffectParams' alternative `index`, value-initialised.
+template <std::size_t... I>
+EffectParams DefaultAlternative(std::size_t index, std::index_sequence<I...>) {
+    constexpr std::array<EffectParams (*)(), sizeof...(I)> kMake = {
+        [] { return EffectParams(std::in_place_index<I>); }...};
+    return kMake[index]();
+}
 
 }  // namespace
 
@@ -64,7 +86,16 @@ std::optional<Effect> EffectFromName(std::string_view name) {
 }
 
 std::string_view ChannelName(Channel channel) {
-    return channel == Channel::kScans ? "scans" : "gantry";
+    const auto i = static_cast<std::size_t>(channel);
+    assert(i < kChannelNames.size());
+    return kChannelNames[i];
+}
+
+std::optional<Channel> ChannelFromName(std::string_view name) {
+    for (std::size_t i = 0; i < kChannelNames.size(); ++i) {
+        if (kChannelNames[i] == name) return static_cast<Channel>(i);
+    }
+    return std::nullopt;
 }
 
 Effect EffectOf(const EffectParams& params) { return static_cast<Effect>(params.index()); }
@@ -77,7 +108,53 @@ std::optional<Axis> AxisOf(const EffectParams& params) {
 }
 
 std::vector<ParamValue> ParamValues(const EffectParams& params) {
-    return std::visit([](const auto& p) { return Fields(p); }, params);
+    std::vector<ParamValue> values;
+    std::visit(
+        [&](const auto& p) {
+            Fields(p, [&](std::string_view key, const auto& member) {
+                using T = std::remove_cvref_t<decltype(member)>;
+                values.push_back({key, static_cast<double>(member), std::is_integral_v<T>});
+            });
+        },
+        params);
+    return values;
+}
+
+EffectParams DefaultParams(Effect effect) {
+    const auto i = static_cast<std::size_t>(effect);
+    assert(i < std::variant_size_v<EffectParams>);
+    return DefaultAlternative(i, std::make_index_sequence<std::variant_size_v<EffectParams>>{});
+}
+
+bool SetParamValue(EffectParams& params, std::string_view key, double value) {
+    bool found = false;
+    std::visit(
+        [&](auto& p) {
+            Fields(p, [&](std::string_view field_key, auto& member) {
+                if (field_key != key) return;
+                using T = std::remove_cvref_t<decltype(member)>;
+                if constexpr (std::is_integral_v<T>)
+                    member = static_cast<T>(std::llround(value));
+                else
+                    member = value;
+                found = true;
+            });
+        },
+        params);
+    return found;
+}
+
+bool SetAxis(EffectParams& params, Axis axis) {
+    return std::visit(
+        [&](auto& p) {
+            if constexpr (requires { p.axis; }) {
+                p.axis = axis;
+                return true;
+            } else {
+                return false;
+            }
+        },
+        params);
 }
 
 }  // namespace sistr::diagnose

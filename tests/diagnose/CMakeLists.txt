@@ -2,10 +2,11 @@
 # and the checker, and `sistr diagnose` on the whole concealed-effect catalogue. Cases listed in
 # known_failures.txt are reported but do not fail it; any other failing case does. Two tests are
 # conformance tests against ../shared (its recording checker, its independent recordings).
-# The nominal model file diagnose reads (built in, and --model) and its effect vocabulary, as unit
-# tests.
+# The nominal model file diagnose reads (built in, and --model), its effect vocabulary and the
+# diagnosis file read back, as unit tests.
 sistr_add_test(diagnose_tests SOURCES nominal_model_test.cpp effect_test.cpp
-    LIBS sistr::diagnose sistr::core sistr_test_support)
+    diagnosis_json_round_trip_test.cpp diagnosis_json_errors_test.cpp
+    LIBS sistr::diagnose sistr::core sistr_test_support nlohmann_json::nlohmann_json)
 add_test(NAME diagnose_truth_checker_self_test
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/self_test.py
             ${CMAKE_CURRENT_BINARY_DIR}/self_test)

@@ -1,10 +1,12 @@
 // The effect names are the spec's (section 6's table, fixed), each read back to its effect, and
-// the JSON keys of each parameter struct are the spec's parameter names for it.
+// the JSON keys of each parameter struct are the spec's parameter names for it, each set through
+// the same table as it is read.
 #include "sistr/diagnose/effect.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace sistr::diagnose {
@@ -23,6 +25,9 @@ TEST(DiagnoseEffect, EveryEffectHasTheSpecsNameAndIsReadBackFromIt) {
     EXPECT_EQ(EffectFromName("empirical"), std::nullopt);
     EXPECT_EQ(ChannelName(Channel::kScans), "scans");
     EXPECT_EQ(ChannelName(Channel::kGantry), "gantry");
+    EXPECT_EQ(ChannelFromName("scans"), Channel::kScans);
+    EXPECT_EQ(ChannelFromName("gantry"), Channel::kGantry);
+    EXPECT_EQ(ChannelFromName("lidar"), std::nullopt);
 }
 
 std::vector<std::string> Keys(const EffectParams& p) {
@@ -46,6 +51,52 @@ TEST(DiagnoseEffect, TheParameterKeysAreTheSpecsNamesAndTheBeamsAreWholeNumbers)
     EXPECT_EQ(EffectOf(lag), Effect::kServoLag);
     EXPECT_EQ(AxisOf(lag), Axis::kPitch);
     EXPECT_EQ(AxisOf(RangeBiasParams{0.01}), std::nullopt);
+}
+
+TEST(DiagnoseEffect, EveryParameterIsSetUnderItsKeyAndReadBackUnderIt) {
+    for (int i = 0; i < kEffectCount; ++i) {
+        const auto effect = static_cast<Effect>(i);
+        EffectParams p = DefaultParams(effect);
+        EXPECT_EQ(EffectOf(p), effect);
+        const std::vector<ParamValue> zero = ParamValues(p);
+        for (std::size_t k = 0; k < zero.size(); ++k) {
+            EXPECT_EQ(zero[k].value, 0.0) << EffectName(effect) << " " << zero[k].key;
+            EXPECT_TRUE(SetParamValue(p, zero[k].key, 10.0 * static_cast<double>(k) + 1.25));
+        }
+        const std::vector<ParamValue> set = ParamValues(p);
+        ASSERT_EQ(set.size(), zero.size());
+        for (std::size_t k = 0; k < set.size(); ++k) {
+            EXPECT_EQ(set[k].key, zero[k].key);
+            // A whole-number parameter takes the nearest whole number.
+            const double expected = 10.0 * static_cast<double>(k) + (set[k].integer ? 1.0 : 1.25);
+            EXPECT_EQ(set[k].value, expected) << EffectName(effect) << " " << set[k].key;
+        }
+        EXPECT_FALSE(SetParamValue(p, "no_such_key", 1.0));
+    }
+}
+
+TEST(DiagnoseEffect, SettingAParameterWritesTheStructsFieldOfThatName) {
+    EffectParams smoke = DefaultParams(Effect::kObscurant);
+    EXPECT_TRUE(SetParamValue(smoke, "beam1", 237.6));
+    EXPECT_TRUE(SetParamValue(smoke, "visibility_m", 14.2));
+    EXPECT_EQ(std::get<ObscurantParams>(smoke).beam1, 238);
+    EXPECT_EQ(std::get<ObscurantParams>(smoke).visibility_m, 14.2);
+    EXPECT_EQ(std::get<ObscurantParams>(smoke).beam0, 0);
+    EffectParams mount = DefaultParams(Effect::kMountMisalignment);
+    EXPECT_TRUE(SetParamValue(mount, "yaw", 0.0035));
+    EXPECT_EQ(std::get<MountMisalignmentParams>(mount).yaw, 0.0035);
+    EXPECT_EQ(std::get<MountMisalignmentParams>(mount).pitch, 0.0);
+}
+
+TEST(DiagnoseEffect, OnlyTheGantryEffectsTakeAnAxis) {
+    for (const Effect effect : {Effect::kServoLag, Effect::kVelocityLimit, Effect::kStiction}) {
+        EffectParams p = DefaultParams(effect);
+        EXPECT_TRUE(SetAxis(p, Axis::kYaw)) << EffectName(effect);
+        EXPECT_EQ(AxisOf(p), Axis::kYaw);
+    }
+    EffectParams bias = DefaultParams(Effect::kRangeBias);
+    EXPECT_FALSE(SetAxis(bias, Axis::kYaw));
+    EXPECT_EQ(AxisOf(bias), std::nullopt);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // likelihood, locate where it departs, explain the departure with the effects of spec section 6
 // chosen greedily by BIC, and say what is left unexplained. The result is the JSON of spec
 // section 6 (DiagnosisJson) plus what the report draws (residual images before and after).
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -93,6 +94,15 @@ struct DiagnoseOptions {
 Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions& options);
 
 std::string DiagnosisJson(const Diagnosis& diagnosis);  // spec section 6
+// DiagnosisJson's text written to `file`; throws sistr::Error naming the file when it cannot be.
+void WriteDiagnosisJson(const Diagnosis& diagnosis, const std::filesystem::path& file);
+// What DiagnosisJson wrote, read back ("sistr-diagnosis/1"): DiagnosisJson of the result is the
+// file's text again. The report's members (residual images and samples, fitted_range_sd_m) are
+// not in the file and keep their defaults. Throws sistr::Error naming the file and the field
+// (a JSON pointer) for a missing field, a value of the wrong type, a name outside the one table
+// (effect, channel, axis), another format, or a key the Diagnosis has no place for
+// (docs/diagnose.md, "Reading a diagnosis back").
+Diagnosis ReadDiagnosisJson(const std::filesystem::path& file);
 // The terminal summary: a short table, one sentence per effect, the unexplained.
 std::string FormatDiagnosis(const Diagnosis& diagnosis);
 

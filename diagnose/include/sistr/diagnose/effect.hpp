@@ -2,7 +2,8 @@
 // The vocabulary of a diagnosis (spec section 6): the twelve effects a rig is known for, each
 // with its own parameter struct (units in the field names; angles in radians unless _deg), and
 // the two channels a region is found in. The spec's names, which the JSON carries, come from one
-// table in effect.cpp; a parameter's JSON key is its field's name in that table.
+// table in effect.cpp (read back by EffectFromName, ChannelFromName); a parameter's JSON key is
+// its field's name in that file's field table, which both reads and sets the values.
 #include <optional>
 #include <string_view>
 #include <variant>
@@ -13,6 +14,7 @@
 namespace sistr::diagnose {
 
 enum class Channel { kScans, kGantry };
+inline constexpr int kChannelCount = 2;
 
 // In the order of the spec's table (and of EffectParams' alternatives).
 enum class Effect {
@@ -85,6 +87,7 @@ using EffectParams =
 std::string_view EffectName(Effect effect);  // "obscurant" ... "stiction"
 std::optional<Effect> EffectFromName(std::string_view name);
 std::string_view ChannelName(Channel channel);  // "scans", "gantry"
+std::optional<Channel> ChannelFromName(std::string_view name);
 
 Effect EffectOf(const EffectParams& params);
 std::optional<Axis> AxisOf(const EffectParams& params);  // the gantry effects'
@@ -96,5 +99,13 @@ struct ParamValue {
     bool integer = false;  // written as a whole number (beams)
 };
 std::vector<ParamValue> ParamValues(const EffectParams& params);
+
+// For a reader: the effect's struct with every parameter 0 (and axis x), whose ParamValues are
+// the keys to read; SetParamValue sets the one under `key` (ParamValue::key; a whole-number one
+// rounded to the nearest) and is false when the effect has no parameter of that key; SetAxis
+// sets a gantry effect's axis and is false for the others.
+EffectParams DefaultParams(Effect effect);
+bool SetParamValue(EffectParams& params, std::string_view key, double value);
+bool SetAxis(EffectParams& params, Axis axis);
 
 }  // namespace sistr::diagnose
