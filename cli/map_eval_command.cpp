@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -72,6 +73,8 @@ Command AddMapEvalCommand(CLI::App& app) {
     struct Arguments {
         std::string run, store, reference, json_out, poses;
         double max_dt_s = 10.0;
+        std::size_t sample_pairs = 20000;
+        std::uint64_t seed = 1;
         MapOptions map;
     };
     auto args = std::make_shared<Arguments>();
@@ -93,6 +96,10 @@ Command AddMapEvalCommand(CLI::App& app) {
             "--max-dt", args->max_dt_s,
             "With reference poses: relations between scans up to this far apart, s (default 10)")
         ->check(CLI::PositiveNumber);
+    command->add_option("--sample-pairs", args->sample_pairs,
+                        "With reference poses: pairs drawn for the spans up to 100 s and the whole "
+                        "run (all when there are fewer; default 20000)");
+    command->add_option("--seed", args->seed, "Seed of that sample (default 1)");
     AddMapOptions(*command, args->map);
     return {
         command, [args]() {
@@ -131,7 +138,16 @@ Command AddMapEvalCommand(CLI::App& app) {
                 sets.emplace_back("one_step", mapping::RelationsFromPoses(t_ref, poses_ref, 0.0));
                 sets.emplace_back("within_max_dt",
                                   mapping::RelationsFromPoses(t_ref, poses_ref, args->max_dt_s));
+                // Longer spans, where drift shows: a seeded sample of the pairs.
+                const double kInfinite = std::numeric_limits<double>::infinity();
+                sets.emplace_back("within_100s",
+                                  mapping::SampledRelations(t_ref, poses_ref, 0.0, 100.0,
+                                                            args->sample_pairs, args->seed));
+                sets.emplace_back("whole_run",
+                                  mapping::SampledRelations(t_ref, poses_ref, 0.0, kInfinite,
+                                                            args->sample_pairs, args->seed));
                 out["max_dt_s"] = args->max_dt_s;
+                out["sample"] = {{"pairs", args->sample_pairs}, {"seed", args->seed}};
             }
             json results = json::object();
             for (const auto& [name, relations] : sets) {

@@ -10,6 +10,8 @@ mapping::MappingOverrides MapOptions::Overrides() const {
     mapping::MappingOverrides o;
     if (dof == "6dof") o.dof = mapping::MappingDof::kSixDof;
     if (dof == "planar") o.dof = mapping::MappingDof::kPlanar;
+    o.links = links == "consecutive" ? mapping::MappingLinks::kConsecutive
+                                     : mapping::MappingLinks::kConsistent;
     if (no_prior) o.use_pose_prior = false;
     if (prior_sd_m || prior_sd_rad) o.use_pose_prior = !no_prior;
     o.prior_sd_m = prior_sd_m;
@@ -31,6 +33,11 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
         .add_option("--dof", o.dof,
                     "6dof, planar, or auto: planar when scan plane and carriage stay level")
         ->check(CLI::IsMember({"auto", "6dof", "planar"}));
+    command
+        .add_option("--links", o.links,
+                    "consistent (default): eq. 3 also over every pair of scans that see the same "
+                    "surfaces, loops closed; consecutive: only (t-1, t), as the paper")
+        ->check(CLI::IsMember({"consistent", "consecutive"}));
     command
         .add_option(
             "--add-pose-noise", o.noise_sigma_m,

@@ -11,6 +11,7 @@ namespace sistr::cli {
 
 struct MapOptions {
     std::string dof = "auto";
+    std::string links = "consistent";
     bool no_prior = false;
     std::optional<double> prior_sd_m, prior_sd_rad, differential_sd_m, differential_sd_rad,
         point_sd_m, point_normal_sd_m, alpha, tolerance, pair_search_rad;

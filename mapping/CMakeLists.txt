@@ -13,6 +13,7 @@ sistr_add_library(mapping SOURCES
     src/pair_search.cpp
     src/point_information.cpp
     src/scan_association.cpp
+    src/scan_links.cpp
     src/scan_aligner.cpp)
 target_link_libraries(sistr_mapping
     PUBLIC sistr::core sistr::recording

@@ -45,7 +45,18 @@ AlignmentSummary SummariseAlignment(const MappedRecording& mapped) {
     a.converged = r.converged;
     a.iterations = r.iterations;
     a.pairs_reoriented = r.pairs_reoriented;
-    a.timing = {r.pair_search_s, r.association_s, r.optimisation_s, mapped.total_s,
+    a.consecutive_pairs = r.consecutive_pairs;
+    const std::vector<double>& t = mapped.source.input.t;
+    for (const ScanLink& link : r.links) {
+        const Eigen::Vector3d pa = r.poses[link.a].Translation(),
+                              pb = r.poses[link.b].Translation();
+        a.links.push_back({link, t[link.a], t[link.b], pa.x(), pa.y(), pb.x(), pb.y()});
+    }
+    a.timing = {r.pair_search_s,
+                r.association_s,
+                r.optimisation_s,
+                r.link_search_s,
+                mapped.total_s,
                 mapped.total_s > 0.0 ? static_cast<double>(a.scans) / mapped.total_s : 0.0};
     a.warnings = r.warnings;
     return a;

@@ -29,7 +29,38 @@ Json ConfigJson(const MappingConfig& c) {
             {"max_iterations", c.max_iterations},
             {"nll_tolerance", c.nll_tolerance},
             {"pair_search_rad", c.dof == MappingDof::kPlanar ? c.pair_search_rad : 0.0},
-            {"pair_search_step_rad", c.pair_search_step_rad}};
+            {"pair_search_step_rad", c.pair_search_step_rad},
+            {"links", c.links == MappingLinks::kConsistent ? "consistent" : "consecutive"},
+            {"link_every", c.link_every},
+            {"links_per_scan", c.links_per_scan},
+            {"link_min_gap_s", c.link_min_gap_s},
+            {"link_cell_m", c.link_cell_m},
+            {"link_min_overlap", c.link_min_overlap},
+            {"link_max_off_plane_m", c.link_max_off_plane_m},
+            {"link_loss_chi2", c.link_loss_chi2},
+            {"link_min_inliers", c.link_min_inliers}};
+}
+
+Json LinksJson(const AlignmentSummary& a) {
+    Json list = Json::array();
+    std::size_t rejected = 0;
+    for (const LinkSummary& l : a.links) {
+        rejected += l.link.rejected;
+        list.push_back({{"a", l.link.a},
+                        {"b", l.link.b},
+                        {"t_a", l.t_a},
+                        {"t_b", l.t_b},
+                        {"xy_a", {l.x_a, l.y_a}},
+                        {"xy_b", {l.x_b, l.y_b}},
+                        {"overlap", l.link.overlap},
+                        {"inliers", l.link.inliers},
+                        {"associated", l.link.associated},
+                        {"rejected", l.link.rejected}});
+    }
+    return {{"consecutive_pairs", a.consecutive_pairs},
+            {"found", a.links.size()},
+            {"rejected", rejected},
+            {"list", list}};
 }
 
 Json PoseErrorJson(const PoseError& e) {
@@ -108,7 +139,45 @@ MappingConfig ReadConfig(const JsonFields& f) {
     c.nll_tolerance = f.Get<double>("/config/nll_tolerance");
     c.pair_search_rad = f.Get<double>("/config/pair_search_rad");
     c.pair_search_step_rad = f.Get<double>("/config/pair_search_step_rad");
+    const std::string links = f.Get<std::string>("/config/links");
+    if (links != "consistent" && links != "consecutive") {
+        throw Error(f.Where("/config/links") + " is \"" + links +
+                    "\", expected \"consistent\" or \"consecutive\"");
+    }
+    c.links = links == "consistent" ? MappingLinks::kConsistent : MappingLinks::kConsecutive;
+    c.link_every = f.Get<int>("/config/link_every");
+    c.links_per_scan = f.Get<int>("/config/links_per_scan");
+    c.link_min_gap_s = f.Get<double>("/config/link_min_gap_s");
+    c.link_cell_m = f.Get<double>("/config/link_cell_m");
+    c.link_min_overlap = f.Get<double>("/config/link_min_overlap");
+    c.link_max_off_plane_m = f.Get<double>("/config/link_max_off_plane_m");
+    c.link_loss_chi2 = f.Get<double>("/config/link_loss_chi2");
+    c.link_min_inliers = f.Get<double>("/config/link_min_inliers");
     return c;
+}
+
+std::vector<LinkSummary> ReadLinks(const JsonFields& f) {
+    std::vector<LinkSummary> links;
+    const std::size_t count = f.ArraySize("/links/list");
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::string at = "/links/list/" + std::to_string(k) + "/";
+        LinkSummary l;
+        l.link.a = f.Get<std::size_t>(at + "a");
+        l.link.b = f.Get<std::size_t>(at + "b");
+        l.t_a = f.Get<double>(at + "t_a");
+        l.t_b = f.Get<double>(at + "t_b");
+        l.link.dt_s = l.t_b - l.t_a;
+        l.x_a = f.Get<double>(at + "xy_a/0");
+        l.y_a = f.Get<double>(at + "xy_a/1");
+        l.x_b = f.Get<double>(at + "xy_b/0");
+        l.y_b = f.Get<double>(at + "xy_b/1");
+        l.link.overlap = f.Get<double>(at + "overlap");
+        l.link.inliers = f.Get<std::size_t>(at + "inliers");
+        l.link.associated = f.Get<std::size_t>(at + "associated");
+        l.link.rejected = f.Get<bool>(at + "rejected");
+        links.push_back(l);
+    }
+    return links;
 }
 
 AlignmentSummary ReadAlignment(const JsonFields& f) {
@@ -126,13 +195,17 @@ AlignmentSummary ReadAlignment(const JsonFields& f) {
         it.nll_scans = f.Get<double>(at + "nll_scans");
         it.inliers = f.Get<std::size_t>(at + "inliers");
         it.outliers = f.Get<std::size_t>(at + "outliers");
+        it.links = f.Get<std::size_t>(at + "links");
         it.association_s = f.Get<double>(at + "association_s");
         it.optimisation_s = f.Get<double>(at + "optimisation_s");
         a.iterations.push_back(it);
     }
     a.pairs_reoriented = f.Get<std::size_t>("/pairs_reoriented");
+    a.consecutive_pairs = f.Get<std::size_t>("/links/consecutive_pairs");
+    a.links = ReadLinks(f);
     MapTiming& t = a.timing;
     t.pair_search_s = f.Get<double>("/timing/pair_search_s");
+    t.link_search_s = f.Get<double>("/timing/link_search_s");
     t.association_s = f.Get<double>("/timing/association_s");
     t.optimisation_s = f.Get<double>("/timing/optimisation_s");
     t.total_s = f.Get<double>("/timing/total_s");
@@ -180,6 +253,7 @@ Json AlignmentSummaryJson(const AlignmentSummary& a) {
                               {"nll_scans", it.nll_scans},
                               {"inliers", it.inliers},
                               {"outliers", it.outliers},
+                              {"links", it.links},
                               {"association_s", it.association_s},
                               {"optimisation_s", it.optimisation_s}});
     }
@@ -189,8 +263,10 @@ Json AlignmentSummaryJson(const AlignmentSummary& a) {
             {"converged", a.converged},
             {"iterations", iterations},
             {"pairs_reoriented", a.pairs_reoriented},
+            {"links", LinksJson(a)},
             {"timing",
              {{"pair_search_s", t.pair_search_s},
+              {"link_search_s", t.link_search_s},
               {"association_s", t.association_s},
               {"optimisation_s", t.optimisation_s},
               {"total_s", t.total_s},

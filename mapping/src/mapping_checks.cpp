@@ -88,6 +88,19 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
     RequirePositive(config.point_sd_m, "point_sd_m");
     RequirePositive(config.alpha, "alpha");
     RequirePositive(config.nll_tolerance, "nll_tolerance");
+    if (config.links == MappingLinks::kConsistent) {
+        RequirePositive(config.link_min_gap_s, "link_min_gap_s");
+        RequirePositive(config.link_cell_m, "link_cell_m");
+        RequirePositive(config.link_min_overlap, "link_min_overlap");
+        RequirePositive(config.link_max_off_plane_m, "link_max_off_plane_m");
+        RequirePositive(config.link_loss_chi2, "link_loss_chi2");
+        if (config.link_every < 1 || config.links_per_scan < 1 || config.link_min_overlap > 1.0 ||
+            !(config.link_min_inliers >= 0.0 && config.link_min_inliers <= 1.0)) {
+            throw Error(
+                "mapping configuration: link_every and links_per_scan must be >= 1, "
+                "link_min_overlap in (0, 1] and link_min_inliers in [0, 1]");
+        }
+    }
     if (config.point_stride < 1 || config.max_iterations < 1 || config.solver_iterations < 1 ||
         config.min_points < 1) {
         throw Error(
@@ -192,6 +205,41 @@ void CheckFinitePoses(const double* poses, std::size_t scans, const std::vector<
             }
         }
     }
+}
+
+std::vector<std::string> LinkWarnings(const std::vector<ScanLink>& links,
+                                      const std::vector<double>& t, const MappingConfig& config) {
+    std::vector<std::string> warnings;
+    if (config.links != MappingLinks::kConsistent) return warnings;
+    if (links.empty()) {
+        char text[256];
+        std::snprintf(
+            text, sizeof text,
+            "no scan returns to an area seen %.3g s or more before it (no overlap between "
+            "passes): the map holds together only through consecutive scans, as the "
+            "paper's eq. 3",
+            config.link_min_gap_s);
+        warnings.push_back(text);
+        return warnings;
+    }
+    std::vector<std::string> rejected;
+    for (const ScanLink& link : links) {
+        if (!link.rejected) continue;
+        char text[96];
+        std::snprintf(text, sizeof text, " (%zu of %zu inliers)", link.inliers, link.associated);
+        rejected.push_back(ScanName(link.a, t) + " - " + ScanName(link.b, t) + text);
+    }
+    if (rejected.empty()) return warnings;
+    std::string text = std::to_string(rejected.size()) + " of " + std::to_string(links.size()) +
+                       " links between non-consecutive scans disagree with the solution and were "
+                       "left out: ";
+    constexpr std::size_t kNamed = 10;
+    for (std::size_t k = 0; k < std::min(rejected.size(), kNamed); ++k)
+        text += (k ? "; " : "") + rejected[k];
+    if (rejected.size() > kNamed)
+        text += "; and " + std::to_string(rejected.size() - kNamed) + " more";
+    warnings.push_back(text);
+    return warnings;
 }
 
 }  // namespace sistr::mapping

@@ -17,6 +17,11 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config);
 // line), and time gaps over 10 scan periods: one sentence each.
 std::vector<std::string> ScanWarnings(const MappingInput& input, const MappingConfig& config);
 
+// The consistent map's warnings: no link found (no return to an area seen link_min_gap_s
+// before: the map is the consecutive alignment), and the links rejected, each named by its scans.
+std::vector<std::string> LinkWarnings(const std::vector<ScanLink>& links,
+                                      const std::vector<double>& t, const MappingConfig& config);
+
 // Throws sistr::Error naming the first scan whose pose (6 doubles per scan) is not finite.
 void CheckFinitePoses(const double* poses, std::size_t scans, const std::vector<double>& t);
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
+#include <unordered_set>
 #include <utility>
 
 #include "sistr/core/error.hpp"
@@ -134,6 +136,51 @@ std::vector<Relation> RelationsFromPoses(const std::vector<double>& t,
             relations.push_back(
                 {t[i], t[j], Pose::FromTransform(T_inverse * reference[j].Transform())});
         }
+    }
+    return relations;
+}
+
+std::vector<Relation> SampledRelations(const std::vector<double>& t,
+                                       const std::vector<Pose>& reference, double min_dt_s,
+                                       double max_dt_s, std::size_t count, std::uint64_t seed) {
+    // The pairs by their first scan: for scan i, the j in [first[i], last[i]) qualify.
+    const std::size_t n = t.size();
+    std::vector<std::size_t> first(n), last(n);
+    std::vector<std::uint64_t> before(n + 1, 0);  // pairs of the scans before i
+    for (std::size_t i = 0; i < n; ++i) {
+        first[i] = static_cast<std::size_t>(
+            std::upper_bound(t.begin() + static_cast<std::ptrdiff_t>(i), t.end(), t[i] + min_dt_s) -
+            t.begin());
+        last[i] = static_cast<std::size_t>(
+            std::upper_bound(t.begin() + static_cast<std::ptrdiff_t>(i), t.end(), t[i] + max_dt_s) -
+            t.begin());
+        before[i + 1] = before[i] + (last[i] > first[i] ? last[i] - first[i] : 0);
+    }
+    const std::uint64_t total = before[n];
+    std::vector<std::uint64_t> picks;
+    if (total <= count) {
+        picks.resize(total);
+        for (std::uint64_t k = 0; k < total; ++k) picks[k] = k;
+    } else {
+        // Floyd's sampling of `count` distinct pair numbers.
+        std::mt19937_64 random(seed);
+        std::unordered_set<std::uint64_t> chosen;
+        for (std::uint64_t k = total - count; k < total; ++k) {
+            const std::uint64_t r = std::uniform_int_distribution<std::uint64_t>(0, k)(random);
+            if (!chosen.insert(r).second) chosen.insert(k);
+        }
+        picks.assign(chosen.begin(), chosen.end());
+        std::sort(picks.begin(), picks.end());
+    }
+    std::vector<Relation> relations;
+    relations.reserve(picks.size());
+    std::size_t i = 0;
+    for (const std::uint64_t k : picks) {
+        while (before[i + 1] <= k) ++i;
+        const std::size_t j = first[i] + static_cast<std::size_t>(k - before[i]);
+        relations.push_back(
+            {t[i], t[j],
+             Pose::FromTransform(reference[i].Transform().inverse() * reference[j].Transform())});
     }
     return relations;
 }

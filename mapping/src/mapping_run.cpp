@@ -8,6 +8,7 @@ namespace sistr::mapping {
 MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
     MappingConfig c =
         dof == MappingDof::kPlanar ? MappingConfig::PlanarOdometry() : MappingConfig::Rotorcraft();
+    c.links = o.links.value_or(c.links);
     c.use_pose_prior = o.use_pose_prior.value_or(c.use_pose_prior);
     c.prior_sd_m = o.prior_sd_m.value_or(c.prior_sd_m);
     c.prior_sd_rad = o.prior_sd_rad.value_or(c.prior_sd_rad);

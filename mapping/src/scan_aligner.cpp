@@ -16,6 +16,7 @@
 #include "pose_prior_cost.hpp"
 #include "scan_association.hpp"
 #include "scan_consistency_cost.hpp"
+#include "scan_links.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/mapping/mapping.hpp"
 
@@ -54,6 +55,8 @@ MappingConfig MappingConfig::PlanarOdometry() {
     // scans (20-65 deg at CSAIL) sample them at other bearings, which biases point-to-point yaw
     // (CSAIL <= 10 s relations 0.19 -> 0.13 m).
     config.point_normal_sd_m = 0.03;
+    // Links: a building's floor plan in 1 m cells (the logs' returns reach tens of metres).
+    config.link_cell_m = 1.0;
     return config;
 }
 
@@ -172,6 +175,23 @@ std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& p
     return reoriented;
 }
 
+// A non-consecutive pair's eq. 3 term (owned by the problem) and its robust loss.
+struct Link {
+    ScanLink result;
+    mapping::ScanConsistencyCost* cost = nullptr;
+    ceres::LossFunctionWrapper* loss = nullptr;
+    mapping::PairAssociation association;
+    std::vector<std::size_t> guesses;
+};
+
+// A link's term is its excess over the pair's own best fit (scan_consistency_cost.hpp): a Cauchy
+// loss whose scale grows with its inliers keeps a correct link quadratic while the passes close
+// in, and bounds the pull of one that joins different surfaces.
+ceres::LossFunction* LinkLoss(std::size_t inliers, const MappingConfig& config) {
+    return new ceres::CauchyLoss(
+        std::sqrt(config.link_loss_chi2 * static_cast<double>(std::max<std::size_t>(inliers, 1))));
+}
+
 }  // namespace
 
 MappingResult AlignScans(const MappingInput& input, const MappingConfig& config) {
@@ -237,61 +257,130 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     if (!config.use_pose_prior) problem.SetParameterBlockConstant(poses[0].data());
     result.optimisation_s += Seconds(build_start);
 
-    double previous_nll = 0.0;
-    // Each pair's nearest points of the last alternation start the next one's searches.
+    // Eq. 3's association of scan b's returns with scan a's (a before b).
+    const auto Associate = [&](std::size_t a, std::size_t b, std::vector<std::size_t>& guess) {
+        return mapping::AssociatePair(
+            *prepared.trees[a], input.points_s[a], prepared.information[a], prepared.points_c[b],
+            ToPose(poses[a]), ToPose(poses[b]), mount, config.alpha,
+            mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m),
+            config.point_stride, guess);
+    };
+    std::vector<Link> links;
+    // Eq. 5 alternated until it settles: association (eq. 3's min_j, and min[alpha, .] deciding
+    // the inliers, for the consecutive pairs and the links), then the minimisation over all poses
+    // with the association held. Returns whether it settled within max_iterations.
     std::vector<std::vector<std::size_t>> guesses(n);
-    for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
-        // Association: eq. 3's min_j, and min[alpha, .] deciding the inliers.
-        const auto association_start = Clock::now();
-        std::vector<mapping::PairAssociation> associations(n);
-        MappingIteration stats;
-        for (std::size_t s = 1; s < n; ++s) {
-            if (!prepared.trees[s - 1] || !prepared.trees[s]) continue;
-            associations[s] = mapping::AssociatePair(
-                *prepared.trees[s - 1], input.points_s[s - 1], prepared.information[s - 1],
-                prepared.points_c[s], ToPose(poses[s - 1]), ToPose(poses[s]), mount, config.alpha,
-                mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m),
-                config.point_stride, guesses[s]);
-            stats.nll_scans += 0.5 * associations[s].nll_scans;
-            stats.inliers += associations[s].inliers.size();
-            stats.outliers += associations[s].outliers;
-        }
-        const Terms terms = EvaluatePoseTerms(poses, measured, config);
-        stats.nll_prior = 0.5 * terms.prior;
-        stats.nll_differential = 0.5 * terms.differential;
-        stats.nll = stats.nll_prior + stats.nll_differential + stats.nll_scans;  // eq. 5
-        stats.association_s = Seconds(association_start);
-        result.association_s += stats.association_s;
+    const auto alternate = [&]() {
+        double previous_nll = 0.0;
+        for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
+            const auto association_start = Clock::now();
+            std::vector<mapping::PairAssociation> associations(n);
+            MappingIteration stats;
+            for (std::size_t s = 1; s < n; ++s) {
+                if (!scan_costs[s]) continue;
+                associations[s] = Associate(s - 1, s, guesses[s]);
+                stats.nll_scans += 0.5 * associations[s].nll_scans;
+                stats.inliers += associations[s].inliers.size();
+                stats.outliers += associations[s].outliers;
+            }
+            for (Link& link : links) {
+                if (link.result.rejected) continue;
+                link.association = Associate(link.result.a, link.result.b, link.guesses);
+                link.result.inliers = link.association.inliers.size();
+                link.result.associated =
+                    link.association.inliers.size() + link.association.outliers;
+                stats.nll_scans += 0.5 * link.association.nll_scans;
+                stats.inliers += link.association.inliers.size();
+                stats.outliers += link.association.outliers;
+                ++stats.links;
+            }
+            const Terms terms = EvaluatePoseTerms(poses, measured, config);
+            stats.nll_prior = 0.5 * terms.prior;
+            stats.nll_differential = 0.5 * terms.differential;
+            stats.nll = stats.nll_prior + stats.nll_differential + stats.nll_scans;  // eq. 5
+            stats.association_s = Seconds(association_start);
+            result.association_s += stats.association_s;
 
-        const bool settled = iteration > 0 && std::abs(previous_nll - stats.nll) <=
-                                                  config.nll_tolerance * std::abs(stats.nll);
-        previous_nll = stats.nll;
-        if (settled) {
-            result.converged = true;
+            const bool settled = iteration > 0 && std::abs(previous_nll - stats.nll) <=
+                                                      config.nll_tolerance * std::abs(stats.nll);
+            previous_nll = stats.nll;
+            if (settled) {
+                result.iterations.push_back(stats);
+                return true;
+            }
+
+            // Minimisation over all poses with the association held (eq. 5).
+            const auto optimisation_start = Clock::now();
+            for (std::size_t s = 1; s < n; ++s) {
+                if (scan_costs[s]) scan_costs[s]->Reset(associations[s].inliers);
+            }
+            for (Link& link : links) {
+                if (link.result.rejected) continue;
+                link.cost->Reset(link.association.inliers);
+                link.loss->Reset(LinkLoss(link.association.inliers.size(), config),
+                                 ceres::TAKE_OWNERSHIP);
+            }
+            ceres::Solver::Summary summary;
+            ceres::Solve(solver_options, &problem, &summary);
+            if (summary.num_successful_steps == 0 &&
+                summary.termination_type == ceres::NO_CONVERGENCE) {
+                // Every step tried was rejected: the poses did not move, which the next round
+                // would take for convergence. Let Levenberg-Marquardt shrink its region until one
+                // is taken.
+                ceres::Solver::Options retry = solver_options;
+                retry.max_num_iterations = std::max(config.solver_iterations, kRetryIterations);
+                ceres::Solve(retry, &problem, &summary);
+            }
+            stats.optimisation_s = Seconds(optimisation_start);
+            result.optimisation_s += stats.optimisation_s;
             result.iterations.push_back(stats);
-            break;
+            mapping::CheckFinitePoses(poses.front().data(), n, input.t);
         }
+        return false;
+    };
+    result.converged = alternate();
 
-        // Minimisation over all poses with the association held (eq. 5).
-        const auto optimisation_start = Clock::now();
-        for (std::size_t s = 1; s < n; ++s) {
-            if (scan_costs[s]) scan_costs[s]->Reset(associations[s].inliers);
+    if (config.links == MappingLinks::kConsistent) {
+        // The links are found on the consecutive alignment's poses: locally consistent, so a
+        // return to an area lands near enough to it for eq. 3's association.
+        const auto search_start = Clock::now();
+        std::vector<Pose> current;
+        current.reserve(n);
+        for (const PoseBlock& b : poses) current.push_back(ToPose(b));
+        std::vector<ScanLink> found =
+            mapping::FindScanLinks(prepared.points_c, input.t, current, mount, config);
+        links.reserve(found.size());
+        for (const ScanLink& l : found) {
+            if (!prepared.trees[l.a] || !prepared.trees[l.b]) continue;
+            Link& link = links.emplace_back();
+            link.result = l;
+            link.cost = new mapping::ScanConsistencyCost({}, R_sc.data(), mount.t_carriage_sensor);
+            link.loss = new ceres::LossFunctionWrapper(LinkLoss(0, config), ceres::TAKE_OWNERSHIP);
+            problem.AddResidualBlock(mapping::ScanConsistencyCost::Create(link.cost), link.loss,
+                                     poses[l.a].data(), poses[l.b].data());
         }
-        ceres::Solver::Summary summary;
-        ceres::Solve(solver_options, &problem, &summary);
-        if (summary.num_successful_steps == 0 &&
-            summary.termination_type == ceres::NO_CONVERGENCE) {
-            // Every step tried was rejected: the poses did not move, which the next round would
-            // take for convergence. Let Levenberg-Marquardt shrink its region until one is taken.
-            ceres::Solver::Options retry = solver_options;
-            retry.max_num_iterations = std::max(config.solver_iterations, kRetryIterations);
-            ceres::Solve(retry, &problem, &summary);
+        result.link_search_s = Seconds(search_start);
+        if (!links.empty()) {
+            result.converged = alternate();
+            // A link whose returns mostly find nothing near at the solution joined scans that do
+            // not see the same surfaces (or a place that changed): left out, the rest solved again.
+            bool rejected = false;
+            for (Link& link : links) {
+                const double share = link.result.associated
+                                         ? static_cast<double>(link.result.inliers) /
+                                               static_cast<double>(link.result.associated)
+                                         : 0.0;
+                if (share >= config.link_min_inliers) continue;
+                link.result.rejected = rejected = true;
+                link.cost->Reset({});
+            }
+            if (rejected) result.converged = alternate();
         }
-        stats.optimisation_s = Seconds(optimisation_start);
-        result.optimisation_s += stats.optimisation_s;
-        result.iterations.push_back(stats);
-        mapping::CheckFinitePoses(poses.front().data(), n, input.t);
     }
+    for (const Link& link : links) result.links.push_back(link.result);
+    for (std::size_t s = 1; s < n; ++s) result.consecutive_pairs += scan_costs[s] != nullptr;
+    for (std::string& warning : mapping::LinkWarnings(result.links, input.t, config))
+        result.warnings.push_back(std::move(warning));
 
     result.poses.reserve(n);
     for (const PoseBlock& b : poses) result.poses.push_back(ToPose(b));

@@ -26,10 +26,13 @@ MapResult FullResult() {
     a.config.pair_search_rad = 0.8;
     a.config.prior_sd_m = 0.1 / 3.0;
     a.converged = true;
-    a.iterations = {{1234.5678901234567, 0.0, 12.25, 1222.3, 5000, 17, 0.125, 0.25},
-                    {1200.0, 0.0, 11.0, 1189.0, 5010, 7, 0.1, 0.0}};
+    a.iterations = {{1234.5678901234567, 0.0, 12.25, 1222.3, 5000, 17, 0, 0.125, 0.25},
+                    {1200.0, 0.0, 11.0, 1189.0, 5010, 7, 2, 0.1, 0.0}};
+    a.consecutive_pairs = 2600;
+    a.links = {{{10, 900, 180.5, 0.75, 40, 45, false}, 2.0, 182.5, 1.0, 2.0, 1.25, 2.5},
+               {{15, 1200, 240.0, 0.5, 3, 45, true}, 3.0, 243.0, -1.0, 0.5, -1.5, 0.25}};
     a.pairs_reoriented = 3;
-    a.timing = {0.14, 0.15, 0.15, 0.65, 4110.7692307692305};
+    a.timing = {0.14, 0.15, 0.15, 0.02, 0.65, 4110.7692307692305};
     a.warnings = {"509 scans fall in gaps", "a second warning"};
     r.points = 481234;
     r.files.report = "page.html";
@@ -62,6 +65,12 @@ TEST(MapResult, ReadsBackWhatWasWrittenAndRewritesTheSameBytes) {
     EXPECT_EQ(read.alignment.iterations[0].nll, 1234.5678901234567);
     EXPECT_EQ(read.alignment.iterations[0].outliers, 17u);
     EXPECT_EQ(read.alignment.timing.scans_per_s, 4110.7692307692305);
+    EXPECT_EQ(read.alignment.config.links, MappingLinks::kConsistent);
+    EXPECT_EQ(read.alignment.consecutive_pairs, 2600u);
+    ASSERT_EQ(read.alignment.links.size(), 2u);
+    EXPECT_EQ(read.alignment.links[1].link.b, 1200u);
+    EXPECT_TRUE(read.alignment.links[1].link.rejected);
+    EXPECT_EQ(read.alignment.links[0].y_b, 2.5);
     EXPECT_EQ(read.alignment.warnings, written.alignment.warnings);
     EXPECT_EQ(read.files.report, "page.html");
     EXPECT_EQ(read.elevation.origin_x_m, -12.3456789);

@@ -34,12 +34,21 @@ struct MapFiles {
 
 struct MapTiming {
     double pair_search_s = 0.0, association_s = 0.0, optimisation_s = 0.0;
+    double link_search_s = 0.0;
     double total_s = 0.0;      // wall time of the alignment
     double scans_per_s = 0.0;  // scans / total_s (0 when total_s is 0)
 };
 
+// A link between non-consecutive scans as map.json lists it: the scans' times and their aligned
+// carriage positions (x, y in W), for the report's drawing of the loops.
+struct LinkSummary {
+    ScanLink link;
+    double t_a = 0.0, t_b = 0.0;
+    double x_a = 0.0, y_a = 0.0, x_b = 0.0, y_b = 0.0;
+};
+
 // The alignment as `sistr map` and `sistr map-eval` report it: map.json's top-level "scans",
-// "config", "converged", "iterations", "pairs_reoriented", "timing" and "warnings".
+// "config", "converged", "iterations", "pairs_reoriented", "links", "timing" and "warnings".
 struct AlignmentSummary {
     std::size_t scans = 0;
     // As written: the keys of map.json's "config"; the others keep MappingConfig's defaults when
@@ -48,6 +57,8 @@ struct AlignmentSummary {
     bool converged = false;
     std::vector<MappingIteration> iterations;
     std::size_t pairs_reoriented = 0;
+    std::size_t consecutive_pairs = 0;  // (t-1, t) with an eq. 3 term
+    std::vector<LinkSummary> links;     // the non-consecutive ones, rejected included
     MapTiming timing;
     std::vector<std::string> warnings;
 };

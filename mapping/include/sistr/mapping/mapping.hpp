@@ -18,6 +18,14 @@
 
 namespace sistr::mapping {
 
+// Which scan pairs eq. 3 ties: the paper's consecutive ones only, or every pair that sees the same
+// surfaces (scan_links.hpp), so that a return to an area minutes later (a loop) holds the map
+// together where slow drift (encoder wander, odometry) is common to neighbouring scans.
+enum class MappingLinks {
+    kConsecutive,  // eq. 3 over (t-1, t) only, as written in the paper
+    kConsistent,   // and over the pairs found by their overlap, solved jointly (the default)
+};
+
 enum class MappingDof {
     kSixDof,  // x y z roll pitch yaw: the downward-looking 3-D case
     kPlanar,  // x y yaw, z roll pitch held: horizontal scans of a ground robot (CARMEN logs)
@@ -60,6 +68,23 @@ struct MappingConfig {
     double pair_search_rad = 0.0;
     double pair_search_step_rad = 0.1;
 
+    // Consistent links (kConsistent): after the consecutive alternation settles, every
+    // link_every-th scan is tied to at most links_per_scan earlier visits of what it sees: scans at
+    // least link_min_gap_s before it whose returns share at least link_min_overlap of their cells
+    // (link_cell_m; 6-DOF: within link_max_off_plane_m of its scan plane, as eq. 3 compares
+    // in-plane), each visit's best. A link's eq. 3 term passes a Cauchy loss of scale
+    // link_loss_chi2 per inlier; a link with fewer than link_min_inliers of its points inliers at
+    // the solution is rejected (named in a warning) and the rest solved again.
+    MappingLinks links = MappingLinks::kConsistent;
+    int link_every = 5;
+    int links_per_scan = 4;
+    double link_min_gap_s = 5.0;
+    double link_cell_m = 0.1;
+    double link_min_overlap = 0.5;
+    double link_max_off_plane_m = 0.015;
+    double link_loss_chi2 = 4.0;
+    double link_min_inliers = 0.5;
+
     // Defaults for a noisy rotorcraft pose source (GPS-class absolute, INS-class differential).
     static MappingConfig Rotorcraft();
     // Defaults for planar logs: odometry as eq. 2, no eq. 1.
@@ -82,8 +107,19 @@ struct MappingIteration {
     double nll_scans = 0.0;
     std::size_t inliers = 0;  // associations below alpha
     std::size_t outliers = 0;
+    std::size_t links = 0;        // non-consecutive pairs in eq. 3 (MappingLinks::kConsistent)
     double association_s = 0.0;   // wall time of this step's association
     double optimisation_s = 0.0;  // and of its minimisation (0 for the last, converged one)
+};
+
+// A pair of non-consecutive scans tied by eq. 3 (MappingLinks::kConsistent), a < b.
+struct ScanLink {
+    std::size_t a = 0, b = 0;
+    double dt_s = 0.0;           // t_b - t_a
+    double overlap = 0.0;        // share of cells in common when it was found
+    std::size_t inliers = 0;     // at the solution (the last association)
+    std::size_t associated = 0;  // points of b tried
+    bool rejected = false;       // fewer than link_min_inliers inliers: left out
 };
 
 struct MappingResult {
@@ -96,6 +132,9 @@ struct MappingResult {
     std::size_t pairs_reoriented =
         0;  // pairs whose initial yaw moved > pair_search_step_rad / 2 off the measured
     std::vector<std::string> warnings;  // featureless stretches, scans without returns
+    std::size_t consecutive_pairs = 0;  // pairs (t-1, t) with an eq. 3 term
+    std::vector<ScanLink> links;        // the non-consecutive ones, rejected included
+    double link_search_s = 0.0;
 };
 
 // Throws sistr::Error for empty input, mismatched sizes, non-finite poses or times, times that do

@@ -4,6 +4,7 @@
 // points to the true scene surfaces (the scene is read here only); the relation metric of
 // Kuemmerle et al. 2009 ("On measuring the accuracy of SLAM algorithms", Auton. Robots 27(4)).
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -46,6 +47,14 @@ std::vector<Relation> ReadRelations(const std::filesystem::path& file);
 // (max_dt_s <= 0), or every pair with 0 < t2 - t1 <= max_dt_s.
 std::vector<Relation> RelationsFromPoses(const std::vector<double>& t,
                                          const std::vector<Pose>& reference, double max_dt_s);
+
+// Relations between scans i < j with min_dt_s < t_j - t_i <= max_dt_s (max_dt_s infinite: the
+// whole run): every such pair when there are at most `count`, else `count` pairs drawn uniformly
+// without replacement by a generator seeded with `seed` (the same sample every run), in time
+// order. The span-wise figures of `sistr map-eval` (up to 100 s, the whole run).
+std::vector<Relation> SampledRelations(const std::vector<double>& t,
+                                       const std::vector<Pose>& reference, double min_dt_s,
+                                       double max_dt_s, std::size_t count, std::uint64_t seed);
 
 struct RelationError {
     std::size_t relations = 0;

@@ -20,6 +20,7 @@ namespace sistr::mapping {
 struct MappingOverrides {
     std::optional<MappingDof>
         dof;  // unset: planar when the recording is level (mapping_recording.hpp)
+    std::optional<MappingLinks> links;
     std::optional<bool> use_pose_prior;
     std::optional<double> prior_sd_m, prior_sd_rad;
     std::optional<double> differential_sd_m, differential_sd_rad;
