@@ -89,6 +89,11 @@ WrittenMap MapAndWrite(const std::filesystem::path& recording_dir, const MapJobO
     result.points = points.size();
     result.elevation = {elevation.cell_m,   elevation.cols, elevation.rows, elevation.origin_x,
                         elevation.origin_y, z_min,          z_max};
+    result.sharpness.planar = mapped.config.dof == MappingDof::kPlanar;
+    result.sharpness.before =
+        OccupiedCells(points_before, result.sharpness.cell_m, result.sharpness.planar);
+    result.sharpness.after =
+        OccupiedCells(points, result.sharpness.cell_m, result.sharpness.planar);
     if (options.noise.sigma_m > 0.0) result.added_position_noise = options.noise;
     result.evaluation = Evaluate(mapped, options.noise, points_before, points);
     WriteMapJson(result, out_dir / "map.json");

@@ -36,6 +36,7 @@ Json ConfigJson(const MappingConfig& c) {
             {"link_min_gap_s", c.link_min_gap_s},
             {"link_cell_m", c.link_cell_m},
             {"link_min_overlap", c.link_min_overlap},
+            {"link_max_distance_m", c.link_max_distance_m},
             {"link_max_off_plane_m", c.link_max_off_plane_m},
             {"link_loss_chi2", c.link_loss_chi2},
             {"link_min_inliers", c.link_min_inliers}};
@@ -111,6 +112,10 @@ Json ResultJson(const MapResult& r) {
                       {"z_max_m", e.z_max_m},
                       {"png", kElevationPng},
                       {"tiff", kElevationTiff}};
+    j["sharpness"] = {{"cell_m", r.sharpness.cell_m},
+                      {"grid", r.sharpness.planar ? "x-y" : "x-y-z"},
+                      {"occupied_cells_before", r.sharpness.before},
+                      {"occupied_cells_after", r.sharpness.after}};
     if (const auto& noise = r.added_position_noise) {
         j["added_position_noise"] = {
             {"sigma_m", noise->sigma_m}, {"tau_s", noise->tau_s}, {"seed", noise->seed}};
@@ -150,6 +155,7 @@ MappingConfig ReadConfig(const JsonFields& f) {
     c.link_min_gap_s = f.Get<double>("/config/link_min_gap_s");
     c.link_cell_m = f.Get<double>("/config/link_cell_m");
     c.link_min_overlap = f.Get<double>("/config/link_min_overlap");
+    c.link_max_distance_m = f.Get<double>("/config/link_max_distance_m");
     c.link_max_off_plane_m = f.Get<double>("/config/link_max_off_plane_m");
     c.link_loss_chi2 = f.Get<double>("/config/link_loss_chi2");
     c.link_min_inliers = f.Get<double>("/config/link_min_inliers");
@@ -305,6 +311,14 @@ MapResult ReadMapJson(const std::filesystem::path& file) {
     e.origin_y_m = f.Get<double>("/elevation/origin_y_m");
     e.z_min_m = f.Get<double>("/elevation/z_min_m");
     e.z_max_m = f.Get<double>("/elevation/z_max_m");
+    r.sharpness.cell_m = f.Get<double>("/sharpness/cell_m");
+    const std::string grid = f.Get<std::string>("/sharpness/grid");
+    if (grid != "x-y" && grid != "x-y-z")
+        throw Error(f.Where("/sharpness/grid") + " is \"" + grid +
+                    "\", expected \"x-y\" or \"x-y-z\"");
+    r.sharpness.planar = grid == "x-y";
+    r.sharpness.before = f.Get<std::size_t>("/sharpness/occupied_cells_before");
+    r.sharpness.after = f.Get<std::size_t>("/sharpness/occupied_cells_after");
     if (f.Has("/added_position_noise")) {
         r.added_position_noise = PositionNoise{f.Get<double>("/added_position_noise/sigma_m"),
                                                f.Get<double>("/added_position_noise/tau_s"),

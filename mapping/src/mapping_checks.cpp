@@ -92,6 +92,7 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
         RequirePositive(config.link_min_gap_s, "link_min_gap_s");
         RequirePositive(config.link_cell_m, "link_cell_m");
         RequirePositive(config.link_min_overlap, "link_min_overlap");
+        RequirePositive(config.link_max_distance_m, "link_max_distance_m");
         RequirePositive(config.link_max_off_plane_m, "link_max_off_plane_m");
         RequirePositive(config.link_loss_chi2, "link_loss_chi2");
         if (config.link_every < 1 || config.links_per_scan < 1 || config.link_min_overlap > 1.0 ||

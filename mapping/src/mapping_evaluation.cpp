@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -138,6 +139,19 @@ std::vector<Relation> RelationsFromPoses(const std::vector<double>& t,
         }
     }
     return relations;
+}
+
+std::size_t OccupiedCells(const std::vector<Eigen::Vector3d>& points_w, double cell_m,
+                          bool planar) {
+    std::vector<std::array<std::int64_t, 3>> cells;
+    cells.reserve(points_w.size());
+    for (const Eigen::Vector3d& p : points_w) {
+        cells.push_back({static_cast<std::int64_t>(std::floor(p.x() / cell_m)),
+                         static_cast<std::int64_t>(std::floor(p.y() / cell_m)),
+                         planar ? 0 : static_cast<std::int64_t>(std::floor(p.z() / cell_m))});
+    }
+    std::sort(cells.begin(), cells.end());
+    return static_cast<std::size_t>(std::unique(cells.begin(), cells.end()) - cells.begin());
 }
 
 std::vector<Relation> SampledRelations(const std::vector<double>& t,

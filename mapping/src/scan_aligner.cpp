@@ -57,6 +57,9 @@ MappingConfig MappingConfig::PlanarOdometry() {
     config.point_normal_sd_m = 0.03;
     // Links: a building's floor plan in 1 m cells (the logs' returns reach tens of metres).
     config.link_cell_m = 1.0;
+    // A scan's returns reach tens of metres: scans far apart share distant walls' cells, where a
+    // small error in yaw is a large one in position. Links join scans taken within a few metres.
+    config.link_max_distance_m = 3.0;
     return config;
 }
 

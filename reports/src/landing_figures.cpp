@@ -13,11 +13,12 @@ namespace {
 
 constexpr int kWidthPx = 900;
 constexpr int kHeightPx = 760;
-constexpr int kGrey = 14, kRed = 13, kGreen = 12, kLightGreen = 11;
+constexpr int kGrey = 14, kRed = 13, kGreen = 12, kLightGreen = 11, kWhite = 10;
 
 void SetColours(plstream& pls) {
     pls.scol0(kGrey, 170, 170, 170);
     pls.scol0(kRed, 220, 30, 30);
+    pls.scol0(kWhite, 255, 255, 255);
     pls.scol0(kGreen, 20, 170, 40);
     pls.scol0(kLightGreen, 205, 240, 205);
 }
@@ -98,7 +99,8 @@ void MarkSite(plstream& pls, const LandingSiteMark& site) {
 
 void WriteRaster(const LandingRaster& raster, const std::string& title, const std::string& label,
                  const std::optional<LandingSiteMark>& site, const std::filesystem::path& png,
-                 const std::optional<std::pair<double, double>>& colour_range = std::nullopt) {
+                 const std::optional<std::pair<double, double>>& colour_range = std::nullopt,
+                 const RasterSegments& segments = {}) {
     if (raster.rows <= 0 || raster.cols <= 0 ||
         raster.values.size() !=
             static_cast<std::size_t>(raster.rows) * static_cast<std::size_t>(raster.cols)) {
@@ -130,6 +132,10 @@ void WriteRaster(const LandingRaster& raster, const std::string& title, const st
     pls.imagefr(columns.data(), raster.cols, raster.rows, e.x0, e.x1, e.y0, e.y1, lo, hi, lo, hi,
                 nullptr, nullptr);
     if (site) MarkSite(pls, *site);
+    pls.col0(kWhite);
+    for (const auto& l : segments.kept) pls.join(l[0], l[1], l[2], l[3]);
+    pls.col0(kRed);
+    for (const auto& l : segments.rejected) pls.join(l[0], l[1], l[2], l[3]);
     canvas.Foreground();
     pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
     pls.lab("x (m)", "y (m)", title.c_str());
@@ -183,8 +189,9 @@ std::pair<double, double> RasterColourRange(const LandingRaster& raster) {
 
 void WriteRasterFigure(const LandingRaster& raster, const std::string& title,
                        const std::string& label, const std::filesystem::path& png,
-                       const std::pair<double, double>& colour_range) {
-    WriteRaster(raster, title, label, std::nullopt, png, colour_range);
+                       const std::pair<double, double>& colour_range,
+                       const RasterSegments& segments) {
+    WriteRaster(raster, title, label, std::nullopt, png, colour_range, segments);
 }
 
 LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,

@@ -1,5 +1,6 @@
 #include "sistr/reports/map_report.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,61 @@ PageSection Accuracy(const MapResult& r) {
     return section;
 }
 
+// Which pairs eq. 3 tied, the map's sharpness before and after, and the links left out.
+PageSection Consistency(const MapResult& r) {
+    const mapping::AlignmentSummary& a = r.alignment;
+    PageSection section;
+    section.heading = "Scan pairs and sharpness";
+    const bool consistent = a.config.links == mapping::MappingLinks::kConsistent;
+    section.facts.push_back(
+        {"eq. 3 over", consistent
+                           ? "consecutive scans and every pair found seeing the same surfaces"
+                           : "consecutive scans only (the paper's form, --links consecutive)"});
+    section.facts.push_back({"consecutive pairs", std::to_string(a.consecutive_pairs)});
+    std::vector<double> spans;
+    std::size_t rejected = 0;
+    for (const mapping::LinkSummary& l : a.links) {
+        rejected += l.link.rejected;
+        if (!l.link.rejected) spans.push_back(l.t_b - l.t_a);
+    }
+    if (consistent) {
+        std::string links = std::to_string(a.links.size() - rejected) + " kept, " +
+                            std::to_string(rejected) + " rejected";
+        if (!spans.empty()) {
+            std::sort(spans.begin(), spans.end());
+            links += "; apart in time " + Fixed(spans.front(), 1) + " s to " +
+                     Fixed(spans.back(), 1) + " s, median " + Fixed(spans[spans.size() / 2], 1) +
+                     " s";
+        }
+        section.facts.push_back({"links between non-consecutive scans", links});
+        section.facts.push_back({"link search", Fixed(a.timing.link_search_s, 3) + " s"});
+    }
+    const mapping::MapSharpness& sharp = r.sharpness;
+    section.facts.push_back(
+        {"sharpness: occupied " + Fixed(100.0 * sharp.cell_m, 0) + " cm cells (" +
+             (sharp.planar ? "x-y" : "x-y-z") + "), fewer is crisper",
+         "before " + std::to_string(sharp.before) + ", after " + std::to_string(sharp.after)});
+    if (rejected > 0) {
+        PageTable table{{"scan a", "t a (s)", "scan b", "t b (s)", "inliers", "of"}, {}};
+        for (const mapping::LinkSummary& l : a.links) {
+            if (!l.link.rejected) continue;
+            table.rows.push_back({std::to_string(l.link.a), Fixed(l.t_a, 3),
+                                  std::to_string(l.link.b), Fixed(l.t_b, 3),
+                                  std::to_string(l.link.inliers),
+                                  std::to_string(l.link.associated)});
+        }
+        section.tables.push_back(std::move(table));
+        section.notes.push_back(
+            "Rejected: fewer than " + Fixed(100.0 * a.config.link_min_inliers, 0) +
+            " % of the later scan's returns found a return of the earlier one near them at the "
+            "solution; the link was left out and the rest solved again. Drawn red on the "
+            "aligned elevation, the kept links white.");
+    } else if (!a.links.empty()) {
+        section.notes.push_back("The kept links are drawn white on the aligned elevation.");
+    }
+    return section;
+}
+
 PageSection Iterations(const MapResult& r) {
     PageSection section;
     section.heading = "Eq. 5 per iteration";
@@ -145,15 +201,18 @@ void WriteMapReport(const std::filesystem::path& out_dir, const MapResult& resul
                     const mapping::ElevationMap& elevation_before,
                     const mapping::ElevationMap& elevation_after) {
     const mapping::MapFiles& files = result.files;
-    std::vector<PageSection> sections = {Alignment(result), Accuracy(result)};
+    std::vector<PageSection> sections = {Alignment(result), Accuracy(result), Consistency(result)};
 
     // One colour range, the aligned map's, so the two compare cell by cell.
     const LandingRaster before = Raster(elevation_before), after = Raster(elevation_after);
     const auto range = RasterColourRange(after);
     WriteRasterFigure(before, "before: on the measured poses", "elevation (m)",
                       out_dir / files.report_before_png, range);
+    RasterSegments loops;
+    for (const mapping::LinkSummary& l : result.alignment.links)
+        (l.link.rejected ? loops.rejected : loops.kept).push_back({l.x_a, l.y_a, l.x_b, l.y_b});
     WriteRasterFigure(after, "after: on the aligned poses", "elevation (m)",
-                      out_dir / files.report_after_png, range);
+                      out_dir / files.report_after_png, range, loops);
     PageSection maps;
     maps.heading = "Elevation";
     maps.figures = {

@@ -36,6 +36,7 @@ MapResult FullResult() {
     a.warnings = {"509 scans fall in gaps", "a second warning"};
     r.points = 481234;
     r.files.report = "page.html";
+    r.sharpness = {0.05, true, 123456, 98765};
     r.elevation = {0.05, 640, 480, -12.3456789, 7.5, -0.125, 2.75};
     r.added_position_noise = PositionNoise{0.03, 2.5, 18446744073709551615ull};
     PoseError before;
@@ -73,6 +74,8 @@ TEST(MapResult, ReadsBackWhatWasWrittenAndRewritesTheSameBytes) {
     EXPECT_EQ(read.alignment.links[0].y_b, 2.5);
     EXPECT_EQ(read.alignment.warnings, written.alignment.warnings);
     EXPECT_EQ(read.files.report, "page.html");
+    EXPECT_TRUE(read.sharpness.planar);
+    EXPECT_EQ(read.sharpness.after, 98765u);
     EXPECT_EQ(read.elevation.origin_x_m, -12.3456789);
     EXPECT_EQ(read.elevation.rows, 480);
     ASSERT_TRUE(read.added_position_noise.has_value());

@@ -83,12 +83,21 @@ struct MapEvaluation {
     std::optional<BeforeAfter<MapError>> map_error_vs_scene;
 };
 
+// Occupied cells of a 5 cm grid (mapping_evaluation.hpp's OccupiedCells) of the map on the
+// measured poses and on the aligned ones: fewer is crisper.
+struct MapSharpness {
+    double cell_m = 0.05;
+    bool planar = false;  // an x-y grid; else x-y-z
+    std::size_t before = 0, after = 0;
+};
+
 struct MapResult {
     std::string recording;  // the recording directory mapped
     AlignmentSummary alignment;
     std::size_t points = 0;  // of map.ply
     MapFiles files;
     ElevationSummary elevation;
+    MapSharpness sharpness;
     std::optional<PositionNoise> added_position_noise;
     MapEvaluation evaluation;
 };

@@ -71,16 +71,19 @@ struct MappingConfig {
     // Consistent links (kConsistent): after the consecutive alternation settles, every
     // link_every-th scan is tied to at most links_per_scan earlier visits of what it sees: scans at
     // least link_min_gap_s before it whose returns share at least link_min_overlap of their cells
-    // (link_cell_m; 6-DOF: within link_max_off_plane_m of its scan plane, as eq. 3 compares
-    // in-plane), each visit's best. A link's eq. 3 term passes a Cauchy loss of scale
-    // link_loss_chi2 per inlier; a link with fewer than link_min_inliers of its points inliers at
-    // the solution is rejected (named in a warning) and the rest solved again.
+    // (link_cell_m) from a sensor position within link_max_distance_m (6-DOF: within
+    // link_max_off_plane_m of its scan plane, as eq. 3 compares in-plane), each visit's best. A
+    // link's eq. 3 term passes a Cauchy loss of scale link_loss_chi2 per inlier; a link with fewer
+    // than link_min_inliers of its points inliers at the solution is rejected (named in a warning)
+    // and the rest solved again.
     MappingLinks links = MappingLinks::kConsistent;
     int link_every = 5;
     int links_per_scan = 4;
     double link_min_gap_s = 5.0;
     double link_cell_m = 0.1;
     double link_min_overlap = 0.5;
+    double link_max_distance_m = 1.0;  // between the two scans' sensors
+
     double link_max_off_plane_m = 0.015;
     double link_loss_chi2 = 4.0;
     double link_min_inliers = 0.5;

@@ -33,6 +33,11 @@ struct MapError {
 MapError CompareToScene(const std::vector<Eigen::Vector3d>& points_w,
                         const recording::Scene& scene);
 
+// Map sharpness: how many cells of a regular grid (cell_m; x-y for a planar map, x-y-z for a
+// 6-DOF one) hold at least one point. A map whose scans are placed consistently draws each
+// surface once, a doubled wall twice: fewer cells is crisper. Needs no reference.
+std::size_t OccupiedCells(const std::vector<Eigen::Vector3d>& points_w, double cell_m, bool planar);
+
 // A relation (t1, t2, reference motion from the pose at t1 to the pose at t2, in the frame of
 // the pose at t1): one line `t1 t2 x y z roll pitch yaw` of a .relations file.
 struct Relation {

@@ -3,6 +3,7 @@
 // flatness view of its Fig. 8, as PNG images. Inputs are plain rasters and points in the world
 // frame W (m), so any landing-zone result can be drawn.
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -55,9 +56,16 @@ LandingPanelFiles WriteLandingPanels(const LandingPanels& panels,
 // One raster overhead, metres equal on both axes, coloured over colour_range (values outside it
 // clamped, unknown cells grey) with its colour bar labelled `label`: two rasters drawn over one
 // range compare cell by cell (`sistr map`'s elevation before and after alignment).
+// Line segments drawn over a raster figure, (x0, y0, x1, y1) in its metres: a map's links
+// between scans that see the same surfaces, kept (white) and rejected (red).
+struct RasterSegments {
+    std::vector<std::array<double, 4>> kept, rejected;
+};
+
 void WriteRasterFigure(const LandingRaster& raster, const std::string& title,
                        const std::string& label, const std::filesystem::path& png,
-                       const std::pair<double, double>& colour_range);
+                       const std::pair<double, double>& colour_range,
+                       const RasterSegments& segments = {});
 // The range the panels colour a raster over: its least known value to its 98th percentile, at
 // least 0.01 wide.
 std::pair<double, double> RasterColourRange(const LandingRaster& raster);
