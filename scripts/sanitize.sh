@@ -4,8 +4,9 @@
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
 # the end-to-end numerical runs (the downwash descent's diagnosis and the truth generator's
-# catalogue, 33 diagnoses, among them) and the four public logs' mapping with it off (ASan's
-# default), which it makes twice as slow (15 s to 3 min each without it). Every test runs, the
+# catalogue, 33 diagnoses, among them), the four public logs' mapping and the wandering-encoder
+# flights' (7000-8400 scans each) with it off (ASan's default), which it makes twice as slow
+# (15 s to 3 min each without it). Every test runs, the
 # truth generator's three Python-only ones too (they run no code a sanitizer instruments, 45 s of
 # a core). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says
 # why). docs/reliability.md has the times.
@@ -14,7 +15,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
-heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
+heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue'
+heavy+='|(Tuning|HeldOut)/CliMapWander\.|CliMapWander\.PosesAreBitIdentical)'
 exclude="${SANITIZE_EXCLUDE:-^\$}"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)

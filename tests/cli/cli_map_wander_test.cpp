@@ -1,0 +1,118 @@
+// `sistr map` against slowly wandering encoders (issue 21, docs/mapping.md "Proof against
+// wandering encoders"): simulated rig flights (tests/mapping/wander_flight.hpp) whose truth lies
+// beside the recording, never in it, mapped with the command's defaults and scored against that
+// truth. Goals, centred RMS over the scans: position (y, z) at most 0.4 x the raw encoders and
+// 0.6 x the commanded path, roll and pitch at most 0.5 x the raw encoders. The tuning flights may
+// be tuned on; the held-out ones (other seeds, another layout of boxes) never. And the tool reads
+// enc_* only: altering every cmd_* and removing the scene leaves the poses bit for bit.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "cli_support.hpp"
+#include "file_text.hpp"
+#include "sistr/recording/gantry_csv.hpp"
+#include "sistr/recording/recording.hpp"
+#include "sistr/recording/recording_metadata.hpp"
+#include "temp_dir.hpp"
+#include "wander_flight.hpp"
+#include "wander_score.hpp"
+
+namespace sistr::testing {
+namespace {
+
+class CliMapWander : public ::testing::TestWithParam<NamedFlight> {};
+
+const auto kFlightName = [](const ::testing::TestParamInfo<NamedFlight>& info) {
+    return std::string(info.param.name);
+};
+INSTANTIATE_TEST_SUITE_P(Tuning, CliMapWander, ::testing::ValuesIn(TuningFlights()), kFlightName);
+INSTANTIATE_TEST_SUITE_P(HeldOut, CliMapWander, ::testing::ValuesIn(HeldOutFlights()), kFlightName);
+
+TEST_P(CliMapWander, MapsNearerTheTruthThanTheEncodersAndTheCommandedPath) {
+    const NamedFlight& named = GetParam();
+    const TempDir dir(std::string("cli-map-wander-") + named.name);
+    const WanderFlight flight = GenerateWanderFlight(named.spec, dir / "flight");
+    const CommandResult map =
+        RunSistr({"map", flight.recording_dir.string(), "--out", (dir / "map").string()});
+    ASSERT_EQ(map.status, 0) << map.err;
+    const FlightScore score =
+        ScoreFlight(flight.recording_dir, flight.truth_poses, dir / "map" / "poses.csv");
+    const std::string title =
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) +
+        "/" + named.name + ": " + std::to_string(score.scans) + " scans";
+    std::cout << ScoreTable(title, score) << std::flush;
+
+    for (Axis axis : {Axis::kY, Axis::kZ}) {
+        EXPECT_LE(score.mapped[axis], 0.4 * score.raw[axis]) << AxisName(axis) << " vs raw";
+        EXPECT_LE(score.mapped[axis], 0.6 * score.commanded[axis]) << AxisName(axis) << " vs cmd";
+    }
+    EXPECT_LE(score.mapped[Axis::kRoll], 0.5 * score.raw[Axis::kRoll]);
+    if (named.spec.floor == FlightFloor::kBoxes) {
+        EXPECT_LE(score.mapped[Axis::kPitch], 0.5 * score.raw[Axis::kPitch]);
+    } else {
+        // Pitch tilts the scan plane about its own in-plane y axis: over a floor and walls that
+        // are flat along x, every return slides along its surface and its range changes by
+        // 1 - cos(pitch) (5e-5 at 10 mrad, 0.1 mm at 2 m). No scan sees it; a mapper can only
+        // keep the encoders' pitch, not make it worse.
+        EXPECT_LE(score.mapped[Axis::kPitch], 1.1 * score.raw[Axis::kPitch]);
+    }
+}
+
+// gantry.csv with every cmd_* value moved by 0.1 (m or rad).
+void AlterCommands(const std::filesystem::path& dir) {
+    std::vector<GantrySample> gantry = recording::ReadGantryCsv(dir / "gantry.csv");
+    recording::GantryCsvWriter out(dir / "gantry.csv");
+    for (GantrySample sample : gantry) {
+        for (double& v : sample.commanded.values) v += 0.1;
+        out.Append(sample);
+    }
+    out.Flush();
+}
+
+TEST(CliMapWander, PosesAreBitIdenticalWithEveryCommandAlteredAndTheSceneRemoved) {
+    const TempDir dir("cli-map-wander-blind");
+    const NamedFlight named = TuningFlights().front();
+    ASSERT_TRUE(named.spec.scene_in_recording);
+    const WanderFlight flight = GenerateWanderFlight(named.spec, dir / "flight");
+    const auto copy = dir / "altered";
+    std::filesystem::copy(flight.recording_dir, copy);
+    AlterCommands(copy);
+    std::filesystem::remove(copy / "scene.json");
+    recording::RecordingMetadata metadata = recording::ReadRecordingMetadata(copy);
+    metadata.scene_path.clear();  // recording.json names no scene (a field recording)
+    recording::WriteRecordingMetadata(copy, metadata);
+    const recording::Recording altered = recording::ReadRecording(copy, {.need_scans = true});
+    ASSERT_FALSE(altered.scene.has_value());
+    const recording::Recording original = recording::ReadRecording(flight.recording_dir);
+    ASSERT_NEAR(altered.gantry[7].commanded.values[1], original.gantry[7].commanded.values[1] + 0.1,
+                1e-12);
+    ASSERT_EQ(altered.gantry[7].encoder, original.gantry[7].encoder);
+
+    for (const auto& [recording, out] : {std::pair{flight.recording_dir, dir / "map-original"},
+                                         std::pair{copy, dir / "map-altered"}}) {
+        const CommandResult map = RunSistr({"map", recording.string(), "--out", out.string()});
+        ASSERT_EQ(map.status, 0) << map.err;
+    }
+    const std::string poses = FileText(dir / "map-original" / "poses.csv");
+    EXPECT_GT(poses.size(), 100000u);
+    EXPECT_EQ(FileText(dir / "map-altered" / "poses.csv"), poses);
+    EXPECT_EQ(FileText(dir / "map-altered" / "map.ply"),
+              FileText(dir / "map-original" / "map.ply"));
+}
+
+TEST(Conformance, AFlightWithWanderingEncodersPassesTheIndependentChecker) {
+    SISTR_SKIP_WITHOUT_SHARED(kChecker);
+    const TempDir dir("conformance-wander");
+    for (const NamedFlight& named : {TuningFlights().front(), TuningFlights().back()}) {
+        const WanderFlight flight = GenerateWanderFlight(named.spec, dir / named.name);
+        const CommandResult check = CheckRecording(flight.recording_dir, /*need_scans=*/true);
+        EXPECT_EQ(check.status, 0) << named.name << ": " << check.out << check.err;
+        EXPECT_NE(check.out.find(std::to_string(flight.scans) + " scans of 361 beams"),
+                  std::string::npos)
+            << check.out;
+    }
+}
+
+}  // namespace
+}  // namespace sistr::testing
