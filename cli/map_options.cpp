@@ -12,6 +12,10 @@ mapping::MappingOverrides MapOptions::Overrides() const {
     if (dof == "planar") o.dof = mapping::MappingDof::kPlanar;
     o.links = links == "consecutive" ? mapping::MappingLinks::kConsecutive
                                      : mapping::MappingLinks::kConsistent;
+    o.link_every = link_every;
+    o.links_per_scan = links_per_scan;
+    o.link_max_distance_m = link_max_distance_m;
+    o.link_min_overlap = link_min_overlap;
     if (no_prior) o.use_pose_prior = false;
     if (prior_sd_m || prior_sd_rad) o.use_pose_prior = !no_prior;
     o.prior_sd_m = prior_sd_m;
@@ -38,6 +42,23 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
                     "consistent (default): eq. 3 also over every pair of scans that see the same "
                     "surfaces, loops closed; consecutive: only (t-1, t), as the paper")
         ->check(CLI::IsMember({"consistent", "consecutive"}));
+    command
+        .add_option("--link-every", o.link_every,
+                    "Consistent: every this many scans looks for earlier visits (default 5)")
+        ->check(CLI::PositiveNumber);
+    command
+        .add_option("--links-per-scan", o.links_per_scan,
+                    "Consistent: at most this many earlier visits linked per scan (default 4)")
+        ->check(CLI::PositiveNumber);
+    command
+        .add_option(
+            "--link-max-distance", o.link_max_distance_m,
+            "Consistent: link scans whose sensors are at most this far apart, m (default 3)")
+        ->check(CLI::PositiveNumber);
+    command
+        .add_option("--link-min-overlap", o.link_min_overlap,
+                    "Consistent: share of cells two scans must have in common (default 0.5)")
+        ->check(CLI::Range(0.01, 1.0));
     command
         .add_option(
             "--add-pose-noise", o.noise_sigma_m,

@@ -4,9 +4,11 @@
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
 # the end-to-end numerical runs (the downwash descent's diagnosis and the truth generator's
-# catalogue, 33 diagnoses, among them), the four public logs' mapping and the wandering-encoder
-# flights' (7000-8400 scans each) with it off (ASan's default), which it makes twice as slow
-# (15 s to 3 min each without it). Every test runs, the
+# catalogue, 33 diagnoses, among them), the four public logs' mapping and a wandering-encoder
+# flight's (7000 scans, mapped twice) with it off (ASan's default), which it makes twice as slow
+# (15 s to 3 min each without it). Every test runs but the wandering-encoder flights' accuracy
+# goals (four flights of 6600-8400 scans, 15-30 s each in Release: numerical goals the Release
+# run checks, on code the bit-identity test runs here too), the
 # truth generator's three Python-only ones too (they run no code a sanitizer instruments, 45 s of
 # a core). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says
 # why). docs/reliability.md has the times.
@@ -16,8 +18,9 @@ cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
 heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue'
-heavy+='|(Tuning|HeldOut)/CliMapWander\.|CliMapWander\.PosesAreBitIdentical)'
-exclude="${SANITIZE_EXCLUDE:-^\$}"
+heavy+='|CliMapWander\.PosesAreBitIdentical)'
+release_only='^(Tuning|HeldOut)/CliMapWander\.'
+exclude="${SANITIZE_EXCLUDE:-^\$}|$release_only"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
 cmake --preset sanitize > build-san.log 2>&1 || { cat build-san.log; exit 1; }

@@ -9,6 +9,10 @@ MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
     MappingConfig c =
         dof == MappingDof::kPlanar ? MappingConfig::PlanarOdometry() : MappingConfig::Rotorcraft();
     c.links = o.links.value_or(c.links);
+    c.link_every = o.link_every.value_or(c.link_every);
+    c.links_per_scan = o.links_per_scan.value_or(c.links_per_scan);
+    c.link_max_distance_m = o.link_max_distance_m.value_or(c.link_max_distance_m);
+    c.link_min_overlap = o.link_min_overlap.value_or(c.link_min_overlap);
     c.use_pose_prior = o.use_pose_prior.value_or(c.use_pose_prior);
     c.prior_sd_m = o.prior_sd_m.value_or(c.prior_sd_m);
     c.prior_sd_rad = o.prior_sd_rad.value_or(c.prior_sd_rad);

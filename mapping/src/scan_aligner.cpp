@@ -33,6 +33,18 @@ MappingConfig MappingConfig::Rotorcraft() {
     // would. On the noisy Fig. 2 pass: the same 20 alternations and the same accuracy as with 4
     // (pose RMS 2.71 cm, map p95 2.21 cm), a quarter less optimisation time.
     config.solver_iterations = 1;
+    // The rig's encoders (and a GPS/INS) drift slowly: their error is common to seconds of
+    // scans, so eq. 1's independent per-scan prior would count it hundreds of times over; it is
+    // given the sd of a wander no map could see (0.2 m, 20 mrad), while their increments, good
+    // to a millimetre, keep eq. 2 tight (1 mm, 0.5 mrad per scan). On the wandering-encoder
+    // tuning flights (docs/mapping.md) with the links: y 23 -> 7, z 25 -> 11 mm, roll 11 -> 6
+    // mrad, where 5 cm, 10 mrad and 5 mm, 2 mrad gave 12, 14 mm and 7 mrad.
+    config.prior_sd_m = 0.2;
+    config.prior_sd_rad = 0.02;
+    config.differential_sd_m = 0.001;
+    config.differential_sd_rad = 0.0005;
+    // 10 cm cells in 3-D: a revisit a few centimetres off (the wander) shares fewer of them.
+    config.link_min_overlap = 0.3;
     return config;
 }
 
@@ -57,9 +69,6 @@ MappingConfig MappingConfig::PlanarOdometry() {
     config.point_normal_sd_m = 0.03;
     // Links: a building's floor plan in 1 m cells (the logs' returns reach tens of metres).
     config.link_cell_m = 1.0;
-    // A scan's returns reach tens of metres: scans far apart share distant walls' cells, where a
-    // small error in yaw is a large one in position. Links join scans taken within a few metres.
-    config.link_max_distance_m = 3.0;
     return config;
 }
 

@@ -82,9 +82,9 @@ struct MappingConfig {
     double link_min_gap_s = 5.0;
     double link_cell_m = 0.1;
     double link_min_overlap = 0.5;
-    double link_max_distance_m = 1.0;  // between the two scans' sensors
+    double link_max_distance_m = 3.0;  // between the two scans' sensors
 
-    double link_max_off_plane_m = 0.015;
+    double link_max_off_plane_m = 0.03;
     double link_loss_chi2 = 4.0;
     double link_min_inliers = 0.5;
 

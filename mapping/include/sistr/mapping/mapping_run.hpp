@@ -21,6 +21,8 @@ struct MappingOverrides {
     std::optional<MappingDof>
         dof;  // unset: planar when the recording is level (mapping_recording.hpp)
     std::optional<MappingLinks> links;
+    std::optional<int> link_every, links_per_scan;
+    std::optional<double> link_max_distance_m, link_min_overlap;
     std::optional<bool> use_pose_prior;
     std::optional<double> prior_sd_m, prior_sd_rad;
     std::optional<double> differential_sd_m, differential_sd_rad;
