@@ -1,0 +1,155 @@
+// The consistent map's links (MappingLinks::kConsistent, scan_links.cpp): a return to an area is
+// linked and closes the loop the odometry left open; a run without a return, and a return to a
+// place that changed, are mapped with a warning naming what happened, never a crash.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "sistr/mapping/mapping.hpp"
+
+namespace sistr::mapping {
+namespace {
+
+struct Wall {
+    Eigen::Vector2d a, b;
+};
+
+// A planar scan of 361 beams over 180 degrees from pose (x, y, yaw) against the walls.
+std::vector<Eigen::Vector2d> Scan(const std::vector<Wall>& walls, const Eigen::Vector3d& pose,
+                                  std::mt19937_64& rng) {
+    std::normal_distribution<double> noise(0.0, 0.01);
+    std::vector<Eigen::Vector2d> points;
+    for (int i = 0; i < 361; ++i) {
+        const double bearing = -std::numbers::pi / 2 + i * std::numbers::pi / 360.0;
+        const Eigen::Vector2d d(std::cos(pose.z() + bearing), std::sin(pose.z() + bearing));
+        double best = 1e9;
+        for (const Wall& w : walls) {
+            const Eigen::Vector2d e = w.b - w.a, rhs = w.a - pose.head<2>();
+            const double det = -d.x() * e.y() + d.y() * e.x();
+            if (std::abs(det) < 1e-12) continue;
+            const double t = (-rhs.x() * e.y() + rhs.y() * e.x()) / det;
+            const double u = (d.x() * rhs.y() - d.y() * rhs.x()) / det;
+            if (t > 0.05 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+        }
+        if (best > 30.0) continue;
+        const double r = best + noise(rng);
+        points.emplace_back(r * std::cos(bearing), r * std::sin(bearing));
+    }
+    return points;
+}
+
+// A hall with a few pillars, so that every stretch of it has corners to align on.
+std::vector<Wall> Hall(double shift_m = 0.0) {
+    std::vector<Wall> walls = {{{-2, -3}, {14, -3}}, {{14, -3}, {14, 3}}, {{14, 3}, {-2, 3}},
+                               {{-2, 3}, {-2, -3}}};
+    for (double x : {2.0, 5.5, 9.0, 12.0}) {
+        const double y = (x == 5.5 ? 1.2 : -1.0) + shift_m;
+        walls.push_back({{x, y}, {x + 0.6, y}});
+        walls.push_back({{x + 0.6, y}, {x + 0.6, y + 0.6}});
+        walls.push_back({{x + 0.6, y + 0.6}, {x, y + 0.6}});
+        walls.push_back({{x, y + 0.6}, {x, y}});
+    }
+    return walls;
+}
+
+struct TrialRun {
+    MappingInput input;
+    std::vector<Eigen::Vector3d> truth;  // x, y, yaw
+};
+
+// Out along the hall, back, and out again (the second lap through `return_hall`), 0.5 s a
+// scan, odometry whose yaw drifts by `yaw_drift_rad` a step: the second lap sees what the first
+// saw, tens of seconds later.
+TrialRun OutAndBack(int scans_each_way, double yaw_drift_rad, const std::vector<Wall>& hall,
+                    const std::vector<Wall>& return_hall) {
+    std::mt19937_64 rng(5);
+    TrialRun run;
+    run.input.mount = Pose::FromXyzRpy(0, 0, 0, 0, 0, 0);
+    for (int s = 0; s < 3 * scans_each_way; ++s) {
+        const int leg = s / scans_each_way, i = s % scans_each_way;
+        const int k = leg == 1 ? scans_each_way - 1 - i : i;
+        run.truth.emplace_back(0.25 * k, 0.2 * std::sin(0.3 * k), leg == 1 ? std::numbers::pi : 0.0);
+    }
+    Eigen::Vector3d measured = run.truth.front();
+    for (std::size_t s = 0; s < run.truth.size(); ++s) {
+        if (s > 0) {
+            // The true step in the previous pose's frame, turned by the drift so far.
+            const Eigen::Vector3d& a = run.truth[s - 1];
+            const Eigen::Vector3d& b = run.truth[s];
+            const Eigen::Vector2d step = Eigen::Rotation2Dd(-a.z()) * (b - a).head<2>();
+            const double yaw = measured.z() + (b.z() - a.z()) + yaw_drift_rad;
+            measured.head<2>() += Eigen::Rotation2Dd(measured.z()) * step;
+            measured.z() = yaw;
+        }
+        run.input.t.push_back(0.5 * static_cast<double>(s));
+        run.input.measured.push_back(
+            Pose::FromXyzRpy(measured.x(), measured.y(), 0, 0, 0, measured.z()));
+        const bool second_lap = s >= 2 * run.truth.size() / 3;
+        run.input.points_s.push_back(Scan(second_lap ? return_hall : hall, run.truth[s], rng));
+    }
+    return run;
+}
+
+double EndPositionError(const TrialRun& run, const MappingResult& result) {
+    // Both relative to the first pose (held without eq. 1).
+    const Eigen::Vector3d end = result.poses.back().Translation();
+    return (end.head<2>() - run.truth.back().head<2>()).norm();
+}
+
+TEST(ScanLinks, AReturnToTheStartClosesTheLoopTheOdometryLeftOpen) {
+    const TrialRun run = OutAndBack(40, 0.004, Hall(), Hall());
+    MappingConfig consecutive = MappingConfig::PlanarOdometry();
+    consecutive.links = MappingLinks::kConsecutive;
+    const MappingResult paper = AlignScans(run.input, consecutive);
+    const MappingResult consistent = AlignScans(run.input, MappingConfig::PlanarOdometry());
+    EXPECT_TRUE(paper.links.empty());
+    ASSERT_FALSE(consistent.links.empty());
+    std::size_t rejected = 0;
+    for (const ScanLink& link : consistent.links) {
+        EXPECT_LT(link.a + 1, link.b);
+        EXPECT_GE(link.dt_s, 5.0);
+        rejected += link.rejected;
+    }
+    EXPECT_LE(10 * rejected, consistent.links.size());  // nearly all kept
+    const double open = EndPositionError(run, paper), closed = EndPositionError(run, consistent);
+    std::cout << "end position error: consecutive " << open << " m, consistent " << closed
+              << " m, " << consistent.links.size() << " links\n";
+    EXPECT_LT(closed, 0.5 * open);
+    EXPECT_EQ(consistent.consecutive_pairs, run.input.t.size() - 1);
+}
+
+TEST(ScanLinks, ARunWithoutAReturnIsMappedWithAWarning) {
+    const TrialRun run = OutAndBack(3, 0.004, Hall(), Hall());  // 4.5 s: nothing 5 s before
+    const MappingResult result = AlignScans(run.input, MappingConfig::PlanarOdometry());
+    EXPECT_TRUE(result.links.empty());
+    bool warned = false;
+    for (const std::string& w : result.warnings)
+        warned |= w.find("no scan returns to an area") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
+TEST(ScanLinks, AReturnToAPlaceThatChangedIsRejectedAndNamed) {
+    // On the second lap every pillar stands 0.45 m further along y: the walls agree, the pillars
+    // do not, so links between the two ways find most of their points far from each other.
+    MappingConfig config = MappingConfig::PlanarOdometry();
+    config.link_min_inliers = 0.95;
+    const TrialRun run = OutAndBack(40, 0.0, Hall(), Hall(0.45));
+    const MappingResult result = AlignScans(run.input, config);
+    std::size_t rejected = 0;
+    for (const ScanLink& link : result.links) rejected += link.rejected;
+    ASSERT_GT(rejected, 0u);
+    bool named = false;
+    for (const std::string& w : result.warnings)
+        named |= w.find("disagree with the solution and were left out: scan ") != std::string::npos;
+    EXPECT_TRUE(named);
+    for (const Pose& p : result.poses)
+        for (double v : p.values) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace sistr::mapping
