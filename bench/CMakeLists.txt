@@ -29,7 +29,8 @@ target_link_libraries(sistr_bench_store PRIVATE sistr::store sistr::rig Threads:
 sistr_set_warnings(sistr_bench_store)
 
 # sistr_bench_mapping RECORDING...: scans aligned per second by `sistr map`'s mapper, single core,
-# against the 1000 scans/s goal, with association and optimisation time per scan.
+# in both forms of eq. 3: consistent against 750 scans/s, consecutive against 1000, with the time
+# per stage.
 add_executable(sistr_bench_mapping mapping_bench.cpp)
 target_link_libraries(sistr_bench_mapping PRIVATE sistr::mapping benchmark::benchmark)
 sistr_set_warnings(sistr_bench_mapping)

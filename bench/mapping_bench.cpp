@@ -1,7 +1,10 @@
 // sistr_bench_mapping RECORDING...: scans aligned per second by the mapper of eqs. 1-5, single
-// core, against the goal of 1000 scans/s (13x the LMS200's 75 Hz), with the time per stage
-// (planar pair search, association, optimisation). Each recording is mapped as `sistr map` maps it
-// (defaults; a recording whose scans carry 361 beams is the goal's case); the Fig. 2 noise with
+// core, each recording in both forms of eq. 3: the consistent map (`sistr map`'s default, the
+// links between scans that see the same surfaces) against its goal of 750 scans/s (10x the
+// LMS200's 75 Hz), and the paper's consecutive-only form against 1000 scans/s, each with the
+// time per stage (planar pair search, association, optimisation) and the ratio of the two forms
+// measured in the same run. Each recording is mapped as `sistr map` maps it (defaults; a
+// recording whose scans carry 361 beams is the goals' case); the Fig. 2 noise with
 // SISTR_BENCH_NOISE=1. Build the Fig. 2 recording with
 //   sistr run experiments/examples/rig_sweep.yaml --out /tmp/sweep --no-store
 #include <benchmark/benchmark.h>
@@ -14,8 +17,10 @@
 
 namespace {
 
-void MapRecording(benchmark::State& state, std::string dir) {
+void MapRecording(benchmark::State& state, std::string dir, sistr::mapping::MappingLinks links,
+                  double goal_scans_per_s) {
     sistr::mapping::MappingOverrides overrides;
+    overrides.links = links;
     sistr::mapping::PositionNoise noise;
     if (const char* fig2 = std::getenv("SISTR_BENCH_NOISE"); fig2 && std::string(fig2) == "1") {
         noise.sigma_m = 0.03;
@@ -34,7 +39,7 @@ void MapRecording(benchmark::State& state, std::string dir) {
     }
     state.counters["beams"] = beams;
     state.counters["scans_per_s"] = scans / total;
-    state.counters["goal_ratio"] = scans / total / 1000.0;
+    state.counters["goal_ratio"] = scans / total / goal_scans_per_s;
     state.counters["pair_search_ms_per_scan"] = 1e3 * pair_search / scans;
     state.counters["association_ms_per_scan"] = 1e3 * association / scans;
     state.counters["optimisation_ms_per_scan"] = 1e3 * optimisation / scans;
@@ -45,8 +50,15 @@ void MapRecording(benchmark::State& state, std::string dir) {
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     for (int k = 1; k < argc; ++k) {
-        benchmark::RegisterBenchmark(("map/" + std::string(argv[k])).c_str(), MapRecording,
-                                     std::string(argv[k]))
+        using sistr::mapping::MappingLinks;
+        benchmark::RegisterBenchmark(("map/consistent/" + std::string(argv[k])).c_str(),
+                                     MapRecording, std::string(argv[k]), MappingLinks::kConsistent,
+                                     750.0)
+            ->Unit(benchmark::kSecond)
+            ->Iterations(3);
+        benchmark::RegisterBenchmark(("map/consecutive/" + std::string(argv[k])).c_str(),
+                                     MapRecording, std::string(argv[k]), MappingLinks::kConsecutive,
+                                     1000.0)
             ->Unit(benchmark::kSecond)
             ->Iterations(3);
     }

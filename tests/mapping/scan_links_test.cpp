@@ -45,8 +45,8 @@ std::vector<Eigen::Vector2d> Scan(const std::vector<Wall>& walls, const Eigen::V
 
 // A hall with a few pillars, so that every stretch of it has corners to align on.
 std::vector<Wall> Hall(double shift_m = 0.0) {
-    std::vector<Wall> walls = {{{-2, -3}, {14, -3}}, {{14, -3}, {14, 3}}, {{14, 3}, {-2, 3}},
-                               {{-2, 3}, {-2, -3}}};
+    std::vector<Wall> walls = {
+        {{-2, -3}, {14, -3}}, {{14, -3}, {14, 3}}, {{14, 3}, {-2, 3}}, {{-2, 3}, {-2, -3}}};
     for (double x : {2.0, 5.5, 9.0, 12.0}) {
         const double y = (x == 5.5 ? 1.2 : -1.0) + shift_m;
         walls.push_back({{x, y}, {x + 0.6, y}});
@@ -73,7 +73,8 @@ TrialRun OutAndBack(int scans_each_way, double yaw_drift_rad, const std::vector<
     for (int s = 0; s < 3 * scans_each_way; ++s) {
         const int leg = s / scans_each_way, i = s % scans_each_way;
         const int k = leg == 1 ? scans_each_way - 1 - i : i;
-        run.truth.emplace_back(0.25 * k, 0.2 * std::sin(0.3 * k), leg == 1 ? std::numbers::pi : 0.0);
+        run.truth.emplace_back(0.25 * k, 0.2 * std::sin(0.3 * k),
+                               leg == 1 ? std::numbers::pi : 0.0);
     }
     Eigen::Vector3d measured = run.truth.front();
     for (std::size_t s = 0; s < run.truth.size(); ++s) {
@@ -117,8 +118,8 @@ TEST(ScanLinks, AReturnToTheStartClosesTheLoopTheOdometryLeftOpen) {
     }
     EXPECT_LE(10 * rejected, consistent.links.size());  // nearly all kept
     const double open = EndPositionError(run, paper), closed = EndPositionError(run, consistent);
-    std::cout << "end position error: consecutive " << open << " m, consistent " << closed
-              << " m, " << consistent.links.size() << " links\n";
+    std::cout << "end position error: consecutive " << open << " m, consistent " << closed << " m, "
+              << consistent.links.size() << " links\n";
     EXPECT_LT(closed, 0.5 * open);
     EXPECT_EQ(consistent.consecutive_pairs, run.input.t.size() - 1);
 }
