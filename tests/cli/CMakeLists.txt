@@ -11,7 +11,7 @@ add_dependencies(cli_map_tests sistr)
 # `sistr map` on the wandering-encoder flights of tests/mapping (issue 21's goals, tuning and
 # held-out), and its blindness to cmd_* and the scene.
 sistr_add_test(cli_map_wander_tests SOURCES cli_map_wander_test.cpp cli_support.cpp
-    LIBS sistr_wander_flight sistr::recording sistr_test_support nlohmann_json::nlohmann_json)
+    LIBS sistr_wander_flight sistr::recording sistr::landing sistr_test_support nlohmann_json::nlohmann_json)
 add_dependencies(cli_map_wander_tests sistr)
 sistr_add_test(cli_lz_tests SOURCES cli_lz_test.cpp cli_support.cpp
     LIBS sistr::recording sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)

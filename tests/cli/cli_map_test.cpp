@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -239,6 +240,30 @@ TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
         // Below the published scan-matching figure (their relations, not ours).
         EXPECT_LT(mapped, log.published_m) << set;
     }
+}
+
+// Issue 21's sharpness: the aligned map draws each wall once, so it fills no more 5 cm cells than
+// the map on the odometry.
+TEST_P(CliMapPublicLog, IsNoLessCrispAfterAlignmentThanOnTheOdometry) {
+    const PublicLog& log = GetParam();
+    TempDir dir(std::string("cli-map-sharp-") + log.name);
+    std::vector<std::string> import{"import-carmen",
+                                    TestData(std::string("lms-public/") + log.path).string(),
+                                    "--out", (dir / "rec").string()};
+    if (log.clock_from != nullptr) {
+        import.push_back("--clock-from");
+        import.push_back(TestData(std::string("lms-public/") + log.clock_from).string());
+    }
+    ASSERT_EQ(RunSistr(import).status, 0);
+    const auto map = RunSistr({"map", (dir / "rec").string(), "--out", (dir / "map").string()});
+    ASSERT_EQ(map.status, 0) << map.err;
+    const json sharpness = ReadJson(dir / "map" / "map.json")["sharpness"];
+    EXPECT_EQ(sharpness["grid"], "x-y");
+    const auto before = sharpness["occupied_cells_before"].get<std::size_t>();
+    const auto after = sharpness["occupied_cells_after"].get<std::size_t>();
+    std::cout << log.name << ": occupied 5 cm cells " << before << " -> " << after << "\n";
+    EXPECT_LE(after, before);
+    EXPECT_GT(after, 1000u);
 }
 
 TEST(CliMap, APlanarLogStatesItsPairSearchAndPointToLineBInMapJson) {

@@ -8,11 +8,13 @@
 // enc_* only: altering every cmd_* and removing the scene leaves the poses bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 #include <string_view>
 
 #include "cli_support.hpp"
 #include "file_text.hpp"
+#include "sistr/landing/landing_zone_result.hpp"
 #include "sistr/recording/gantry_csv.hpp"
 #include "sistr/recording/recording.hpp"
 #include "sistr/recording/recording_metadata.hpp"
@@ -112,6 +114,27 @@ TEST(CliMapWander, PosesAreBitIdenticalWithEveryCommandAlteredAndTheSceneRemoved
     EXPECT_EQ(FileText(dir / "map-altered" / "poses.csv"), poses);
     EXPECT_EQ(FileText(dir / "map-altered" / "map.ply"),
               FileText(dir / "map-original" / "map.ply"));
+}
+
+// Issue 21 point 4: a pad only a little larger than the rotor (2 m for 1.2 m: 0.4 m of margin
+// to be had, a site anywhere on it 0.4 m from its middle), ringed by
+// clutter, flown with wandering encoders and mapped from the recording (no scene): the site is
+// the pad's middle, where the margin to the ring is largest, not just any safe cell of it.
+TEST(CliLzWander, APadALittleLargerThanTheRotorGetsItsCentre) {
+    const TempDir dir("cli-lz-wander-pad");
+    const WanderFlight flight =
+        GenerateWanderFlight({21, FlightFloor::kPad, 1, 60.0, false}, dir / "flight");
+    const CommandResult lz = RunSistr({"lz", flight.recording_dir.string(), "--rotor-diameter",
+                                       "1.2", "--out", (dir / "lz").string()});
+    ASSERT_EQ(lz.status, 0) << lz.err;
+    const landing::LandingZoneResult result =
+        landing::ReadLandingZoneJson(dir / "lz" / "landing_zone.json");
+    ASSERT_TRUE(result.site.found) << result.site.reason;
+    const double off = std::hypot(result.site.x_m - kPadCentreX, result.site.y_m - kPadCentreY);
+    std::cout << "site (" << result.site.x_m << ", " << result.site.y_m << "), " << off
+              << " m off the pad's centre, margin " << result.site.margin_m << " m to "
+              << result.site.margin_to << "\n";
+    EXPECT_LE(off, 0.2);
 }
 
 TEST(Conformance, AFlightWithWanderingEncodersPassesTheIndependentChecker) {

@@ -196,6 +196,48 @@ recording::Scene FlightScene(FlightFloor floor, std::uint64_t layout_seed) {
     wall({-0.1, kRoomY, 0.0}, {kRoomX + 0.1, kRoomY + 0.1, 6.1});
     if (floor == FlightFloor::kOpen) return scene;
     Draw draw(layout_seed, kLayout);
+    if (floor == FlightFloor::kPad) {
+        // A ring of boxes along the pad's four sides, 3 cm off its edges and a few cm apart, so
+        // that the clear area is the pad itself; beyond the ring, clutter on a 0.7 m lattice.
+        const double half = 0.5 * kPadSideM, gap = 0.03, ring = 0.45;
+        const double px0 = kPadCentreX - half - gap, px1 = kPadCentreX + half + gap;
+        const double py0 = kPadCentreY - half - gap, py1 = kPadCentreY + half + gap;
+        const auto row = [&](bool along_x, double fixed_lo, double fixed_hi, double from,
+                             double to) {
+            for (double at = from; at < to - 0.1;) {
+                const double length = std::min(draw.Uniform(0.3, 0.5), to - at);
+                const double height = draw.Uniform(0.15, 0.5);
+                if (along_x) {
+                    scene.boxes.push_back(
+                        {{at, fixed_lo, 0.0}, {at + length, fixed_hi, height}, "plywood"});
+                } else {
+                    scene.boxes.push_back(
+                        {{fixed_lo, at, 0.0}, {fixed_hi, at + length, height}, "plywood"});
+                }
+                at += length + draw.Uniform(0.02, 0.06);
+            }
+        };
+        row(true, py0 - ring, py0, px0 - ring, px1 + ring);  // below the pad, corners included
+        row(true, py1, py1 + ring, px0 - ring, px1 + ring);  // above
+        row(false, px0 - ring, px0, py0, py1);               // left
+        row(false, px1, px1 + ring, py0, py1);               // right
+        for (double x = kPadCentreX - 2.1; x <= kPadCentreX + 2.11; x += 0.7) {
+            for (double y = kPadCentreY - 2.1; y <= kPadCentreY + 2.11; y += 0.7) {
+                const Eigen::Vector3d size(draw.Uniform(0.2, 0.5), draw.Uniform(0.2, 0.5),
+                                           draw.Uniform(0.15, 0.5));
+                const Eigen::Vector3d lo(x + draw.Uniform(-0.1, 0.1), y + draw.Uniform(-0.1, 0.1),
+                                         0.0);
+                const Eigen::Vector3d hi = lo + size;
+                const bool clear_of_ring = lo.x() > px1 + ring + 0.05 ||
+                                           hi.x() < px0 - ring - 0.05 ||
+                                           lo.y() > py1 + ring + 0.05 || hi.y() < py0 - ring - 0.05;
+                const bool in_room =
+                    lo.x() > 0.2 && lo.y() > 0.2 && hi.x() < kRoomX - 0.2 && hi.y() < kRoomY - 0.2;
+                if (clear_of_ring && in_room) scene.boxes.push_back({lo, hi, "plywood"});
+            }
+        }
+        return scene;
+    }
     const char* materials[] = {"plywood", "brick", "cinder_block", "concrete"};
     const int count = 6 + static_cast<int>(draw.Uniform(0.0, 3.0));
     const std::size_t walls = scene.boxes.size();
@@ -252,8 +294,10 @@ WanderFlight GenerateWanderFlight(const WanderFlightSpec& spec, const std::files
     const recording::Scene scene = FlightScene(spec.floor, spec.layout_seed);
     recording::RecordingMetadata metadata;
     metadata.name = std::string("wander-") +
-                    (spec.floor == FlightFloor::kBoxes ? "boxes" : "open") + "-seed" +
-                    std::to_string(spec.seed);
+                    (spec.floor == FlightFloor::kBoxes ? "boxes"
+                     : spec.floor == FlightFloor::kPad ? "pad"
+                                                       : "open") +
+                    "-seed" + std::to_string(spec.seed);
     metadata.notes =
         "simulated rig flight with slowly wandering encoders (tests/mapping/wander_flight.hpp), "
         "seed " +

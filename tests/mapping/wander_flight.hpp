@@ -31,7 +31,13 @@ namespace sistr::testing {
 enum class FlightFloor {
     kBoxes,  // boxes of different sizes and heights (0.1-1 m), laid out from a seed
     kOpen,   // the floor alone
+    kPad,    // a clear square pad (PadCentre, kPadSideM) ringed by clutter, from layout_seed
 };
+
+// The kPad floor's clear area: a square of this side about this centre (W, m), and the clutter
+// around it: boxes 0.2-0.6 m across and 0.15-0.5 m tall standing off it by at least 2 cm.
+inline constexpr double kPadSideM = 2.0;
+inline constexpr double kPadCentreX = 2.9, kPadCentreY = 2.7;
 
 struct WanderFlightSpec {
     std::uint64_t seed = 1;  // path, wander, deviation, jitter and range noise

@@ -26,8 +26,10 @@ int main(int argc, char** argv) {
     make->add_option("OUT", out, "Directory to write")->required();
     make->add_option("--seed", spec.seed, "Path, wander, deviation and noise seed");
     make->add_option("--floor", floor, "boxes or open")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, FlightFloor>{
-            {"boxes", FlightFloor::kBoxes}, {"open", FlightFloor::kOpen}}));
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, FlightFloor>{{"boxes", FlightFloor::kBoxes},
+                                               {"open", FlightFloor::kOpen},
+                                               {"pad", FlightFloor::kPad}}));
     make->add_option("--layout", spec.layout_seed, "Seed of the boxes' layout");
     make->add_option("--duration", spec.min_duration_s, "Shortest path, s (passes are whole)");
     make->add_flag("--no-scene", no_scene, "Leave the scene out of the recording (field style)");
