@@ -1,5 +1,7 @@
 # Safe landing zones (seed paper Fig. 3, the field test's Fig. 8): elevation grids, rotor-sized
-# plane fits, costs and the chosen site, from a PLY map or a recording (mapped first).
+# plane fits, costs and the chosen site, from a PLY map or a recording (mapped first). OpenCV
+# does the raster work (distance transform, box filter).
+find_package(OpenCVComponents REQUIRED COMPONENTS core imgproc)
 sistr_add_library(landing SOURCES
     src/landing_grid.cpp
     src/landing_plane_fit.cpp
@@ -15,4 +17,5 @@ sistr_add_library(landing SOURCES
     src/landing_pass.cpp)
 target_link_libraries(sistr_landing
     PUBLIC Eigen3::Eigen
-    PRIVATE sistr::core sistr::recording sistr::mapping nlohmann_json::nlohmann_json)
+    PRIVATE sistr::core sistr::recording sistr::mapping nlohmann_json::nlohmann_json
+            OpenCV::core OpenCV::imgproc)

@@ -2,60 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace sistr::landing {
 namespace {
 
-// Large but finite, so that the parabola intersections stay defined (the paper's "infinity").
-constexpr double kFar = 1e20;
-
-// d[q] = min_p (q - p)^2 + f[p] over one line (the paper's DT(f), section 2.1).
-void LowerEnvelope(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
-                   std::vector<double>& z) {
-    const int n = static_cast<int>(f.size());
-    int k = 0;
-    v[0] = 0;
-    z[0] = -INFINITY;
-    z[1] = INFINITY;
-    auto intersection = [&](int q, int p) {
-        return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * q - 2.0 * p);
-    };
-    for (int q = 1; q < n; ++q) {
-        double s = intersection(q, v[k]);
-        while (s <= z[k]) s = intersection(q, v[--k]);  // z[0] = -inf stops it
-        ++k;
-        v[k] = q;
-        z[k] = s;
-        z[k + 1] = INFINITY;
-    }
-    k = 0;
-    for (int q = 0; q < n; ++q) {
-        while (z[k + 1] < q) ++k;
-        d[q] = double(q - v[k]) * (q - v[k]) + f[v[k]];
-    }
+std::vector<double> Scaled(std::vector<double> cells, double cell_m) {
+    for (double& d : cells) d *= cell_m;
+    return cells;
 }
 
 }  // namespace
 
-std::vector<double> SquaredDistanceToHazard(int rows, int cols,
-                                            const std::vector<unsigned char>& hazard) {
+std::vector<double> DistanceToHazardCells(int rows, int cols,
+                                          const std::vector<unsigned char>& hazard) {
+    // cv::distanceTransform measures to the nearest zero pixel and treats beyond the image as
+    // free, so the mask is inverted here and the edge is added below.
+    cv::Mat free_cells(rows, cols, CV_8UC1);
+    for (std::size_t i = 0; i < hazard.size(); ++i) free_cells.data[i] = hazard[i] ? 0 : 1;
+    cv::Mat distance;
+    cv::distanceTransform(free_cells, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
     std::vector<double> out(hazard.size());
-    for (std::size_t i = 0; i < hazard.size(); ++i) out[i] = hazard[i] ? 0.0 : kFar;
-    const int n = std::max(rows, cols);
-    std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)),
-        z(static_cast<std::size_t>(n) + 1);
-    std::vector<int> v(static_cast<std::size_t>(n));
-    f.resize(static_cast<std::size_t>(rows)), d.resize(static_cast<std::size_t>(rows));
-    for (int c = 0; c < cols; ++c) {
-        for (int r = 0; r < rows; ++r) f[r] = out[static_cast<std::size_t>(r) * cols + c];
-        LowerEnvelope(f, d, v, z);
-        for (int r = 0; r < rows; ++r) out[static_cast<std::size_t>(r) * cols + c] = d[r];
-    }
-    f.resize(static_cast<std::size_t>(cols)), d.resize(static_cast<std::size_t>(cols));
     for (int r = 0; r < rows; ++r) {
-        std::copy_n(out.begin() + static_cast<std::ptrdiff_t>(r) * cols, cols, f.begin());
-        LowerEnvelope(f, d, v, z);
-        std::copy_n(d.begin(), cols, out.begin() + static_cast<std::ptrdiff_t>(r) * cols);
+        const float* row = distance.ptr<float>(r);
+        for (int c = 0; c < cols; ++c) {
+            // The first cell beyond the edge lies straight across it.
+            const double edge = std::min({r + 1.0, c + 1.0, double(rows - r), double(cols - c)});
+            const double d = row[c];
+            // The float distance is sqrt(n) rounded, n an integer; n comes back exactly while
+            // n < 2^22 (distances under 2048 cells), and the double sqrt of it is the exact one.
+            out[static_cast<std::size_t>(r) * cols + c] =
+                d < edge ? std::sqrt(std::round(d * d)) : edge;
+        }
     }
     return out;
 }
@@ -69,16 +48,7 @@ std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMa
         hazard[i] = !(planes.roughness_m[i] <= platform.max_roughness_m) ||
                     !(planes.incidence_rad[i] <= max_slope_rad);
     }
-    std::vector<double> clearance = SquaredDistanceToHazard(grid.rows, grid.cols, hazard);
-    for (int r = 0; r < grid.rows; ++r) {
-        for (int c = 0; c < grid.cols; ++c) {
-            const double edge =
-                std::min({r + 1.0, c + 1.0, double(grid.rows - r), double(grid.cols - c)});
-            double& d = clearance[grid.Index(r, c)];
-            d = std::min(std::sqrt(d), edge) * grid.cell_m;
-        }
-    }
-    return clearance;
+    return Scaled(DistanceToHazardCells(grid.rows, grid.cols, hazard), grid.cell_m);
 }
 
 }  // namespace sistr::landing

@@ -1,7 +1,7 @@
 #pragma once
-// How far each cell is from the nearest hazard cell, by the exact Euclidean distance transform
-// of Felzenszwalb and Huttenlocher ("Distance transforms of sampled functions", Theory of
-// Computing 8, 2012): two passes of a 1-D lower envelope of parabolas, O(cells).
+// How far each cell is from the nearest hazard cell: the exact Euclidean distance transform
+// (OpenCV's cv::distanceTransform, DIST_L2 with DIST_MASK_PRECISE: Felzenszwalb and
+// Huttenlocher, "Distance transforms of sampled functions", Theory of Computing 8, 2012).
 #include <vector>
 
 #include "sistr/landing/landing_zone.hpp"
@@ -14,8 +14,10 @@ namespace sistr::landing {
 std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMaps& planes,
                                      const LandingPlatform& platform);
 
-// Squared distances (in cells) to the nearest cell where `hazard` is set, row-major.
-std::vector<double> SquaredDistanceToHazard(int rows, int cols,
-                                            const std::vector<unsigned char>& hazard);
+// Distances in cells from each cell's centre to the nearest cell where `hazard` is set, or to
+// the first cell beyond the grid's edge when that is nearer (rows x cols, row-major). Exact:
+// sqrt of the integer squared distance, as double.
+std::vector<double> DistanceToHazardCells(int rows, int cols,
+                                          const std::vector<unsigned char>& hazard);
 
 }  // namespace sistr::landing

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "sistr/core/error.hpp"
-#include "summed_area_table.hpp"
 
 namespace sistr::landing {
 namespace {
@@ -24,26 +25,28 @@ void CheckConfig(const GridConfig& config) {
 }
 
 // Interpolation of empty cells: the mean of the measured cells in the (2k + 1)^2 square around
-// the cell (a normalised box filter, computed from summed-area tables of count and z). An empty
-// cell with no measured cell in its square stays unknown.
+// the cell, a normalised box filter: the box sums (cv::boxFilter, unnormalised, zero beyond the
+// grid) of the measured cells' count and of their heights, divided. An empty cell with no
+// measured cell in its square stays unknown.
 void FillGaps(ElevationGrid& grid, int k) {
     if (k <= 0) return;
-    std::vector<double> storage;
-    const landing::SummedAreaTable<2> sums(
-        grid.rows, grid.cols,
-        [&](int r, int c, auto& v) {
+    cv::Mat count(grid.rows, grid.cols, CV_64FC1), height(grid.rows, grid.cols, CV_64FC1);
+    for (int r = 0; r < grid.rows; ++r) {
+        for (int c = 0; c < grid.cols; ++c) {
             const bool m = grid.measured[grid.Index(r, c)] != 0;
-            v[0] = m ? 1.0 : 0.0;
-            v[1] = m ? grid.At(r, c) : 0.0;
-        },
-        storage);
-    std::array<double, 2> box;
+            count.at<double>(r, c) = m ? 1.0 : 0.0;
+            height.at<double>(r, c) = m ? grid.At(r, c) : 0.0;
+        }
+    }
+    const cv::Size box(2 * k + 1, 2 * k + 1);
+    cv::Mat count_sum, height_sum;
+    cv::boxFilter(count, count_sum, CV_64F, box, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+    cv::boxFilter(height, height_sum, CV_64F, box, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
     for (int r = 0; r < grid.rows; ++r) {
         for (int c = 0; c < grid.cols; ++c) {
             if (grid.measured[grid.Index(r, c)]) continue;
-            sums.BoxSum(std::max(0, r - k), std::max(0, c - k), std::min(grid.rows, r + k + 1),
-                        std::min(grid.cols, c + k + 1), box);
-            if (box[0] > 0.5) grid.z_m[grid.Index(r, c)] = box[1] / box[0];
+            const double n = count_sum.at<double>(r, c);
+            if (n > 0.5) grid.z_m[grid.Index(r, c)] = height_sum.at<double>(r, c) / n;
         }
     }
 }
