@@ -85,8 +85,10 @@ Command AddLzCommand(CLI::App& app) {
                      "Cost weight of roughness")
         ->capture_default_str();
     command
-        ->add_option("--clearance-weight", args->options.config.platform.clearance_weight,
-                     "Cost weight of being near a hazard (0: lowest cost alone)")
+        ->add_option(
+            "--clearance-weight", args->options.config.platform.clearance_weight,
+            "Cost weight of being near a hazard, among sites of equal margin (0: the paper's cost "
+            "alone)")
         ->capture_default_str();
     command
         ->add_option("--fill-radius", args->options.config.fill_radius_m,

@@ -7,6 +7,8 @@ sistr_add_library(landing SOURCES
     src/landing_plane_fit.cpp
     src/landing_costs.cpp
     src/hazard_clearance.cpp
+    src/hazard_search.cpp
+    src/site_margin_choice.cpp
     src/landing_site_selection.cpp
     src/landing_zone.cpp
     src/landing_zone_result.cpp

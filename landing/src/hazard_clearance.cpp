@@ -51,4 +51,10 @@ std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMa
     return Scaled(DistanceToHazardCells(grid.rows, grid.cols, hazard), grid.cell_m);
 }
 
+std::vector<double> UnknownClearanceM(const ElevationGrid& grid) {
+    std::vector<unsigned char> unknown(grid.z_m.size());
+    for (std::size_t i = 0; i < unknown.size(); ++i) unknown[i] = std::isnan(grid.z_m[i]);
+    return Scaled(DistanceToHazardCells(grid.rows, grid.cols, unknown), grid.cell_m);
+}
+
 }  // namespace sistr::landing

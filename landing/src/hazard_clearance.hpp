@@ -14,6 +14,10 @@ namespace sistr::landing {
 std::vector<double> HazardClearanceM(const ElevationGrid& grid, const PlaneFitMaps& planes,
                                      const LandingPlatform& platform);
 
+// Distance in m from each cell's centre to the nearest unknown cell or the grid's edge: what no
+// plane makes safe, so a bound on every site's margin (landing_site_selection.hpp).
+std::vector<double> UnknownClearanceM(const ElevationGrid& grid);
+
 // Distances in cells from each cell's centre to the nearest cell where `hazard` is set, or to
 // the first cell beyond the grid's edge when that is nearer (rows x cols, row-major). Exact:
 // sqrt of the integer squared distance, as double.

@@ -7,10 +7,13 @@
 namespace sistr::landing {
 
 // Candidates are the lattice windows that are whole (no unknown cell, inside the grid), no
-// steeper than the platform allows and with an RMS residual within its roughness limit; in
-// order of site cost plus the clearance term (LandingPlatform::clearance_weight), the first
-// whose largest residual over the rotor disc (every cell within D / 2 of the centre, against the
-// window's own plane) is within the limit is the site.
+// steeper than the platform allows and with an RMS residual within its roughness limit; the
+// safe ones are those whose largest residual over the rotor disc (every cell within D / 2 of the
+// centre, against the window's own plane) is within the limit. Of the safe sites, the one with
+// the most margin to the nearest hazard (HazardMargin, counted up to D / 2), margins within one
+// cell of the largest counted equal and the lowest cost of those taken: site cost plus the
+// clearance term (LandingPlatform::clearance_weight), then the lower lattice index
+// (site_margin_choice.hpp; docs/landing-zones.md, step 9).
 LandingSite SelectLandingSite(const ElevationGrid& grid, const PlaneFitMaps& planes,
                               const LandingPlatform& platform);
 

@@ -2,6 +2,8 @@
 // Terrains with known answers for the landing-zone tests: a height function sampled as a
 // point cloud, one point per cell centre (plus seeded noise), optionally with holes.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <random>
 #include <string>
@@ -47,6 +49,30 @@ inline std::function<double(double, double)> ClutterWithPad(double cx, double cy
         const int i = std::clamp(static_cast<int>(std::floor(x / 0.5)), 0, 63);
         const int j = std::clamp(static_cast<int>(std::floor(y / 0.5)), 0, 63);
         return tiles[static_cast<std::size_t>(j * 64 + i)];
+    };
+}
+
+// A cluttered floor around one clear area a little larger than the rotor: blocks 0.2-0.5 m high
+// on every other 0.3 m tile, a solid ring of them 0.6 m wide around the clear area, which is the
+// disc of radius_m about (cx, cy) joined with a square bay of half-side bay_half_m centred
+// bay_shift_m off (cx, cy) in both x and y. The disc's centre has the most room to the blocks;
+// a rotor-sized square window is clear of them only inside the bay, off that centre.
+inline std::function<double(double, double)> ClearAreaWithBay(double cx, double cy, double radius_m,
+                                                              double bay_shift_m, double bay_half_m,
+                                                              unsigned seed = 2) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> height(0.2, 0.5);
+    std::vector<double> tiles(40 * 40);
+    for (double& h : tiles) h = height(rng);
+    return [=](double x, double y) {
+        const double dx = x - cx, dy = y - cy, d = std::hypot(dx, dy);
+        if (d <= radius_m) return 0.0;
+        if (std::abs(dx - bay_shift_m) <= bay_half_m && std::abs(dy - bay_shift_m) <= bay_half_m)
+            return 0.0;
+        const int i = std::clamp(static_cast<int>(std::floor(x / 0.3)), 0, 39);
+        const int j = std::clamp(static_cast<int>(std::floor(y / 0.3)), 0, 39);
+        if ((i + j) % 2 != 0 && d > radius_m + 0.6) return 0.0;
+        return tiles[static_cast<std::size_t>(j * 40 + i)];
     };
 }
 

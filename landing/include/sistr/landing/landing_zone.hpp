@@ -1,8 +1,9 @@
 #pragma once
 // Safe landing zone identification (seed paper section 2.2, Fig. 3, after Johnson et al. 2002):
 // the world point cloud (W, m, z up) -> elevation grid (eqs. 6-9) -> rotor-sized plane fits
-// (eqs. 10-12) -> roughness (eq. 13) and slope -> cost map -> the lowest-cost site where the
-// whole rotor disc is safe. docs/landing-zones.md gives the method and its choices.
+// (eqs. 10-12) -> roughness (eq. 13) and slope -> cost map -> of the sites where the whole
+// rotor disc is safe, the one with the most margin to the nearest hazard (the lowest cost among
+// equals). docs/landing-zones.md gives the method and its choices.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -22,9 +23,10 @@ struct LandingPlatform {
     double max_roughness_m = 0.10;  // assumed: what the skids and tail clear
     double slope_weight = 1.0;
     double roughness_weight = 10.0;
-    // Of sites that are safe alike, prefer the one farther from hazards: adds
-    // clearance_weight * max(0, 1 - (d - D / 2) / (D / 2)), d the distance from the centre to
-    // the nearest hazard cell (unknown, or beyond a limit), D the rotor diameter.
+    // The site cost adds clearance_weight * max(0, 1 - (d - D / 2) / (D / 2)), d the distance
+    // from the centre to the nearest hazard cell of the cost maps (unknown, or beyond a limit),
+    // D the rotor diameter. The cost decides among the safe sites whose margins are within a
+    // cell of the largest (the margin decides first: docs/landing-zones.md, step 9).
     double clearance_weight = 1.0;
 
     static LandingPlatform Sr100() { return {}; }
@@ -58,6 +60,7 @@ struct LandingSite {
     double rms_roughness_m = 0.0;  // the window's RMS residual (eq. 13's mean)
     double margin_m = 0.0;         // from the disc's rim to the nearest cell off the site's plane
                                    // by more than max_roughness_m, or unknown, or the grid's edge
+                                   // (what the site is chosen for the most of)
     std::string margin_to;         // what that nearest hazard is: "map edge", "unknown cell",
                                    // "cell off the plane"
     double clearance_m = 0.0;      // from the centre to the nearest hazard cell of the cost maps
