@@ -8,6 +8,7 @@ sistr_add_library(landing SOURCES
     src/landing_costs.cpp
     src/hazard_clearance.cpp
     src/hazard_search.cpp
+    src/huge_page_buffer.cpp
     src/site_margin_choice.cpp
     src/landing_site_selection.cpp
     src/landing_zone.cpp

@@ -17,20 +17,22 @@ double SiteCost(const WindowPlane& plane, const LandingPlatform& platform) {
 
 void ComputeLandingCosts(const ElevationGrid& grid, const PlaneFitMaps& planes,
                          const LandingPlatform& platform, LandingCosts& costs) {
-    const std::size_t n = grid.z_m.size();
-    costs.slope.resize(n);
-    costs.roughness.resize(n);
-    costs.total.resize(n);
-    costs.site.resize(n);
+    for (HugePageVector<double>* map :
+         {&costs.slope, &costs.roughness, &costs.total, &costs.site}) {
+        map->clear();
+        map->reserve(grid.z_m.size());  // written cell by cell, in order
+    }
     const double max_slope_rad = platform.max_slope_deg * kRadPerDeg;
     for (int r = 0; r < grid.rows; ++r) {
         for (int c = 0; c < grid.cols; ++c) {
             const std::size_t i = grid.Index(r, c);
-            costs.slope[i] = planes.incidence_rad[i] / max_slope_rad;
-            costs.roughness[i] = planes.roughness_m[i] / platform.max_roughness_m;
-            costs.total[i] = platform.slope_weight * costs.slope[i] +
-                             platform.roughness_weight * costs.roughness[i];
-            costs.site[i] = SiteCost(planes.PlaneAt(r, c), platform);
+            const double slope = planes.incidence_rad[i] / max_slope_rad;
+            const double roughness = planes.roughness_m[i] / platform.max_roughness_m;
+            costs.slope.push_back(slope);
+            costs.roughness.push_back(roughness);
+            costs.total.push_back(platform.slope_weight * slope +
+                                  platform.roughness_weight * roughness);
+            costs.site.push_back(SiteCost(planes.PlaneAt(r, c), platform));
         }
     }
 }

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "sistr/core/error.hpp"
-#include "summed_area_table.hpp"
 #include "window_moments.hpp"
+#include "window_sums.hpp"
 
 namespace sistr::landing {
 namespace {
@@ -43,16 +43,20 @@ void ResetMaps(const ElevationGrid& grid, const PlaneFitConfig& config, PlaneFit
     maps.stride_cells = config.stride_cells;
     maps.lattice_rows = (grid.rows - 1) / config.stride_cells + 1;
     maps.lattice_cols = (grid.cols - 1) / config.stride_cells + 1;
-    maps.planes.resize(static_cast<std::size_t>(maps.lattice_rows) *
-                       static_cast<std::size_t>(maps.lattice_cols));
+    // Filled in lattice order by the fit: reserved, not initialised, so that every fresh page
+    // is written once.
+    maps.planes.clear();
+    maps.planes.reserve(static_cast<std::size_t>(maps.lattice_rows) *
+                        static_cast<std::size_t>(maps.lattice_cols));
 }
 
 // Equations (11)-(13) at every cell from its nearest lattice plane.
 void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
-    const std::size_t n = grid.z_m.size();
-    maps.incidence_rad.resize(n);
-    maps.smoothed_z_m.resize(n);
-    maps.roughness_m.resize(n);
+    for (HugePageVector<double>* map :
+         {&maps.incidence_rad, &maps.smoothed_z_m, &maps.roughness_m}) {
+        map->clear();
+        map->reserve(grid.z_m.size());  // written cell by cell, in order
+    }
     const int s = maps.stride_cells;
     for (int r = 0; r < grid.rows; ++r) {
         const int lr = maps.LatticeRow(r);
@@ -60,20 +64,21 @@ void FillCellMaps(const ElevationGrid& grid, PlaneFitMaps& maps) {
             const int lc = maps.LatticeCol(c);
             const WindowPlane& plane =
                 maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc];
-            const std::size_t i = grid.Index(r, c);
             if (!plane.valid) {
-                maps.incidence_rad[i] = maps.smoothed_z_m[i] = maps.roughness_m[i] = kUndefined;
+                maps.incidence_rad.push_back(kUndefined);
+                maps.smoothed_z_m.push_back(kUndefined);
+                maps.roughness_m.push_back(kUndefined);
                 continue;
             }
-            maps.incidence_rad[i] = plane.incidence_rad;  // Equation (11)
+            maps.incidence_rad.push_back(plane.incidence_rad);  // Equation (11)
             // Equation (12); at the plane's own cell it is the plane's centre height.
             const double z_s =
                 (r == lr * s && c == lc * s)
                     ? plane.z_centre_m
                     : plane.SmoothedZ((c - lc * s) * grid.cell_m, (r - lr * s) * grid.cell_m);
-            maps.smoothed_z_m[i] = z_s;
-            maps.roughness_m[i] =
-                std::abs(grid.z_m[i] - z_s);  // Equation (13); NaN where Z is unknown
+            maps.smoothed_z_m.push_back(z_s);
+            // Equation (13); NaN where Z is unknown.
+            maps.roughness_m.push_back(std::abs(grid.At(r, c) - z_s));
         }
     }
 }
@@ -152,29 +157,27 @@ void FitPlanes(const ElevationGrid& grid, const PlaneFitConfig& config, PlaneFit
     const double z_ref = ReferenceHeight(grid);
     // Cell indices from the grid's centre keep the position moments small (and exact integers).
     const int u0 = grid.cols / 2, v0 = grid.rows / 2;
-    const landing::SummedAreaTable<landing::kMomentCount> table(
-        grid.rows, grid.cols,
-        [&](int r, int c, landing::Moments& m) {
-            const double z = grid.At(r, c);
-            if (std::isnan(z)) {
-                m.fill(0.0);
-            } else {
-                landing::CellMoments(c - u0, r - v0, z - z_ref, m);
-            }
-        },
-        workspace.summed_area);
+    auto moments = [&](int r, int c, landing::Moments& m) {
+        const double z = grid.At(r, c);
+        if (std::isnan(z)) {
+            m.fill(0.0);
+        } else {
+            landing::CellMoments(c - u0, r - v0, z - z_ref, m);
+        }
+    };
     const int h = config.half_window_cells, s = config.stride_cells;
+    landing::WindowRowSums<landing::kMomentCount, decltype(moments)> sums(
+        grid.rows, grid.cols, h, moments, workspace.window_sums);
     const int area = (2 * h + 1) * (2 * h + 1);
-    landing::Moments sums;
+    landing::Moments window;
     for (int lr = 0; lr < maps.lattice_rows; ++lr) {
         const int r = lr * s;
-        const int r0 = std::max(0, r - h), r1 = std::min(grid.rows, r + h + 1);
+        sums.MoveTo(r);
         for (int lc = 0; lc < maps.lattice_cols; ++lc) {
             const int c = lc * s;
-            table.BoxSum(r0, std::max(0, c - h), r1, std::min(grid.cols, c + h + 1), sums);
-            maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc] =
-                landing::PlaneFromMoments(sums, c - u0, r - v0, z_ref, grid.cell_m, area,
-                                          config.min_known_fraction);
+            sums.Sum(c, window);
+            maps.planes.push_back(landing::PlaneFromMoments(
+                window, c - u0, r - v0, z_ref, grid.cell_m, area, config.min_known_fraction));
         }
     }
     FillCellMaps(grid, maps);
@@ -203,9 +206,9 @@ PlaneFitMaps FitPlanesDirect(const ElevationGrid& grid, const PlaneFitConfig& co
     ResetMaps(grid, config, maps);
     for (int lr = 0; lr < maps.lattice_rows; ++lr) {
         for (int lc = 0; lc < maps.lattice_cols; ++lc) {
-            maps.planes[static_cast<std::size_t>(lr) * maps.lattice_cols + lc] =
+            maps.planes.push_back(
                 FitWindowDirect(grid, lr * config.stride_cells, lc * config.stride_cells,
-                                config.half_window_cells, config.min_known_fraction);
+                                config.half_window_cells, config.min_known_fraction));
         }
     }
     FillCellMaps(grid, maps);

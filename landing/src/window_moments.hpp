@@ -1,7 +1,7 @@
 #pragma once
 // The moments a least-squares plane needs, and the plane they give. Coordinates u (column) and
 // v (row) are in cells from any fixed origin, z in metres from a reference height; the same
-// solve serves the summed-area and the direct fits, so the two differ only in how the sums
+// solve serves the running-window and the direct fits, so the two differ only in how the sums
 // are formed.
 #include <array>
 

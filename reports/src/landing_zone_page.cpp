@@ -12,8 +12,10 @@ namespace fs = std::filesystem;
 using landing::LandingPass;
 using landing::LandingZoneEntry;
 
-LandingRaster Raster(const landing::ElevationGrid& grid, const std::vector<double>& values) {
-    return {grid.rows, grid.cols, grid.cell_m, grid.x_mid_m, grid.y_mid_m, values};
+template <typename Values>
+LandingRaster Raster(const landing::ElevationGrid& grid, const Values& values) {
+    return {grid.rows,    grid.cols,    grid.cell_m,
+            grid.x_mid_m, grid.y_mid_m, std::vector<double>(values.begin(), values.end())};
 }
 
 // The six panels and the section of the page for one map or pass.

@@ -1,5 +1,5 @@
-// The summed-area plane fits against an independent per-window least squares (Eigen's QR on the
-// design matrix [x y 1]), and eqs. (10)-(13) against their closed forms.
+// The plane fits from running window sums against an independent per-window least squares
+// (Eigen's QR on the design matrix [x y 1]), and eqs. (10)-(13) against their closed forms.
 #include "sistr/landing/landing_plane_fit.hpp"
 
 #include <gtest/gtest.h>
@@ -85,14 +85,14 @@ void ExpectMatchesQr(const ElevationGrid& grid, const PlaneFitMaps& maps,
     EXPECT_GT(compared, maps.lattice_rows * maps.lattice_cols / 2);
 }
 
-TEST(LandingPlaneFit, SummedAreaFitsEqualPerWindowLeastSquaresAtEveryCell) {
+TEST(LandingPlaneFit, RunningWindowFitsEqualPerWindowLeastSquaresAtEveryCell) {
     const ElevationGrid grid = RandomGrid(57, 71, 3);
     PlaneFitConfig config;
     config.half_window_cells = 6;
     ExpectMatchesQr(grid, FitPlanes(grid, config), config);
 }
 
-TEST(LandingPlaneFit, SummedAreaFitsEqualPerWindowLeastSquaresAtThePapersStride) {
+TEST(LandingPlaneFit, RunningWindowFitsEqualPerWindowLeastSquaresAtThePapersStride) {
     const ElevationGrid grid = RandomGrid(64, 50, 4);
     PlaneFitConfig config;
     config.half_window_cells = 8;
@@ -101,7 +101,15 @@ TEST(LandingPlaneFit, SummedAreaFitsEqualPerWindowLeastSquaresAtThePapersStride)
     ExpectMatchesQr(grid, FitPlanes(grid, config), config);
 }
 
-TEST(LandingPlaneFit, DirectFitGivesTheSameMapsAsTheSummedAreaFit) {
+TEST(LandingPlaneFit, RunningWindowFitsDoNotDriftDownATallGrid) {
+    // Each row enters the column sums once and leaves once: 600 rows of rounding, then compared.
+    const ElevationGrid grid = RandomGrid(600, 24, 6);
+    PlaneFitConfig config;
+    config.half_window_cells = 5;
+    ExpectMatchesQr(grid, FitPlanes(grid, config), config);
+}
+
+TEST(LandingPlaneFit, DirectFitGivesTheSameMapsAsTheRunningWindowFit) {
     const ElevationGrid grid = RandomGrid(40, 45, 5);
     PlaneFitConfig config;
     config.half_window_cells = 5;

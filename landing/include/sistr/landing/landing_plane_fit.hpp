@@ -4,12 +4,14 @@
 //
 // Each window is (2 h + 1) x (2 h + 1) cells centred on its cell; its least-squares plane is
 // z = z_centre + slope_x (x - x_c) + slope_y (y - y_c) over the window's known cells (x, y, z in
-// W, m). FitPlanes gets every window's moments from summed-area tables (O(1) per window);
-// FitPlanesDirect sums each window cell by cell (O(h^2) per window), the naive reference.
+// W, m). FitPlanes gets every window's moments from running window sums (O(1) per window, in
+// memory of one grid row); FitPlanesDirect sums each window cell by cell (O(h^2) per window),
+// the naive reference.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
+#include "sistr/landing/huge_page_buffer.hpp"
 #include "sistr/landing/landing_grid.hpp"
 
 namespace sistr::landing {
@@ -52,11 +54,11 @@ struct PlaneFitMaps {
     int stride_cells = 1;
     int lattice_rows = 0;
     int lattice_cols = 0;
-    std::vector<WindowPlane> planes;  // lattice_rows x lattice_cols, row-major
+    HugePageVector<WindowPlane> planes;  // lattice_rows x lattice_cols, row-major
     // Per cell, from the cell's nearest lattice plane; NaN where there is none.
-    std::vector<double> incidence_rad;  // eq. (11)
-    std::vector<double> smoothed_z_m;   // eq. (12)
-    std::vector<double> roughness_m;    // eq. (13): |Z(r, c) - Z_s(r, c)|
+    HugePageVector<double> incidence_rad;  // eq. (11)
+    HugePageVector<double> smoothed_z_m;   // eq. (12)
+    HugePageVector<double> roughness_m;    // eq. (13): |Z(r, c) - Z_s(r, c)|
 
     // The lattice cell whose plane (r, c) takes, and that plane.
     int LatticeRow(int r) const;
@@ -64,10 +66,10 @@ struct PlaneFitMaps {
     const WindowPlane& PlaneAt(int r, int c) const;
 };
 
-// Memory kept between fits of grids of one size (the summed-area tables take 80 bytes a cell),
+// Memory kept between fits of grids of one size (the running window sums: 160 bytes a column),
 // so that a map refitted as it grows does not pay for fresh pages every time.
 struct PlaneFitWorkspace {
-    std::vector<double> summed_area;
+    std::vector<double> window_sums;
 };
 
 // Throws sistr::Error for h < 1, stride < 1 or a fraction outside (0, 1].

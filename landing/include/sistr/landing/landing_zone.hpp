@@ -68,12 +68,12 @@ struct LandingSite {
 
 // Per-cell cost maps (rows x cols, NaN where unknown), the panels d-f of Fig. 3.
 struct LandingCosts {
-    std::vector<double> slope;      // incidence / max slope (1 at the limit)
-    std::vector<double> roughness;  // eq. (13) roughness / max roughness
-    std::vector<double> total;      // slope_weight * slope + roughness_weight * roughness
+    HugePageVector<double> slope;      // incidence / max slope (1 at the limit)
+    HugePageVector<double> roughness;  // eq. (13) roughness / max roughness
+    HugePageVector<double> total;      // slope_weight * slope + roughness_weight * roughness
     // Cost of a rotor site centred on the cell: slope_weight * alpha / max + roughness_weight *
     // window RMS / max; NaN where the window is not whole (unknown cells, or off the grid).
-    std::vector<double> site;
+    HugePageVector<double> site;
 };
 
 struct LandingZone {
