@@ -10,6 +10,8 @@ sistr_add_library(mapping SOURCES
     src/mapping_outputs.cpp
     src/mapping_recording.cpp
     src/mapping_run.cpp
+    src/odometry_heading.cpp
+    src/link_motion.cpp
     src/pair_search.cpp
     src/point_information.cpp
     src/scan_association.cpp

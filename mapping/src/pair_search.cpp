@@ -289,4 +289,18 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
     return best;
 }
 
+PairFit ScorePairMotion(const ScanTree& previous_tree,
+                        const std::vector<Eigen::Vector2d>& previous_points_s,
+                        const std::vector<Eigen::Vector3d>& previous_points_c,
+                        const std::vector<Eigen::Matrix2d>& previous_information,
+                        const std::vector<Eigen::Vector3d>& current_points_c, const PlanarMotion& m,
+                        const MountGeometry& mount, const PairSearchSettings& settings) {
+    const PairMatcher matcher(
+        previous_tree, previous_points_s, previous_points_c, previous_information, current_points_c,
+        mount,
+        settings.alpha * LargestPointVariance(settings.point_sd_m, settings.point_normal_sd_m));
+    const auto score = matcher.ScanTerm(m, settings.alpha, settings.point_stride);
+    return {score.nll, score.inlier_share};
+}
+
 }  // namespace sistr::mapping

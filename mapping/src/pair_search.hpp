@@ -43,4 +43,18 @@ PlanarMotion SearchPairMotion(const ScanTree& previous_tree,
                               const PlanarMotion& measured, const MountGeometry& mount,
                               const PairSearchSettings& settings);
 
+// How well the current scan's returns fit the previous scan's at motion m: eq. 3 of the pair
+// (without the 1/2) over every settings.point_stride-th current point, and the share of those
+// points below alpha. Same arguments as SearchPairMotion.
+struct PairFit {
+    double nll = 0.0;
+    double inlier_share = 0.0;
+};
+PairFit ScorePairMotion(const ScanTree& previous_tree,
+                        const std::vector<Eigen::Vector2d>& previous_points_s,
+                        const std::vector<Eigen::Vector3d>& previous_points_c,
+                        const std::vector<Eigen::Matrix2d>& previous_information,
+                        const std::vector<Eigen::Vector3d>& current_points_c, const PlanarMotion& m,
+                        const MountGeometry& mount, const PairSearchSettings& settings);
+
 }  // namespace sistr::mapping

@@ -7,10 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "differential_cost.hpp"
+#include "link_motion.hpp"
 #include "mapping_checks.hpp"
+#include "odometry_heading.hpp"
 #include "pair_search.hpp"
 #include "point_information.hpp"
 #include "pose_prior_cost.hpp"
@@ -57,6 +61,17 @@ MappingConfig MappingConfig::PlanarOdometry() {
     config.point_normal_sd_m = 0.03;
     // Links: a building's floor plan in 1 m cells (the logs' returns reach tens of metres).
     config.link_cell_m = 1.0;
+    // Two visits a scan: with four, the extra links (mostly to the same pass a few seconds
+    // earlier) took FR079's whole-run relations from 0.226 to 0.248 m (odometry 0.247).
+    config.links_per_scan = 2;
+    // The logs' odometry holds its heading over 200 scans better than eq. 2's independent steps
+    // say (odometry_heading.hpp). Without: whole-run relations FR079 0.237, ACES 0.376, CSAIL
+    // 0.409 m; with: 0.226, 0.355, 0.378 m.
+    config.heading_span_scans = 200;
+    // With the links the alternation creeps (eq. 5 falling by 1e-4..1e-3 a round for twenty
+    // rounds on CSAIL). 1e-4 gives whole-run relations 1-6 cm lower (FR079 0.218, ACES 0.299,
+    // CSAIL 0.352 m) for 24 rounds on CSAIL instead of 15, below the 750 scans/s goal.
+    config.link_nll_tolerance = 5e-4;
     return config;
 }
 
@@ -136,6 +151,16 @@ mapping::PlanarMotion PlanarMotionBetween(const PoseBlock& a, const PoseBlock& b
     return {c * dx + s * dy, -s * dx + c * dy, b[5] - a[5]};
 }
 
+// Pose block a moved by m in its own frame (planar); z, roll and pitch those of `like`.
+PoseBlock ComposePlanar(const PoseBlock& a, const mapping::PlanarMotion& m, const PoseBlock& like) {
+    const double c = std::cos(a[5]), sn = std::sin(a[5]);
+    PoseBlock b = like;
+    b[0] = a[0] + c * m.x - sn * m.y;
+    b[1] = a[1] + sn * m.x + c * m.y;
+    b[5] = a[5] + m.yaw;
+    return b;
+}
+
 // Planar initial guess (pair_search.hpp): each pair's searched motion, chained from the first
 // measured pose; z, roll and pitch stay as measured. Returns the number of pairs reoriented.
 std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& prepared,
@@ -182,6 +207,7 @@ struct Link {
     ceres::LossFunctionWrapper* loss = nullptr;
     mapping::PairAssociation association;
     std::vector<std::size_t> guesses;
+    mapping::PlanarMotion motion;  // planar: the searched motion of b in a's (link_motion.hpp)
 };
 
 // A link's term is its excess over the pair's own best fit (scan_consistency_cost.hpp): a Cauchy
@@ -301,8 +327,11 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             stats.association_s = Seconds(association_start);
             result.association_s += stats.association_s;
 
+            const double tolerance = links.empty() || config.link_nll_tolerance <= 0.0
+                                         ? config.nll_tolerance
+                                         : config.link_nll_tolerance;
             const bool settled = iteration > 0 && std::abs(previous_nll - stats.nll) <=
-                                                      config.nll_tolerance * std::abs(stats.nll);
+                                                      tolerance * std::abs(stats.nll);
             previous_nll = stats.nll;
             if (settled) {
                 result.iterations.push_back(stats);
@@ -341,25 +370,92 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     result.converged = alternate();
 
     if (config.links == MappingLinks::kConsistent) {
+        // Planar: each candidate's motion searched (link_motion.hpp), the loops closed on it.
+        const bool search_links = config.dof == MappingDof::kPlanar && config.pair_search_rad > 0.0;
+        const mapping::PairSearchSettings link_settings{config.pair_search_rad,
+                                                        config.pair_search_step_rad,
+                                                        config.point_sd_m,
+                                                        config.point_normal_sd_m,
+                                                        config.alpha,
+                                                        config.point_stride,
+                                                        config.link_search_sd_m,
+                                                        config.link_search_sd_rad};
+        std::set<std::pair<std::size_t, std::size_t>> linked;
         // The links are found on the consecutive alignment's poses: locally consistent, so a
-        // return to an area lands near enough to it for eq. 3's association.
-        const auto search_start = Clock::now();
-        std::vector<Pose> current;
-        current.reserve(n);
-        for (const PoseBlock& b : poses) current.push_back(ToPose(b));
-        std::vector<ScanLink> found =
-            mapping::FindScanLinks(prepared.points_c, input.t, current, mount, config);
-        links.reserve(found.size());
-        for (const ScanLink& l : found) {
-            if (!prepared.trees[l.a] || !prepared.trees[l.b]) continue;
-            Link& link = links.emplace_back();
-            link.result = l;
-            link.cost = new mapping::ScanConsistencyCost({}, R_sc.data(), mount.t_carriage_sensor);
-            link.loss = new ceres::LossFunctionWrapper(LinkLoss(0, config), ceres::TAKE_OWNERSHIP);
-            problem.AddResidualBlock(mapping::ScanConsistencyCost::Create(link.cost), link.loss,
-                                     poses[l.a].data(), poses[l.b].data());
+        // return to an area lands near enough to it for eq. 3's association; planar, also on the
+        // measured ones.
+        const auto add_links = [&]() {
+            const auto search_start = Clock::now();
+            std::vector<Pose> current;
+            current.reserve(n);
+            for (const PoseBlock& b : poses) current.push_back(ToPose(b));
+            std::vector<ScanLink> found =
+                mapping::FindScanLinks(prepared.points_c, input.t, current, mount, config);
+            if (search_links) {
+                std::vector<ScanLink> more = mapping::FindScanLinks(prepared.points_c, input.t,
+                                                                    input.measured, mount, config);
+                found.insert(found.end(), more.begin(), more.end());
+            }
+            std::stable_sort(found.begin(), found.end(), [](const ScanLink& x, const ScanLink& y) {
+                return x.b < y.b || (x.b == y.b && x.a < y.a);
+            });
+            for (const ScanLink& l : found) {
+                if (!prepared.trees[l.a] || !prepared.trees[l.b]) continue;
+                if (!linked.insert({l.a, l.b}).second) continue;
+                mapping::LinkMotion searched;
+                if (search_links) {
+                    searched = mapping::SearchLinkMotion(
+                        *prepared.trees[l.a], input.points_s[l.a], prepared.points_c[l.a],
+                        prepared.information[l.a], prepared.points_c[l.b],
+                        {PlanarMotionBetween(poses[l.a], poses[l.b]),
+                         PlanarMotionBetween(measured[l.a], measured[l.b])},
+                        config.link_seed_fit, mount, link_settings);
+                    if (searched.fit.inlier_share < config.link_min_fit) continue;
+                }
+                Link& link = links.emplace_back();
+                link.motion = searched.motion;
+                link.result = l;
+                link.cost =
+                    new mapping::ScanConsistencyCost({}, R_sc.data(), mount.t_carriage_sensor);
+                link.loss =
+                    new ceres::LossFunctionWrapper(LinkLoss(0, config), ceres::TAKE_OWNERSHIP);
+                problem.AddResidualBlock(mapping::ScanConsistencyCost::Create(link.cost), link.loss,
+                                         poses[l.a].data(), poses[l.b].data());
+            }
+            result.link_search_s += Seconds(search_start);
+        };
+        // Close the loops: each searched link associated at its searched motion (a loop's drift
+        // can leave the current poses too far apart for eq. 3's nearest neighbours), without the
+        // robust loss (the search verified it), all poses solved.
+        const auto close_loops = [&]() {
+            const auto close_start = Clock::now();
+            for (Link& link : links) {
+                const PoseBlock& a = poses[link.result.a];
+                const PoseBlock at_b = ComposePlanar(a, link.motion, poses[link.result.b]);
+                link.association = mapping::AssociatePair(
+                    *prepared.trees[link.result.a], input.points_s[link.result.a],
+                    prepared.information[link.result.a], prepared.points_c[link.result.b],
+                    ToPose(a), ToPose(at_b), mount, config.alpha,
+                    mapping::LargestPointVariance(config.point_sd_m, config.point_normal_sd_m),
+                    config.point_stride, link.guesses);
+                link.cost->Reset(link.association.inliers);
+                link.loss->Reset(nullptr, ceres::TAKE_OWNERSHIP);
+            }
+            ceres::Solver::Options close = solver_options;
+            close.max_num_iterations = config.link_close_iterations;
+            ceres::Solver::Summary summary;
+            ceres::Solve(close, &problem, &summary);
+            result.optimisation_s += Seconds(close_start);
+            mapping::CheckFinitePoses(poses.front().data(), n, input.t);
+        };
+        add_links();
+        if (search_links && !links.empty()) {
+            close_loops();
+            if (config.heading_span_scans > 0) {
+                mapping::AddHeadingSpanTerms(problem, poses, measured,
+                                             static_cast<std::size_t>(config.heading_span_scans));
+            }
         }
-        result.link_search_s = Seconds(search_start);
         if (!links.empty()) {
             result.converged = alternate();
             // A link whose returns mostly find nothing near at the solution joined scans that do

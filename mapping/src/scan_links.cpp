@@ -14,7 +14,7 @@ constexpr std::size_t kSample = 4;
 struct Footprint {
     std::vector<std::uint64_t> cells;  // sorted, unique
     std::vector<Eigen::Vector3d> sample_w;
-    Eigen::Vector3d origin_w = Eigen::Vector3d::Zero();  // the sensor's, W
+    Eigen::Vector3d origin_w = Eigen::Vector3d::Zero();   // the sensor's, W
     Eigen::Vector3d normal_w = Eigen::Vector3d::UnitZ();  // of the scan plane, W
 };
 
@@ -100,10 +100,9 @@ std::vector<ScanLink> FindScanLinks(const std::vector<std::vector<Eigen::Vector3
         std::vector<Candidate> visits;
         std::size_t previous = anchors.size();
         for (const std::uint32_t a : touched) {
-            const double overlap =
-                static_cast<double>(shared[a]) /
-                static_cast<double>(
-                    std::min(footprints[anchors[a]].cells.size(), footprints[b].cells.size()));
+            const double overlap = static_cast<double>(shared[a]) /
+                                   static_cast<double>(std::min(footprints[anchors[a]].cells.size(),
+                                                                footprints[b].cells.size()));
             shared[a] = 0;
             if (overlap < config.link_min_overlap) continue;
             if (visits.empty() || a != previous + 1) {

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "link_motion.hpp"
 #include "point_information.hpp"
 
 namespace sistr::mapping {
@@ -81,6 +82,44 @@ TEST(PairSearch, RecoversTheConstructedMotionFromAQuarterRadianAndCentimetresOff
     EXPECT_NEAR(found.x, truth.x, 0.003);
     EXPECT_NEAR(found.y, truth.y, 0.003);
     EXPECT_NEAR(found.yaw, truth.yaw, 0.001);
+}
+
+// A link's motion (link_motion.hpp): the first seed a whole wing's turn off (1.4 rad, beyond the
+// search's +-0.8), the second (the odometry's) a tenth of a radian and centimetres off. The better
+// fit wins; the far seed alone fits too few points to be kept as a link.
+TEST(LinkMotion, KeepsTheSeedWhoseSearchFitsBestAndScoresTheFit) {
+    std::mt19937_64 rng(12);
+    const PlanarMotion truth{0.6, -0.2, 0.2};
+    const std::vector<Eigen::Vector2d> a_s = PairSearchTestScan(0.0, 0.0, 0.0, rng);
+    const std::vector<Eigen::Vector2d> b_s = PairSearchTestScan(truth.x, truth.y, truth.yaw, rng);
+    const MountGeometry mount{Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()};
+    std::vector<Eigen::Vector3d> a_c, b_c;
+    for (const Eigen::Vector2d& p : a_s) a_c.emplace_back(p.x(), p.y(), 0.0);
+    for (const Eigen::Vector2d& p : b_s) b_c.emplace_back(p.x(), p.y(), 0.0);
+    const ScanTree tree(a_s);
+    PairSearchSettings settings;
+    settings.search_rad = 0.8;
+    settings.point_normal_sd_m = 0.03;
+    settings.differential_sd_m = 1.0;
+    settings.differential_sd_rad = 0.5;
+    const std::vector<Eigen::Matrix2d> information =
+        PointInformation(a_s, settings.point_sd_m, settings.point_normal_sd_m);
+    const PlanarMotion turned{truth.x - 0.5, truth.y + 0.4, truth.yaw + 1.4};
+    const PlanarMotion odometry{truth.x + 0.05, truth.y - 0.04, truth.yaw - 0.1};
+
+    const LinkMotion link = SearchLinkMotion(tree, a_s, a_c, information, b_c, {turned, odometry},
+                                             0.8, mount, settings);
+    EXPECT_NEAR(link.motion.x, truth.x, 0.005);
+    EXPECT_NEAR(link.motion.y, truth.y, 0.005);
+    EXPECT_NEAR(link.motion.yaw, truth.yaw, 0.002);
+    EXPECT_GT(link.fit.inlier_share, 0.9);
+    const PairFit at_truth =
+        ScorePairMotion(tree, a_s, a_c, information, b_c, truth, mount, settings);
+    EXPECT_NEAR(link.fit.nll, at_truth.nll, 0.05 * at_truth.nll + 1.0);
+
+    const LinkMotion far =
+        SearchLinkMotion(tree, a_s, a_c, information, b_c, {turned}, 0.8, mount, settings);
+    EXPECT_LT(far.fit.inlier_share, 0.6);
 }
 
 }  // namespace

@@ -84,6 +84,24 @@ struct MappingConfig {
     double link_max_off_plane_m = 0.015;
     double link_loss_chi2 = 4.0;
     double link_min_inliers = 0.5;
+    // Planar with the pair search (pair_search_rad > 0): candidates are also found at the measured
+    // poses (odometry drifts slowly where the consecutive alignment may have turned a whole wing),
+    // and each candidate's motion is searched (link_motion.hpp) from the current and the measured
+    // relative motion (eq. 2's sd there link_search_sd_m, link_search_sd_rad: a seed is no
+    // measurement; the measured seed is not tried when the current one fits link_seed_fit of its
+    // points); a candidate whose best fit has under link_min_fit of its points inliers is dropped.
+    // The new links, associated at their searched motions and without the robust loss, are solved
+    // with all poses for link_close_iterations Levenberg-Marquardt steps (the loops close), then
+    // each scan t is tied to t + heading_span_scans by the odometry's heading change
+    // (odometry_heading.hpp; 0: none), and eq. 5 is alternated again until it changes by less
+    // than link_nll_tolerance (0: nll_tolerance).
+    double link_min_fit = 0.6;
+    double link_seed_fit = 0.8;
+    double link_search_sd_m = 1.0;
+    double link_search_sd_rad = 0.5;
+    int link_close_iterations = 30;
+    int heading_span_scans = 0;
+    double link_nll_tolerance = 0.0;
 
     // Defaults for a noisy rotorcraft pose source (GPS-class absolute, INS-class differential).
     static MappingConfig Rotorcraft();
