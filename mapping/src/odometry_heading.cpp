@@ -34,7 +34,8 @@ double HeadingSpanSd(const std::vector<std::array<double, kPoseSize>>& poses,
     return std::max(kMadToSd * Median(d), kMinSdRad);
 }
 
-double AddHeadingSpanTerms(ceres::Problem& problem, std::vector<std::array<double, kPoseSize>>& poses,
+double AddHeadingSpanTerms(ceres::Problem& problem,
+                           std::vector<std::array<double, kPoseSize>>& poses,
                            const std::vector<std::array<double, kPoseSize>>& measured,
                            std::size_t span) {
     const double sd = HeadingSpanSd(poses, measured, span);

@@ -26,7 +26,8 @@ double HeadingSpanSd(const std::vector<std::array<double, kPoseSize>>& poses,
 
 // Adds the heading terms t -> t + span for every t to `problem` (poses' blocks must be in it) with
 // the sd HeadingSpanSd gives at the current poses; returns it (0: none added).
-double AddHeadingSpanTerms(ceres::Problem& problem, std::vector<std::array<double, kPoseSize>>& poses,
+double AddHeadingSpanTerms(ceres::Problem& problem,
+                           std::vector<std::array<double, kPoseSize>>& poses,
                            const std::vector<std::array<double, kPoseSize>>& measured,
                            std::size_t span);
 

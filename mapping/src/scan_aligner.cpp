@@ -395,10 +395,12 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
                 std::vector<ScanLink> more = mapping::FindScanLinks(prepared.points_c, input.t,
                                                                     input.measured, mount, config);
                 found.insert(found.end(), more.begin(), more.end());
+                // One list in time order again (FindScanLinks' own order is kept otherwise).
+                std::stable_sort(found.begin(), found.end(),
+                                 [](const ScanLink& x, const ScanLink& y) {
+                                     return x.b < y.b || (x.b == y.b && x.a < y.a);
+                                 });
             }
-            std::stable_sort(found.begin(), found.end(), [](const ScanLink& x, const ScanLink& y) {
-                return x.b < y.b || (x.b == y.b && x.a < y.a);
-            });
             for (const ScanLink& l : found) {
                 if (!prepared.trees[l.a] || !prepared.trees[l.b]) continue;
                 if (!linked.insert({l.a, l.b}).second) continue;
