@@ -39,7 +39,14 @@ Json ConfigJson(const MappingConfig& c) {
             {"link_max_distance_m", c.link_max_distance_m},
             {"link_max_off_plane_m", c.link_max_off_plane_m},
             {"link_loss_chi2", c.link_loss_chi2},
-            {"link_min_inliers", c.link_min_inliers}};
+            {"link_min_inliers", c.link_min_inliers},
+            {"link_min_fit", c.link_min_fit},
+            {"link_seed_fit", c.link_seed_fit},
+            {"link_search_sd_m", c.link_search_sd_m},
+            {"link_search_sd_rad", c.link_search_sd_rad},
+            {"link_close_iterations", c.link_close_iterations},
+            {"heading_span_scans", c.heading_span_scans},
+            {"link_nll_tolerance", c.link_nll_tolerance}};
 }
 
 Json LinksJson(const AlignmentSummary& a) {
@@ -159,6 +166,13 @@ MappingConfig ReadConfig(const JsonFields& f) {
     c.link_max_off_plane_m = f.Get<double>("/config/link_max_off_plane_m");
     c.link_loss_chi2 = f.Get<double>("/config/link_loss_chi2");
     c.link_min_inliers = f.Get<double>("/config/link_min_inliers");
+    c.link_min_fit = f.Get<double>("/config/link_min_fit");
+    c.link_seed_fit = f.Get<double>("/config/link_seed_fit");
+    c.link_search_sd_m = f.Get<double>("/config/link_search_sd_m");
+    c.link_search_sd_rad = f.Get<double>("/config/link_search_sd_rad");
+    c.link_close_iterations = f.Get<int>("/config/link_close_iterations");
+    c.heading_span_scans = f.Get<int>("/config/heading_span_scans");
+    c.link_nll_tolerance = f.Get<double>("/config/link_nll_tolerance");
     return c;
 }
 

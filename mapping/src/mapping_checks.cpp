@@ -95,6 +95,16 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
         RequirePositive(config.link_max_distance_m, "link_max_distance_m");
         RequirePositive(config.link_max_off_plane_m, "link_max_off_plane_m");
         RequirePositive(config.link_loss_chi2, "link_loss_chi2");
+        RequirePositive(config.link_search_sd_m, "link_search_sd_m");
+        RequirePositive(config.link_search_sd_rad, "link_search_sd_rad");
+        if (config.link_close_iterations < 0 || config.heading_span_scans < 0 ||
+            !(config.link_nll_tolerance >= 0.0) ||
+            !(config.link_min_fit >= 0.0 && config.link_min_fit <= 1.0) ||
+            !(config.link_seed_fit >= 0.0 && config.link_seed_fit <= 1.0)) {
+            throw Error(
+                "mapping configuration: link_close_iterations, heading_span_scans and "
+                "link_nll_tolerance must be >= 0, link_min_fit and link_seed_fit in [0, 1]");
+        }
         if (config.link_every < 1 || config.links_per_scan < 1 || config.link_min_overlap > 1.0 ||
             !(config.link_min_inliers >= 0.0 && config.link_min_inliers <= 1.0)) {
             throw Error(

@@ -84,6 +84,11 @@ MappingConfig MappingConfig::PlanarOdometry() {
     // rounds on CSAIL). 1e-4 gives whole-run relations 1-6 cm lower (FR079 0.218, ACES 0.299,
     // CSAIL 0.352 m) for 24 rounds on CSAIL instead of 15, below the 750 scans/s goal.
     config.link_nll_tolerance = 5e-4;
+    // A scan's returns reach tens of metres: scans far apart share distant walls' cells, where a
+    // small error in yaw is a large one in position, and every such link costs a pair search.
+    // Links join sensors within 6 m: whole-run relations Intel 0.165, CSAIL 0.377 m (3 m: 0.249,
+    // 0.466; no limit: 0.172, 0.378 at two thirds of the speed on CSAIL).
+    config.link_max_distance_m = 6.0;
     return config;
 }
 

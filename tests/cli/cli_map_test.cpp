@@ -240,6 +240,13 @@ TEST_P(CliMapPublicLog, StaysWithinItsMeasuredRelationErrorAndBelowOdometry) {
         // Below the published scan-matching figure (their relations, not ours).
         EXPECT_LT(mapped, log.published_m) << set;
     }
+    // Issue 21: where drift shows, the consistent map stays below the odometry too.
+    for (const char* set : {"within_100s", "whole_run"}) {
+        const json& r = eval["results"][set];
+        EXPECT_LT(r["estimate"]["abs_trans_m"][0].get<double>(),
+                  r["odometry"]["abs_trans_m"][0].get<double>())
+            << set;
+    }
 }
 
 // Issue 21's sharpness: the aligned map draws each wall once, so it fills no more 5 cm cells than
