@@ -6,42 +6,14 @@
 #include <numbers>
 #include <random>
 
+#include "planar_walls.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/mapping/mapping.hpp"
 
 namespace sistr::mapping {
 namespace {
 
-// Ranges from (x, y, yaw) to the walls of an L-shaped room (segments), 361 beams over 180 deg:
-// an independent ray-segment intersection.
-struct Segment {
-    Eigen::Vector2d a, b;
-};
-
-std::vector<Eigen::Vector2d> Scan(const std::vector<Segment>& walls, const Eigen::Vector3d& pose,
-                                  std::mt19937_64& rng, double noise_m) {
-    std::normal_distribution<double> noise(0.0, noise_m);
-    std::vector<Eigen::Vector2d> points;
-    for (int i = 0; i < 361; ++i) {
-        const double bearing = -std::numbers::pi / 2 + i * std::numbers::pi / 360.0;
-        const Eigen::Vector2d d(std::cos(pose.z() + bearing), std::sin(pose.z() + bearing));
-        double best = 1e9;
-        for (const Segment& w : walls) {
-            const Eigen::Vector2d e = w.b - w.a;
-            const double det = d.x() * (-e.y()) - d.y() * (-e.x());
-            if (std::abs(det) < 1e-12) continue;
-            const Eigen::Vector2d rhs = w.a - pose.head<2>();
-            const double t = (rhs.x() * (-e.y()) - rhs.y() * (-e.x())) / det;
-            const double u = (d.x() * rhs.y() - d.y() * rhs.x()) / det;
-            if (t > 0.05 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
-        }
-        if (best > 30.0) continue;
-        const double r = best + noise(rng);
-        points.emplace_back(r * std::cos(bearing), r * std::sin(bearing));
-    }
-    return points;
-}
-
+// An L-shaped room with a pillar (planar_walls.hpp casts its scans).
 std::vector<Segment> Room() {
     return {{{-2, -3}, {8, -3}}, {{8, -3}, {8, 2}},   {{8, 2}, {3, 2}},   {{3, 2}, {3, 6}},
             {{3, 6}, {-2, 6}},   {{-2, 6}, {-2, -3}}, {{5, -1}, {6, -1}}, {{6, -1}, {6, 0}}};

@@ -10,42 +10,15 @@
 #include <random>
 #include <string>
 
+#include "planar_walls.hpp"
 #include "sistr/mapping/mapping.hpp"
 
 namespace sistr::mapping {
 namespace {
 
-struct Wall {
-    Eigen::Vector2d a, b;
-};
-
-// A planar scan of 361 beams over 180 degrees from pose (x, y, yaw) against the walls.
-std::vector<Eigen::Vector2d> Scan(const std::vector<Wall>& walls, const Eigen::Vector3d& pose,
-                                  std::mt19937_64& rng) {
-    std::normal_distribution<double> noise(0.0, 0.01);
-    std::vector<Eigen::Vector2d> points;
-    for (int i = 0; i < 361; ++i) {
-        const double bearing = -std::numbers::pi / 2 + i * std::numbers::pi / 360.0;
-        const Eigen::Vector2d d(std::cos(pose.z() + bearing), std::sin(pose.z() + bearing));
-        double best = 1e9;
-        for (const Wall& w : walls) {
-            const Eigen::Vector2d e = w.b - w.a, rhs = w.a - pose.head<2>();
-            const double det = -d.x() * e.y() + d.y() * e.x();
-            if (std::abs(det) < 1e-12) continue;
-            const double t = (-rhs.x() * e.y() + rhs.y() * e.x()) / det;
-            const double u = (d.x() * rhs.y() - d.y() * rhs.x()) / det;
-            if (t > 0.05 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
-        }
-        if (best > 30.0) continue;
-        const double r = best + noise(rng);
-        points.emplace_back(r * std::cos(bearing), r * std::sin(bearing));
-    }
-    return points;
-}
-
 // A hall with a few pillars, so that every stretch of it has corners to align on.
-std::vector<Wall> Hall(double shift_m = 0.0) {
-    std::vector<Wall> walls = {
+std::vector<Segment> Hall(double shift_m = 0.0) {
+    std::vector<Segment> walls = {
         {{-2, -3}, {14, -3}}, {{14, -3}, {14, 3}}, {{14, 3}, {-2, 3}}, {{-2, 3}, {-2, -3}}};
     for (double x : {2.0, 5.5, 9.0, 12.0}) {
         const double y = (x == 5.5 ? 1.2 : -1.0) + shift_m;
@@ -65,8 +38,8 @@ struct TrialRun {
 // Out along the hall, back, and out again (the second lap through `return_hall`), 0.5 s a
 // scan, odometry whose yaw drifts by `yaw_drift_rad` a step: the second lap sees what the first
 // saw, tens of seconds later.
-TrialRun OutAndBack(int scans_each_way, double yaw_drift_rad, const std::vector<Wall>& hall,
-                    const std::vector<Wall>& return_hall) {
+TrialRun OutAndBack(int scans_each_way, double yaw_drift_rad, const std::vector<Segment>& hall,
+                    const std::vector<Segment>& return_hall) {
     std::mt19937_64 rng(5);
     TrialRun run;
     run.input.mount = Pose::FromXyzRpy(0, 0, 0, 0, 0, 0);
@@ -91,7 +64,8 @@ TrialRun OutAndBack(int scans_each_way, double yaw_drift_rad, const std::vector<
         run.input.measured.push_back(
             Pose::FromXyzRpy(measured.x(), measured.y(), 0, 0, 0, measured.z()));
         const bool second_lap = s >= 2 * run.truth.size() / 3;
-        run.input.points_s.push_back(Scan(second_lap ? return_hall : hall, run.truth[s], rng));
+        run.input.points_s.push_back(
+            Scan(second_lap ? return_hall : hall, run.truth[s], rng, 0.01));
     }
     return run;
 }
