@@ -82,8 +82,7 @@ struct MappingConfig {
     double link_min_gap_s = 5.0;
     double link_cell_m = 0.1;
     double link_min_overlap = 0.5;
-    double link_max_distance_m = 3.0;  // between the two scans' sensors
-
+    double link_max_distance_m = 3.0;  // between the two scans' sensors (planar 6 m)
     double link_max_off_plane_m = 0.03;
     double link_loss_chi2 = 4.0;
     double link_min_inliers = 0.5;
@@ -106,7 +105,8 @@ struct MappingConfig {
     int heading_span_scans = 0;
     double link_nll_tolerance = 0.0;
 
-    // Defaults for a noisy rotorcraft pose source (GPS-class absolute, INS-class differential).
+    // Defaults for 6-DOF poses that drift slowly with precise increments: the rig's encoders (or
+    // a rotorcraft's GPS/INS); docs/mapping.md's table and why.
     static MappingConfig Rotorcraft();
     // Defaults for planar logs: odometry as eq. 2, no eq. 1.
     static MappingConfig PlanarOdometry();
