@@ -6,6 +6,9 @@ sistr_add_library(mapping SOURCES
     src/map_and_write.cpp
     src/map_json.cpp
     src/mapping_checks.cpp
+    src/mapping_config.cpp
+    src/initial_guess.cpp
+    src/prepared_scans.cpp
     src/mapping_evaluation.cpp
     src/mapping_outputs.cpp
     src/mapping_recording.cpp

@@ -151,4 +151,20 @@ void WriteElevationImages(const ElevationMap& map, const std::filesystem::path& 
         throw Error(tiff.string() + ": OpenCV could not write the TIFF");
 }
 
+std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input,
+                                         const std::vector<Pose>& poses) {
+    if (poses.size() != input.points_s.size()) {
+        throw Error("WorldPoints: " + std::to_string(poses.size()) + " poses for " +
+                    std::to_string(input.points_s.size()) + " scans");
+    }
+    const Eigen::Isometry3d T_cs = input.mount.Transform();
+    std::vector<Eigen::Vector3d> points;
+    for (std::size_t s = 0; s < poses.size(); ++s) {
+        const Eigen::Isometry3d T_ws = poses[s].Transform() * T_cs;
+        for (const Eigen::Vector2d& p : input.points_s[s])
+            points.push_back(T_ws * Eigen::Vector3d(p.x(), p.y(), 0.0));
+    }
+    return points;
+}
+
 }  // namespace sistr::mapping

@@ -12,12 +12,15 @@
 #include <utility>
 
 #include "differential_cost.hpp"
+#include "initial_guess.hpp"
 #include "link_motion.hpp"
 #include "mapping_checks.hpp"
 #include "odometry_heading.hpp"
 #include "pair_search.hpp"
 #include "point_information.hpp"
+#include "pose_blocks.hpp"
 #include "pose_prior_cost.hpp"
+#include "prepared_scans.hpp"
 #include "scan_association.hpp"
 #include "scan_consistency_cost.hpp"
 #include "scan_links.hpp"
@@ -26,111 +29,15 @@
 
 namespace sistr::mapping {
 
-MappingConfig MappingConfig::Rotorcraft() {
-    MappingConfig config;
-    // On the noisy Fig. 2 pass 1e-3 stops after 20 alternations instead of 29 with the same
-    // accuracy (pose RMS 2.71 against 2.74 cm, map p95 2.21 against 2.29 cm): the last ones
-    // move the likelihood by less than the noise of the association.
-    config.nll_tolerance = 1e-3;
-    // One Levenberg-Marquardt step per association: for the association held the pose terms are
-    // nearly quadratic, and the next association moves the optimum more than a second step
-    // would. On the noisy Fig. 2 pass: the same 20 alternations and the same accuracy as with 4
-    // (pose RMS 2.71 cm, map p95 2.21 cm), a quarter less optimisation time.
-    config.solver_iterations = 1;
-    // The rig's encoders (and a GPS/INS) drift slowly: their error is common to seconds of
-    // scans, so eq. 1's independent per-scan prior would count it hundreds of times over; it is
-    // given the sd of a wander no map could see (0.2 m, 20 mrad), while their increments, good
-    // to a millimetre, keep eq. 2 tight (1 mm, 0.5 mrad per scan). On the wandering-encoder
-    // tuning flights (docs/mapping.md) with the links: y 23 -> 7, z 25 -> 11 mm, roll 11 -> 6
-    // mrad, where 5 cm, 10 mrad and 5 mm, 2 mrad gave 12, 14 mm and 7 mrad.
-    config.prior_sd_m = 0.2;
-    config.prior_sd_rad = 0.02;
-    config.differential_sd_m = 0.001;
-    config.differential_sd_rad = 0.0005;
-    // 10 cm cells in 3-D: a revisit a few centimetres off (the wander) shares fewer of them.
-    config.link_min_overlap = 0.3;
-    return config;
-}
-
-MappingConfig MappingConfig::PlanarOdometry() {
-    MappingConfig config;
-    config.dof = MappingDof::kPlanar;
-    config.use_pose_prior = false;
-    // Wheel odometry between the logs' scans (GMapping keeps one per ~0.5 m or ~25 deg):
-    // a few centimetres and a degree or two per step.
-    config.differential_sd_m = 0.05;
-    config.differential_sd_rad = 0.03;
-    // Point-to-point between 1-deg beams some metres away: neighbours are ~10 cm apart.
-    config.point_sd_m = 0.1;
-    config.point_stride = 1;
-    // B21 and Pioneer odometry in the logs' turns: tens of degrees off per step (CSAIL: median
-    // 3.9, 95th percentile 19.5, largest 37.6 deg against the reference), beyond the reach of a
-    // local alignment.
-    config.pair_search_rad = 0.8;
-    // Point-to-line: walls are flat to a few centimetres, and B21/Pioneer turns between the logs'
-    // scans (20-65 deg at CSAIL) sample them at other bearings, which biases point-to-point yaw
-    // (CSAIL <= 10 s relations 0.19 -> 0.13 m).
-    config.point_normal_sd_m = 0.03;
-    // Links: a building's floor plan in 1 m cells (the logs' returns reach tens of metres).
-    config.link_cell_m = 1.0;
-    // Two visits a scan: with four, the extra links (mostly to the same pass a few seconds
-    // earlier) took FR079's whole-run relations from 0.226 to 0.248 m (odometry 0.247).
-    config.links_per_scan = 2;
-    // The logs' odometry holds its heading over 200 scans better than eq. 2's independent steps
-    // say (odometry_heading.hpp). Without: whole-run relations FR079 0.237, ACES 0.376, CSAIL
-    // 0.409 m; with: 0.226, 0.355, 0.378 m.
-    config.heading_span_scans = 200;
-    // With the links the alternation creeps (eq. 5 falling by 1e-4..1e-3 a round for twenty
-    // rounds on CSAIL). 1e-4 gives whole-run relations 1-6 cm lower (FR079 0.218, ACES 0.299,
-    // CSAIL 0.352 m) for 24 rounds on CSAIL instead of 15, below the 750 scans/s goal.
-    config.link_nll_tolerance = 5e-4;
-    // A scan's returns reach tens of metres: scans far apart share distant walls' cells, where a
-    // small error in yaw is a large one in position, and every such link costs a pair search.
-    // Links join sensors within 6 m: whole-run relations Intel 0.165, CSAIL 0.377 m (3 m: 0.249,
-    // 0.466; no limit: 0.172, 0.378 at two thirds of the speed on CSAIL).
-    config.link_max_distance_m = 6.0;
-    return config;
-}
-
 namespace {
 
 using mapping::kPoseSize;
-using PoseBlock = std::array<double, kPoseSize>;
 using Clock = std::chrono::steady_clock;
 // Levenberg-Marquardt iterations for a minimisation whose every step was rejected.
 constexpr int kRetryIterations = 10;
 
 double Seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-struct PreparedScans {
-    std::vector<std::vector<Eigen::Vector3d>> points_c;     // returns in their carriage frame
-    std::vector<std::unique_ptr<mapping::ScanTree>> trees;  // null: too few returns
-    std::vector<std::vector<Eigen::Matrix2d>> information;  // B^-1 of each return
-};
-
-PreparedScans Prepare(const MappingInput& input, const MappingConfig& config,
-                      const mapping::MountGeometry& mount) {
-    PreparedScans prepared;
-    const std::size_t n = input.t.size();
-    prepared.points_c.resize(n);
-    prepared.trees.resize(n);
-    prepared.information.resize(n);
-    for (std::size_t s = 0; s < n; ++s) {
-        const auto& points = input.points_s[s];
-        if (static_cast<int>(points.size()) < config.min_points) continue;
-        prepared.points_c[s].reserve(points.size());
-        for (const Eigen::Vector2d& p : points) {
-            prepared.points_c[s].push_back(mount.R_carriage_sensor *
-                                               Eigen::Vector3d(p.x(), p.y(), 0.0) +
-                                           mount.t_carriage_sensor);
-        }
-        prepared.trees[s] = std::make_unique<mapping::ScanTree>(points);
-        prepared.information[s] =
-            mapping::PointInformation(points, config.point_sd_m, config.point_normal_sd_m);
-    }
-    return prepared;
 }
 
 struct Terms {
@@ -157,64 +64,6 @@ Terms EvaluatePoseTerms(const std::vector<PoseBlock>& poses, const std::vector<P
         }
     }
     return terms;
-}
-
-Pose ToPose(const PoseBlock& b) { return Pose{{b[0], b[1], b[2], b[3], b[4], b[5]}}; }
-
-// The planar motion from pose block a to b, in a's frame (yaw unwrapped: b[5] - a[5]).
-mapping::PlanarMotion PlanarMotionBetween(const PoseBlock& a, const PoseBlock& b) {
-    const double c = std::cos(a[5]), s = std::sin(a[5]);
-    const double dx = b[0] - a[0], dy = b[1] - a[1];
-    return {c * dx + s * dy, -s * dx + c * dy, b[5] - a[5]};
-}
-
-// Pose block a moved by m in its own frame (planar); z, roll and pitch those of `like`.
-PoseBlock ComposePlanar(const PoseBlock& a, const mapping::PlanarMotion& m, const PoseBlock& like) {
-    const double c = std::cos(a[5]), sn = std::sin(a[5]);
-    PoseBlock b = like;
-    b[0] = a[0] + c * m.x - sn * m.y;
-    b[1] = a[1] + sn * m.x + c * m.y;
-    b[5] = a[5] + m.yaw;
-    return b;
-}
-
-// Planar initial guess (pair_search.hpp): each pair's searched motion, chained from the first
-// measured pose; z, roll and pitch stay as measured. Returns the number of pairs reoriented.
-std::size_t SearchInitialPoses(const MappingInput& input, const PreparedScans& prepared,
-                               const std::vector<PoseBlock>& measured,
-                               const mapping::MountGeometry& mount, const MappingConfig& config,
-                               std::vector<PoseBlock>& poses) {
-    const mapping::PairSearchSettings settings{config.pair_search_rad,
-                                               config.pair_search_step_rad,
-                                               config.point_sd_m,
-                                               config.point_normal_sd_m,
-                                               config.alpha,
-                                               config.point_stride,
-                                               config.differential_sd_m,
-                                               config.differential_sd_rad};
-    std::size_t reoriented = 0;
-    for (std::size_t s = 1; s < measured.size(); ++s) {
-        const mapping::PlanarMotion measured_motion =
-            PlanarMotionBetween(measured[s - 1], measured[s]);
-        mapping::PlanarMotion motion = measured_motion;
-        if (prepared.trees[s - 1] && prepared.trees[s]) {
-            motion =
-                mapping::SearchPairMotion(*prepared.trees[s - 1], input.points_s[s - 1],
-                                          prepared.points_c[s - 1], prepared.information[s - 1],
-                                          prepared.points_c[s], measured_motion, mount, settings);
-            // The search returns yaw in (-pi, pi]; keep the chain continuous with the measurement.
-            motion.yaw = measured_motion.yaw + mapping::WrapAngle(motion.yaw - measured_motion.yaw);
-            if (std::abs(motion.yaw - measured_motion.yaw) > 0.5 * config.pair_search_step_rad)
-                ++reoriented;
-        }
-        const PoseBlock& a = poses[s - 1];
-        const double c = std::cos(a[5]), sn = std::sin(a[5]);
-        poses[s] = measured[s];
-        poses[s][0] = a[0] + c * motion.x - sn * motion.y;
-        poses[s][1] = a[1] + sn * motion.x + c * motion.y;
-        poses[s][5] = a[5] + motion.yaw;
-    }
-    return reoriented;
 }
 
 // A non-consecutive pair's eq. 3 term (owned by the problem) and its robust loss.
@@ -500,22 +349,6 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
     result.poses.reserve(n);
     for (const PoseBlock& b : poses) result.poses.push_back(ToPose(b));
     return result;
-}
-
-std::vector<Eigen::Vector3d> WorldPoints(const MappingInput& input,
-                                         const std::vector<Pose>& poses) {
-    if (poses.size() != input.points_s.size()) {
-        throw Error("WorldPoints: " + std::to_string(poses.size()) + " poses for " +
-                    std::to_string(input.points_s.size()) + " scans");
-    }
-    const Eigen::Isometry3d T_cs = input.mount.Transform();
-    std::vector<Eigen::Vector3d> points;
-    for (std::size_t s = 0; s < poses.size(); ++s) {
-        const Eigen::Isometry3d T_ws = poses[s].Transform() * T_cs;
-        for (const Eigen::Vector2d& p : input.points_s[s])
-            points.push_back(T_ws * Eigen::Vector3d(p.x(), p.y(), 0.0));
-    }
-    return points;
 }
 
 }  // namespace sistr::mapping

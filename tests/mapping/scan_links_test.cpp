@@ -109,15 +109,29 @@ TEST(ScanLinks, ARunWithoutAReturnIsMappedWithAWarning) {
 }
 
 TEST(ScanLinks, AReturnToAPlaceThatChangedIsRejectedAndNamed) {
-    // On the second lap every pillar stands 0.45 m further along y: the walls agree, the pillars
-    // do not, so links between the two ways find most of their points far from each other.
-    MappingConfig config = MappingConfig::PlanarOdometry();
-    config.link_min_inliers = 0.95;
-    const TrialRun run = OutAndBack(40, 0.0, Hall(), Hall(0.45));
+    // On the second lap a partition runs along the hall 0.8 m to the left of the path and the
+    // pillars stand elsewhere: the first lap's scans and the second's no longer see the same
+    // surfaces, so links between the laps find most of their points far from each other. The
+    // same laps through an unchanged hall keep every link.
+    const MappingConfig config = MappingConfig::PlanarOdometry();
+    const auto rejected_links = [](const MappingResult& result) {
+        std::size_t rejected = 0;
+        for (const ScanLink& link : result.links) rejected += link.rejected;
+        return rejected;
+    };
+    const MappingResult unchanged = AlignScans(OutAndBack(40, 0.0, Hall(), Hall()).input, config);
+    ASSERT_FALSE(unchanged.links.empty());
+    EXPECT_EQ(rejected_links(unchanged), 0u) << unchanged.links.size() << " links";
+    std::vector<Segment> changed = Hall(1.3);
+    changed.push_back({{0.5, 0.8}, {12.5, 0.8}});
+    const TrialRun run = OutAndBack(40, 0.0, Hall(), changed);
     const MappingResult result = AlignScans(run.input, config);
-    std::size_t rejected = 0;
-    for (const ScanLink& link : result.links) rejected += link.rejected;
-    ASSERT_GT(rejected, 0u);
+    std::cout << rejected_links(result) << " of " << result.links.size()
+              << " links rejected where the hall changed (" << unchanged.links.size()
+              << " through the unchanged hall)\n";
+    // Most candidates fail their motion search's fit and are never linked; the rest are rejected.
+    EXPECT_LT(result.links.size(), unchanged.links.size());
+    ASSERT_GT(rejected_links(result), 0u);
     bool named = false;
     for (const std::string& w : result.warnings)
         named |= w.find("disagree with the solution and were left out: scan ") != std::string::npos;
