@@ -16,6 +16,7 @@ mapping::MappingOverrides MapOptions::Overrides() const {
     o.links_per_scan = links_per_scan;
     o.link_max_distance_m = link_max_distance_m;
     o.link_min_overlap = link_min_overlap;
+    o.link_min_gap_s = link_min_gap_s;
     if (no_prior) o.use_pose_prior = false;
     if (prior_sd_m || prior_sd_rad) o.use_pose_prior = !no_prior;
     o.prior_sd_m = prior_sd_m;
@@ -59,6 +60,10 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
         .add_option("--link-min-overlap", o.link_min_overlap,
                     "Consistent: share of cells two scans must have in common (default 0.5)")
         ->check(CLI::Range(0.01, 1.0));
+    command
+        .add_option("--link-min-gap", o.link_min_gap_s,
+                    "Consistent: a linked earlier scan is at least this long before, s (default 5)")
+        ->check(CLI::PositiveNumber);
     command
         .add_option(
             "--add-pose-noise", o.noise_sigma_m,

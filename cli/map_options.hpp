@@ -16,7 +16,7 @@ struct MapOptions {
     std::optional<double> prior_sd_m, prior_sd_rad, differential_sd_m, differential_sd_rad,
         point_sd_m, point_normal_sd_m, alpha, tolerance, pair_search_rad;
     std::optional<int> stride, max_iterations, link_every, links_per_scan;
-    std::optional<double> link_max_distance_m, link_min_overlap;
+    std::optional<double> link_max_distance_m, link_min_overlap, link_min_gap_s;
     double noise_sigma_m = 0.0;
     double noise_tau_s = 0.0;
     std::uint64_t noise_seed = 1;

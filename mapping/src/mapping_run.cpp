@@ -13,6 +13,7 @@ MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
     c.links_per_scan = o.links_per_scan.value_or(c.links_per_scan);
     c.link_max_distance_m = o.link_max_distance_m.value_or(c.link_max_distance_m);
     c.link_min_overlap = o.link_min_overlap.value_or(c.link_min_overlap);
+    c.link_min_gap_s = o.link_min_gap_s.value_or(c.link_min_gap_s);
     c.use_pose_prior = o.use_pose_prior.value_or(c.use_pose_prior);
     c.prior_sd_m = o.prior_sd_m.value_or(c.prior_sd_m);
     c.prior_sd_rad = o.prior_sd_rad.value_or(c.prior_sd_rad);

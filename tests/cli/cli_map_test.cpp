@@ -328,6 +328,37 @@ TEST(CliMap, APairSearchAskedOfASixDofRecordingIsAWarning) {
     EXPECT_EQ(plain.err.find("pair_search_rad"), std::string::npos) << plain.err;
 }
 
+// The link options reach the mapper: map.json's config states them, and a shorter gap links
+// scans nearer in time (the sweep's pass is short: at the default 5 s it may link nothing).
+TEST(CliMap, TheLinkOptionsAreStatedInMapJsonAndChangeTheLinks) {
+    TempDir dir("cli-map-link-options");
+    const auto tuned =
+        RunSistr({"map", SweepRecording().string(), "--out", (dir / "tuned").string(),
+                  "--link-every", "7", "--links-per-scan", "3", "--link-max-distance", "2.5",
+                  "--link-min-overlap", "0.4", "--link-min-gap", "0.5", "--max-iterations", "2"});
+    ASSERT_EQ(tuned.status, 0) << tuned.err;
+    const json config = ReadJson(dir / "tuned" / "map.json")["config"];
+    EXPECT_EQ(config["link_every"].get<int>(), 7);
+    EXPECT_EQ(config["links_per_scan"].get<int>(), 3);
+    EXPECT_DOUBLE_EQ(config["link_max_distance_m"].get<double>(), 2.5);
+    EXPECT_DOUBLE_EQ(config["link_min_overlap"].get<double>(), 0.4);
+    EXPECT_DOUBLE_EQ(config["link_min_gap_s"].get<double>(), 0.5);
+    const json links = ReadJson(dir / "tuned" / "map.json")["links"]["list"];
+    ASSERT_FALSE(links.empty());
+    double shortest = 1e9;
+    for (const json& link : links) {
+        EXPECT_EQ(link["b"].get<int>() % 7, 0) << link.dump();
+        const double dt = link["t_b"].get<double>() - link["t_a"].get<double>();
+        EXPECT_GE(dt, 0.5 - 1e-9) << link.dump();
+        shortest = std::min(shortest, dt);
+    }
+    EXPECT_LT(shortest, 5.0);
+    const auto bad = RunSistr({"map", SweepRecording().string(), "--out", (dir / "bad").string(),
+                               "--link-min-gap", "-1"});
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.err.find("--link-min-gap"), std::string::npos) << bad.err;
+}
+
 TEST(CliMap, RefusesARecordingWhoseScansAreAllNoReturn) {
     TempDir dir("cli-map-empty");
     std::filesystem::copy(SweepRecording(), dir / "rec", std::filesystem::copy_options::recursive);
