@@ -26,10 +26,13 @@ sistr_add_library(diagnose SOURCES
     src/explain.cpp
     src/unexplained_correlations.cpp
     src/residual_figures.cpp
+    src/odometry_calibration.cpp
+    src/recording_calibration.cpp
+    src/self_referenced_diagnosis.cpp
     src/diagnose.cpp
     src/diagnosis_json.cpp
     src/diagnosis_json_reader.cpp)
 target_include_directories(sistr_diagnose PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sistr_diagnose
     PUBLIC sistr::recording
-    PRIVATE sistr::core sistr::config sistr::sensor Ceres::ceres nlohmann_json::nlohmann_json)
+    PRIVATE sistr::core sistr::config sistr::sensor sistr::mapping Ceres::ceres nlohmann_json::nlohmann_json)

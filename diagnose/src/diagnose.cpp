@@ -12,6 +12,7 @@
 #include "explain.hpp"
 #include "locate.hpp"
 #include "residual_figures.hpp"
+#include "self_referenced_diagnosis.hpp"
 #include "sistr/diagnose/diagnosis.hpp"
 #include "unexplained_correlations.hpp"
 
@@ -224,6 +225,8 @@ void Revisit(DiagnoseState& s, Diagnosis& d, FullModel& model, Evaluation& curre
 }  // namespace
 
 Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions& options) {
+    // No scene to predict the ranges from: the recording is its own reference.
+    if (recording.has_scans && !recording.scene) return DiagnoseAgainstOwnMap(recording, options);
     Diagnosis d;
     auto log = [&](const std::string& line) {
         if (options.log) options.log(line);

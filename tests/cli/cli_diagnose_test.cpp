@@ -203,7 +203,7 @@ TEST(CliDiagnose, BadInputIsAnErrorNamingTheFile) {
     ASSERT_EQ(RecordClearCharacterisation(clear).status, 0);
     const auto copy = dir / "rec";
     std::filesystem::copy(clear, copy);
-    // A recording without a scene has nothing to predict its scans from.
+    // A rig recording (6-DOF) without a scene has nothing to predict its scans from.
     std::ifstream in(copy / "recording.json");
     auto meta = nlohmann::json::parse(in);
     in.close();

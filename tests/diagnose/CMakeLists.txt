@@ -7,6 +7,10 @@
 sistr_add_test(diagnose_tests SOURCES nominal_model_test.cpp effect_test.cpp
     diagnosis_json_round_trip_test.cpp diagnosis_json_errors_test.cpp
     LIBS sistr::diagnose sistr::core sistr_test_support nlohmann_json::nlohmann_json)
+# diagnose on the public LMS logs without a scene: latency and mount yaw against the odometry,
+# concealed and recovered, and each log's halves agreeing (the project's own test data).
+sistr_add_test(diagnose_real_log_tests SOURCES self_referenced_diagnosis_test.cpp
+    LIBS sistr::diagnose sistr::recording sistr::core sistr_test_support)
 add_test(NAME diagnose_truth_checker_self_test
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/self_test.py
             ${CMAKE_CURRENT_BINARY_DIR}/self_test)
