@@ -8,6 +8,8 @@ the spec leaves to a model (the physics of smoke and footprints), never by a dia
 """
 import math
 
+from . import outside
+
 FORMAT = "sistr-truth-answer/1"
 
 _DEG = math.pi / 180.0
@@ -130,6 +132,20 @@ def _region(effect, case, scans_t, gantry, effects_by_name, n_beams):
     raise ValueError(f"unknown effect {name}")
 
 
+def _outside_entry(hidden, scans_t):
+    """What a diagnosis must say of physics outside the table: a mismatch, none of the twelve
+    names for it, and an unexplained region or empirical effect over its span (spec 6.1),
+    whose strongest variable is one of expected_variables."""
+    t0 = float(scans_t[0])
+    if hidden["name"] == "thermal_step":
+        t0 = max(t0, hidden["t_step_s"] - 0.5)
+    return {"name": hidden["name"], "params": {k: v for k, v in hidden.items() if k != "name"},
+            "expected_variables": list(outside.EXPECTED_VARIABLES[hidden["name"]]),
+            "why": outside.WHY[hidden["name"]],
+            "region": {"channel": "scans", "t0": round(t0, 6), "t1": round(float(scans_t[-1]), 6),
+                       "beam0": None, "beam1": None, "axis": None}}
+
+
 def build(case, scans_t, gantry, n_beams):
     by_name = {e["name"]: e for e in case.effects}
     entries = []
@@ -139,13 +155,16 @@ def build(case, scans_t, gantry, n_beams):
         params = {k: v for k, v in effect.items() if k != "name"}
         entries.append({"name": effect["name"], "params": params, "tolerance": tol, "why": why,
                         "region": region, "region_required": required})
-    return {
+    answer = {
         "format": FORMAT,
         "case": case.name,
         "recording": case.name,
-        "mismatch": bool(case.effects),
+        "mismatch": bool(case.effects) or bool(case.outside),
         "what": case.what,
         "effects": entries,
         "allowed_extra_effects": [],
     }
+    if case.outside:
+        answer["outside"] = [_outside_entry(h, scans_t) for h in case.outside]
+    return answer
 

@@ -30,6 +30,8 @@ class Case:
     res_deg: float = 0.5
     max_range_m: float = 8.0
     what: str = ""
+    outside: list = field(default_factory=list)   # physics outside the table (outside.py)
+    scene_def: dict = None                        # the scene itself, where not SCENES[scene]
 
 
 def _down(x, y, z=2.1):

@@ -4,6 +4,7 @@ measured = (1 + scale) * true + bias + amplitude * exp(-t / time_constant) + noi
 Gaussian of sd 0.0111 m (or noise_level's sd_m), rounded half-up to the sensor's unit; a value
 beyond max_range_m, or a beam that hits nothing, is 0. A smoke (soft) return carries its own
 spread (the seed's 3.63 cm, which includes the sensor noise) and the calibration terms only.
+The held-out set's range errors outside the table (outside.py) add to a hard return's range.
 """
 import numpy as np
 
@@ -13,7 +14,7 @@ NOMINAL_RANGE_SD_M = 0.0111
 UNIT_M = {"mm": 0.001, "cm": 0.01}
 
 
-def measure(true_m, kind, soft_m, scan_t, effects, units, max_range_m, rng):
+def measure(true_m, kind, soft_m, scan_t, effects, units, max_range_m, rng, extra_m=None):
     scale = effects.get("range_scale", {}).get("scale", 0.0)
     bias = effects.get("range_bias", {}).get("bias_m", 0.0)
     drift = effects.get("warmup_drift")
@@ -23,7 +24,10 @@ def measure(true_m, kind, soft_m, scan_t, effects, units, max_range_m, rng):
         offset = offset + drift["amplitude_m"] * np.exp(-scan_t / drift["time_constant_s"])
     finite = np.isfinite(true_m)
     target = np.where(finite, true_m, 0.0)
-    noisy = (1.0 + scale) * target + offset[:, None] + rng.normal(0.0, sd, true_m.shape)
+    noisy = (1.0 + scale) * target + offset[:, None]
+    if extra_m is not None:
+        noisy = noisy + extra_m
+    noisy = noisy + rng.normal(0.0, sd, true_m.shape)
     soft = (1.0 + scale) * soft_m + offset[:, None]
     measured = np.where(kind == smoke.SOFT, soft, noisy)
     unit = UNIT_M[units]

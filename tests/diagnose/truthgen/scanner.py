@@ -3,11 +3,13 @@
 Nominal: scans from the true carriage pose (no encoder noise), the mount and timing exactly as
 declared, a sweep instantaneous at its timestamp. pose_latency makes the timestamp the true
 time plus latency_s; mount_misalignment makes the true mount rotation the declared one times
-R(roll, pitch, yaw); mixed_pixels and obscurant change what a beam returns.
+R(roll, pitch, yaw); mixed_pixels and obscurant change what a beam returns. The held-out set's
+physics outside the table (outside.py) moves the carriage the scans are taken from, the beams'
+true angles, or adds a range error.
 """
 import numpy as np
 
-from . import geometry, mixed_pixels, obscurant, ranges, raycast
+from . import geometry, incidence, mixed_pixels, obscurant, outside, ranges, raycast
 
 SCANS_PER_CHUNK = 48   # bounds the memory of one ray-casting batch
 
@@ -56,14 +58,33 @@ def _cast_chunk(scene, origin, R_ws, d_s, footprint, u):
     return t.reshape(m, n)
 
 
+def _incidence_chunk(scene, origin, R_ws, d_s, u):
+    """Incidence (deg, m x N) of the centre rays of m scans."""
+    n = len(d_s)
+    O = np.repeat(origin, n, axis=0)
+    D = np.einsum("rij,rj->ri", np.repeat(R_ws, n, axis=0), np.tile(d_s, (len(origin), 1)))
+    t, surface = raycast.first_hit(scene, O, D, u)
+    return incidence.incidence_deg(scene, O, D, t, surface).reshape(len(origin), n)
+
+
+def _directions(angles):
+    return np.stack([np.sin(angles), -np.cos(angles), np.zeros_like(angles)], axis=1)
+
+
 def simulate(case, scene, gantry, rng_foliage, rng_smoke, rng_noise):
     effects = {e["name"]: e for e in case.effects}
+    hidden = getattr(case, "outside", [])
     latency = effects.get("pose_latency", {}).get("latency_s", 0.0)
     t_true = scan_times(case, latency)
-    poses = gantry.true_pose(t_true)
+    poses = outside.true_poses(hidden, t_true, gantry.true_pose(t_true),
+                               case.trajectory.knots[0][1][0])
     R_cs = true_mount_rotation(case, effects)
     angles = geometry.beam_angles_rad(case.fov_deg, case.res_deg)
     d_s = geometry.beam_directions_sensor(case.fov_deg, case.res_deg)
+    true_angles = outside.beam_angles(hidden, angles)
+    if true_angles is not angles:
+        angles, d_s = true_angles, _directions(true_angles)
+    incidence_m = np.zeros((len(t_true), len(d_s))) if outside.needs_incidence(hidden) else None
     footprint = None
     if "mixed_pixels" in effects:
         divergence = effects["mixed_pixels"]["beam_divergence_rad"]
@@ -79,11 +100,13 @@ def simulate(case, scene, gantry, rng_foliage, rng_smoke, rng_noise):
         R_wc = geometry.rotation(poses[chunk, 3], poses[chunk, 4], poses[chunk, 5])
         u = 1.0 - rng_foliage.random((len(origin) * len(d_s), n_foliage))
         true_m[chunk] = _cast_chunk(scene, origin, R_wc @ R_cs, d_s, footprint, u)
+        if incidence_m is not None:
+            incidence_m[chunk] = _incidence_chunk(scene, origin, R_wc @ R_cs, d_s, u)
     kind = np.full(true_m.shape, obscurant.TARGET)
     soft_m = np.zeros(true_m.shape)
     if "obscurant" in effects:
         kind, soft_m = obscurant.apply(true_m, t_true, angles, effects["obscurant"],
                                        effects.get("downwash_clearing"), rng_smoke)
     counts = ranges.measure(true_m, kind, soft_m, t_true, effects, case.units, case.max_range_m,
-                            rng_noise)
+                            rng_noise, outside.range_error(hidden, true_m, t_true, incidence_m))
     return t_true + latency, counts

@@ -3,8 +3,9 @@
 urban, urban_b and posts are looked at from above (a downward scanner at about 2 m, like the
 urban mock-up); board is the characterisation (a white board 3 m in front of a level scanner);
 room surrounds a level scanner with walls, a pillar and crates, so that its beams see ranges
-from 1 to 5 m.
+from 1 to 5 m. Below them, the held-out set's variations (jittered layouts, a new one).
 """
+import numpy as np
 
 
 def _box(lo, hi, material):
@@ -95,3 +96,85 @@ ROOM = {
 }
 
 SCENES = {"urban": URBAN, "urban_b": URBAN_B, "posts": POSTS, "board": BOARD, "room": ROOM}
+
+
+# The held-out set's scenes (held_out.py): the layouts above moved and resized, and a new one.
+ENCLOSURE_XY = (5.79, 5.49)
+MATERIALS = ("plywood", "brick", "cinder_block", "concrete")
+
+
+def _inside(lo, hi, margin=0.05):
+    """A box's xy footprint shifted back inside the enclosure."""
+    lo, hi = list(lo), list(hi)
+    for k, limit in enumerate(ENCLOSURE_XY):
+        shift = max(0.0, margin - lo[k]) - max(0.0, hi[k] - (limit - margin))
+        lo[k], hi[k] = lo[k] + shift, hi[k] + shift
+    return lo, hi
+
+
+def jittered(scene, rng, shift_m=0.35, size=(0.8, 1.25), keep_walls=False):
+    """The scene with each floor-standing box and post moved by up to shift_m and its size and
+    height scaled within `size`; stacked boxes and, with keep_walls, boxes over 2 m tall (walls)
+    stay. Wires move in height by up to 0.2 m. The same layout family, another geometry."""
+    out = {k: v for k, v in scene.items() if k not in ("boxes", "cylinders", "wires")}
+    out["boxes"] = []
+    for box in scene.get("boxes", []):
+        lo, hi = list(box["min"]), list(box["max"])
+        wall = keep_walls and hi[2] >= 2.0
+        if lo[2] == 0.0 and not wall:
+            centre = [(lo[k] + hi[k]) / 2 + rng.uniform(-shift_m, shift_m) for k in range(2)]
+            half = [(hi[k] - lo[k]) / 2 * rng.uniform(*size) for k in range(2)]
+            lo[:2] = [centre[k] - half[k] for k in range(2)]
+            hi[:2] = [centre[k] + half[k] for k in range(2)]
+            hi[2] = min(1.3, hi[2] * rng.uniform(*size))
+            lo, hi = _inside(lo, hi)
+        out["boxes"].append(_box([round(v, 3) for v in lo], [round(v, 3) for v in hi],
+                                 box["material"]))
+    out["cylinders"] = []
+    for cyl in scene.get("cylinders", []):
+        x, y, _ = cyl["base"]
+        x = float(np.clip(x + rng.uniform(-shift_m, shift_m), 0.2, ENCLOSURE_XY[0] - 0.2))
+        y = float(np.clip(y + rng.uniform(-shift_m, shift_m), 0.2, ENCLOSURE_XY[1] - 0.2))
+        height = min(1.7, cyl["height"] * rng.uniform(*size))
+        out["cylinders"].append(_post(round(x, 3), round(y, 3), cyl["radius"], round(height, 3),
+                                      cyl["material"]))
+    if scene.get("wires"):
+        out["wires"] = []
+        for wire in scene["wires"]:
+            dz = rng.uniform(-0.2, 0.2)
+            out["wires"].append({"a": [wire["a"][0], wire["a"][1], round(wire["a"][2] + dz, 3)],
+                                 "b": [wire["b"][0], wire["b"][1], round(wire["b"][2] + dz, 3)],
+                                 "radius": wire["radius"]})
+    return out
+
+
+def blocks(rng):
+    """A new downward layout: six to nine boxes of random footprint and height, two to four
+    posts and a wire across, none of them where the catalogue's scenes have theirs."""
+    boxes = []
+    for _ in range(int(rng.integers(6, 10))):
+        w, d = rng.uniform(0.3, 1.1, 2)
+        x, y = rng.uniform(0.2, ENCLOSURE_XY[0] - 0.2 - w), rng.uniform(0.2, ENCLOSURE_XY[1] - 0.2 - d)
+        h = rng.uniform(0.15, 1.2)
+        boxes.append(_box([round(x, 3), round(y, 3), 0.0],
+                          [round(x + w, 3), round(y + d, 3), round(h, 3)],
+                          MATERIALS[int(rng.integers(len(MATERIALS)))]))
+    posts = [_post(round(float(rng.uniform(0.3, 5.4)), 3), round(float(rng.uniform(0.3, 5.1)), 3),
+                   round(float(rng.uniform(0.04, 0.14)), 3), round(float(rng.uniform(0.6, 1.6)), 3))
+             for _ in range(int(rng.integers(2, 5)))]
+    z = round(float(rng.uniform(1.0, 1.5)), 3)
+    if rng.random() < 0.5:
+        y = round(float(rng.uniform(1.0, 4.5)), 3)
+        wire = {"a": [0.3, y, z], "b": [5.5, y, z], "radius": 0.004}
+    else:
+        x = round(float(rng.uniform(1.0, 4.8)), 3)
+        wire = {"a": [x, 0.3, z], "b": [x, 5.2, z], "radius": 0.004}
+    return {"format": "sistr-scene/1", "floor_z": 0.0, "boxes": boxes, "cylinders": posts,
+            "wires": [wire]}
+
+
+def board_at(distance_m):
+    """The characterisation's board at another distance from a level scanner at x = 1.5 m."""
+    x = round(1.5 + distance_m, 3)
+    return {"format": "sistr-scene/1", "floor_z": 0.0,
+            "boxes": [_box((x, 2.185, 0.50), (x + 0.02, 3.215, 1.50), "white_paper")]}
