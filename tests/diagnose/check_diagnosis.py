@@ -6,6 +6,11 @@ effect must be named, each of its parameters within the answer's tolerance, and 
 effect points to must overlap the expected one (channel, time span, beams, axis): required for
 localised effects (obscurant, the axis effects), checked when given for the others. Effects
 beyond the hidden ones fail unless the answer lists them in allowed_extra_effects.
+Physics outside the table (an answer's `outside`, the held-out set): mismatch true, none of the
+twelve names for it (strict: a named effect it does not hide fails), an `empirical` effect or an
+`unexplained` region over its span (spec 6.1), and the variable that evidence points to (the
+empirical effect's `variable`, the unexplained region's strongest correlate) one of the
+answer's expected_variables. `empirical` effects are extras anywhere else.
 
 Usage: check_diagnosis.py ANSWER.json DIAGNOSIS.json   (prints a table; exit 1 on any failure)
 """
@@ -101,15 +106,45 @@ def check(answer, diagnosis):
             good, reason = overlaps(hidden["region"], regions[index])
             ok &= row(name, "region", _region_text(hidden["region"]),
                       _region_text(regions[index]), reason, good)
+    for hidden in answer.get("outside", []):
+        ok &= _check_outside(hidden, effects, regions, diagnosis.get("unexplained") or [], used,
+                             row)
     allowed = set(answer.get("allowed_extra_effects", []))
     for i, extra in enumerate(effects):
         if i not in used:
             ok &= row(extra.get("name"), "extra", "allowed" if extra.get("name") in allowed
                       else "not hidden", "named", "", extra.get("name") in allowed)
-    if diagnosis.get("unexplained"):
+    if diagnosis.get("unexplained") and not answer.get("outside"):
         rows.append(("-", "unexplained", "[]", f"{len(diagnosis['unexplained'])} region(s)",
                      "warning", "warn"))
     return bool(ok), rows
+
+
+def _strongest(entry):
+    """The first variable of an unexplained entry's correlates (spec 6.1: strongest first)."""
+    correlates = entry.get("correlates")
+    if isinstance(correlates, list) and correlates and isinstance(correlates[0], dict):
+        return correlates[0].get("variable")
+    return None
+
+
+def _check_outside(hidden, effects, regions, unexplained, used, row):
+    """Physics outside the table: covered by empirical effects or unexplained regions over its
+    span, pointing at one of the expected variables. Marks the empirical effects as used."""
+    name = "outside:" + hidden["name"]
+    empirical = [i for i, e in enumerate(effects) if e.get("name") == "empirical"]
+    used.update(empirical)
+    covering = [u for u in unexplained if overlaps(hidden["region"], u)[0]]
+    ok = row(name, "covered", "empirical or unexplained",
+             f"{len(empirical)} empirical, {len(covering)} unexplained over its span", "",
+             bool(empirical or covering))
+    pointed = [(effects[i].get("params") or {}).get("variable") for i in empirical]
+    pointed += [_strongest(u) for u in covering]
+    expected = hidden["expected_variables"]
+    ok &= row(name, "variable", "/".join(expected),
+              ",".join(str(v) for v in pointed) or "none", "strongest",
+              any(v in expected for v in pointed))
+    return ok
 
 
 def _fmt(value):

@@ -7,12 +7,13 @@ from the encoder poses, encoders against setpoints):
   within 1.5 mm, outliers (> 6 cm; encoder noise flips edge beams) under 0.5 %, encoders within
   6 mm of the setpoints;
 - range_bias: residual median = bias within 2 mm; range_scale: median of residual / range =
-  scale within 0.002; noise_level: robust sd = sd_m within 12 %; warmup_drift: early residuals
+  scale within 0.002 (both: a straight line in range, each within those); noise_level: robust sd = sd_m within 12 %; warmup_drift: early residuals
   minus amplitude * exp(-t / tau) have median within 3 mm;
 - pose_latency, mount_misalignment, mixed_pixels: outliers above 0.8 % (twice the most a null
   case shows);
 - obscurant: at least 30 % of the beams in the smoke read 0.85-1.10 m where the floor or a
-  target lies beyond 1.3 m, none outside it, none in the downwash-cleared sector;
+  target lies beyond 1.3 m, none outside it, none in the downwash-cleared sector (or no more than
+  three times the share outside the smoke, which a latency's mispredicted edges give);
 - servo_lag, velocity_limit, stiction: the named axis is 2 cm or more off its setpoint, the
   others within 6 mm.
 The prediction uses the generator's ray caster, which cross_check_examples.py validates against
@@ -103,7 +104,14 @@ def signatures(answer, res):
         checks.append((f"residual median {med * 1e3:+.2f} mm for bias "
                        f"{effects['range_bias']['bias_m'] * 1e3:+.1f} mm",
                        abs(med - effects["range_bias"]["bias_m"]) <= 0.002))
-    if "range_scale" in effects:
+    if "range_scale" in effects and "range_bias" in effects:
+        keep = res.both & (np.abs(res.measured - res.predicted) < 0.2)
+        scale, bias = np.polyfit(res.predicted[keep], (res.measured - res.predicted)[keep], 1)
+        want_s, want_b = effects["range_scale"]["scale"], effects["range_bias"]["bias_m"]
+        checks.append((f"residual = {bias * 1e3:+.2f} mm + {scale:+.4f} range for bias "
+                       f"{want_b * 1e3:+.1f} mm, scale {want_s:+.4f}",
+                       abs(bias - want_b) <= 0.002 and abs(scale - want_s) <= 0.002))
+    elif "range_scale" in effects:
         ratio = np.median((res.measured - res.predicted)[res.both] / res.predicted[res.both])
         checks.append((f"median residual/range {ratio:+.4f} for scale "
                        f"{effects['range_scale']['scale']:+.4f}",
@@ -147,8 +155,10 @@ def _smoke_checks(effects, res):
               (f"outside the smoke: {short[outside].mean():.4f} read ~1 m",
                short[outside].mean() <= 0.001)]
     if clear.any():
+        # No more short beams than outside the smoke, where a latency's mispredicted depth
+        # edges give some.
         checks.append((f"cleared sector: {short[cleared].mean():.4f} read ~1 m",
-                       short[cleared].mean() <= 0.001))
+                       short[cleared].mean() <= max(0.001, 3 * short[outside].mean())))
     return checks
 
 
