@@ -31,3 +31,14 @@ add_test(NAME diagnose_concealed_effect_catalogue
             --work ${CMAKE_CURRENT_BINARY_DIR}/catalogue --jobs 2 --quiet
             --known-failures ${CMAKE_CURRENT_SOURCE_DIR}/known_failures.txt)
 set_tests_properties(diagnose_concealed_effect_catalogue PROPERTIES TIMEOUT 1500)
+# The held-out set (truthgen/held_out.py: 34 cases from a master seed, never tuned on), scored
+# strictly, with its own known failures; and a check that its recordings show what they hide.
+add_test(NAME diagnose_held_out_recordings_show_their_effects
+    COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_held_out.py
+            --out ${CMAKE_CURRENT_BINARY_DIR}/held_out_check)
+set_tests_properties(diagnose_held_out_recordings_show_their_effects PROPERTIES TIMEOUT 600)
+add_test(NAME diagnose_held_out_set
+    COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_all.py --sistr $<TARGET_FILE:sistr>
+            --set held-out --work ${CMAKE_CURRENT_BINARY_DIR}/held_out --jobs 2 --quiet
+            --known-failures ${CMAKE_CURRENT_SOURCE_DIR}/held_out_known_failures.txt)
+set_tests_properties(diagnose_held_out_set PROPERTIES TIMEOUT 1500)

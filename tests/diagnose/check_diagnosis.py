@@ -142,7 +142,8 @@ def _check_outside(hidden, effects, regions, unexplained, used, row):
     pointed += [_strongest(u) for u in covering]
     expected = hidden["expected_variables"]
     ok &= row(name, "variable", "/".join(expected),
-              ",".join(str(v) for v in pointed) or "none", "strongest",
+              ",".join(sorted({"no correlates" if v is None else str(v) for v in pointed}))
+              or "none", "strongest",
               any(v in expected for v in pointed))
     return ok
 

@@ -3,7 +3,10 @@
 diagnoses that must pass or fail for a stated reason, then every answer of the catalogue
 against a diagnosis that states its truth (must pass) and one with each parameter moved past
 its tolerance, its effect left out, an extra effect, or its region moved (each must fail);
-and run_all.py end to end with a stand-in for sistr that is truthful on some cases only.
+the same over the held-out set's answers, whose physics outside the table must be covered by an
+unexplained region or empirical effect on an expected variable (another variable, or nothing
+covering it, must fail); and run_all.py end to end (both sets, the known-failures rules) with a
+stand-in for sistr that is truthful on some cases only.
 
 Usage: self_test.py WORK_DIR   (exit 0 when every expectation holds)
 """
@@ -54,10 +57,38 @@ STICTION_ANSWER = {
 }
 
 
-def diagnosis(effects=(), regions=(), mismatch=True):
+OUTSIDE_ANSWER = {
+    "format": "sistr-truth-answer/1", "case": "hand-outside", "recording": "hand-outside",
+    "mismatch": True, "allowed_extra_effects": [], "effects": [],
+    "outside": [{"name": "beam_periodic", "params": {"amplitude_m": 0.02, "period_beams": 40.0,
+                                                     "phase_rad": 0.3},
+                 "expected_variables": ["beam"],
+                 "region": {"channel": "scans", "t0": 0.01, "t1": 30.0, "beam0": None,
+                            "beam1": None, "axis": None}}],
+}
+
+
+def diagnosis(effects=(), regions=(), mismatch=True, unexplained=()):
     return {"format": "sistr-diagnosis/1", "mismatch": mismatch,
             "baseline": {"scans": {"n": 1000, "rms_m": 0.5, "nll_per_sample": 9.0}},
-            "regions": list(regions), "effects": list(effects), "unexplained": []}
+            "regions": list(regions), "effects": list(effects),
+            "unexplained": list(unexplained)}
+
+
+def unexplained(variable, t0=0.5, t1=29.0, **extra):
+    """An unexplained entry of spec 6.1 whose strongest correlate is `variable`."""
+    entry = {"channel": "scans", "t0": t0, "t1": t1, "beam0": 0, "beam1": 360, "axis": None,
+             "what": "residual with structure",
+             "correlates": [{"variable": variable, "explained_fraction": 0.45},
+                            {"variable": "range_m", "explained_fraction": 0.02}]}
+    entry.update(extra)
+    return entry
+
+
+EMPIRICAL_BEAM = {"name": "empirical", "region": 0,
+                  "params": {"variable": "beam", "form": "Fourier series in beam, 8 terms"}}
+WHOLE_SCANS = [{"channel": "scans", "t0": 0.5, "t1": 29.0, "beam0": 0, "beam1": 360,
+                "axis": None, "what": "periodic across the beams"}]
 
 
 SMOKE_REGIONS = [{"channel": "scans", "t0": 5.2, "t1": 19.8, "beam0": 33, "beam1": 328,
@@ -115,17 +146,45 @@ HAND_CASES = [
      diagnosis([dict(STICTION_GOOD[0], region=3)], STICTION_REGIONS), False),
     ("the wrong format fails", STICTION_ANSWER,
      dict(diagnosis(STICTION_GOOD, STICTION_REGIONS), format="sistr-diagnosis/0"), False),
+    # Physics outside the table (spec 6.1): no named effect, covered, the expected variable.
+    ("outside: an unexplained region whose strongest correlate is beam passes", OUTSIDE_ANSWER,
+     diagnosis(unexplained=[unexplained("beam")]), True),
+    ("outside: an empirical effect on beam passes", OUTSIDE_ANSWER,
+     diagnosis([EMPIRICAL_BEAM], WHOLE_SCANS), True),
+    ("outside: noise_level named for it fails, though the region is right", OUTSIDE_ANSWER,
+     diagnosis([{"name": "noise_level", "params": {"sd_m": 0.016}, "region": None}],
+               unexplained=[unexplained("beam")]), False),
+    ("outside: the strongest correlate range_m (beam second) fails", OUTSIDE_ANSWER,
+     diagnosis(unexplained=[unexplained("range_m", correlates=[
+         {"variable": "range_m", "explained_fraction": 0.3},
+         {"variable": "beam", "explained_fraction": 0.2}])]), False),
+    ("outside: an empirical effect on time_s fails", OUTSIDE_ANSWER,
+     diagnosis([dict(EMPIRICAL_BEAM, params={"variable": "time_s", "form": "spline"})],
+               WHOLE_SCANS), False),
+    ("outside: mismatch false fails", OUTSIDE_ANSWER, diagnosis(mismatch=False), False),
+    ("outside: a mismatch nothing covers fails", OUTSIDE_ANSWER, diagnosis(), False),
+    ("outside: an unexplained region after its span fails", OUTSIDE_ANSWER,
+     diagnosis(unexplained=[unexplained("beam", t0=40.0, t1=50.0)]), False),
+    ("outside: correlations without spec 6.1's correlates list fail the variable", OUTSIDE_ANSWER,
+     diagnosis(unexplained=[dict(unexplained("beam"), correlates=None,
+                                 correlations={"beam": 0.4})]), False),
+    ("an empirical effect beside a named one, with nothing outside the table, fails",
+     STICTION_ANSWER, diagnosis(STICTION_GOOD + [dict(EMPIRICAL_BEAM, region=None)],
+                                STICTION_REGIONS), False),
 ]
 
 
 def truthful(answer):
-    """A diagnosis stating the answer's own truth, with the expected regions."""
+    """A diagnosis stating the answer's own truth, with the expected regions; physics outside
+    the table as unexplained regions whose strongest correlate is the expected variable."""
     regions, effects = [], []
     for hidden in answer["effects"]:
         regions.append(dict(hidden["region"], what="expected"))
         effects.append({"name": hidden["name"], "params": dict(hidden["params"]),
                         "region": len(regions) - 1})
-    return diagnosis(effects, regions, mismatch=answer["mismatch"])
+    found = [unexplained(o["expected_variables"][0], o["region"]["t0"], o["region"]["t1"])
+             for o in answer.get("outside", [])]
+    return diagnosis(effects, regions, mismatch=answer["mismatch"], unexplained=found)
 
 
 def past_tolerance(tolerance, truth):
@@ -168,6 +227,20 @@ def catalogue_variants(answer):
         region["t0"], region["t1"] = region["t1"] + 5.0, region["t1"] + 9.0
         if hidden["region_required"]:
             yield f"{hidden['name']} region after the expected span", bad, False
+    for k, hidden in enumerate(answer.get("outside", [])):
+        bad = copy.deepcopy(good)
+        bad["unexplained"][k]["correlates"][0]["variable"] = next(
+            v for v in ("range_m", "speed_mps", "roll") if v not in hidden["expected_variables"])
+        yield f"outside {hidden['name']} pointed at another variable", bad, False
+        bad = copy.deepcopy(good)
+        del bad["unexplained"][k]
+        yield f"outside {hidden['name']} not covered", bad, False
+        bad = copy.deepcopy(good)
+        bad["unexplained"][k]["correlates"] = None
+        bad["effects"].append({"name": "empirical", "region": None,
+                               "params": {"variable": hidden["expected_variables"][0],
+                                          "form": "binned means"}})
+        yield f"outside {hidden['name']} as an empirical effect", bad, True
     extra = "noise_level" if all(e["name"] != "noise_level" for e in answer["effects"]) \
         else "range_bias"
     bad = copy.deepcopy(good)
@@ -221,6 +294,66 @@ def check_run_all(work):
     return good
 
 
+def check_variants(work, which):
+    """(variants checked, failures) over every answer of one set."""
+    subprocess.run([sys.executable, os.path.join(HERE, "truth_generator.py"), "--out",
+                    os.path.join(work, which), "--set", which, "--all", "--answers-only"],
+                   check=True, capture_output=True)
+    answers_dir = os.path.join(work, which, "answers")
+    checked = failures = 0
+    for name in sorted(os.listdir(answers_dir)):
+        answer = json.load(open(os.path.join(answers_dir, name)))
+        for what, diag, expect in catalogue_variants(answer):
+            passed, rows = check_diagnosis.check(answer, diag)
+            checked += 1
+            if passed != expect:
+                failures += 1
+                print(f"FAIL {answer['case']}: a diagnosis that {what} "
+                      f"{'passed' if passed else 'failed'}")
+                check_diagnosis.print_table(answer["case"], rows, passed)
+    return checked, failures
+
+
+def check_run_all_held_out(work):
+    """run_all.py --set held-out with a known-failures file: a listed failure is reported and
+    does not fail the run, a listed case that passes is reported, an unlisted failure fails."""
+    sys.path.insert(0, HERE)
+    from truthgen import held_out
+    cases = held_out.build()
+    outside_case = next(c.name for c in cases if c.outside and not c.effects)
+    null_case = next(c.name for c in cases if not c.outside and not c.effects)
+    wrong_case = next(c.name for c in cases if c.effects)
+    fake = os.path.join(work, "fake-sistr-held-out")
+    with open(fake, "w") as f:
+        f.write(FAKE_SISTR.format(python=sys.executable, here=HERE,
+                                  truthful=[outside_case, null_case]))
+    os.chmod(fake, 0o755)
+    known = os.path.join(work, "held_out_known.txt")
+
+    def run(listed):
+        with open(known, "w") as f:
+            f.write("# a comment\n" + "".join(f"{n}  # reason\n" for n in listed))
+        return subprocess.run([sys.executable, os.path.join(HERE, "run_all.py"), "--sistr", fake,
+                               "--work", os.path.join(work, "run_all_held_out"), "--quiet",
+                               "--set", "held-out", "--known-failures", known]
+                              + sum((["--case", c] for c in (outside_case, null_case,
+                                                             wrong_case)), []),
+                              capture_output=True, text=True)
+
+    listed = run([wrong_case, null_case])
+    unlisted = run([])
+    good = (listed.returncode == 0 and f"known failure {null_case} now passes" in listed.stdout
+            and "held-out: 2/3 cases pass" in listed.stdout
+            and f"FAIL {wrong_case} (known)" in listed.stdout
+            and unlisted.returncode == 1 and "unexpected failures: " + wrong_case in unlisted.stdout)
+    print(f"{'ok  ' if good else 'FAIL'} run_all.py --set held-out: a listed failure does not fail "
+          f"the run (exit {listed.returncode}), a listed pass is reported, an unlisted failure "
+          f"fails it (exit {unlisted.returncode})")
+    if not good:
+        print(listed.stdout, listed.stderr, unlisted.stdout, unlisted.stderr)
+    return good
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -234,21 +367,13 @@ def main():
         print(f"{'ok  ' if good else 'FAIL'} {what}")
         if not good:
             print(text)
-    subprocess.run([sys.executable, os.path.join(HERE, "truth_generator.py"), "--out", work,
-                    "--all", "--answers-only"], check=True, capture_output=True)
-    answers_dir = os.path.join(work, "answers")
     n_checked = 0
-    for name in sorted(os.listdir(answers_dir)):
-        answer = json.load(open(os.path.join(answers_dir, name)))
-        for what, diag, expect in catalogue_variants(answer):
-            passed, rows = check_diagnosis.check(answer, diag)
-            n_checked += 1
-            if passed != expect:
-                failures += 1
-                print(f"FAIL {answer['case']}: a diagnosis that {what} "
-                      f"{'passed' if passed else 'failed'}")
-                check_diagnosis.print_table(answer["case"], rows, passed)
+    for which in ("tuning", "held-out"):
+        checked, failed = check_variants(work, which)
+        n_checked += checked
+        failures += failed
     failures += not check_run_all(work)
+    failures += not check_run_all_held_out(work)
     print(f"{len(HAND_CASES)} hand-written cases, {n_checked} catalogue variants, run_all.py: "
           f"{failures} failure(s)")
     return 1 if failures else 0
