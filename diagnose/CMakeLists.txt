@@ -11,6 +11,7 @@ sistr_add_library(diagnose SOURCES
     src/effect.cpp
     src/nominal_model.cpp
     src/scan_geometry.cpp
+    src/scan_incidence.cpp
     src/smoke_table.cpp
     src/scan_likelihood.cpp
     src/gantry_model.cpp
@@ -24,7 +25,9 @@ sistr_add_library(diagnose SOURCES
     src/smoke_effect_fits.cpp
     src/gantry_effect_fits.cpp
     src/explain.cpp
-    src/unexplained_correlations.cpp
+    src/smooth_fit.cpp
+    src/correlates.cpp
+    src/empirical_fit.cpp
     src/residual_figures.cpp
     src/diagnose.cpp
     src/diagnosis_json.cpp

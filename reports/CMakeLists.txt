@@ -13,6 +13,7 @@ sistr_add_library(reports SOURCES
     src/regression.cpp
     src/diagnosis_report.cpp
     src/diagnosis_figures.cpp src/diagnosis_gantry_figure.cpp
+    src/diagnosis_empirical_figure.cpp
     src/landing_figures.cpp
     src/landing_zone_page.cpp
     src/section_page.cpp

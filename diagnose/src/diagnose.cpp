@@ -6,14 +6,15 @@
 #include <cstdio>
 #include <set>
 
+#include "correlates.hpp"
 #include "delta_bic.hpp"
 #include "diagnose_state.hpp"
 #include "effect_fits.hpp"
+#include "empirical_fit.hpp"
 #include "explain.hpp"
 #include "locate.hpp"
 #include "residual_figures.hpp"
 #include "sistr/diagnose/diagnosis.hpp"
-#include "unexplained_correlations.hpp"
 
 namespace sistr::diagnose {
 namespace {
@@ -70,6 +71,10 @@ std::optional<int> RegionOf(const Candidate& c, const std::vector<DiagnosisRegio
                 const double t1 = smoke ? smoke->t1 : c.model.range.t1;
                 const double b0 = c.model.range.beam0, b1 = c.model.range.beam1;
                 score = Overlap(t0, t1, r.t0, r.t1) * Overlap(b0, b1 + 1, *r.beam0, *r.beam1 + 1);
+            } else if (const auto* term = std::get_if<EmpiricalParams>(&c.params)) {
+                // The region it was fitted in.
+                score = Overlap(term->t0, term->t1 + 1e-3, r.t0, r.t1 + 1e-3) *
+                        Overlap(term->beam0, term->beam1 + 1, *r.beam0, *r.beam1 + 1);
             } else {
                 score = (r.t1 - r.t0 + 1e-3) * beams;
             }
@@ -128,6 +133,7 @@ struct LargeEnough {
             IsAngular(p.axis) ? 0.0 : n.min_speed_mps[static_cast<std::size_t>(Index(p.axis))];
         return p.v_min >= nominal * (1.0 + e.speed_ratio) + e.stiction_margin_mps;
     }
+    bool operator()(const EmpiricalParams& p) const { return p.rms_m >= e.empirical_rms_m; }
 };
 
 bool IsLargeEnough(const Candidate& c, const DiagnoseState& s, const NominalModel& n) {
@@ -138,9 +144,13 @@ std::pair<Effect, std::optional<Axis>> TakenKey(const EffectParams& p) {
     return {EffectOf(p), AxisOf(p)};
 }
 
-// "servo_lag:x" for the log.
+// "servo_lag:x", "empirical:beam" for the log.
 std::string Taken(const Candidate& c) {
     std::string name(EffectName(EffectOf(c.params)));
+    if (const auto* term = std::get_if<EmpiricalParams>(&c.params)) {
+        name += ':';
+        name += VariableName(term->variable);
+    }
     if (const std::optional<Axis> axis = AxisOf(c.params)) {
         name += ':';
         name += AxisName(Index(*axis));
@@ -248,10 +258,19 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     const double log_n = std::log(static_cast<double>(s.SampleCount()));
     Evaluation current = base.evaluation;
     std::vector<ScanRegionStats> scan_regions = base.scans;
+    std::vector<float> scan_residual = base.residual_m;  // the current model's
     TakenEffects taken;
     const bool anything_located = !d.regions.empty() || options.always_try_effects;
     for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
         std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
+        // Spec 6.1: a located region's pattern as a fitted term, ranked with the named effects.
+        const auto empirical_start = Clock::now();
+        std::vector<Candidate> empirical =
+            FitEmpirical(s, model, current, scan_residual, scan_regions, log);
+        for (Candidate& c : empirical) {
+            c.seconds = std::chrono::duration<double>(Clock::now() - empirical_start).count();
+            candidates.push_back(std::move(c));
+        }
         std::sort(candidates.begin(), candidates.end(),
                   [&](const Candidate& a, const Candidate& b) {
                       return DeltaBic(a.delta_nll, a.parameters, log_n) <
@@ -307,10 +326,11 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         }
         if (!accepted) break;
         if (s.HasScans()) {
-            std::vector<float> nll, residual;
-            s.Evaluate(model, &nll, &residual);
-            scan_regions = LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry),
-                                             nll, residual, model.range.sd_m, s.Nominal().locate);
+            std::vector<float> nll;
+            s.Evaluate(model, &nll, &scan_residual);
+            scan_regions =
+                LocateScanRegions(s.Observations(), s.FullPrediction(model.geometry), nll,
+                                  scan_residual, model.range.sd_m, s.Nominal().locate);
         }
     }
     // Said last, from the final parameters (the stepwise refits may have moved them), each
@@ -325,14 +345,35 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
 
     // What is left: regions that the final model still does not account for.
     Located final_state = Locate(s, model);
-    for (const ScanRegionStats& r : final_state.scans) {
-        UnexplainedRegion u;
-        u.region = r.region;
-        u.what = r.region.what;
-        u.correlations = Correlations(s, model, final_state.residual_m, r.region);
-        d.unexplained.push_back(u);
+    // An empirical term names no cause, so the region it was fitted in stays here too
+    // (docs/diagnose.md 6.1), with its correlates without the terms: what the term was fitted on.
+    // A region still located there is not listed twice.
+    std::vector<DiagnosisRegion> modelled;
+    for (const DiagnosedEffect& e : d.effects) {
+        if (std::holds_alternative<EmpiricalParams>(e.params) && e.region)
+            modelled.push_back(d.regions[static_cast<std::size_t>(*e.region)]);
     }
-    for (const DiagnosisRegion& r : final_state.gantry) d.unexplained.push_back({r, {}, r.what});
+    if (!modelled.empty()) {
+        FullModel without = model;
+        without.range.offsets.clear();
+        std::vector<float> residual;
+        s.Evaluate(without, nullptr, &residual);
+        for (const DiagnosisRegion& r : modelled)
+            d.unexplained.push_back({r, ScanCorrelates(s, without, residual, r), r.what});
+    }
+    const auto overlaps_modelled = [&](const DiagnosisRegion& r) {
+        return std::any_of(modelled.begin(), modelled.end(), [&](const DiagnosisRegion& m) {
+            return Overlap(m.t0, m.t1 + 1e-3, r.t0, r.t1 + 1e-3) > 0.0 &&
+                   Overlap(*m.beam0, *m.beam1 + 1, *r.beam0, *r.beam1 + 1) > 0.0;
+        });
+    };
+    for (const ScanRegionStats& r : final_state.scans) {
+        if (overlaps_modelled(r.region)) continue;
+        d.unexplained.push_back(
+            {r.region, ScanCorrelates(s, model, final_state.residual_m, r.region), r.region.what});
+    }
+    for (const DiagnosisRegion& r : final_state.gantry)
+        d.unexplained.push_back({r, GantryCorrelates(s, final_state.axis_residuals, r), r.what});
     d.mismatch = !d.effects.empty() || !d.unexplained.empty();
     d.fitted_range_sd_m = model.range.sd_m;
     if (s.HasScans()) {
@@ -341,6 +382,11 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             Image(s, final_state.residual_m, final_state.sample_nll, model.range.sd_m);
         d.scan_residuals_before = Sampled(base.residual_m);
         d.scan_residuals_after = Sampled(final_state.residual_m);
+    }
+    std::size_t term = 0;
+    for (std::size_t i = 0; i < d.effects.size(); ++i) {
+        if (const auto* p = std::get_if<EmpiricalParams>(&d.effects[i].params))
+            d.empirical_profiles.push_back(MakeEmpiricalProfile(s, model, i, *p, term++));
     }
     d.gantry_t = s.Gantry().t;
     for (int a = 0; a < kAxisCount; ++a) {

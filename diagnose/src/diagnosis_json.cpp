@@ -1,5 +1,5 @@
-// The diagnosis as spec section 6's JSON (and that written to a file), and as the terminal
-// summary. diagnosis_json_reader.cpp reads the JSON back.
+// The diagnosis as spec section 6's (and 6.1's) JSON (and that written to a file), and as the
+// terminal summary. diagnosis_json_reader.cpp reads the JSON back.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -37,12 +37,13 @@ Json Region(const DiagnosisRegion& r) {
                 {"what", r.what}};
 }
 
-// The parameters under their JSON keys: the axis first, then the struct's fields in its table's
-// order; integer-valued ones (beams) as integers.
+// The parameters under their JSON keys: the axis first, then the text ones (empirical's variable
+// and form), then the numbers in the field table's order; integer-valued ones (beams) as integers.
 Json Params(const EffectParams& p) {
     Json params = Json::object();
     if (const std::optional<Axis> axis = AxisOf(p))
         params["axis"] = std::string(sistr::AxisName(*axis));
+    for (const TextValue& v : TextValues(p)) params[std::string(v.key)] = v.value;
     for (const ParamValue& v : ParamValues(p)) {
         params[std::string(v.key)] =
             v.integer ? Json(static_cast<long long>(std::llround(v.value))) : Number(v.value);
@@ -80,9 +81,12 @@ std::string DiagnosisJson(const Diagnosis& d) {
     j["unexplained"] = Json::array();
     for (const UnexplainedRegion& u : d.unexplained) {
         Json entry = Region(u.region);
-        Json corr = Json::object();
-        for (const auto& [k, v] : u.correlations) corr[k] = Number(v);
-        entry["correlations"] = corr;
+        Json correlates = Json::array();
+        for (const Correlate& c : u.correlates) {
+            correlates.push_back(Json{{"variable", std::string(VariableName(c.variable))},
+                                      {"explained_fraction", Number(c.explained_fraction)}});
+        }
+        entry["correlates"] = correlates;
         j["unexplained"].push_back(entry);
     }
     Json timing = Json::object();
@@ -145,7 +149,11 @@ std::string FormatDiagnosis(const Diagnosis& d) {
                      std::to_string(*u.region.beam1);
         if (u.region.axis) where += ", axis " + *u.region.axis;
         where += ": " + u.what;
-        for (const auto& [k, v] : u.correlations) where += ", r(" + k + ")=" + Fixed("%.2f", v);
+        // The three strongest: the rest explain less still.
+        for (std::size_t k = 0; k < u.correlates.size() && k < 3; ++k) {
+            where += ", " + std::string(VariableName(u.correlates[k].variable)) + " explains " +
+                     Fixed("%.2f", u.correlates[k].explained_fraction);
+        }
         line(where);
     }
     std::string timing = "time per stage:";

@@ -1,8 +1,8 @@
 // A diagnosis file (spec section 6, "sistr-diagnosis/1") read back into the Diagnosis that
 // DiagnosisJson wrote it from. Every key the writer writes is required except timing_s, which
 // spec 6 does not have; a key the Diagnosis has no place for is refused rather than dropped
-// (spec 6.1's `correlates` and `empirical` among them, docs/diagnose.md), so a file that reads is
-// written back as it was.
+// (docs/diagnose.md), so a file that reads is written back as it was. Spec 6.1's `correlates`
+// and `empirical` effect are read.
 #include <algorithm>
 #include <array>
 #include <fstream>
@@ -33,6 +33,7 @@ const Keys kChannelFitKeys = {"n", "rms_m", "nll_per_sample"};
 const Keys kRegionKeys = {"channel", "t0", "t1", "beam0", "beam1", "axis", "what"};
 const Keys kEffectKeys = {"name",      "params", "stderr",     "region",
                           "delta_bic", "after",  "explanation"};
+const Keys kCorrelateKeys = {"variable", "explained_fraction"};
 
 // The pointer of `key` inside the object at `pointer`, escaped ("/" and "~" in a key).
 std::string Child(const std::string& pointer, const std::string& key) {
@@ -128,23 +129,42 @@ DiagnosisRegion ReadRegion(const JsonFields& f, const std::string& pointer) {
     return r;
 }
 
+// A fraction of variance (spec 6.1), in [0, 1].
+double ReadFraction(const JsonFields& f, const std::string& pointer) {
+    const double v = f.Get<double>(pointer);
+    if (!(v >= 0.0 && v <= 1.0))
+        throw Error(f.Where(pointer) + " is " + f.At(pointer).dump() +
+                    ", expected a fraction of the residual variance in [0, 1]");
+    return v;
+}
+
 // The parameters under the keys of effect.hpp's field table (and "axis" for a gantry effect);
-// whole-number ones (beams) must be whole numbers.
+// whole-number ones (beams) must be whole numbers, a text one with choices one of them.
 EffectParams ReadParams(const JsonFields& f, const std::string& pointer, Effect effect) {
     EffectParams params = DefaultParams(effect);
     const std::vector<ParamValue> values = ParamValues(params);
+    const std::vector<TextValue> texts = TextValues(params);
     Keys keys;
     if (AxisOf(params)) keys.push_back("axis");
+    for (const TextValue& v : texts) keys.push_back(v.key);
     for (const ParamValue& v : values) keys.push_back(v.key);
     CheckKeys(f, pointer, keys);
     if (AxisOf(params))
         SetAxis(params,
                 Named(f, pointer + "/axis", &sistr::AxisFromName, kAllAxes, &sistr::AxisName));
+    for (const TextValue& v : texts) {
+        const std::string key = Child(pointer, std::string(v.key));
+        if (!SetTextValue(params, v.key, f.Get<std::string>(key)))
+            throw Error(f.Where(key) + " is " + f.At(key).dump() + ", expected one of " +
+                        Join(v.choices));
+    }
     for (const ParamValue& v : values) {
         const std::string key = Child(pointer, std::string(v.key));
         SetParamValue(params, v.key,
                       v.integer ? static_cast<double>(f.Get<int>(key)) : f.Get<double>(key));
     }
+    if (std::holds_alternative<EmpiricalParams>(params))
+        ReadFraction(f, Child(pointer, "explained_fraction"));
     return params;
 }
 
@@ -211,13 +231,21 @@ Diagnosis ReadDiagnosisJson(const std::filesystem::path& file) {
     for (std::size_t i = 0; i < f.ArraySize("/effects"); ++i)
         d.effects.push_back(ReadEffect(f, Element("/effects", i), d.regions.size()));
     Keys unexplained_keys = kRegionKeys;
-    unexplained_keys.push_back("correlations");
+    unexplained_keys.push_back("correlates");
     for (std::size_t i = 0; i < f.ArraySize("/unexplained"); ++i) {
         const std::string entry = Element("/unexplained", i);
         CheckKeys(f, entry, unexplained_keys);
         UnexplainedRegion u;
         u.region = ReadRegion(f, entry);
-        u.correlations = Numbers(f, entry + "/correlations");
+        const std::string correlates = entry + "/correlates";
+        for (std::size_t k = 0; k < f.ArraySize(correlates); ++k) {
+            const std::string c = Element(correlates, k);
+            CheckKeys(f, c, kCorrelateKeys);
+            u.correlates.push_back(
+                {Named(f, c + "/variable", &VariableFromName,
+                       AllOf<ResidualVariable, kResidualVariableCount>(), &VariableName),
+                 ReadFraction(f, c + "/explained_fraction")});
+        }
         u.what = u.region.what;  // the writer has one "what": diagnose sets both to it
         d.unexplained.push_back(u);
     }

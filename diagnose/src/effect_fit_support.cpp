@@ -28,7 +28,7 @@ void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel
             if (r <= 0.0f || !std::isfinite(tr) ||
                 m.InSmoke(time, static_cast<int>(b), s.Observations().beam_angle_deg[b]))
                 continue;
-            const double d = r - m.Mean(tr, time);
+            const double d = r - m.Mean(tr, time) - m.Offset(p.scans[j], static_cast<int>(b));
             if (std::abs(d) > 0.25) continue;
             e.push_back(d);
             truth.push_back(tr);

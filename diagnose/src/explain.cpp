@@ -27,6 +27,33 @@ std::string Span(const DiagnosisRegion* r) {
     return "Between " + F("%.1f", r->t0) + " s and " + F("%.1f", r->t1) + " s";
 }
 
+// Spec 6.1: what a lab could check when the misfit depends on the variable.
+std::string LabCheck(ResidualVariable v) {
+    switch (v) {
+        case ResidualVariable::kRangeM:
+            return "the range calibration at several distances (a target moved through the range)";
+        case ResidualVariable::kBeam:
+            return "the scanner's angular encoder and mirror (a flat target across the beams)";
+        case ResidualVariable::kTimeS:
+            return "warm-up and vibration over the run (a still target logged from power-on)";
+        case ResidualVariable::kSpeedMps:
+            return "vibration and the scan-to-encoder timing at speed (runs at several speeds)";
+        case ResidualVariable::kX:
+        case ResidualVariable::kY:
+        case ResidualVariable::kZ:
+            return "the straightness and squareness of the gantry's " +
+                   std::string(VariableName(v)) + " rail (a laser tracker or a straight-edge)";
+        case ResidualVariable::kRoll:
+        case ResidualVariable::kPitch:
+        case ResidualVariable::kYaw:
+            return "the gantry's " + std::string(VariableName(v)) +
+                   " axis calibration and the mount's rigidity";
+        case ResidualVariable::kIncidenceDeg:
+            return "the unit's response on oblique surfaces (a target turned through angles)";
+    }
+    return "";
+}
+
 // One sentence per parameter struct.
 struct Sentence {
     const DiagnosedEffect& e;
@@ -107,6 +134,15 @@ struct Sentence {
         return Span(region) + ", axis " + std::string(sistr::AxisName(p.axis)) +
                " does not follow motion commanded slower than " + F("%.3g", p.v_min) +
                " (m or rad)/s: stiction above the nominal minimum speed" + Gantry();
+    }
+    std::string operator()(const EmpiricalParams& p) const {
+        const std::string v(VariableName(p.variable));
+        return "Between " + F("%.1f", p.t0) + " s and " + F("%.1f", p.t1) + " s, beams " +
+               F("%.0f", p.beam0) + "-" + F("%.0f", p.beam1) +
+               ", the ranges depart by a pattern in " + v + " (" + p.form + ", rms " +
+               F("%.1f", 1000 * p.rms_m) + " mm, " + F("%.0f", 100 * p.explained_fraction) +
+               " % of the residual variance): a term fitted on " + v +
+               ", not a named physical cause; check " + LabCheck(p.variable) + Scans();
     }
 };
 

@@ -17,7 +17,15 @@ namespace {
 
 using config::YamlFields;
 
-enum class Accepts { kAnyNumber, kPositive, kAtMostZero, kBelowHalf, kEffectCount, kCount };
+enum class Accepts {
+    kAnyNumber,
+    kPositive,
+    kAtMostZero,
+    kBelowHalf,
+    kFraction,
+    kEffectCount,
+    kCount
+};
 
 struct Key {
     std::string_view path;  // in nominal.yaml, dotted
@@ -70,6 +78,8 @@ const Key kKeys[] = {
            [](M m) { return &m.min_effect.stiction_margin_mps; }),
     Number("diagnose.min_effect.half_angle_deg", kPositive,
            [](M m) { return &m.min_effect.half_angle_deg; }),
+    Number("diagnose.min_effect.empirical_rms_m", kPositive,
+           [](M m) { return &m.min_effect.empirical_rms_m; }),
     Count("diagnose.locate.block_beams", kCount, [](M m) { return &m.locate.block_beams; }),
     Number("diagnose.locate.block_s", kPositive, [](M m) { return &m.locate.block_s; }),
     Count("diagnose.locate.block_min_scans", kCount, [](M m) { return &m.locate.block_min_scans; }),
@@ -113,6 +123,8 @@ const Key kKeys[] = {
            [](M m) { return &m.mixed_pixels.chance_factor; }),
     Number("diagnose.mixed_pixels.chance_extra", kPositive,
            [](M m) { return &m.mixed_pixels.chance_extra; }),
+    Number("diagnose.empirical.min_explained_fraction", kFraction,
+           [](M m) { return &m.empirical.min_explained_fraction; }),
 };
 
 std::string Joined(const std::vector<std::string>& words) {
@@ -155,10 +167,11 @@ void ReadValue(const YamlFields& y, const YAML::Node& node, const Key& k, Nomina
         *k.count(m) = static_cast<int>(n);
         return;
     }
-    const double v = k.accepts == kPositive || k.accepts == kBelowHalf
+    const double v = k.accepts == kPositive || k.accepts == kBelowHalf || k.accepts == kFraction
                          ? y.PositiveNumber(node, path)
                          : y.Number(node, path);
     if (k.accepts == kBelowHalf && v >= 0.5) y.Fail(node, path, "expected < 0.5");
+    if (k.accepts == kFraction && v >= 1.0) y.Fail(node, path, "expected a fraction < 1");
     if (k.accepts == kAtMostZero && v > 0) y.Fail(node, path, "expected <= 0");
     *k.number(m) = v;
 }

@@ -41,11 +41,14 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
         const double drift = m.Drift(t);
         const float* measured = obs.measured_m.data() + scan * beams;
         const float* truth = p.true_m.data() + j * beams;
+        bool offset_here = false;
+        for (const auto& term : m.offsets) offset_here = offset_here || term->Covers(scan);
         for (std::size_t b = 0; b < beams; ++b) {
             const std::size_t sample = j * beams + b;
             const double r = measured[b];
             const bool target = std::isfinite(truth[b]);
-            const double mu = target ? m.MeanWithDrift(truth[b], drift) : 0.0;
+            const double offset = offset_here ? m.Offset(scan, static_cast<int>(b)) : 0.0;
+            const double mu = target ? m.MeanWithDrift(truth[b], drift) + offset : 0.0;
             const double pose_sd = p.pose_sd_m.empty() ? 0.0 : p.pose_sd_m[sample];
             const double sd = std::sqrt(m.sd_m * m.sd_m + pose_sd * pose_sd);
             // Foliage in front of the target: each crossing hits with rate per m (Poisson).
@@ -85,7 +88,7 @@ ScanScore ScoreScans(const ScanObservations& obs, const ScanPrediction& p, const
                     target_density *= 1.0 - share;
                     if (alt_target) {
                         target_density += through * smoke.target * share *
-                                          QuantisedDensity(r, m.MeanWithDrift(alt, drift),
+                                          QuantisedDensity(r, m.MeanWithDrift(alt, drift) + offset,
                                                            std::max(sd, 0.01), obs.unit_m);
                     }
                 }

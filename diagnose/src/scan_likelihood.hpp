@@ -2,12 +2,13 @@
 // The likelihood of each reading of scans.csv under a range model: the nominal one of spec
 // section 5 (true range + Gaussian noise, rounded half-up to the unit, beyond max_range a
 // no-return) plus the range effects of section 6, composed as
-//   measured = (1 + scale) * true + bias + drift(t) + noise,
+//   measured = (1 + scale) * true + bias + drift(t) + empirical terms + noise,
 // and, inside an obscurant's span, the smoke's outcomes (the target seen, a volume return, or
 // nothing). No-returns and short returns are outcomes with probabilities, not numbers; a small
 // outlier fraction keeps an isolated odd reading from dominating.
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,21 @@ struct ScanObservations {
     std::vector<double> beam_angle_deg;  // per beam, phi_i
 };
 
+// Spec 6.1's empirical term: a fitted offset added to the mean range of the returns of scans
+// [first_scan, last_scan), beams beam0-beam1 (empirical_fit.hpp makes it).
+struct RangeOffsetTerm {
+    std::uint32_t first_scan = 0, last_scan = 0;
+    int beam0 = 0, beam1 = 0;
+    std::vector<float> offset_m;  // (scan - first_scan) * (beam1 - beam0 + 1) + beam - beam0
+
+    bool Covers(std::size_t scan) const { return scan >= first_scan && scan < last_scan; }
+    double At(std::size_t scan, int beam) const {
+        if (!Covers(scan) || beam < beam0 || beam > beam1) return 0.0;
+        return offset_m[(scan - first_scan) * static_cast<std::size_t>(beam1 - beam0 + 1) +
+                        static_cast<std::size_t>(beam - beam0)];
+    }
+};
+
 struct RangeModel {
     double sd_m = 0.0111;
     double bias_m = 0.0;
@@ -38,6 +54,14 @@ struct RangeModel {
     double smoke_return_share = 0.5;     // of the beams that lose the target: a volume return
     double clear_half_angle_deg = -1.0;  // downwash_clearing: < 0 none
     double outlier_fraction = 1e-4;
+    // The empirical terms accepted (shared: a model is copied at every fit's evaluation).
+    std::vector<std::shared_ptr<const RangeOffsetTerm>> offsets;
+
+    double Offset(std::size_t scan, int beam) const {
+        double sum = 0.0;
+        for (const auto& term : offsets) sum += term->At(scan, beam);
+        return sum;
+    }
 
     bool InSmoke(double t, int beam, double beam_angle_deg) const {
         return obscurant && t >= t0 && t <= t1 && beam >= beam0 && beam <= beam1 &&

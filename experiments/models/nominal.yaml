@@ -37,6 +37,7 @@ diagnose:
     speed_ratio: 0.1          # velocity_limit 10 % below the commanded speed, stiction above the minimum
     stiction_margin_mps: 0.001  # and stiction at least this far above it (m/s or rad/s)
     half_angle_deg: 2.0
+    empirical_rms_m: 0.003    # spec 6.1's fitted term: its rms over the region, as range_bias's
   # Where a recording departs (docs/diagnose.md, "Locate"): scans cut into blocks of time x beams.
   locate:
     block_beams: 8              # beams per block
@@ -72,3 +73,9 @@ diagnose:
     between_margin_sd: 4.0      # counted this many range sd inside the surfaces,
     chance_factor: 3.0          # and this many times more often than the outliers would
     chance_extra: 10.0          # plus this many readings
+  # Spec 6.1: an unexplained region whose strongest correlate explains at least this share of its
+  # residual variance (held out) is modelled as an `empirical` term on that variable. 0.2: the
+  # term is at least half the remaining noise's sd (f = a^2 / (a^2 + sd^2)); white noise scores
+  # under 0.01 on the thousands of samples a region holds (docs/diagnose.md, section 6.1).
+  empirical:
+    min_explained_fraction: 0.2

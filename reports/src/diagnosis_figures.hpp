@@ -1,7 +1,7 @@
 #pragma once
 // The figures of `sistr diagnose --report`: the residual image (time x beam, in sigma units),
-// the residual histograms with the noise model overlaid, and the gantry tracking residuals per
-// axis, each before and after the effects the diagnosis accepted.
+// the residual histograms with the noise model overlaid, the gantry tracking residuals per
+// axis, and each empirical term's residual against its variable, each before and after.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,6 +16,8 @@ inline constexpr int kResidualHistogramWidthPx = 1000;
 inline constexpr int kResidualHistogramHeightPx = 620;
 inline constexpr int kGantryResidualWidthPx = 1200;
 inline constexpr int kGantryResidualPanelHeightPx = 230;  // one panel per axis drawn, plus a margin
+inline constexpr int kEmpiricalProfileWidthPx = 1000;
+inline constexpr int kEmpiricalProfileHeightPx = 560;
 inline constexpr double kResidualClampSigma = 5.0;
 
 // Beams across, time up, colour the residual (reading minus model) over the model's range sd on
@@ -40,5 +42,11 @@ std::vector<std::string> GantryAxesWithResiduals(const diagnose::Diagnosis& diag
 // mrad), before and after; the height is kGantryResidualPanelHeightPx per panel plus 60 px.
 // Throws sistr::Error when no axis has a residual or a series' length is not gantry_t's.
 void WriteGantryResiduals(const diagnose::Diagnosis& diagnosis, const std::filesystem::path& png);
+
+// Spec 6.1: an empirical effect's residual (cm) against its variable, binned, before the term
+// and after, mean and +-1 sd, with the fitted term. Throws sistr::Error for fewer than two bins or
+// series of unequal length. diagnosis_empirical_figure.cpp.
+void WriteEmpiricalProfile(const diagnose::EmpiricalProfile& profile, const std::string& title,
+                           const std::filesystem::path& png);
 
 }  // namespace sistr::reports

@@ -95,6 +95,8 @@ void Regions(std::ostream& html, const Diagnosis& d) {
 std::string Parameters(const diagnose::DiagnosedEffect& e) {
     const std::optional<Axis> axis = diagnose::AxisOf(e.params);
     std::string text = axis ? "axis = " + std::string(AxisName(*axis)) : "";
+    for (const diagnose::TextValue& v : diagnose::TextValues(e.params))
+        text += (text.empty() ? "" : "; ") + std::string(v.key) + " = " + v.value;
     for (const diagnose::ParamValue& p : diagnose::ParamValues(e.params)) {
         const std::string key(p.key);
         if (!text.empty()) text += "; ";
@@ -149,12 +151,15 @@ void Unexplained(std::ostream& html, const Diagnosis& d) {
         html << "<p>Nothing: the final model accounts for every region.</p>\n";
         return;
     }
-    html << "<table><thead><tr><th>channel</th><th>where</th><th>what</th><th>correlation with</th>"
+    html << "<table><thead><tr><th>channel</th><th>where</th><th>what</th><th>share of the "
+            "residual variance a smooth function of each variable explains (held out)</th>"
             "</tr></thead><tbody>\n";
     for (const auto& u : d.unexplained) {
         std::string correlations;
-        for (const auto& [key, r] : u.correlations) {
-            correlations += (correlations.empty() ? "" : ", ") + key + " " + Fixed(r, 2);
+        for (const auto& c : u.correlates) {
+            correlations += (correlations.empty() ? "" : ", ") +
+                            std::string(diagnose::VariableName(c.variable)) + " " +
+                            Fixed(c.explained_fraction, 2);
         }
         html << "<tr><td>" << diagnose::ChannelName(u.region.channel) << "</td><td>"
              << EscapeHtml(Where(u.region)) << "</td><td>" << EscapeHtml(u.what) << "</td><td>"
@@ -237,6 +242,22 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
                  (all_drawn ? "" : "; the other axes have no residual")});
     } else {
         notes.push_back("No gantry axis has a nonzero residual: no gantry figure.");
+    }
+
+    for (const diagnose::EmpiricalProfile& p : d.empirical_profiles) {
+        if (p.v.size() < 2) continue;
+        const std::string variable(diagnose::VariableName(p.variable));
+        const std::string png =
+            "empirical_" + std::to_string(p.effect + 1) + "_" + variable + ".png";
+        WriteEmpiricalProfile(p,
+                              name + ": residual against " + variable + ", effect " +
+                                  std::to_string(p.effect + 1) + " (empirical)",
+                              out_dir / png);
+        figures.push_back({png, "Effect " + std::to_string(p.effect + 1) +
+                                    " (empirical): the scan residual in its region against " +
+                                    variable +
+                                    ", in equal-count bins, mean and +-1 sd, without "
+                                    "the fitted term and with it, and the term itself"});
     }
 
     std::ostringstream html;

@@ -72,7 +72,7 @@ Diagnosis HandMadeDiagnosis() {
     d.effects.push_back(limit);
     d.unexplained.push_back(
         {{diagnose::Channel::kScans, 2.0, 4.0, 20, 29, std::nullopt, "short readings"},
-         {{"range", 0.81}, {"time", -0.12}},
+         {{diagnose::ResidualVariable::kRangeM, 0.81}, {diagnose::ResidualVariable::kTimeS, 0.12}},
          "short readings"});
     d.timings = {{"predict", 0.25}, {"explain", 1.5}};
     d.residual_before = Image(true);
@@ -137,8 +137,8 @@ TEST(CliDiagnoseReport, WritesEveryFigureAndThePageEmbedsThemAndNamesTheEffect) 
               std::string::npos);
     EXPECT_NE(html.find("-512.3"), std::string::npos);
     EXPECT_NE(html.find("123 ms late (a first-order servo)"), std::string::npos);
-    EXPECT_NE(html.find("range 0.81, time -0.12"),
-              std::string::npos);  // the unexplained's correlations
+    EXPECT_NE(html.find("range_m 0.81, time_s 0.12"),
+              std::string::npos);  // the unexplained's correlates
     EXPECT_NE(html.find("the x encoder trails its command"), std::string::npos);  // the region
     EXPECT_NE(
         html.find("<td class=\"n\">6000</td><td class=\"n\">0.0342</td><td class=\"n\">3.910</td>"),

@@ -5,6 +5,7 @@
 // input is an error naming the file. (The concealed-effect catalogue is tests/diagnose/.)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -143,6 +144,32 @@ void CopyWithRangeOffset(const std::filesystem::path& from, const std::filesyste
     }
 }
 
+// `from` with every return of scans.csv (mm) off by amplitude * sin(2 pi beam / period): a
+// pattern across the beams that none of spec 6's effects makes (a mirror's facet error, say).
+void CopyWithBeamPattern(const std::filesystem::path& from, const std::filesystem::path& to,
+                         double amplitude_mm, double period_beams) {
+    std::filesystem::copy(from, to);
+    std::ifstream in(from / "scans.csv");
+    std::ofstream out(to / "scans.csv");
+    std::string line;
+    std::getline(in, line);
+    out << line << "\n";
+    while (std::getline(in, line)) {
+        std::size_t at = line.find(',');
+        std::string patterned = line.substr(0, at);
+        for (int beam = 0; at != std::string::npos; ++beam) {
+            const std::size_t next = line.find(',', at + 1);
+            const int mm = std::stoi(line.substr(at + 1, next - at - 1));
+            const auto offset = static_cast<int>(
+                std::lround(amplitude_mm * std::sin(2.0 * M_PI * beam / period_beams)));
+            patterned += ',';
+            patterned += std::to_string(mm > 0 ? mm + offset : mm);
+            at = next;
+        }
+        out << patterned << "\n";
+    }
+}
+
 nlohmann::json DiagnoseWith(const std::filesystem::path& rec, const std::filesystem::path& out,
                             const std::string& model = "") {
     std::vector<std::string> args{"diagnose", rec.string(), "--json", out.string()};
@@ -183,6 +210,47 @@ TEST(CliDiagnose, AModelFileWithOneThresholdRaisedChangesWhatIsNamed) {
     EXPECT_TRUE(none_named["effects"].empty()) << none_named.dump(2);
     EXPECT_TRUE(none_named["mismatch"].get<bool>());
     EXPECT_EQ(none_named["unexplained"].size(), 1u) << none_named.dump(2);
+}
+
+// Spec 6.1 end to end: a 25 mm error repeating every 20 beams on the clear-air sheet (its 39
+// beams: two periods, antisymmetric about the middle beam, so neither range nor incidence can
+// stand for it) is no effect of the table. The diagnosis names none, noise_level least of all
+// (a wider noise explains a pattern too, but far less), and models it as an empirical term on
+// the beam: the period found, the fit back to the nominal noise, the region left unexplained
+// with beam its strongest correlate (0.72 = 312 / (312 + 123) mm^2 expected), and the report
+// draws the residual against the beam.
+TEST(CliDiagnose, APeriodicErrorAcrossTheBeamsIsAnEmpiricalTermOnTheBeamAndNoNamedEffect) {
+    const TempDir dir("diagnose-empirical");
+    ASSERT_EQ(RecordClearCharacterisation(dir / "clear").status, 0);
+    CopyWithBeamPattern(dir / "clear", dir / "rec", 25.0, 20.0);
+    const auto out = dir / "d.json";
+    const CommandResult run = RunSistr({"diagnose", (dir / "rec").string(), "--json", out.string(),
+                                        "--report", (dir / "report").string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto d = ReadJson(out);
+    ASSERT_EQ(EffectNames(d), std::vector<std::string>{"empirical"}) << run.out;
+    const auto& e = d["effects"][0];
+    EXPECT_EQ(e["params"]["variable"], "beam") << run.out;
+    const std::string form = e["params"]["form"];
+    EXPECT_EQ(form.rfind("Fourier series in beam, period ", 0), 0u) << form;
+    const double period =
+        std::stod(form.substr(std::string("Fourier series in beam, period ").size()));
+    EXPECT_NEAR(period, 20.0, 0.3) << form;
+    EXPECT_NEAR(e["params"]["rms_m"].get<double>(), 0.025 / std::sqrt(2.0), 0.002);
+    EXPECT_LT(e["delta_bic"].get<double>(), -1000.0);
+    const double before = d["baseline"]["scans"]["rms_m"], after = e["after"]["scans"]["rms_m"];
+    EXPECT_LT(after, before);
+    EXPECT_NEAR(after, 0.0111, 0.001);  // the nominal noise
+    EXPECT_NE(e["explanation"].get<std::string>().find("not a named physical cause"),
+              std::string::npos);
+    ASSERT_EQ(d["unexplained"].size(), 1u) << run.out;
+    const auto& strongest = d["unexplained"][0]["correlates"][0];
+    EXPECT_EQ(strongest["variable"], "beam");
+    EXPECT_NEAR(strongest["explained_fraction"].get<double>(), 0.72, 0.05);
+    EXPECT_LT(d["unexplained"][0]["correlates"][1]["explained_fraction"].get<double>(), 0.05);
+    EXPECT_EQ(PngSize(dir / "report/empirical_1_beam.png"), std::make_pair(1000, 560));
+    EXPECT_NE(ReadText(dir / "report/diagnosis.html").find("empirical_1_beam.png"),
+              std::string::npos);
 }
 
 TEST(CliDiagnose, AModelFileWithAnUnknownKeyIsRefusedNamingFileLineAndKey) {

@@ -5,7 +5,7 @@
 # The nominal model file diagnose reads (built in, and --model), its effect vocabulary and the
 # diagnosis file read back, as unit tests.
 sistr_add_test(diagnose_tests SOURCES nominal_model_test.cpp effect_test.cpp
-    diagnosis_json_round_trip_test.cpp diagnosis_json_errors_test.cpp
+    diagnosis_json_round_trip_test.cpp diagnosis_json_errors_test.cpp smooth_fit_test.cpp
     LIBS sistr::diagnose sistr::core sistr_test_support nlohmann_json::nlohmann_json)
 add_test(NAME diagnose_truth_checker_self_test
     COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/self_test.py

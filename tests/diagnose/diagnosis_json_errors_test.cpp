@@ -64,12 +64,11 @@ TEST(DiagnosisJsonErrors, AValueOfTheWrongTypeIsNamedWithWhatWasThereAndWhatWasE
 }
 
 TEST(DiagnosisJsonErrors, ANameOutsideTheTablesIsRefusedListingTheAcceptedNames) {
-    // Spec 6.1's `empirical` has no type in sistr's Diagnosis.
-    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][0]["name"] = "empirical"; }),
-              "FILE: /effects/0/name is \"empirical\", expected one of obscurant, "
+    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][0]["name"] = "smoke"; }),
+              "FILE: /effects/0/name is \"smoke\", expected one of obscurant, "
               "downwash_clearing, range_bias, range_scale, warmup_drift, noise_level, "
               "mount_misalignment, pose_latency, mixed_pixels, servo_lag, velocity_limit, "
-              "stiction");
+              "stiction, empirical");
     EXPECT_EQ(ReadErrorAfter([](Json& j) { j["regions"][0]["channel"] = "lidar"; }),
               "FILE: /regions/0/channel is \"lidar\", expected one of scans, gantry");
     EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][2]["params"]["axis"] = "w"; }),
@@ -91,13 +90,47 @@ TEST(DiagnosisJsonErrors, AFileThatIsNotJsonOrNotAnObjectIsRefused) {
               missing + ": cannot open");
 }
 
-TEST(DiagnosisJsonErrors, AKeyTheDiagnosisHasNoPlaceForIsRefusedNotDropped) {
+// Spec 6.1: the empirical effect's variable and form, and the correlates of an unexplained region.
+TEST(DiagnosisJsonErrors, ABadCorrelateOrEmpiricalTermIsNamedWithWhatWasExpected) {
+    // effects/5 is the sample's empirical effect, unexplained/0 its scans region.
+    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][5]["params"]["variable"] = "beams"; }),
+              "FILE: /effects/5/params/variable is \"beams\", expected one of range_m, beam, "
+              "time_s, speed_mps, x, y, z, roll, pitch, yaw, incidence_deg");
+    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][5]["params"]["form"] = 4; }),
+              "FILE: /effects/5/params/form is 4, expected a string");
+    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][5]["params"].erase("form"); }),
+              "FILE: /effects/5/params/form is missing");
     EXPECT_EQ(
-        ReadErrorAfter([](Json& j) {
-            j["unexplained"][0]["correlates"] = Json::parse(R"([{"variable": "beam"}])");
-        }),
-        "FILE: /unexplained/0/correlates is not a key of a sistr diagnosis here; expected only "
-        "channel, t0, t1, beam0, beam1, axis, what, correlations");
+        ReadErrorAfter([](Json& j) { j["effects"][5]["params"]["explained_fraction"] = 1.5; }),
+        "FILE: /effects/5/params/explained_fraction is 1.5, expected a fraction of the "
+        "residual variance in [0, 1]");
+    EXPECT_EQ(
+        ReadErrorAfter([](Json& j) { j["unexplained"][0]["correlates"][1]["variable"] = "range"; }),
+        "FILE: /unexplained/0/correlates/1/variable is \"range\", expected one of range_m, "
+        "beam, time_s, speed_mps, x, y, z, roll, pitch, yaw, incidence_deg");
+    EXPECT_EQ(ReadErrorAfter([](Json& j) {
+                  j["unexplained"][0]["correlates"][0]["explained_fraction"] = -0.1;
+              }),
+              "FILE: /unexplained/0/correlates/0/explained_fraction is -0.1, expected a fraction "
+              "of the residual variance in [0, 1]");
+    EXPECT_EQ(ReadErrorAfter([](Json& j) {
+                  j["unexplained"][0]["correlates"][0].erase("explained_fraction");
+              }),
+              "FILE: /unexplained/0/correlates/0/explained_fraction is missing");
+    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["unexplained"][0]["correlates"] = Json::object(); }),
+              "FILE: /unexplained/0/correlates is {}, expected a list");
+}
+
+TEST(DiagnosisJsonErrors, AKeyTheDiagnosisHasNoPlaceForIsRefusedNotDropped) {
+    // The Pearson correlations diagnose wrote before spec 6.1 are not the correlates.
+    EXPECT_EQ(
+        ReadErrorAfter(
+            [](Json& j) { j["unexplained"][0]["correlations"] = Json::parse(R"({"beam": 0.2})"); }),
+        "FILE: /unexplained/0/correlations is not a key of a sistr diagnosis here; expected only "
+        "channel, t0, t1, beam0, beam1, axis, what, correlates");
+    EXPECT_EQ(ReadErrorAfter([](Json& j) { j["unexplained"][0]["correlates"][0]["r"] = 0.2; }),
+              "FILE: /unexplained/0/correlates/0/r is not a key of a sistr diagnosis here; "
+              "expected only variable, explained_fraction");
     EXPECT_EQ(ReadErrorAfter([](Json& j) { j["effects"][1]["params"]["form"] = "spline"; }),
               "FILE: /effects/1/params/form is not a key of a sistr diagnosis here; expected "
               "only bias_m");

@@ -1,10 +1,13 @@
 // A diagnosis written, read back and written again is the same file byte for byte (spec section
 // 6's JSON, DiagnosisJson), and what is read is what was written: the effects' kinds, axes and
-// whole-number beams, the NaNs the file holds as null, the stages in the pipeline's order.
+// whole-number beams, the NaNs the file holds as null, spec 6.1's correlates and empirical effect,
+// the stages in the pipeline's order.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 
@@ -43,7 +46,7 @@ TEST(DiagnosisJsonRoundTrip, ReadsEveryMemberTheWriterWrote) {
     EXPECT_EQ(d.regions[1].beam0, std::nullopt);
     EXPECT_EQ(d.regions[1].axis, "pitch");
 
-    ASSERT_EQ(d.effects.size(), 5U);
+    ASSERT_EQ(d.effects.size(), 6U);
     const auto& smoke = std::get<ObscurantParams>(d.effects[0].params);
     EXPECT_EQ(smoke.beam0, 122);
     EXPECT_EQ(smoke.beam1, 238);
@@ -61,18 +64,45 @@ TEST(DiagnosisJsonRoundTrip, ReadsEveryMemberTheWriterWrote) {
     EXPECT_TRUE(d.effects[4].stderr_.empty());
     EXPECT_FALSE(d.effects[4].after.has_scans);
     EXPECT_EQ(d.effects[4].explanation, "y does not move below 31 mm/s.");
+    const auto& term = std::get<EmpiricalParams>(d.effects[5].params);
+    EXPECT_EQ(term.variable, ResidualVariable::kBeam);
+    EXPECT_EQ(term.form, "Fourier series in beam, period 20.03, 1 harmonic");
+    EXPECT_EQ(term.basis_size, 3);
+    EXPECT_DOUBLE_EQ(term.explained_fraction, 0.8125);
+    EXPECT_EQ(term.beam1, 15);
+    EXPECT_EQ(d.effects[5].region, 0);
 
     ASSERT_EQ(d.unexplained.size(), 2U);
     EXPECT_EQ(d.unexplained[0].what, "a pattern across beams");
-    EXPECT_DOUBLE_EQ(d.unexplained[0].correlations.at("beam"), 0.61);
-    EXPECT_TRUE(std::isnan(d.unexplained[0].correlations.at("speed")));
-    EXPECT_TRUE(d.unexplained[1].correlations.empty());
+    ASSERT_EQ(d.unexplained[0].correlates.size(), 3U);
+    EXPECT_EQ(d.unexplained[0].correlates[0], (Correlate{ResidualVariable::kBeam, 0.8125}));
+    EXPECT_EQ(d.unexplained[0].correlates[2], (Correlate{ResidualVariable::kIncidenceDeg, 0.0}));
+    EXPECT_TRUE(d.unexplained[1].correlates.empty());
     EXPECT_EQ(d.unexplained[1].region.axis, "yaw");
 
     ASSERT_EQ(d.timings.size(), 4U);
     EXPECT_EQ(d.timings[0].stage, "predict and compare");
     EXPECT_EQ(d.timings[3].stage, "unexplained and figures");
     EXPECT_DOUBLE_EQ(d.timings[2].seconds, 3.0);
+}
+
+// Spec 6.1's keys as its text writes them: the empirical effect's `variable` and `form` first, as
+// text, and each correlate as {"variable", "explained_fraction"}.
+TEST(DiagnosisJsonRoundTrip, TheEmpiricalEffectAndTheCorrelatesAreWrittenInSpec61sForm) {
+    const nlohmann::ordered_json j =
+        nlohmann::ordered_json::parse(DiagnosisJson(testing::SampleDiagnosis()));
+    const auto& e = j["effects"][5];
+    EXPECT_EQ(e["name"], "empirical");
+    ASSERT_GE(e["params"].size(), 2U);
+    EXPECT_EQ(e["params"].begin().key(), "variable");
+    EXPECT_EQ(e["params"]["variable"], "beam");
+    EXPECT_EQ(std::next(e["params"].begin()).key(), "form");
+    EXPECT_TRUE(e["params"]["form"].is_string());
+    EXPECT_EQ(e["params"]["basis_size"], 3);
+    EXPECT_EQ(j["unexplained"][0]["correlates"][0].dump(),
+              R"({"variable":"beam","explained_fraction":0.8125})");
+    EXPECT_FALSE(j["unexplained"][0].contains("correlations"));
+    EXPECT_EQ(j["unexplained"][1]["correlates"].dump(), "[]");
 }
 
 TEST(DiagnosisJsonRoundTrip, TheReportsMembersAreNotInTheFileAndStayEmpty) {

@@ -1,6 +1,6 @@
-// The effect names are the spec's (section 6's table, fixed), each read back to its effect, and
-// the JSON keys of each parameter struct are the spec's parameter names for it, each set through
-// the same table as it is read.
+// The effect names are the spec's (section 6's table, fixed, and 6.1's `empirical`), each read
+// back to its effect, and the JSON keys of each parameter struct are the spec's parameter names
+// for it, each set through the same table as it is read.
 #include "sistr/diagnose/effect.hpp"
 
 #include <gtest/gtest.h>
@@ -17,17 +17,58 @@ TEST(DiagnoseEffect, EveryEffectHasTheSpecsNameAndIsReadBackFromIt) {
     const char* spec[] = {"obscurant",    "downwash_clearing", "range_bias",         "range_scale",
                           "warmup_drift", "noise_level",       "mount_misalignment", "pose_latency",
                           "mixed_pixels", "servo_lag",         "velocity_limit",     "stiction"};
-    for (int i = 0; i < kEffectCount; ++i) {
+    for (int i = 0; i < kNamedEffectCount; ++i) {
         const auto effect = static_cast<Effect>(i);
         EXPECT_EQ(EffectName(effect), spec[i]);
         EXPECT_EQ(EffectFromName(spec[i]), effect) << spec[i];
     }
-    EXPECT_EQ(EffectFromName("empirical"), std::nullopt);
+    EXPECT_EQ(kNamedEffectCount, 12);
+    EXPECT_EQ(EffectName(Effect::kEmpirical), "empirical");
+    EXPECT_EQ(EffectFromName("empirical"), Effect::kEmpirical);
+    EXPECT_EQ(EffectOf(EmpiricalParams{}), Effect::kEmpirical);
+    EXPECT_EQ(EffectFromName("Empirical"), std::nullopt);
     EXPECT_EQ(ChannelName(Channel::kScans), "scans");
     EXPECT_EQ(ChannelName(Channel::kGantry), "gantry");
     EXPECT_EQ(ChannelFromName("scans"), Channel::kScans);
     EXPECT_EQ(ChannelFromName("gantry"), Channel::kGantry);
     EXPECT_EQ(ChannelFromName("lidar"), std::nullopt);
+}
+
+// Spec 6.1's variables, in its order.
+TEST(DiagnoseEffect, EveryResidualVariableHasTheSpecsNameAndIsReadBackFromIt) {
+    const char* spec[] = {"range_m", "beam",  "time_s", "speed_mps",    "x", "y", "z",
+                          "roll",    "pitch", "yaw",    "incidence_deg"};
+    for (int i = 0; i < kResidualVariableCount; ++i) {
+        const auto v = static_cast<ResidualVariable>(i);
+        EXPECT_EQ(VariableName(v), spec[i]);
+        EXPECT_EQ(VariableFromName(spec[i]), v) << spec[i];
+    }
+    EXPECT_EQ(VariableFromName("range"), std::nullopt);
+}
+
+// Spec 6.1's `variable` and `form` are text: they are not numbers, and the variable takes only
+// the names of the table.
+TEST(DiagnoseEffect, AnEmpiricalTermsVariableAndFormAreItsTextParameters) {
+    EffectParams p = DefaultParams(Effect::kEmpirical);
+    ASSERT_EQ(TextValues(p).size(), 2u);
+    EXPECT_EQ(TextValues(p)[0].key, "variable");
+    EXPECT_EQ(TextValues(p)[0].value, "range_m");
+    EXPECT_EQ(TextValues(p)[0].choices.size(), static_cast<std::size_t>(kResidualVariableCount));
+    EXPECT_EQ(TextValues(p)[1].key, "form");
+    EXPECT_TRUE(TextValues(p)[1].choices.empty());
+    EXPECT_TRUE(SetTextValue(p, "variable", "beam"));
+    EXPECT_TRUE(SetTextValue(p, "form", "cubic spline in beam, 2 interior knots"));
+    EXPECT_FALSE(SetTextValue(p, "variable", "beams"));
+    EXPECT_FALSE(SetTextValue(p, "rms_m", "0.1"));
+    EXPECT_FALSE(SetParamValue(p, "form", 1.0));
+    const auto& e = std::get<EmpiricalParams>(p);
+    EXPECT_EQ(e.variable, ResidualVariable::kBeam);
+    EXPECT_EQ(e.form, "cubic spline in beam, 2 interior knots");
+    using K = std::vector<std::string>;
+    std::vector<std::string> keys;
+    for (const ParamValue& v : ParamValues(p)) keys.emplace_back(v.key);
+    EXPECT_EQ(keys, (K{"basis_size", "beam0", "beam1", "explained_fraction", "rms_m", "t0", "t1"}));
+    EXPECT_TRUE(TextValues(RangeBiasParams{}).empty());
 }
 
 std::vector<std::string> Keys(const EffectParams& p) {

@@ -1,8 +1,9 @@
 #pragma once
 // A diagnosis with every member DiagnosisJson writes filled, each kind at least once: a baseline
-// without scans, a scans and a gantry region, effects of five kinds (whole-number beams, an axis,
-// a NaN standard error and delta BIC, no region), a scans region left unexplained with its
-// correlations and a gantry one without, and stages out of alphabetical order. The report's
+// without scans, a scans and a gantry region, effects of six kinds (whole-number beams, an axis,
+// a NaN standard error and delta BIC, no region, spec 6.1's empirical with its text parameters),
+// a scans region left unexplained with its correlates and a gantry one without, and stages out of
+// alphabetical order. The report's
 // members are filled too, so a reader that is shown to leave them empty is shown that by a test.
 #include <cmath>
 
@@ -52,11 +53,27 @@ inline Diagnosis SampleDiagnosis() {
     stiction.after = lag.after;
     stiction.after.has_scans = false;
     stiction.explanation = "y does not move below 31 mm/s.";
-    d.effects = {smoke, bias, lag, mount, stiction};
+    DiagnosedEffect empirical;
+    empirical.params = EmpiricalParams{ResidualVariable::kBeam,
+                                       "Fourier series in beam, period 20.03, 1 harmonic",
+                                       3,
+                                       0.8125,
+                                       0.0141,
+                                       40.0,
+                                       42.5,
+                                       8,
+                                       15};
+    empirical.region = 0;
+    empirical.delta_bic = -2048.5;
+    empirical.after = lag.after;
+    empirical.explanation = "A term fitted on beam, not a named cause.";
+    d.effects = {smoke, bias, lag, mount, stiction, empirical};
 
     UnexplainedRegion scans;
     scans.region = {Channel::kScans, 40.0, 42.5, 8, 15, std::nullopt, "a pattern across beams"};
-    scans.correlations = {{"beam", 0.61}, {"range", -0.2}, {"speed", NAN}, {"time", 0.0}};
+    scans.correlates = {{ResidualVariable::kBeam, 0.8125},
+                        {ResidualVariable::kRangeM, 0.25},
+                        {ResidualVariable::kIncidenceDeg, 0.0}};
     scans.what = scans.region.what;
     UnexplainedRegion gantry;
     gantry.region = {Channel::kGantry, 50.0, 51.0, std::nullopt, std::nullopt, "yaw", "jumps"};

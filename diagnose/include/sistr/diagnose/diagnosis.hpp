@@ -1,8 +1,10 @@
 #pragma once
 // sistr diagnose: predict a recording with the nominal model, compare per channel as a
 // likelihood, locate where it departs, explain the departure with the effects of spec section 6
-// chosen greedily by BIC, and say what is left unexplained. The result is the JSON of spec
-// section 6 (DiagnosisJson) plus what the report draws (residual images before and after).
+// chosen greedily by BIC (with spec 6.1's empirical terms where a region's residual has structure
+// no named effect explains), and say what is left unexplained. The result is the JSON of spec
+// section 6 and 6.1 (DiagnosisJson) plus what the report draws (residual images before and
+// after, each empirical term's residual against its variable).
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -45,10 +47,27 @@ struct DiagnosedEffect {
     std::string explanation;
 };
 
+// Spec 6.1: the share of a region's residual variance a smooth function of `variable` alone
+// explains (smooth_fit.hpp), held out, in [0, 1].
+struct Correlate {
+    ResidualVariable variable = ResidualVariable::kRangeM;
+    double explained_fraction = 0.0;
+    bool operator==(const Correlate&) const = default;
+};
+
 struct UnexplainedRegion {
     DiagnosisRegion region;
-    std::map<std::string, double> correlations;  // with range, beam angle, speed, time
+    std::vector<Correlate> correlates;  // strongest first
     std::string what;
+};
+
+// For the report: an empirical effect's residual against its variable, binned (equal-count
+// bins over the region's returns), without the term and with the final model.
+struct EmpiricalProfile {
+    std::size_t effect = 0;  // index into effects
+    ResidualVariable variable = ResidualVariable::kRangeM;
+    std::vector<double> v;  // bin centres (mean of the variable)
+    std::vector<double> before_mean_m, before_sd_m, after_mean_m, after_sd_m, term_m;
 };
 
 // Time x beam images of the residual in sigma units (clamped), before and after the effects:
@@ -77,6 +96,7 @@ struct Diagnosis {
     std::vector<std::string> gantry_axes;                            // per axis, residual series
     std::vector<std::vector<float>> gantry_residual_before, gantry_residual_after;  // m or rad
     std::vector<double> gantry_t;
+    std::vector<EmpiricalProfile> empirical_profiles;
     double fitted_range_sd_m = 0.0111;
 };
 

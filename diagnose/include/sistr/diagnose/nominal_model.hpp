@@ -36,6 +36,7 @@ struct NominalModel {
         double speed_ratio = 0.0;
         double stiction_margin_mps = 0.0;
         double half_angle_deg = 0.0;
+        double empirical_rms_m = 0.0;  // spec 6.1's fitted term, its rms over the region
         bool operator==(const MinEffect&) const = default;
     } min_effect;
     // diagnose.locate: where a recording departs.
@@ -79,6 +80,11 @@ struct NominalModel {
         double chance_extra = 0.0;
         bool operator==(const MixedPixels&) const = default;
     } mixed_pixels;
+    // diagnose.empirical: when an unexplained region's residual is modelled (spec 6.1).
+    struct Empirical {
+        double min_explained_fraction = 0.0;
+        bool operator==(const Empirical&) const = default;
+    } empirical;
     std::filesystem::path file;  // where it was read from; empty: the built-in model
     bool operator==(const NominalModel&) const = default;
 };
