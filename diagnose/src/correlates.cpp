@@ -10,6 +10,11 @@
 namespace sistr::diagnose {
 namespace {
 
+// Residuals beyond this many of the model's range sd are left out of the correlates: a reading
+// across a depth edge or an outlier the likelihood tolerates is no function of any variable, and
+// a few of them would set the variance a pattern is a share of.
+constexpr double kOutlierSd = 5.0;
+
 // The carriage's speed over +-this around the sample: the encoders' 1 mm noise differenced over
 // one scan period (13 ms) would be 0.1 m/s of noise; over 0.2 s it is 7 mm/s.
 constexpr double kSpeedHalfWindowS = 0.1;
@@ -43,16 +48,18 @@ SmoothFitOptions SmoothOptionsFor(ResidualVariable variable) {
     return o;
 }
 
-RegionSamples SampleScanRegion(const DiagnoseState& s, const std::vector<float>& residual_m,
-                               const DiagnosisRegion& r, std::size_t max_samples) {
+RegionSamples SampleScanRegion(const DiagnoseState& s, const FullModel& model,
+                               const std::vector<float>& residual_m, const DiagnosisRegion& r,
+                               std::size_t max_samples) {
+    const double limit = kOutlierSd * model.range.sd_m;
     RegionSamples out;
     if (r.channel != Channel::kScans || !r.beam0 || !r.beam1) return out;
     const ScanObservations& obs = s.Observations();
     const auto beams = static_cast<std::size_t>(obs.beams);
-    const auto first = static_cast<std::size_t>(
-        std::lower_bound(obs.t.begin(), obs.t.end(), r.t0) - obs.t.begin());
-    const auto last = static_cast<std::size_t>(
-        std::upper_bound(obs.t.begin(), obs.t.end(), r.t1) - obs.t.begin());
+    const auto first = static_cast<std::size_t>(std::lower_bound(obs.t.begin(), obs.t.end(), r.t0) -
+                                                obs.t.begin());
+    const auto last = static_cast<std::size_t>(std::upper_bound(obs.t.begin(), obs.t.end(), r.t1) -
+                                               obs.t.begin());
     if (last <= first) return out;
     const auto b0 = static_cast<std::size_t>(std::max(0, *r.beam0));
     const auto b1 = std::min(beams - 1, static_cast<std::size_t>(std::max(0, *r.beam1)));
@@ -65,7 +72,7 @@ RegionSamples SampleScanRegion(const DiagnoseState& s, const std::vector<float>&
     for (std::size_t scan = first; scan < last; scan += stride, half ^= 1) {
         for (std::size_t b = b0; b <= b1 && per_scan > 0; ++b) {
             const std::size_t i = scan * beams + b;
-            if (!std::isfinite(residual_m[i])) continue;
+            if (!std::isfinite(residual_m[i]) || std::abs(residual_m[i]) > limit) continue;
             out.sample.push_back(static_cast<std::uint32_t>(i));
             out.fold.push_back(half);
         }
@@ -88,6 +95,12 @@ std::vector<double> VariableAt(DiagnoseState& s, const FullModel& model, Residua
     std::uint32_t scan_done = std::numeric_limits<std::uint32_t>::max();
     double per_scan = 0.0;
     std::vector<float> incidence;
+    // Incidence is cast for the samples' beams only (four rays more each).
+    int beam_lo = obs.beams, beam_hi = -1;
+    for (std::uint32_t i : samples) {
+        beam_lo = std::min(beam_lo, static_cast<int>(i % beams));
+        beam_hi = std::max(beam_hi, static_cast<int>(i % beams));
+    }
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const std::uint32_t scan = samples[i] / beams, beam = samples[i] % beams;
         if (v == ResidualVariable::kBeam) {
@@ -98,7 +111,7 @@ std::vector<double> VariableAt(DiagnoseState& s, const FullModel& model, Residua
             scan_done = scan;
             const double t = obs.t[scan];
             if (v == ResidualVariable::kIncidenceDeg) {
-                s.Geometry().IncidenceDeg(model.geometry, scan, incidence);
+                s.Geometry().IncidenceDeg(model.geometry, scan, beam_lo, beam_hi, incidence);
             } else if (v == ResidualVariable::kTimeS) {
                 per_scan = t;
             } else if (v == ResidualVariable::kSpeedMps) {
@@ -111,8 +124,8 @@ std::vector<double> VariableAt(DiagnoseState& s, const FullModel& model, Residua
                                           dt
                                     : 0.0;
             } else {
-                const auto axis = static_cast<std::size_t>(v) -
-                                  static_cast<std::size_t>(ResidualVariable::kX);
+                const auto axis =
+                    static_cast<std::size_t>(v) - static_cast<std::size_t>(ResidualVariable::kX);
                 per_scan = s.Geometry().CarriageAt(scan, latency).values[axis];
             }
         }
@@ -124,7 +137,7 @@ std::vector<double> VariableAt(DiagnoseState& s, const FullModel& model, Residua
 std::vector<Correlate> ScanCorrelates(DiagnoseState& s, const FullModel& model,
                                       const std::vector<float>& residual_m,
                                       const DiagnosisRegion& r) {
-    const RegionSamples rs = SampleScanRegion(s, residual_m, r, kMaxCorrelateSamples);
+    const RegionSamples rs = SampleScanRegion(s, model, residual_m, r, kMaxCorrelateSamples);
     std::vector<double> y(rs.sample.size());
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = residual_m[rs.sample[i]];
     std::vector<Correlate> out;
@@ -162,7 +175,8 @@ std::vector<Correlate> GantryCorrelates(const DiagnoseState& s,
         x[ResidualVariable::kSpeedMps].push_back(g.t[b] > g.t[a] ? std::sqrt(d2) / (g.t[b] - g.t[a])
                                                                  : 0.0);
         for (int c = 0; c < kAxisCount; ++c) {
-            const auto v = static_cast<ResidualVariable>(static_cast<int>(ResidualVariable::kX) + c);
+            const auto v =
+                static_cast<ResidualVariable>(static_cast<int>(ResidualVariable::kX) + c);
             x[v].push_back(g.enc[static_cast<std::size_t>(c)][i]);
         }
     }

@@ -23,15 +23,17 @@ struct RegionSamples {
     std::vector<std::uint32_t> sample;
     std::vector<std::uint8_t> fold;
 };
-// The region's returns with a residual (residual_m finite: scan-major over every scan), from
-// scans evenly spaced, at most max_samples of them (0: all).
-RegionSamples SampleScanRegion(const DiagnoseState& s, const std::vector<float>& residual_m,
-                               const DiagnosisRegion& region, std::size_t max_samples);
+// The region's returns with a residual (residual_m finite: scan-major over every scan) within 5
+// of `model`'s range sd (gross outliers are no pattern), from scans evenly spaced, at most
+// max_samples of them (0: all).
+RegionSamples SampleScanRegion(const DiagnoseState& s, const FullModel& model,
+                               const std::vector<float>& residual_m, const DiagnosisRegion& region,
+                               std::size_t max_samples);
 
 // `variable` at each sample under `model`'s geometry (the pose at the scan time less its
 // latency); NaN where it has no value (incidence_deg off any plane).
-std::vector<double> VariableAt(DiagnoseState& s, const FullModel& model,
-                               ResidualVariable variable, std::span<const std::uint32_t> samples);
+std::vector<double> VariableAt(DiagnoseState& s, const FullModel& model, ResidualVariable variable,
+                               std::span<const std::uint32_t> samples);
 
 // Correlates of a scans region's residuals (residual_m as SampleScanRegion's) or of a gantry
 // region's axis residuals (axis_residuals[axis] per gantry sample).

@@ -20,8 +20,7 @@ namespace sistr::diagnose {
 // One candidate per region that qualifies; `current` is the evaluation of `cur` and
 // `residual_m` its residuals (scan-major over every scan). `log` gets a line per region tried.
 std::vector<Candidate> FitEmpirical(DiagnoseState& s, const FullModel& cur,
-                                    const Evaluation& current,
-                                    const std::vector<float>& residual_m,
+                                    const Evaluation& current, const std::vector<float>& residual_m,
                                     const std::vector<ScanRegionStats>& regions,
                                     const std::function<void(const std::string&)>& log);
 

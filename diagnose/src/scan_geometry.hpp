@@ -71,10 +71,11 @@ class ScanGeometry {
     void PoseSensitivity(const GeometryParams& params, std::span<const std::uint32_t> scans,
                          double sd_m, double sd_rad, std::vector<float>& out,
                          std::vector<float>& edge_alt_m, std::vector<float>& edge_share) const;
-    // Spec 6.1's incidence_deg of every beam of `scan`: the angle (deg) between the beam and the
-    // normal of the solid surface it hits, out[beam]; NaN where it hits nothing or where the rays
-    // around it do not lie on one plane (an edge, a corner, a wire). scan_incidence.cpp.
-    void IncidenceDeg(const GeometryParams& params, std::uint32_t scan,
+    // Spec 6.1's incidence_deg of beams beam0-beam1 of `scan`: the angle (deg) between the beam
+    // and the normal of the solid surface it hits, out[beam] (out has every beam); NaN where it
+    // hits nothing, where the rays around it do not lie on one plane (an edge, a corner, a wire),
+    // and outside beam0-beam1. scan_incidence.cpp.
+    void IncidenceDeg(const GeometryParams& params, std::uint32_t scan, int beam0, int beam1,
                       std::vector<float>& out) const;
     bool HasFoliage() const { return !foliage_.empty(); }
 

@@ -2,6 +2,7 @@
 // ranges, not normals, so the surface's normal comes from four rays around each beam: two along
 // the scan (the beam's angle +-kOffsetRad) and two across it (out of the scan plane by as much),
 // whose hits span the surface's tangent plane. Each offset set is one fan per scan.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -20,10 +21,15 @@ constexpr double kPlanarM = 0.01;
 
 }  // namespace
 
-void ScanGeometry::IncidenceDeg(const GeometryParams& params, std::uint32_t scan,
-                                std::vector<float>& out) const {
-    const auto beams = static_cast<std::size_t>(beams_);
-    out.assign(beams, std::numeric_limits<float>::quiet_NaN());
+void ScanGeometry::IncidenceDeg(const GeometryParams& params, std::uint32_t scan, int beam0,
+                                int beam1, std::vector<float>& out) const {
+    out.assign(static_cast<std::size_t>(beams_), std::numeric_limits<float>::quiet_NaN());
+    beam0 = std::max(beam0, 0);
+    beam1 = std::min(beam1, beams_ - 1);
+    if (beam1 < beam0) return;
+    // Only the beams asked for are cast: a fan's beams are consecutive from its first angle.
+    const auto first_beam = static_cast<std::size_t>(beam0);
+    const auto beams = static_cast<std::size_t>(beam1 - beam0 + 1);
     const Eigen::Isometry3d mount = sensor_.mount.Transform();
     Eigen::Isometry3d T_cs = mount;
     T_cs.linear() = mount.linear() * RotationFromRpy(params.roll, params.pitch, params.yaw);
@@ -41,11 +47,15 @@ void ScanGeometry::IncidenceDeg(const GeometryParams& params, std::uint32_t scan
         dirs[k].resize(beams);
         hits[k].resize(beams);
         for (std::size_t b = 0; b < beams; ++b) {
-            const double phi = first + static_cast<double>(b) * step + a;
+            const double phi = first + static_cast<double>(first_beam + b) * step + a;
             dirs[k][b] = T_ws.linear() * Eigen::Vector3d(std::sin(phi) * std::cos(e),
                                                          -std::cos(phi) * std::cos(e), std::sin(e));
         }
-        const sensor::BeamFan fan{T_ws.translation(), T_ws.linear(), first + a, step, dirs[k],
+        const sensor::BeamFan fan{T_ws.translation(),
+                                  T_ws.linear(),
+                                  first + static_cast<double>(first_beam) * step + a,
+                                  step,
+                                  dirs[k],
                                   std::abs(e)};
         caster_.CastFan(fan, reach_m_, unused, hits[k]);
     }
@@ -63,7 +73,7 @@ void ScanGeometry::IncidenceDeg(const GeometryParams& params, std::uint32_t scan
         const Eigen::Vector3d normal = (point(2) - point(1)).cross(point(4) - point(3));
         if (normal.norm() == 0.0) continue;
         const double cosine = std::abs(normal.normalized().dot(dirs[0][b]));
-        out[b] = static_cast<float>(std::acos(std::min(1.0, cosine)) * 180.0 / M_PI);
+        out[first_beam + b] = static_cast<float>(std::acos(std::min(1.0, cosine)) * 180.0 / M_PI);
     }
 }
 

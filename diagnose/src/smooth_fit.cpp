@@ -44,7 +44,8 @@ Pooled Pool(std::span<const double> x, std::span<const double> y,
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < x.size(); ++i)
         if (std::isfinite(x[i]) && std::isfinite(y[i])) order.push_back(i);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
     std::size_t distinct = 0;
     for (std::size_t k = 0; k < order.size(); ++k)
         if (k == 0 || x[order[k]] != x[order[k - 1]]) ++distinct;
@@ -99,7 +100,8 @@ void HeldOut(const std::vector<FineBin>& bins, const Basis& basis, const Eigen::
         if (bin.n[test] == 0) continue;
         const double g = basis(bin.x_mean).dot(beta);
         ss += bin.syy[test] - 2 * g * bin.sy[test] + bin.n[test] * g * g;
-        ss0 += bin.syy[test] - 2 * train_mean * bin.sy[test] + bin.n[test] * train_mean * train_mean;
+        ss0 +=
+            bin.syy[test] - 2 * train_mean * bin.sy[test] + bin.n[test] * train_mean * train_mean;
     }
 }
 
@@ -131,7 +133,8 @@ double CrossValidated(const Pooled& p, const MakeSmoothCandidate& make) {
 // Binned means over groups of consecutive fine bins, about `groups` of equal count, each with at
 // least `min_per_bin` samples of both halves (the structure does not depend on y: both halves'
 // counts may be looked at).
-std::optional<SmoothCandidate> Binned(const std::vector<FineBin>& bins, int groups, int min_per_bin) {
+std::optional<SmoothCandidate> Binned(const std::vector<FineBin>& bins, int groups,
+                                      int min_per_bin) {
     double total = 0;
     for (const FineBin& b : bins) total += b.N();
     std::vector<double> edges;
@@ -160,7 +163,8 @@ std::optional<SmoothCandidate> Binned(const std::vector<FineBin>& bins, int grou
 }
 
 // Cubic regression spline (truncated power basis on x scaled to [0, 1]), knots at quantiles.
-std::optional<SmoothCandidate> Spline(const std::vector<FineBin>& bins, double lo, double hi, int knots) {
+std::optional<SmoothCandidate> Spline(const std::vector<FineBin>& bins, double lo, double hi,
+                                      int knots) {
     if (bins.size() < static_cast<std::size_t>(2 * (4 + knots))) return std::nullopt;
     double total = 0;
     for (const FineBin& b : bins) total += b.N();
@@ -241,7 +245,7 @@ double BestPeriod(const std::vector<FineBin>& bins, double lo, double hi, int us
 }
 
 std::optional<SmoothCandidate> Fourier(const std::vector<FineBin>& bins, double lo, double hi,
-                                 int harmonics, int use) {
+                                       int harmonics, int use) {
     const double period = BestPeriod(bins, lo, hi, use);
     if (bins.size() < static_cast<std::size_t>(4 * harmonics + 2)) return std::nullopt;
     SmoothCandidate c;
@@ -266,14 +270,15 @@ double SmoothFunction::operator()(double x) const {
         case SmoothBasis::kNone:
             return 0.0;
         case SmoothBasis::kBinnedMeans: {
-            const auto i = std::upper_bound(bin_edges.begin(), bin_edges.end() - 1, x) -
-                           bin_edges.begin();
+            const auto i =
+                std::upper_bound(bin_edges.begin(), bin_edges.end() - 1, x) - bin_edges.begin();
             return coefficients[static_cast<std::size_t>(i)];
         }
         case SmoothBasis::kCubicSpline: {
             // Beyond the samples' domain the spline is held at its ends (no extrapolated cubic).
             const double span = x_hi - x_lo, u = (std::clamp(x, x_lo, x_hi) - x_lo) / span;
-            double g = coefficients[0] + u * (coefficients[1] + u * (coefficients[2] + u * coefficients[3]));
+            double g = coefficients[0] +
+                       u * (coefficients[1] + u * (coefficients[2] + u * coefficients[3]));
             for (std::size_t j = 0; j < knots.size(); ++j) {
                 const double d = std::max(0.0, u - (knots[j] - x_lo) / span);
                 g += coefficients[4 + j] * d * d * d;

@@ -50,11 +50,12 @@ void WriteEmpiricalProfile(const diagnose::EmpiricalProfile& p, const std::strin
     const std::vector<PLFLT> x(p.v.begin(), p.v.end());
     double lo = 0.0, hi = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-        lo = std::min({lo, p.before_mean_m[i] - p.before_sd_m[i], p.after_mean_m[i] - p.after_sd_m[i]});
-        hi = std::max({hi, p.before_mean_m[i] + p.before_sd_m[i], p.after_mean_m[i] + p.after_sd_m[i]});
+        lo = std::min(
+            {lo, p.before_mean_m[i] - p.before_sd_m[i], p.after_mean_m[i] - p.after_sd_m[i]});
+        hi = std::max(
+            {hi, p.before_mean_m[i] + p.before_sd_m[i], p.after_mean_m[i] + p.after_sd_m[i]});
     }
-    const double mid = 0.5 * (lo + hi) * kCmPerM,
-                 half = std::max(0.55 * (hi - lo) * kCmPerM, 0.1);
+    const double mid = 0.5 * (lo + hi) * kCmPerM, half = std::max(0.55 * (hi - lo) * kCmPerM, 0.1);
     const double x0 = x.front(), x1 = std::max(x.back(), x0 + 1e-9);
 
     PlplotCanvas canvas(png, kEmpiricalProfileWidthPx, kEmpiricalProfileHeightPx);

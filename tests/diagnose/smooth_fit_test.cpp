@@ -49,8 +49,8 @@ SmoothFitOptions Periodic() {
 TEST(SmoothFit, APeriodicPatternAcrossTheBeamsIsFoundWherePearsonSeesNothing) {
     // 1 cm amplitude, 20-beam period, 2 mm noise: the pattern holds 0.5e-4 / (0.5e-4 + 0.4e-5)
     // = 0.926 of the variance.
-    const Samples s =
-        Region([](double beam, double) { return 0.01 * std::sin(2 * M_PI * beam / 20.0); }, 0.002, 1);
+    const Samples s = Region(
+        [](double beam, double) { return 0.01 * std::sin(2 * M_PI * beam / 20.0); }, 0.002, 1);
     EXPECT_LT(std::abs(PearsonCorrelation(s.beam, s.y)), 0.1);
     const SmoothFunction g = FitSmooth(s.beam, s.y, s.fold, Periodic());
     EXPECT_GT(g.explained_fraction, 0.8) << g.Form("beam");
@@ -62,8 +62,8 @@ TEST(SmoothFit, APeriodicPatternAcrossTheBeamsIsFoundWherePearsonSeesNothing) {
 }
 
 TEST(SmoothFit, TheFourierPeriodIsFoundAndNamedInTheForm) {
-    const Samples s =
-        Region([](double beam, double) { return 0.01 * std::cos(2 * M_PI * beam / 37.0); }, 0.002, 2);
+    const Samples s = Region(
+        [](double beam, double) { return 0.01 * std::cos(2 * M_PI * beam / 37.0); }, 0.002, 2);
     const SmoothFunction g = FitSmooth(s.beam, s.y, s.fold, Periodic());
     ASSERT_EQ(g.basis, SmoothBasis::kFourier) << g.Form("beam");
     EXPECT_NEAR(g.period, 37.0, 0.2);
