@@ -267,8 +267,17 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         const auto empirical_start = Clock::now();
         std::vector<Candidate> empirical =
             FitEmpirical(s, model, current, scan_residual, scan_regions, log);
+        // A term stands for physics outside the table: where a named effect explains as much of
+        // the misfit (its likelihood gain at least the term's, whatever the gates then say of
+        // its size this round), the pattern is that effect's, and the term is not offered.
+        double best_named = 0.0;
+        for (const Candidate& c : candidates) best_named = std::min(best_named, c.delta_nll);
         for (Candidate& c : empirical) {
             c.seconds = std::chrono::duration<double>(Clock::now() - empirical_start).count();
+            if (c.delta_nll >= best_named) {
+                log("  " + Taken(c) + ": a named effect explains as much; not offered");
+                continue;
+            }
             candidates.push_back(std::move(c));
         }
         std::sort(candidates.begin(), candidates.end(),
