@@ -31,7 +31,8 @@ struct PlanarPose {
 
 PlanarPose SensorPose(const Pose& carriage, const Pose& mount) {
     const Eigen::Isometry3d T = carriage.Transform() * mount.Transform();
-    return {T.translation().x(), T.translation().y(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
+    return {T.translation().x(), T.translation().y(),
+            std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
 }
 
 // Samples closer than this in time are one reading (an import spreads equal stamps by a
@@ -90,8 +91,8 @@ struct Problem {
 
 // The fitted {tau, delta} over pairs[first, last) except [skip0, skip1).
 std::array<double, 2> Fit(const Problem& p, const std::vector<ScanPairMotion>& pairs,
-                          std::size_t skip0, std::size_t skip1, const OdometryCalibrationTerms& terms,
-                          std::array<double, 2> start) {
+                          std::size_t skip0, std::size_t skip1,
+                          const OdometryCalibrationTerms& terms, std::array<double, 2> start) {
     ceres::Problem problem;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         if (k >= skip0 && k < skip1) continue;
@@ -149,9 +150,9 @@ double GridLatency(const Problem& p, const std::vector<ScanPairMotion>& pairs) {
         double cost = 0.0;
         for (const std::array<double, 3>& r : Residuals(p, pairs, {tau, 0.0})) {
             double rho[3];
-            loss.Evaluate((r[0] * r[0] + r[1] * r[1]) / (p.sd_t * p.sd_t) +
-                              r[2] * r[2] / (p.sd_h * p.sd_h),
-                          rho);
+            loss.Evaluate(
+                (r[0] * r[0] + r[1] * r[1]) / (p.sd_t * p.sd_t) + r[2] * r[2] / (p.sd_h * p.sd_h),
+                rho);
             cost += rho[0];
         }
         if (cost < best_cost) best_cost = cost, best = tau;
@@ -168,7 +169,8 @@ MotionFit Summarise(const Problem& p, const std::vector<ScanPairMotion>& pairs,
     for (const std::array<double, 3>& r : Residuals(p, pairs, parameters)) {
         st += r[0] * r[0] + r[1] * r[1];
         sh += r[2] * r[2];
-        const double s = (r[0] * r[0] + r[1] * r[1]) / (p.sd_t * p.sd_t) + r[2] * r[2] / (p.sd_h * p.sd_h);
+        const double s =
+            (r[0] * r[0] + r[1] * r[1]) / (p.sd_t * p.sd_t) + r[2] * r[2] / (p.sd_h * p.sd_h);
         double rho[3];
         loss.Evaluate(s, rho);
         fit.nll += 0.5 * rho[0];
@@ -205,7 +207,8 @@ OdometryCalibration CalibrateAgainstOdometry(const OdometryCalibrationInput& inp
     // sds come from the fit with both terms whichever terms are asked for, so that the NLLs of
     // fits with different terms compare (the BIC of each term).
     Problem problem{odometry, mount, 0.05, 0.02};
-    std::array<double, 2> parameters = Fit(problem, pairs, 0, 0, {}, {GridLatency(problem, pairs), 0.0});
+    std::array<double, 2> parameters =
+        Fit(problem, pairs, 0, 0, {}, {GridLatency(problem, pairs), 0.0});
     std::vector<double> translation, heading;
     for (const std::array<double, 3>& r : Residuals(problem, pairs, parameters)) {
         translation.push_back(r[0]);
@@ -241,8 +244,8 @@ OdometryCalibration CalibrateAgainstOdometry(const OdometryCalibrationInput& inp
         mean /= static_cast<double>(c.blocks);
         double ss = 0.0;
         for (const auto& estimate : leave_out) ss += (estimate[i] - mean) * (estimate[i] - mean);
-        const double se = std::sqrt(ss * static_cast<double>(c.blocks - 1) /
-                                    static_cast<double>(c.blocks));
+        const double se =
+            std::sqrt(ss * static_cast<double>(c.blocks - 1) / static_cast<double>(c.blocks));
         (i == 0 ? c.latency_se_s : c.mount_yaw_se_rad) = se;
     }
     return c;

@@ -1,6 +1,7 @@
 #pragma once
 // One pair of consecutive scans in the calibration against odometry (odometry_calibration.hpp):
-//   e = [ (dp_scans - R(-theta_a) (p_b - p_a)) / sd_t ;  wrap(dtheta_scans - (yaw_b - yaw_a)) / sd_h ]
+//   e = [ (dp_scans - R(-theta_a) (p_b - p_a)) / sd_t ;  wrap(dtheta_scans - (yaw_b - yaw_a)) /
+//   sd_h ]
 // with p, theta the sensor's position and heading by the odometry at the scan's true time
 // (stamp - tau) and the mount turned by delta: p = o + R(yaw) m, theta = yaw + mu + delta.
 // Parameters: {tau (s), delta (rad)}.

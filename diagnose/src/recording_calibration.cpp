@@ -58,9 +58,11 @@ RecordingCalibration CalibrateRecording(const recording::Recording& recording,
     const auto say = [&](const std::string& line) {
         if (log) log(line);
     };
-    const std::string where = (recording.dir / "recording.json").string() + ": field 'scene': missing";
+    const std::string where =
+        (recording.dir / "recording.json").string() + ": field 'scene': missing";
     if (!recording.has_scans || recording.scans.t.empty())
-        throw Error(where + ", and the recording has no scans: nothing to diagnose the laser against");
+        throw Error(where +
+                    ", and the recording has no scans: nothing to diagnose the laser against");
     if (mapping::MappingInputFromRecording(recording).dof != mapping::MappingDof::kPlanar)
         throw Error(where +
                     "; without a scene diagnose compares the odometry with the recording's own "

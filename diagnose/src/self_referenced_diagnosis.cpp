@@ -55,7 +55,8 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
                                 1e3 * none.before.rms_translation_m,
                                 none.before.rms_heading_rad * 180 / std::numbers::pi)});
     const double log_n = std::log(3.0 * static_cast<double>(none.before.pairs));
-    const auto named_latency = [&](const OdometryCalibration& fit, const OdometryCalibration& from) {
+    const auto named_latency = [&](const OdometryCalibration& fit,
+                                   const OdometryCalibration& from) {
         DiagnosedEffect e;
         e.params = PoseLatencyParams{fit.latency_s};
         e.stderr_["latency_s"] = fit.latency_se_s;
@@ -65,10 +66,11 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
         e.explanation =
             Format("The scans are stamped %.0f ms ", 1e3 * std::abs(fit.latency_s), 0) +
             (fit.latency_s >= 0 ? "after" : "before") +
-            Format(" they were taken by the odometry's clock (standard error %.1f ms), found from "
-                   "the recording's own map of its scans, without a scene: a lab can check how "
-                   "the laser's and the odometry's messages are time-stamped",
-                   1e3 * fit.latency_se_s, 0);
+            Format(
+                " they were taken by the odometry's clock (standard error %.1f ms), found from "
+                "the recording's own map of its scans, without a scene: a lab can check how "
+                "the laser's and the odometry's messages are time-stamped",
+                1e3 * fit.latency_se_s, 0);
         return e;
     };
     const auto named_yaw = [&](const OdometryCalibration& fit, const OdometryCalibration& from) {
@@ -80,19 +82,20 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
         e.region = 0;
         e.delta_bic = DeltaBic(fit.after.nll - from.after.nll, 1, log_n);
         e.after = FitOf(fit.after);
-        e.explanation =
-            Format("The laser is turned %.2f deg about its vertical axis from the declared mount "
-                   "(standard error %.2f deg): the scans' motion runs at that angle to the "
-                   "odometry's; roll and pitch are not observable in a level scan plane",
-                   fit.mount_yaw_rad * 180 / std::numbers::pi,
-                   fit.mount_yaw_se_rad * 180 / std::numbers::pi);
+        e.explanation = Format(
+            "The laser is turned %.2f deg about its vertical axis from the declared mount "
+            "(standard error %.2f deg): the scans' motion runs at that angle to the "
+            "odometry's; roll and pitch are not observable in a level scan plane",
+            fit.mount_yaw_rad * 180 / std::numbers::pi,
+            fit.mount_yaw_se_rad * 180 / std::numbers::pi);
         return e;
     };
     const bool latency_shown = std::abs(latency.latency_s) >= kSignificance * latency.latency_se_s;
     const bool yaw_shown = std::abs(yaw.mount_yaw_rad) >= kSignificance * yaw.mount_yaw_se_rad;
     const double bic_latency = DeltaBic(latency.after.nll - none.after.nll, 1, log_n);
     const double bic_yaw = DeltaBic(yaw.after.nll - none.after.nll, 1, log_n);
-    const bool latency_first = latency_shown && bic_latency < 0 && (!yaw_shown || bic_latency <= bic_yaw);
+    const bool latency_first =
+        latency_shown && bic_latency < 0 && (!yaw_shown || bic_latency <= bic_yaw);
     const bool yaw_first = !latency_first && yaw_shown && bic_yaw < 0;
     if (latency_first || yaw_first) {
         d.effects.push_back(latency_first ? named_latency(latency, none) : named_yaw(yaw, none));
@@ -101,13 +104,15 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
             latency_first ? std::abs(both.mount_yaw_rad) >= kSignificance * both.mount_yaw_se_rad
                           : std::abs(both.latency_s) >= kSignificance * both.latency_se_s;
         if (second_shown && DeltaBic(both.after.nll - first.after.nll, 1, log_n) < 0)
-            d.effects.push_back(latency_first ? named_yaw(both, first) : named_latency(both, first));
+            d.effects.push_back(latency_first ? named_yaw(both, first)
+                                              : named_latency(both, first));
     }
     if (!latency_shown)
         log(Format("  pose_latency not named: %+.1f ms is within %.0f standard errors of 0",
                    1e3 * latency.latency_s, kSignificance));
     if (!yaw_shown)
-        log(Format("  mount_misalignment not named: yaw %+.3f deg is within %.0f standard errors "
+        log(
+            Format("  mount_misalignment not named: yaw %+.3f deg is within %.0f standard errors "
                    "of 0",
                    yaw.mount_yaw_rad * 180 / std::numbers::pi, kSignificance));
     d.mismatch = !d.effects.empty();

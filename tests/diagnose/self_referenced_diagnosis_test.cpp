@@ -91,8 +91,7 @@ INSTANTIATE_TEST_SUITE_P(PublicLogs, RealLogConcealment,
                                            Concealment{"Aces", 0.06, 1.2},
                                            Concealment{"Csail", 0.04, -0.7}),
                          [](const auto& info) {
-                             return std::string(info.param.log) + "_" +
-                                    std::to_string(info.index);
+                             return std::string(info.param.log) + "_" + std::to_string(info.index);
                          });
 
 TEST_P(RealLogConcealment, RecoversTheHiddenLatencyWithinAFifthAndTheYawWithinAFifthOfADegree) {

@@ -25,11 +25,11 @@
 namespace sistr::diagnose {
 
 struct OdometryCalibrationInput {
-    std::vector<double> scan_t;               // stamps, s, increasing
-    std::vector<Pose> carriage;               // the map's carriage pose per scan (W)
-    std::vector<GantrySample> odometry;       // enc_* per sample (CARMEN: raw odometry)
-    Pose mount;                               // declared, carriage <- sensor
-    double max_pair_gap_s = 10.0;             // longer gaps between scans make no pair
+    std::vector<double> scan_t;          // stamps, s, increasing
+    std::vector<Pose> carriage;          // the map's carriage pose per scan (W)
+    std::vector<GantrySample> odometry;  // enc_* per sample (CARMEN: raw odometry)
+    Pose mount;                          // declared, carriage <- sensor
+    double max_pair_gap_s = 10.0;        // longer gaps between scans make no pair
 };
 
 // Which terms the fit has (the rest held at 0).
