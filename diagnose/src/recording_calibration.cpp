@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "printf_text.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/diagnose/odometry_calibration.hpp"
 #include "sistr/mapping/mapping_recording.hpp"
@@ -18,12 +19,6 @@ constexpr int kMaxMapRounds = 3;
 
 double Seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-std::string Format(const char* format, double a, double b) {
-    char text[200];
-    std::snprintf(text, sizeof text, format, a, b);
-    return text;
 }
 
 double Degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
@@ -87,8 +82,8 @@ RecordingCalibration CalibrateRecording(const recording::Recording& recording,
         const bool settled =
             std::abs(estimate.latency_s - latency_s) < 0.5 * estimate.latency_se_s &&
             std::abs(estimate.mount_yaw_rad - yaw_rad) < 0.5 * estimate.mount_yaw_se_rad;
-        say(Format("  map %.0f: latency %+.1f ms", round + 1.0, 1e3 * estimate.latency_s) +
-            Format(", mount yaw %+.3f deg", Degrees(estimate.mount_yaw_rad), 0));
+        say(PrintfText("  map %.0f: latency %+.1f ms", round + 1.0, 1e3 * estimate.latency_s) +
+            PrintfText(", mount yaw %+.3f deg", Degrees(estimate.mount_yaw_rad)));
         latency_s = estimate.latency_s;
         yaw_rad = estimate.mount_yaw_rad;
         if (settled) break;
@@ -100,13 +95,13 @@ RecordingCalibration CalibrateRecording(const recording::Recording& recording,
     c.mount_yaw = CalibrateAgainstOdometry(input, {false, true});
     c.both = CalibrateAgainstOdometry(input, {true, true});
     c.fit_s = Seconds(fit_start);
-    say(Format("  latency %+.1f ms (se %.1f ms)", 1e3 * c.both.latency_s,
-               1e3 * c.both.latency_se_s) +
-        Format(", mount yaw %+.3f deg (se %.3f deg)", Degrees(c.both.mount_yaw_rad),
-               Degrees(c.both.mount_yaw_se_rad)) +
-        Format(" over %.0f pairs; the odometry against the map %.1f mm", double(c.both.after.pairs),
-               1e3 * c.both.before.rms_translation_m) +
-        Format(" -> %.1f mm rms", 1e3 * c.both.after.rms_translation_m, 0));
+    say(PrintfText("  latency %+.1f ms (se %.1f ms)", 1e3 * c.both.latency_s,
+                   1e3 * c.both.latency_se_s) +
+        PrintfText(", mount yaw %+.3f deg (se %.3f deg)", Degrees(c.both.mount_yaw_rad),
+                   Degrees(c.both.mount_yaw_se_rad)) +
+        PrintfText(" over %.0f pairs; the odometry against the map %.1f mm",
+                   double(c.both.after.pairs), 1e3 * c.both.before.rms_translation_m) +
+        PrintfText(" -> %.1f mm rms", 1e3 * c.both.after.rms_translation_m));
     return c;
 }
 

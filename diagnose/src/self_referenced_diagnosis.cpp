@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "delta_bic.hpp"
+#include "printf_text.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/diagnose/odometry_calibration.hpp"
 
@@ -14,12 +15,6 @@ namespace {
 // An effect whose estimate is within this many standard errors of zero is not shown by the
 // recording, whatever its BIC says.
 constexpr double kSignificance = 3.0;
-
-std::string Format(const char* format, double a, double b) {
-    char text[400];
-    std::snprintf(text, sizeof text, format, a, b);
-    return text;
-}
 
 ModelFit FitOf(const MotionFit& m) {
     ModelFit f;
@@ -46,14 +41,14 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
     const OdometryCalibration& yaw = fits.mount_yaw;
     const OdometryCalibration& both = fits.both;
 
-    // All fits share the sds of the fit with no terms, so their NLLs compare.
+    // The fits share the sds of the fit with both terms (odometry_calibration.cpp): NLLs compare.
     d.baseline = FitOf(none.before);
     d.regions.push_back({Channel::kGantry, recording.scans.t.front(), recording.scans.t.back(),
                          std::nullopt, std::nullopt, std::nullopt,
-                         Format("the odometry's motion between consecutive scans against the "
-                                "scans' own map: %.1f mm and %.2f deg rms",
-                                1e3 * none.before.rms_translation_m,
-                                none.before.rms_heading_rad * 180 / std::numbers::pi)});
+                         PrintfText("the odometry's motion between consecutive scans against the "
+                                    "scans' own map: %.1f mm and %.2f deg rms",
+                                    1e3 * none.before.rms_translation_m,
+                                    none.before.rms_heading_rad * 180 / std::numbers::pi)});
     const double log_n = std::log(3.0 * static_cast<double>(none.before.pairs));
     const auto named_latency = [&](const OdometryCalibration& fit,
                                    const OdometryCalibration& from) {
@@ -64,13 +59,13 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
         e.delta_bic = DeltaBic(fit.after.nll - from.after.nll, 1, log_n);
         e.after = FitOf(fit.after);
         e.explanation =
-            Format("The scans are stamped %.0f ms ", 1e3 * std::abs(fit.latency_s), 0) +
+            PrintfText("The scans are stamped %.0f ms ", 1e3 * std::abs(fit.latency_s)) +
             (fit.latency_s >= 0 ? "after" : "before") +
-            Format(
+            PrintfText(
                 " they were taken by the odometry's clock (standard error %.1f ms), found from "
                 "the recording's own map of its scans, without a scene: a lab can check how "
                 "the laser's and the odometry's messages are time-stamped",
-                1e3 * fit.latency_se_s, 0);
+                1e3 * fit.latency_se_s);
         return e;
     };
     const auto named_yaw = [&](const OdometryCalibration& fit, const OdometryCalibration& from) {
@@ -82,7 +77,7 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
         e.region = 0;
         e.delta_bic = DeltaBic(fit.after.nll - from.after.nll, 1, log_n);
         e.after = FitOf(fit.after);
-        e.explanation = Format(
+        e.explanation = PrintfText(
             "The laser is turned %.2f deg about its vertical axis from the declared mount "
             "(standard error %.2f deg): the scans' motion runs at that angle to the "
             "odometry's; roll and pitch are not observable in a level scan plane",
@@ -108,13 +103,13 @@ Diagnosis DiagnoseAgainstOwnMap(const recording::Recording& recording,
                                               : named_latency(both, first));
     }
     if (!latency_shown)
-        log(Format("  pose_latency not named: %+.1f ms is within %.0f standard errors of 0",
-                   1e3 * latency.latency_s, kSignificance));
+        log(PrintfText("  pose_latency not named: %+.1f ms is within %.0f standard errors of 0",
+                       1e3 * latency.latency_s, kSignificance));
     if (!yaw_shown)
-        log(
-            Format("  mount_misalignment not named: yaw %+.3f deg is within %.0f standard errors "
-                   "of 0",
-                   yaw.mount_yaw_rad * 180 / std::numbers::pi, kSignificance));
+        log(PrintfText(
+            "  mount_misalignment not named: yaw %+.3f deg is within %.0f standard errors "
+            "of 0",
+            yaw.mount_yaw_rad * 180 / std::numbers::pi, kSignificance));
     d.mismatch = !d.effects.empty();
     return d;
 }
