@@ -89,7 +89,7 @@ struct Problem {
     double sd_t, sd_h;
 };
 
-// The fitted {tau, delta} over pairs[first, last) except [skip0, skip1).
+// The fitted {tau, delta} over every pair but those of [skip0, skip1) (the jackknife's block).
 std::array<double, 2> Fit(const Problem& p, const std::vector<ScanPairMotion>& pairs,
                           std::size_t skip0, std::size_t skip1,
                           const OdometryCalibrationTerms& terms, std::array<double, 2> start) {
@@ -136,8 +136,9 @@ double RobustSd(std::vector<double> values, double floor) {
     return std::max(1.4826 * *middle, floor);
 }
 
-// The interpolated odometry has a kink at every sample, and scans are often stamped on one:
-// the latency starts from the best of a grid (kGridStepS over +-kGridHalfWidthS), not from 0.
+// The cost has a local minimum wherever the odometry's jerky motion lines up with the scans' at
+// another shift: the latency starts from the best of a grid (kGridStepS over +-kGridHalfWidthS),
+// not from 0.
 constexpr double kGridHalfWidthS = 0.5;
 constexpr double kGridStepS = 0.005;
 

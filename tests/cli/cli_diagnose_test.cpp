@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -121,10 +122,10 @@ TEST(CliDiagnose, ADescentThroughSmokeClearedByDownwashNamesBoth) {
     EXPECT_LT(half, 25.0) << run.out;
 }
 
-// `from` with every return of scans.csv read `offset_mm` long (the recording's unit is mm): a
-// range offset the recording writer never made, on a carriage that holds still at 3 m.
-void CopyWithRangeOffset(const std::filesystem::path& from, const std::filesystem::path& to,
-                         int offset_mm) {
+// `from` with every return of scans.csv (mm) moved by offset_mm(beam): range errors the recording
+// writer never made. No-returns (0) stay.
+void CopyWithRangeError(const std::filesystem::path& from, const std::filesystem::path& to,
+                        const std::function<int(int beam)>& offset_mm) {
     std::filesystem::copy(from, to);
     std::ifstream in(from / "scans.csv");
     std::ofstream out(to / "scans.csv");
@@ -133,41 +134,32 @@ void CopyWithRangeOffset(const std::filesystem::path& from, const std::filesyste
     out << line << "\n";
     while (std::getline(in, line)) {
         std::size_t at = line.find(',');
-        std::string shifted = line.substr(0, at);
-        while (at != std::string::npos) {
-            const std::size_t next = line.find(',', at + 1);
-            const int mm = std::stoi(line.substr(at + 1, next - at - 1));
-            shifted += "," + std::to_string(mm > 0 ? mm + offset_mm : mm);
-            at = next;
-        }
-        out << shifted << "\n";
-    }
-}
-
-// `from` with every return of scans.csv (mm) off by amplitude * sin(2 pi beam / period): a
-// pattern across the beams that none of spec 6's effects makes (a mirror's facet error, say).
-void CopyWithBeamPattern(const std::filesystem::path& from, const std::filesystem::path& to,
-                         double amplitude_mm, double period_beams) {
-    std::filesystem::copy(from, to);
-    std::ifstream in(from / "scans.csv");
-    std::ofstream out(to / "scans.csv");
-    std::string line;
-    std::getline(in, line);
-    out << line << "\n";
-    while (std::getline(in, line)) {
-        std::size_t at = line.find(',');
-        std::string patterned = line.substr(0, at);
+        std::string changed = line.substr(0, at);
         for (int beam = 0; at != std::string::npos; ++beam) {
             const std::size_t next = line.find(',', at + 1);
             const int mm = std::stoi(line.substr(at + 1, next - at - 1));
-            const auto offset = static_cast<int>(
-                std::lround(amplitude_mm * std::sin(2.0 * M_PI * beam / period_beams)));
-            patterned += ',';
-            patterned += std::to_string(mm > 0 ? mm + offset : mm);
+            changed += ',';
+            changed += std::to_string(mm > 0 ? mm + offset_mm(beam) : mm);
             at = next;
         }
-        out << patterned << "\n";
+        out << changed << "\n";
     }
+}
+
+// Every return `offset_mm` long, on a carriage that holds still at 3 m.
+void CopyWithRangeOffset(const std::filesystem::path& from, const std::filesystem::path& to,
+                         int offset_mm) {
+    CopyWithRangeError(from, to, [offset_mm](int) { return offset_mm; });
+}
+
+// Every return off by amplitude * sin(2 pi beam / period): a pattern across the beams that none
+// of spec 6's effects makes (a mirror's facet error, say).
+void CopyWithBeamPattern(const std::filesystem::path& from, const std::filesystem::path& to,
+                         double amplitude_mm, double period_beams) {
+    CopyWithRangeError(from, to, [=](int beam) {
+        return static_cast<int>(
+            std::lround(amplitude_mm * std::sin(2.0 * M_PI * beam / period_beams)));
+    });
 }
 
 nlohmann::json DiagnoseWith(const std::filesystem::path& rec, const std::filesystem::path& out,
