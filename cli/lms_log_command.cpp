@@ -1,5 +1,7 @@
-// sistr lms-log (--tcp HOST:PORT | --device PATH) [--scans N] [--out scans.csv]: log a real or
-// emulated LMS200 to the recording format's scans.csv layout and print the link's counters.
+// sistr lms-log (--tcp HOST:PORT | --device PATH) [--scans N] [--out scans.csv] [--mean N]
+// [--subrange FIRST-LAST] [--partial-scans]: log a real or emulated LMS200 in one of its
+// measured-value modes to the recording format's scans.csv layout (every row the variant's full
+// width) and print the link's counters.
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include "sistr/core/error.hpp"
 #include "sistr/recording/csv_writer.hpp"
 #include "sistr/sensor/lms_logger.hpp"
+#include "sistr/sensor/lms_measuring_mode.hpp"
 
 namespace sistr::cli {
 
@@ -34,6 +37,22 @@ sensor::LmsVariant ParseLmsVariant(const std::string& fov_res, const std::string
     return v;
 }
 
+std::pair<int, int> ParseSubRange(const std::string& first_last) {
+    const auto dash = first_last.find('-');
+    try {
+        if (dash == std::string::npos) throw std::invalid_argument("no dash");
+        std::size_t used = 0;
+        const int first = std::stoi(first_last.substr(0, dash), &used);
+        if (used != dash) throw std::invalid_argument("trailing");
+        const int last = std::stoi(first_last.substr(dash + 1), &used);
+        if (used != first_last.size() - dash - 1) throw std::invalid_argument("trailing");
+        return {first, last};
+    } catch (const std::exception&) {
+        throw Error("--subrange: expected FIRST-LAST (values counted from 1) such as 1-10, got '" +
+                    first_last + "'");
+    }
+}
+
 void WaitForStopRequest() {
     while (!StopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
 }
@@ -49,6 +68,9 @@ Command AddLmsLogCommand(CLI::App& app) {
         int baud = 500000;
         std::string variant = "180/0.5";
         std::string units = "mm";
+        int mean = 0;
+        std::string subrange;
+        bool partial_scans = false;
     };
     auto args = std::make_shared<Arguments>();
     auto* tcp = command->add_option("--tcp", args->tcp,
@@ -61,6 +83,14 @@ Command AddLmsLogCommand(CLI::App& app) {
         ->check(CLI::IsMember({9600, 19200, 38400, 500000}));
     command->add_option("--variant", args->variant, "FOV/RESOLUTION, e.g. 180/0.5");
     command->add_option("--units", args->units, "mm or cm")->check(CLI::IsMember({"mm", "cm"}));
+    command->add_option("--mean", args->mean,
+                        "Stream the mean of N consecutive scans (2-250; mode 0x26, or 0x28 "
+                        "with --subrange)");
+    command->add_option("--subrange", args->subrange,
+                        "Stream values FIRST-LAST only (counted from 1; mode 0x27); the other "
+                        "beams are recorded as 0");
+    command->add_flag("--partial-scans", args->partial_scans,
+                      "Stream every mirror sweep's partial scan (mode 0x2A) and merge them");
     return {command, [args]() {
                 if (args->tcp.empty() == args->device.empty())
                     throw Error("lms-log: give one of --tcp HOST:PORT or --device PATH");
@@ -70,6 +100,9 @@ Command AddLmsLogCommand(CLI::App& app) {
                 config.baud = args->baud;
                 config.variant = ParseLmsVariant(args->variant, args->units);
                 config.anchor = sensor::LmsAnchor::AtFirstArrival();
+                const auto [first, last] = args->subrange.empty() ? std::pair<int, int>{0, 0}
+                                                                  : ParseSubRange(args->subrange);
+                config.output = sensor::MakeOutput(args->mean, first, last, args->partial_scans);
                 std::optional<recording::CsvWriter> csv;
                 if (!args->out.empty()) {
                     std::string header = "t";
@@ -88,14 +121,14 @@ Command AddLmsLogCommand(CLI::App& app) {
                     std::cout << "lms-log: " << handshake.type << " at " << handshake.baud
                               << " baud on " << config.endpoint.Name()
                               << (handshake.real_time_indices ? ", real-time indices on" : "")
-                              << std::endl;
+                              << ", " << sensor::DescribeOutput(config.output) << std::endl;
                     const auto end = logger.Run(
-                        [&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo&) {
+                        [&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info) {
                             if (!csv) return;
                             recording::CsvRow row;
                             row.Number(scan.t_s);
                             for (const std::uint16_t v : scan.values)
-                                row.Integer(sensor::RecordedRange(v));
+                                row.Integer(sensor::RecordedRange(v, info.measuring_mode));
                             csv->Write(row);
                         },
                         args->scans, 5.0);

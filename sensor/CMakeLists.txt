@@ -13,6 +13,10 @@ sistr_add_library(sensor SOURCES
     src/lms_telegram.cpp
     src/lms_messages.cpp
     src/lms_config_messages.cpp
+    src/lms_mode_messages.cpp
+    src/lms_measuring_mode.cpp
+    src/lms_output_mode.cpp
+    src/lms_output_composer.cpp
     src/lms_stream.cpp
     src/lms_device.cpp
     src/lms_emulator.cpp
@@ -24,6 +28,7 @@ sistr_add_library(sensor SOURCES
     src/tcp_link.cpp
     src/lms_logger_handshake.cpp
     src/lms_logger.cpp
+    src/lms_scan_assembler.cpp
     src/material_table.cpp
     src/scene_caster.cpp
     src/measurement_model.cpp

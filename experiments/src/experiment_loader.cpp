@@ -39,6 +39,10 @@ Experiment ReadExperiment(const YamlFields& y, const YAML::Node& root) {
     if (root["sensor"]) {
         e.sensor = ReadSensor(y, root["sensor"]);
         e.sensor_link = ReadSensorLink(y, root["sensor"]);
+        const std::string problem = sensor::OutputProblem(
+            e.sensor_link.output,
+            sensor::LmsVariant::FromDegrees(e.sensor.fov_deg, e.sensor.res_deg, true));
+        if (!problem.empty()) y.Fail(root["sensor"], "sensor", "the LMS200 refuses " + problem);
     }
     if (root["scene"]) {
         std::filesystem::path scene = y.String(root["scene"], "scene");

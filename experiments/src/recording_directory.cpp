@@ -16,6 +16,19 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// run.sensor.output: the measured-value mode of every row of scans.csv (the project's own key,
+// docs/recording-format.md): "mode", and "samples" for a mean, "first"/"last" (values counted
+// from 1) for a sub-range, whose other beams the rows hold as 0.
+Json OutputJson(const sensor::LmsOutput& output) {
+    Json j{{"mode", sensor::OutputModeName(output.mode)}};
+    if (output.Mean()) j["samples"] = output.samples;
+    if (output.SubRange()) {
+        j["first"] = output.first;
+        j["last"] = output.last;
+    }
+    return j;
+}
+
 // Rows reach the disk at least this often, so a run that dies keeps what it recorded.
 constexpr std::size_t kFlushEverySamples = 10;
 
@@ -116,6 +129,7 @@ void RecordingDirectory::Finish(std::string_view status, const std::string& mess
                      {"dropped_scans", sensor.dropped_scans},
                      {"garbage_bytes", sensor.garbage_bytes},
                      {"problem", sensor.problem}};
+    if (!sensor.unit.empty()) run["sensor"]["output"] = OutputJson(sensor.output);
     run["finished_utc"] = UtcNow();
     // Events: where the trajectory was clipped, and when the air changed.
     run["events"] = Json::array();

@@ -38,13 +38,34 @@ SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
         }
         link.baud = static_cast<int>(baud);
     }
+    // The measured-value mode to log in (lms_output_mode.hpp): a mean of n scans, a sub-range
+    // of values [first, last] counted from 1, or partial scans merged into full ones.
+    int mean = 0;
+    int first = 0;
+    int last = 0;
+    if (node["mean"]) mean = static_cast<int>(y.Integer(node["mean"], "sensor.mean"));
+    if (node["subrange"]) {
+        const YAML::Node r = node["subrange"];
+        y.ExpectSequence(r, "sensor.subrange");
+        if (r.size() != 2) y.Fail(r, "sensor.subrange", "expected [FIRST, LAST]");
+        first = static_cast<int>(y.Integer(r[0], "sensor.subrange"));
+        last = static_cast<int>(y.Integer(r[1], "sensor.subrange"));
+        if (last == 0) y.Fail(r, "sensor.subrange", "values are counted from 1");
+    }
+    const bool partial =
+        node["partial_scans"] && y.Boolean(node["partial_scans"], "sensor.partial_scans");
+    try {
+        link.output = sensor::MakeOutput(mean, first, last, partial);
+    } catch (const Error& e) {
+        y.Fail(node, "sensor", e.what());
+    }
     return link;
 }
 
 recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
     y.ExpectMap(node, "sensor",
                 {"model", "fov_deg", "res_deg", "units", "max_range_m", "mount", "link", "baud",
-                 "device", "host", "port"});
+                 "device", "host", "port", "mean", "subrange", "partial_scans"});
     recording::SensorInfo sensor;
     if (node["model"]) sensor.model = y.Choice(node["model"], "sensor.model", {"LMS200"});
     sensor.fov_deg = y.NumberOr(node, "sensor", "fov_deg", sensor.fov_deg);

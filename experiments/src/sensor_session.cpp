@@ -12,6 +12,7 @@
 #include "sistr/recording/scans_csv.hpp"
 #include "sistr/sensor/lms_emulator.hpp"
 #include "sistr/sensor/lms_logger.hpp"
+#include "sistr/sensor/lms_measuring_mode.hpp"
 #include "sistr/sensor/lms_messages.hpp"
 
 namespace sistr::experiments {
@@ -111,7 +112,8 @@ struct SensorSession::Impl {
     void Record(const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info,
                 std::vector<std::int32_t>& row) {
         row.resize(scan.values.size());
-        for (std::size_t b = 0; b < row.size(); ++b) row[b] = sensor::RecordedRange(scan.values[b]);
+        for (std::size_t b = 0; b < row.size(); ++b)
+            row[b] = sensor::RecordedRange(scan.values[b], info.measuring_mode);
         writer->Append(scan.t_s, row);
         if (also) also(scan.t_s, row, info.telegram);
         const std::uint64_t n = ++received;
@@ -154,6 +156,8 @@ void SensorSession::Connect() {
     config.endpoint = s.StartUnit();
     config.baud = s.experiment.sensor_link.baud;
     config.variant = VariantOf(s.experiment.sensor);
+    config.output = s.experiment.sensor_link.output;
+    s.summary.output = config.output;
     if (Emulated(s.experiment.sensor_link)) {
         // The emulated unit counts sweeps from the run's t = 0; in-process no scan is lost, so
         // the 8-bit counter's wraps follow from the sequence alone.
@@ -171,7 +175,8 @@ void SensorSession::Connect() {
     s.summary.type = handshake.type;
     s.Say("sensor: " + s.summary.unit + " (" + handshake.type + ", " +
           std::to_string(handshake.baud) + " baud" +
-          (handshake.real_time_indices ? ", real-time indices" : "") + ")");
+          (handshake.real_time_indices ? ", real-time indices" : "") + ", " +
+          sensor::DescribeOutput(config.output) + ")");
 }
 
 void SensorSession::StartLogging(const std::filesystem::path& scans_csv, ScanSink also) {
@@ -204,7 +209,13 @@ SensorSummary SensorSession::Finish() {
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
         }
         const auto deadline = Clock::now() + std::chrono::duration<double>(kDrainTimeoutS);
-        while (Clock::now() < deadline && s.received.load() < s.emulator->Counters().scans_sent &&
+        // Partial scans: S telegrams make one recorded scan.
+        const std::uint64_t per_scan =
+            s.experiment.sensor_link.output.mode == sensor::LmsOutputMode::kPartialScans
+                ? static_cast<std::uint64_t>(sensor::SweepsPerScan(VariantOf(s.experiment.sensor)))
+                : 1;
+        while (Clock::now() < deadline &&
+               s.received.load() < s.emulator->Counters().scans_sent / per_scan &&
                !s.LoggerEnded()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
         }

@@ -28,4 +28,10 @@ inline void PutU16At(std::span<std::uint8_t> bytes, std::size_t at, std::uint16_
     bytes[at + 1] = static_cast<std::uint8_t>(value >> 8);
 }
 
+// The measured-value block the 0xB0, 0xB6, 0xB7 and 0xBF telegrams end with (count word, values,
+// optional real-time index, status), appended to `out` / read from `p` at offset `at`. The
+// decoder checks the count against the payload's size before it reads a value.
+void AppendValuesBlock(const MeasuredValues& m, std::vector<std::uint8_t>& out);
+Decoded<MeasuredValues> DecodeValuesBlock(Payload p, std::size_t at);
+
 }  // namespace sistr::sensor::detail

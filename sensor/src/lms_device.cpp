@@ -2,7 +2,9 @@
 
 #include <string>
 
+#include "lms_output_composer.hpp"
 #include "sistr/core/error.hpp"
+#include "sistr/sensor/lms_measuring_mode.hpp"
 
 namespace sistr::sensor {
 
@@ -10,7 +12,8 @@ LmsDevice::LmsDevice(LmsDeviceConfig config)
     : device_config_(std::move(config)),
       baud_(device_config_.power_on_baud),
       angle_deg_(static_cast<std::uint16_t>(device_config_.variant.fov_deg)),
-      resolution_cdeg_(static_cast<std::uint16_t>(device_config_.variant.resolution_cdeg)) {
+      resolution_cdeg_(static_cast<std::uint16_t>(device_config_.variant.resolution_cdeg)),
+      composer_(std::make_unique<detail::LmsOutputComposer>()) {
     if (!device_config_.variant.Valid()) {
         throw Error("LMS emulator: variant " + std::to_string(device_config_.variant.fov_deg) +
                     " deg / " + std::to_string(device_config_.variant.resolution_cdeg) +
@@ -19,6 +22,29 @@ LmsDevice::LmsDevice(LmsDeviceConfig config)
     ModeOfBaud(baud_);  // throws for a rate the unit does not offer
     config_.units = device_config_.variant.millimetres ? kLmsUnitsMm : kLmsUnitsCm;
     config_.availability = device_config_.availability;
+}
+
+LmsDevice::~LmsDevice() = default;
+
+bool LmsDevice::Streaming() const {
+    return mode_ == kLmsModeContinuous || mode_ == kLmsModeMeanValues ||
+           mode_ == kLmsModeSubRange || mode_ == kLmsModeMeanSubRange ||
+           mode_ == kLmsModePartialScans;
+}
+
+const LmsOutput& LmsDevice::Output() const { return composer_->Output(); }
+
+int LmsDevice::SweepsPerMeasurement() const {
+    return Output().mode == LmsOutputMode::kPartialScans && Streaming()
+               ? 1
+               : 100 / Variant().resolution_cdeg;
+}
+
+void LmsDevice::NoteError(std::uint8_t number) {
+    if (errors_.size() >= 2 * kLmsMaxErrorEntries)
+        errors_.erase(errors_.begin(), errors_.begin() + 2);
+    errors_.push_back(kLmsErrorTypeTelegram);
+    errors_.push_back(number);
 }
 
 LmsVariant LmsDevice::Variant() const {
@@ -33,6 +59,7 @@ LmsDeviceOutput LmsDevice::Receive(std::span<const std::uint8_t> host_bytes) {
         for (; crc_failures < input_.Counters().crc_failures; ++crc_failures) {
             out.bytes.push_back(kLmsNak);
             ++counters_.naks;
+            NoteError(kLmsErrorBadCrc);
         }
     };
     LmsEvent event;
@@ -55,18 +82,36 @@ ModeReply LmsDevice::ChangeMode(const ModeChange& change, LmsDeviceOutput& out) 
         out.baud_after = baud;
         return {kLmsModeOk};
     }
-    switch (change.mode) {
-        case kLmsModeInstallation:
-            if (change.password != kLmsPassword) return {kLmsModeBadPassword};
-            [[fallthrough]];
-        case kLmsModeContinuous:
-        case kLmsModeOnRequest:
-            mode_ = change.mode;
-            return {kLmsModeOk};
-        default:
-            // Mean values, sub-ranges, partial scans and the field modes are not emulated.
-            return {kLmsModeFault};
+    if (change.mode == kLmsModeInstallation) {
+        if (change.password != kLmsPassword) {
+            NoteError(kLmsErrorModeRejected);
+            return {kLmsModeBadPassword};
+        }
+        mode_ = change.mode;
+        return {kLmsModeOk};
     }
+    if (change.mode == kLmsModeOnRequest) {
+        mode_ = change.mode;
+        return {kLmsModeOk};
+    }
+    const std::optional<LmsOutput> output = OutputOfModeChange(change);
+    // The field modes, min-value and range-and-reflectivity modes are not emulated; a sample
+    // count or sub-range the unit does not take is refused the same way (telegram listing:
+    // 02 "fault"), and the unit keeps its mode.
+    if (!output || !OutputProblem(*output, Variant()).empty()) {
+        NoteError(kLmsErrorModeRejected);
+        return {kLmsModeFault};
+    }
+    mode_ = change.mode;
+    composer_->Reset(*output);
+    return {kLmsModeOk};
+}
+
+bool LmsDevice::AcceptsConfig(const LmsConfig& c) const {
+    // Availability: bits 0-2 (high, real-time indices, dazzle without effect; sicktoolbox
+    // SetSickAvailability refuses anything above 7).
+    return mode_ == kLmsModeInstallation && (c.units == kLmsUnitsCm || c.units == kLmsUnitsMm) &&
+           FindMeasuringMode(c.measuring_mode) != nullptr && c.availability <= 0x07;
 }
 
 void LmsDevice::Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& out) {
@@ -106,9 +151,13 @@ void LmsDevice::Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& o
             status.units = config_.units;
             return Reply(Encode(status), out);
         }
-        case kLmsErrorRequest:
+        case kLmsErrorRequest: {
             if (request.size() != 1) return nak();
-            return Reply(Encode(ErrorReply{}), out);
+            // Reported once: the next request shows only what happened since.
+            const ErrorReply errors{std::move(errors_)};
+            errors_.clear();
+            return Reply(Encode(errors), out);
+        }
         case kLmsTypeRequest:
             if (request.size() != 1) return nak();
             return Reply(Encode(TypeReply{device_config_.type}), out);
@@ -119,6 +168,13 @@ void LmsDevice::Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& o
             if (wanted.Valid()) {
                 angle_deg_ = variant.value.angle_deg;
                 resolution_cdeg_ = variant.value.resolution_cdeg;
+                // A sub-range the new variant does not have ends the stream; a mean restarts.
+                if (!OutputProblem(Output(), Variant()).empty()) {
+                    mode_ = kLmsModeOnRequest;
+                    composer_->Reset({});
+                } else {
+                    composer_->Reset(Output());
+                }
             }
             return Reply(Encode(VariantReply{wanted.Valid(), angle_deg_, resolution_cdeg_}), out);
         }
@@ -128,12 +184,12 @@ void LmsDevice::Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& o
         case kLmsConfigWrite: {
             const auto write = DecodeConfigWrite(request);
             if (!write) return nak();
-            const LmsConfig& c = write.value.config;
-            // Only the 8 m / 80 m measuring mode (fields A, B, dazzle) is emulated.
-            const bool accepted = mode_ == kLmsModeInstallation &&
-                                  (c.units == kLmsUnitsCm || c.units == kLmsUnitsMm) &&
-                                  c.measuring_mode == kLmsMeasuring8m80m;
-            if (accepted) config_ = c;
+            const bool accepted = AcceptsConfig(write.value.config);
+            if (accepted) {
+                config_ = write.value.config;
+            } else {
+                NoteError(kLmsErrorConfigRejected);
+            }
             return Reply(Encode(ConfigWriteReply{accepted, config_}), out);
         }
         default:
@@ -148,11 +204,30 @@ std::vector<std::uint8_t> LmsDevice::ScanTelegram(const MeasuredScan& scan,
         throw Error("LMS emulator: the scan source gave " + std::to_string(scan.values.size()) +
                     " values for a variant of " + std::to_string(variant.BeamCount()) + " beams");
     }
-    MeasuredValues values;
-    values.millimetres = variant.millimetres;
-    values.values = scan.values;
-    if (SendsRealTimeIndex()) values.real_time_index = real_time_index;
-    return EncodeTelegram(kLmsHostAddress | kLmsDeviceAddress, Encode(values));
+    detail::LmsOutputComposer all_values;
+    const auto payload = all_values.Compose(scan, 0, Context(real_time_index));
+    return EncodeTelegram(kLmsHostAddress | kLmsDeviceAddress, *payload);
+}
+
+detail::ComposeContext LmsDevice::Context(std::uint8_t real_time_index) const {
+    detail::ComposeContext context;
+    context.variant = Variant();
+    context.measuring_mode = FindMeasuringMode(config_.measuring_mode);
+    if (SendsRealTimeIndex()) context.real_time_index = real_time_index;
+    return context;
+}
+
+std::optional<std::vector<std::uint8_t>> LmsDevice::StreamTelegram(const MeasuredScan& scan,
+                                                                   std::int64_t sweep) {
+    if (static_cast<int>(scan.values.size()) != Variant().BeamCount()) {
+        throw Error("LMS emulator: the scan source gave " + std::to_string(scan.values.size()) +
+                    " values for a variant of " + std::to_string(Variant().BeamCount()) + " beams");
+    }
+    // The real-time index counts sweeps (one byte, as sicktoolbox reads it).
+    const auto payload =
+        composer_->Compose(scan, sweep, Context(static_cast<std::uint8_t>(sweep & 0xFF)));
+    if (!payload) return std::nullopt;
+    return EncodeTelegram(kLmsHostAddress | kLmsDeviceAddress, *payload);
 }
 
 void LmsDevice::SetLatestScan(const MeasuredScan& scan, std::uint8_t real_time_index) {

@@ -124,11 +124,7 @@ struct LmsEmulator::Impl {
     }
 
     void ServeScans() {
-        struct Pending {
-            MeasuredScan scan;
-            std::uint8_t real_time_index;
-        };
-        std::optional<Pending> pending;
+        std::optional<std::vector<std::uint8_t>> pending;  // the newest telegram not yet sent
         std::int64_t sweeps = 0;
         MeasuredScan scan;
         std::unique_lock<std::mutex> lock(mutex);
@@ -136,7 +132,8 @@ struct LmsEmulator::Impl {
             if (!Wall()) wake.wait(lock, [&] { return stop.load() || device.Streaming(); });
             if (stop) break;
             const LmsVariant variant = device.Variant();
-            sweeps += SweepsPerScan(variant);
+            // Partial scans need every sweep; the other modes are built from complete scans.
+            sweeps += device.SweepsPerMeasurement();
             const double t_s = static_cast<double>(sweeps) / kLmsMirrorHz;
             WaitUntil(lock, t_s);
             if (stop) break;
@@ -159,16 +156,17 @@ struct LmsEmulator::Impl {
             }
             if (pending && line_free_s <= t_s) {
                 ++counters.scans_sent;
-                Transmit(lock, device.ScanTelegram(pending->scan, pending->real_time_index),
-                         line_free_s);
+                Transmit(lock, std::move(*pending), line_free_s);
                 pending.reset();
             }
+            std::optional<std::vector<std::uint8_t>> telegram = device.StreamTelegram(scan, sweeps);
+            if (!telegram) continue;  // a mean still collecting scans
             if (line_free_s <= t_s) {
                 ++counters.scans_sent;
-                Transmit(lock, device.ScanTelegram(scan, index), t_s);
+                Transmit(lock, std::move(*telegram), t_s);
             } else {
                 if (pending) ++counters.scans_skipped;
-                pending = Pending{scan, index};
+                pending = std::move(telegram);
             }
         }
     }

@@ -1,6 +1,7 @@
 #include "lms_fd_link.hpp"
 
 #include <poll.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -38,8 +39,17 @@ FdLink::~FdLink() {
 
 bool WriteAll(int fd, std::span<const std::uint8_t> bytes, double timeout_s) {
     std::size_t done = 0;
+    bool socket = true;
     while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        // A socket whose peer went away must fail the write, not raise SIGPIPE: the emulator
+        // keeps serving the next client (a driver reconnecting) after one hangs up.
+        const ssize_t n = socket
+                              ? ::send(fd, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL)
+                              : ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && socket && errno == ENOTSOCK) {
+            socket = false;
+            continue;
+        }
         if (n > 0) {
             done += static_cast<std::size_t>(n);
             continue;

@@ -3,12 +3,20 @@
 
 #include <cmath>
 
+#include "lms_scan_assembler.hpp"
+#include "sistr/sensor/lms_measuring_mode.hpp"
+
 namespace sistr::sensor {
 namespace {
 
 constexpr std::int64_t kIndexModulus = 256;  // the real-time index is one byte
 
 }  // namespace
+
+bool LmsLogger::IsScanTelegram(std::uint8_t code) const {
+    return code == kLmsMeasuredValues || code == kLmsMeanValues || code == kLmsSubRangeValues ||
+           code == kLmsMeanSubRangeValues;
+}
 
 LmsLoggerCounters LmsLogger::Counters() const {
     LmsLoggerCounters c = counters_;
@@ -30,17 +38,16 @@ LmsRunEnd LmsLogger::Run(const ScanCallback& on_scan, std::uint64_t max_scans,
         while (decoder_.Next(event)) {
             if (event.kind != LmsEventKind::kTelegram) continue;
             last_telegram_s = Now();
-            if (event.payload[0] != kLmsMeasuredValues) {
+            if (!IsScanTelegram(event.payload[0]) || !assembler_) {
                 ++counters_.other_telegrams;
                 continue;
             }
-            const auto values = DecodeMeasuredValues(event.payload);
-            if (!values || values.value.values.size() !=
-                               static_cast<std::size_t>(handshake_.variant.BeamCount())) {
-                ++counters_.malformed_scans;
-                continue;
-            }
-            Deliver(values.value, event.payload, on_scan);
+            MeasuredValues scan;
+            const auto result = assembler_->Add(event.payload, scan);
+            if (result == detail::LmsScanAssembler::Result::kMalformed) ++counters_.malformed_scans;
+            if (result == detail::LmsScanAssembler::Result::kIncomplete) ++counters_.dropped_scans;
+            if (result != detail::LmsScanAssembler::Result::kScan) continue;
+            Deliver(scan, event.payload, on_scan);
             if (max_scans > 0 && counters_.scans - start_scans >= max_scans)
                 return LmsRunEnd::kScanCount;
         }
@@ -60,6 +67,7 @@ void LmsLogger::Deliver(const MeasuredValues& values, std::span<const std::uint8
     info.real_time_index = values.real_time_index;
     info.status = values.status;
     info.millimetres = values.millimetres;
+    info.measuring_mode = handshake_.config.measuring_mode;
     MeasuredScan scan;
     if (values.real_time_index) {
         const std::int64_t index = *values.real_time_index;
@@ -86,7 +94,10 @@ void LmsLogger::Deliver(const MeasuredValues& values, std::span<const std::uint8
                 step += kIndexModulus * static_cast<std::int64_t>(std::max(0.0, wraps));
             }
             sweep = *last_sweep_ + step;
-            const int per_scan = 100 / handshake_.variant.resolution_cdeg;
+            // Sweeps between delivered scans: a merged partial scan spans a whole scan.
+            const int per_scan = config_.output.mode == LmsOutputMode::kPartialScans
+                                     ? 100 / handshake_.variant.resolution_cdeg
+                                     : SweepsPerTelegram(config_.output, handshake_.variant);
             if (step > per_scan)
                 counters_.dropped_scans += static_cast<std::uint64_t>(step / per_scan - 1);
         }
@@ -98,10 +109,7 @@ void LmsLogger::Deliver(const MeasuredValues& values, std::span<const std::uint8
         scan.t_s = arrival_s - wire_s;
     }
     last_arrival_s_ = arrival_s;
-    scan.values.resize(values.values.size());
-    for (std::size_t i = 0; i < values.values.size(); ++i) {
-        scan.values[i] = static_cast<std::uint16_t>(values.values[i] & kLmsRangeMask);
-    }
+    scan.values = values.values;  // the assembler kept the mode's range bits
     ++counters_.scans;
     if (on_scan) on_scan(scan, info);
 }

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <string>
 
+#include "lms_scan_assembler.hpp"
 #include "sistr/sensor/lms_logger.hpp"
 
 namespace sistr::sensor {
@@ -38,6 +39,10 @@ std::string LmsEndpoint::Name() const {
 LmsLogger::LmsLogger(LmsLoggerConfig config) : config_(std::move(config)) {
     ModeOfBaud(config_.baud);  // throws for a rate the LMS200 does not offer
     if (!config_.variant.Valid()) throw Error("LMS logger: not an LMS200 variant");
+    if (const std::string problem = OutputProblem(config_.output, config_.variant);
+        !problem.empty()) {
+        throw Error("LMS logger: the LMS200 refuses " + problem);
+    }
     if (!config_.clock) {
         const auto start = std::chrono::steady_clock::now();
         config_.clock = [start] {
@@ -173,9 +178,12 @@ const LmsHandshake& LmsLogger::Handshake() {
     handshake_.variant = {variant.value.angle_deg, variant.value.resolution_cdeg,
                           wanted.units == kLmsUnitsMm};
 
-    // 6. Continuous output of all values.
-    expect_mode_ok(Transact(Encode(ModeChange{kLmsModeContinuous, "", {}}), config_.mode_timeout_s),
-                   "continuous output");
+    // 6. Continuous output in the measured-value mode asked for.
+    expect_mode_ok(
+        Transact(Encode(ModeChangeOf(config_.output)), config_.mode_timeout_s),
+        (std::string("continuous output (") + OutputModeName(config_.output.mode) + ")").c_str());
+    assembler_ = std::make_unique<detail::LmsScanAssembler>(config_.output, handshake_.variant,
+                                                            wanted.measuring_mode);
     return handshake_;
 }
 

@@ -22,6 +22,8 @@ std::size_t ModeDataSize(std::uint8_t mode) {
             return 1;
         case kLmsModeSubRange:
             return 4;
+        case kLmsModeMeanSubRange:
+            return 5;
         default:
             return 0;
     }
@@ -185,15 +187,12 @@ Decoded<VariantReply> DecodeVariantReply(Payload p) {
     return {MessageError::kOk, VariantReply{p[1] == 1, GetU16(p, 2), GetU16(p, 4), p[6]}};
 }
 
-std::vector<std::uint8_t> Encode(const MeasuredValues& m) {
+void detail::AppendValuesBlock(const MeasuredValues& m, std::vector<std::uint8_t>& out) {
     if (m.values.size() > kLmsMaxValues || m.interlace_index < 0 || m.interlace_index > 3) {
         throw Error("LMS measured values: " + std::to_string(m.values.size()) +
                     " values, interlace index " + std::to_string(m.interlace_index) +
                     " (expected at most 401 values and an index 0..3)");
     }
-    std::vector<std::uint8_t> out;
-    out.reserve(5 + 2 * m.values.size());
-    out.push_back(kLmsMeasuredValues);
     const auto count = static_cast<std::uint16_t>(
         m.values.size() | (static_cast<unsigned>(m.interlace_index) << kLmsInterlaceShift) |
         (m.millimetres ? kLmsCountUnitsMm : 0u));
@@ -201,20 +200,16 @@ std::vector<std::uint8_t> Encode(const MeasuredValues& m) {
     for (const std::uint16_t value : m.values) PutU16(out, value);
     if (m.real_time_index) out.push_back(*m.real_time_index);
     out.push_back(m.status);
-    return out;
 }
 
-Decoded<MeasuredValues> DecodeMeasuredValues(Payload p) {
-    if (p.empty() || p[0] != kLmsMeasuredValues) {
-        return Fail<MeasuredValues>(MessageError::kWrongCommand);
-    }
-    if (p.size() < 4) return Fail<MeasuredValues>(MessageError::kBadSize);
-    const std::uint16_t count = GetU16(p, 1);
+Decoded<MeasuredValues> detail::DecodeValuesBlock(Payload p, std::size_t at) {
+    if (p.size() < at + 3) return Fail<MeasuredValues>(MessageError::kBadSize);
+    const std::uint16_t count = GetU16(p, at);
     const std::size_t n = count & kLmsCountMask;
     const unsigned units = count >> 14;
     if (n > kLmsMaxValues || units > 1) return Fail<MeasuredValues>(MessageError::kBadValue);
     // The count is checked against the payload before any value is read.
-    const std::size_t without_index = 1 + 2 + 2 * n + 1;
+    const std::size_t without_index = at + 2 + 2 * n + 1;
     if (p.size() != without_index && p.size() != without_index + 1) {
         return Fail<MeasuredValues>(MessageError::kBadSize);
     }
@@ -222,10 +217,25 @@ Decoded<MeasuredValues> DecodeMeasuredValues(Payload p) {
     d.value.interlace_index = (count >> kLmsInterlaceShift) & 0x3;
     d.value.millimetres = units == 1;
     d.value.values.resize(n);
-    for (std::size_t i = 0; i < n; ++i) d.value.values[i] = GetU16(p, 3 + 2 * i);
+    for (std::size_t i = 0; i < n; ++i) d.value.values[i] = GetU16(p, at + 2 + 2 * i);
     if (p.size() == without_index + 1) d.value.real_time_index = p[without_index - 1];
     d.value.status = p.back();
     return d;
+}
+
+std::vector<std::uint8_t> Encode(const MeasuredValues& m) {
+    std::vector<std::uint8_t> out;
+    out.reserve(5 + 2 * m.values.size());
+    out.push_back(kLmsMeasuredValues);
+    detail::AppendValuesBlock(m, out);
+    return out;
+}
+
+Decoded<MeasuredValues> DecodeMeasuredValues(Payload p) {
+    if (p.empty() || p[0] != kLmsMeasuredValues) {
+        return Fail<MeasuredValues>(MessageError::kWrongCommand);
+    }
+    return detail::DecodeValuesBlock(p, 1);
 }
 
 }  // namespace sistr::sensor

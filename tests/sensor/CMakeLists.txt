@@ -10,11 +10,13 @@ sistr_add_test(sensor_tests SOURCES
 # sensor: the LMS200 codec and emulated device (lms_*_test.cpp).
 sistr_add_test(sensor_protocol_tests
     SOURCES lms_crc_test.cpp lms_messages_test.cpp lms_stream_test.cpp lms_device_test.cpp
+        lms_modes_test.cpp
     LIBS sistr::sensor)
 
 # Emulator and logger: links, in-process over TCP, and in separate processes (pty, TCP).
 sistr_add_test(sensor_link_tests
     SOURCES lms_link_test.cpp lms_emulator_test.cpp lms_process_test.cpp
+        lms_modes_emulator_test.cpp
     LIBS sistr::sensor sistr_test_support)
 
 # The emulator in a process of its own, for the tests that talk to it over a pty or TCP.

@@ -14,6 +14,7 @@
 #include "sistr/recording/sensor_info.hpp"
 #include "sistr/rig/gantry_controller.hpp"
 #include "sistr/rig/workspace_mapping.hpp"
+#include "sistr/sensor/lms_output_mode.hpp"
 
 namespace sistr::experiments {
 
@@ -98,6 +99,7 @@ struct SensorLink {
     int baud = 500000;  // 9600, 19200, 38400 or 500000
     bool link_given =
         false;  // the file chose the emulator's link: insist on it even with a real rig
+    sensor::LmsOutput output;  // the measured-value mode the logger asks for
 };
 
 struct Experiment {

@@ -11,6 +11,7 @@
 #include "sistr/experiments/experiment.hpp"
 #include "sistr/experiments/planned_run.hpp"
 #include "sistr/rig/gantry_controller.hpp"
+#include "sistr/sensor/lms_output_mode.hpp"
 
 namespace sistr::experiments {
 
@@ -32,7 +33,8 @@ struct SensorSummary {
     std::uint64_t dropped_scans =
         0;  // gaps in the unit's scan counter (busy line or lost telegrams)
     std::uint64_t garbage_bytes = 0;
-    std::string problem;  // "" when the sensor side ended cleanly
+    std::string problem;       // "" when the sensor side ended cleanly
+    sensor::LmsOutput output;  // the measured-value mode the scans were taken in
 };
 
 struct RunResult {

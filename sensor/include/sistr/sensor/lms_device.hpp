@@ -4,18 +4,37 @@
 // Every complete request is answered with ACK and its reply; an unknown command, a request of
 // the wrong size and a request with a bad CRC are answered with NAK (0x15), as the unit does.
 // A baud change takes effect after its reply has been sent (LmsDeviceOutput::baud_after).
-// The configuration can be written in installation mode only (entered with the password).
+// The configuration can be written in installation mode only (entered with the password); it
+// lives as long as the device object, so it survives a host's reconnect as the unit's EEPROM
+// does. The measured-value modes (lms_output_mode.hpp) are switched to with 0x20; a request the
+// unit refuses (a parameter out of range, a mode change or configuration it does not take) is
+// answered with its refusal code and noted for the error request 0x32.
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "sistr/sensor/lms_messages.hpp"
+#include "sistr/sensor/lms_output_mode.hpp"
 #include "sistr/sensor/lms_stream.hpp"
 #include "sistr/sensor/lms_variant.hpp"
 #include "sistr/sensor/scan_source.hpp"
 
 namespace sistr::sensor {
+namespace detail {
+class LmsOutputComposer;
+struct ComposeContext;
+}  // namespace detail
+
+// The 0x32 reply's (type, number) pairs the emulator notes. The reference gives the pairs'
+// layout only; these numbers are the emulator's own, one per kind of refusal.
+inline constexpr std::uint8_t kLmsErrorTypeTelegram = 0x01;
+inline constexpr std::uint8_t kLmsErrorBadCrc = 0x01;          // a request failed its CRC
+inline constexpr std::uint8_t kLmsErrorModeRejected = 0x02;    // 0x20 answered 01 or 02
+inline constexpr std::uint8_t kLmsErrorConfigRejected = 0x03;  // 0x77 answered 00
+inline constexpr std::size_t kLmsMaxErrorEntries = 16;         // older ones are dropped
 
 struct LmsDeviceConfig {
     LmsVariant variant;        // angle, resolution and units at power-on
@@ -37,6 +56,9 @@ struct LmsDeviceCounters {
 class LmsDevice {
   public:
     explicit LmsDevice(LmsDeviceConfig config = {});
+    ~LmsDevice();
+    LmsDevice(const LmsDevice&) = delete;
+    LmsDevice& operator=(const LmsDevice&) = delete;
 
     LmsDeviceOutput Receive(std::span<const std::uint8_t> host_bytes);
 
@@ -44,7 +66,12 @@ class LmsDevice {
     // The line has switched to `baud` (called by the transport once a baud change's reply is out).
     void SetLineBaud(int baud) { baud_ = baud; }
     std::uint8_t Mode() const { return mode_; }
-    bool Streaming() const { return mode_ == kLmsModeContinuous; }
+    // Continuous output in any measured-value mode (0x24, 0x26, 0x27, 0x28, 0x2A).
+    bool Streaming() const;
+    const LmsOutput& Output() const;
+    // Mirror sweeps from one measured scan to the next the stream needs: 1 in partial-scan
+    // mode (every sweep is sent), else the variant's sweeps per complete scan.
+    int SweepsPerMeasurement() const;
     LmsVariant Variant() const;  // angle and resolution, units from the configuration
     const LmsConfig& Config() const { return config_; }
     bool SendsRealTimeIndex() const {
@@ -58,6 +85,10 @@ class LmsDevice {
     // Throws sistr::Error when the scan does not have the variant's beam count.
     std::vector<std::uint8_t> ScanTelegram(const MeasuredScan& scan,
                                            std::uint8_t real_time_index) const;
+    // The streamed telegram (framed) for the full scan measured at mirror sweep `sweep`
+    // (counted from 1) in the current mode, or nullopt while a mean is still incomplete.
+    std::optional<std::vector<std::uint8_t>> StreamTelegram(const MeasuredScan& scan,
+                                                            std::int64_t sweep);
     // The scan a 0x30 request is answered with (none yet: every value 8191, not valid).
     void SetLatestScan(const MeasuredScan& scan, std::uint8_t real_time_index);
 
@@ -65,6 +96,9 @@ class LmsDevice {
     void Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& out);
     ModeReply ChangeMode(const ModeChange& change, LmsDeviceOutput& out);
     void Reply(std::span<const std::uint8_t> payload, LmsDeviceOutput& out);
+    void NoteError(std::uint8_t number);
+    detail::ComposeContext Context(std::uint8_t real_time_index) const;
+    bool AcceptsConfig(const LmsConfig& c) const;
 
     LmsDeviceConfig device_config_;
     LmsStreamDecoder input_{kLmsDeviceAddress};
@@ -76,6 +110,8 @@ class LmsDevice {
     MeasuredScan latest_scan_;
     std::uint8_t latest_index_ = 0;
     LmsDeviceCounters counters_;
+    std::unique_ptr<detail::LmsOutputComposer> composer_;
+    std::vector<std::uint8_t> errors_;  // (type, number) pairs since the last 0x32
 };
 
 }  // namespace sistr::sensor

@@ -6,7 +6,9 @@
 // Handshake (the order sicktoolbox's Initialize uses, docs/lms200.md): values-on-request mode
 // at 9600 baud (else at 19200, 38400, 500000: the unit keeps its rate until power-off), the
 // session baud, the type string, the variant, the configuration (units and the real-time-index
-// availability flag written in installation mode when they differ), continuous output.
+// availability flag written in installation mode when they differ), continuous output in the
+// measured-value mode asked for (all values, mean values, a sub-range, partial scans merged
+// into full scans: lms_output_mode.hpp). Every delivered scan has the variant's full width.
 //
 // Timestamps without a side channel: with real-time indices on, the unit appends its sweep
 // counter (mod 256) to every scan, so scan time = anchor + (index - index_anchor) / 75 Hz, and
@@ -26,11 +28,15 @@
 
 #include "sistr/sensor/lms_link.hpp"
 #include "sistr/sensor/lms_messages.hpp"
+#include "sistr/sensor/lms_output_mode.hpp"
 #include "sistr/sensor/lms_stream.hpp"
 #include "sistr/sensor/lms_variant.hpp"
 #include "sistr/sensor/scan_source.hpp"
 
 namespace sistr::sensor {
+namespace detail {
+class LmsScanAssembler;
+}
 
 struct LmsEndpoint {
     std::string device;  // a serial device path, or
@@ -55,6 +61,7 @@ struct LmsLoggerConfig {
     int baud = 500000;              // session baud: 9600, 19200, 38400, 500000
     LmsVariant variant;             // angle, resolution and units to set
     bool real_time_indices = true;  // enable them in the configuration
+    LmsOutput output;               // the measured-value mode to stream in
     LmsAnchor anchor;
     std::function<double()> clock;  // the run's clock, s (default: steady time since construction)
     bool unwrap_by_arrival = true;  // resolve index wraps from arrival times (wall-clock links)
@@ -79,14 +86,15 @@ struct LmsScanInfo {
     std::int64_t sweep = -1;                      // unwrapped sweep count (-1: no index)
     std::uint8_t status = 0;
     bool millimetres = true;
+    std::uint8_t measuring_mode = kLmsMeasuring8m80m;  // how to read the values (RecordedRange)
     // The telegram as it came off the wire (STX to CRC): what the native store keeps as evidence.
     std::vector<std::uint8_t> telegram;
 };
 
 struct LmsLoggerCounters {
-    LmsStreamCounters stream;           // telegrams, CRC failures, bad lengths, garbage bytes
-    std::uint64_t scans = 0;            // delivered
-    std::uint64_t dropped_scans = 0;    // gaps in the real-time index
+    LmsStreamCounters stream;         // telegrams, CRC failures, bad lengths, garbage bytes
+    std::uint64_t scans = 0;          // delivered
+    std::uint64_t dropped_scans = 0;  // gaps in the real-time index, partial merges missing a sweep
     std::uint64_t malformed_scans = 0;  // 0xB0 telegrams with a valid CRC that did not decode
     std::uint64_t other_telegrams = 0;  // valid telegrams that were not scans
 };
@@ -103,8 +111,9 @@ class LmsLogger {
     void Connect();                   // throws LmsError (kNoSuchDevice, kNotSerial, kConnect)
     const LmsHandshake& Handshake();  // throws LmsError (kTimeout, kNak, kRejected, ...)
     // Decodes scans until max_scans (0: no limit) were delivered, Stop() was called, or no
-    // telegram came for idle_timeout_s. MeasuredScan::values: the 13 range bits (flags dropped,
-    // special codes kept; RecordedRange maps them for the recording).
+    // telegram came for idle_timeout_s. MeasuredScan::values: the measuring mode's range bits
+    // (flags dropped, special codes kept; RecordedRange(v, info.measuring_mode) maps them for
+    // the recording), beams outside a sub-range "not valid".
     LmsRunEnd Run(const ScanCallback& on_scan, std::uint64_t max_scans = 0,
                   double idle_timeout_s = 2.0);
     void Stop() { stop_ = true; }  // from any thread
@@ -114,10 +123,12 @@ class LmsLogger {
     std::vector<std::uint8_t> Transact(const std::vector<std::uint8_t>& request, double timeout_s);
     void Deliver(const MeasuredValues& values, std::span<const std::uint8_t> payload,
                  const ScanCallback& on_scan);
+    bool IsScanTelegram(std::uint8_t code) const;
     double Now() const;
 
     LmsLoggerConfig config_;
     std::unique_ptr<ByteLink> link_;
+    std::unique_ptr<detail::LmsScanAssembler> assembler_;
     LmsStreamDecoder decoder_;
     LmsHandshake handshake_;
     LmsLoggerCounters counters_;

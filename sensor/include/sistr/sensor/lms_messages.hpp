@@ -25,6 +25,11 @@ inline constexpr std::uint8_t kLmsVariantRequest = 0x3B;
 inline constexpr std::uint8_t kLmsConfigRead = 0x74;
 inline constexpr std::uint8_t kLmsConfigWrite = 0x77;
 inline constexpr std::uint8_t kLmsMeasuredValues = 0xB0;  // reply to 0x30, and the stream
+// The measured-value modes' telegrams (sicktoolbox GetSickMeanValues, GetSickScanSubrange,
+// GetSickMeanValuesSubrange; layouts in lms_mode_messages.hpp).
+inline constexpr std::uint8_t kLmsMeanValues = 0xB6;
+inline constexpr std::uint8_t kLmsSubRangeValues = 0xB7;
+inline constexpr std::uint8_t kLmsMeanSubRangeValues = 0xBF;
 inline constexpr std::uint8_t ReplyCode(std::uint8_t request) { return request + 0x80; }
 
 // Mode bytes of 0x20 (reference; sicktoolbox sick_lms_2xx_operating_mode_t / _baud_t).
@@ -33,6 +38,7 @@ inline constexpr std::uint8_t kLmsModeContinuous = 0x24;    // all values, conti
 inline constexpr std::uint8_t kLmsModeOnRequest = 0x25;     // values on request (0x30)
 inline constexpr std::uint8_t kLmsModeMeanValues = 0x26;    // + sample count
 inline constexpr std::uint8_t kLmsModeSubRange = 0x27;      // + start, stop (u16)
+inline constexpr std::uint8_t kLmsModeMeanSubRange = 0x28;  // + sample count, start, stop
 inline constexpr std::uint8_t kLmsModePartialScans = 0x2A;  // interlaced partial scans
 inline constexpr std::uint8_t kLmsModeBaud38400 = 0x40;
 inline constexpr std::uint8_t kLmsModeBaud19200 = 0x41;

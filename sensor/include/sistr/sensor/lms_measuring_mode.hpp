@@ -1,0 +1,42 @@
+#pragma once
+// The LMS2xx measuring modes (configuration block D): how many of a measured value's 16 bits
+// carry the range and what the bits above it flag. Codes: sicktoolbox's
+// sick_lms_2xx_measuring_mode_t; bit layouts: its _extractSickMeasurementValues (the telegram
+// listing's measured-value format per mode). The 8 m / 80 m modes carry 13 range bits (8.191 m
+// in mm, 81.91 m in cm), the 16 m modes 14, the 32 m modes 15, the 32 m immediate mode 16.
+#include <cstdint>
+
+namespace sistr::sensor {
+
+struct LmsMeasuringMode {
+    std::uint8_t code = 0;
+    int range_bits = 13;
+    std::uint16_t flag_mask = 0;  // the bits above the range: fields, dazzle or reflector levels
+    const char* name = "";
+
+    std::uint16_t RangeMask() const {
+        return static_cast<std::uint16_t>((1u << range_bits) - 1u);
+    }
+    // The special codes sit at the top of the range bits: in the 13-bit modes 8183 (above the
+    // maximum range) and 8186..8191 (errors, reference "Measured values"). For the wider modes
+    // the emulator moves them up by the same offset from the top (an assumption: the reference
+    // quotes only the 13-bit codes), so 32 m mode says "above maximum" as 32759.
+    std::uint16_t AboveMaximum() const { return static_cast<std::uint16_t>(RangeMask() - 8u); }
+};
+
+// The modes the emulated LMS200 accepts (8/80 m: 0x00 fields A, B, dazzle; 0x01 reflector bits
+// in 8 levels; 0x02 fields A, B, C; 16 m: 0x03 reflector in 4 levels, 0x04 fields A, B; 32 m:
+// 0x05 reflector in 2 levels, 0x06 field A, 0x0F immediate, no flags). nullptr for any other
+// code (0x3F reflectivity values are not emulated).
+const LmsMeasuringMode* FindMeasuringMode(std::uint8_t code);
+
+// A value of the scan source (13-bit convention: a range, or a special code >= 8183) as the
+// device sends it in `mode`: codes moved to the mode's, flags clear (the emulator evaluates no
+// fields).
+std::uint16_t EncodeRangeForMode(std::uint16_t value_13bit, const LmsMeasuringMode& mode);
+
+// The recording's range of one value sent in `mode` (0 = no return): the range bits, with the
+// mode's special codes mapped to 0 and the flag bits dropped. An unknown mode is read as 0x00.
+std::uint16_t RecordedRange(std::uint16_t value, std::uint8_t measuring_mode);
+
+}  // namespace sistr::sensor

@@ -1,0 +1,46 @@
+// The measuring modes' value layouts (lms_measuring_mode.hpp).
+#include "sistr/sensor/lms_measuring_mode.hpp"
+
+#include <array>
+
+#include "sistr/sensor/lms_messages.hpp"
+
+namespace sistr::sensor {
+namespace {
+
+// sicktoolbox _extractSickMeasurementValues: the range mask and the flag bits of each mode.
+constexpr std::array<LmsMeasuringMode, 8> kModes{{
+    {0x00, 13, 0xE000, "8 m / 80 m; fields A, B and dazzle"},
+    {0x01, 13, 0xE000, "8 m / 80 m; reflector bits in 8 levels"},
+    {0x02, 13, 0xE000, "8 m / 80 m; fields A, B and C"},
+    {0x03, 14, 0xC000, "16 m; reflector bits in 4 levels"},
+    {0x04, 14, 0xC000, "16 m; fields A and B"},
+    {0x05, 15, 0x8000, "32 m; reflector bit in 2 levels"},
+    {0x06, 15, 0x8000, "32 m; field A"},
+    {0x0F, 16, 0x0000, "32 m; immediate, no flags"},
+}};
+
+}  // namespace
+
+const LmsMeasuringMode* FindMeasuringMode(std::uint8_t code) {
+    for (const LmsMeasuringMode& mode : kModes) {
+        if (mode.code == code) return &mode;
+    }
+    return nullptr;
+}
+
+std::uint16_t EncodeRangeForMode(std::uint16_t value_13bit, const LmsMeasuringMode& mode) {
+    const auto range = static_cast<std::uint16_t>(value_13bit & kLmsRangeMask);
+    if (range < kLmsAboveMaximum) return range;
+    // 8183 -> AboveMaximum(), 8186..8191 -> the same distance below the top.
+    return static_cast<std::uint16_t>(mode.AboveMaximum() + (range - kLmsAboveMaximum));
+}
+
+std::uint16_t RecordedRange(std::uint16_t value, std::uint8_t measuring_mode) {
+    const LmsMeasuringMode* mode = FindMeasuringMode(measuring_mode);
+    if (mode == nullptr) mode = FindMeasuringMode(kLmsMeasuring8m80m);
+    const auto range = static_cast<std::uint16_t>(value & mode->RangeMask());
+    return range >= mode->AboveMaximum() ? std::uint16_t{0} : range;
+}
+
+}  // namespace sistr::sensor
