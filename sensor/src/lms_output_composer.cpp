@@ -14,8 +14,7 @@ void LmsOutputComposer::Reset(const LmsOutput& output) {
 }
 
 MeasuredValues LmsOutputComposer::Block(std::vector<std::uint16_t> values_13bit,
-                                        const ComposeContext& context,
-                                        int interlace_index) const {
+                                        const ComposeContext& context, int interlace_index) const {
     MeasuredValues block;
     block.interlace_index = interlace_index;
     block.millimetres = context.variant.millimetres;
@@ -46,8 +45,9 @@ bool LmsOutputComposer::Accumulate(const std::vector<std::uint16_t>& values) {
     return ++samples_ >= output_.samples;
 }
 
-std::optional<std::vector<std::uint8_t>> LmsOutputComposer::Compose(
-    const MeasuredScan& scan, std::int64_t sweep, const ComposeContext& context) {
+std::optional<std::vector<std::uint8_t>> LmsOutputComposer::Compose(const MeasuredScan& scan,
+                                                                    std::int64_t sweep,
+                                                                    const ComposeContext& context) {
     const int per_scan = 100 / context.variant.resolution_cdeg;
     switch (output_.mode) {
         case LmsOutputMode::kAllValues:
@@ -73,8 +73,8 @@ std::optional<std::vector<std::uint8_t>> LmsOutputComposer::Compose(
             std::vector<std::uint16_t> mean(sums_.size());
             for (std::size_t i = 0; i < mean.size(); ++i) {
                 mean[i] = counts_[i] == 0 ? last_[i]
-                                          : static_cast<std::uint16_t>(
-                                                (2 * sums_[i] + counts_[i]) / (2 * counts_[i]));
+                                          : static_cast<std::uint16_t>((2 * sums_[i] + counts_[i]) /
+                                                                       (2 * counts_[i]));
             }
             const auto samples = static_cast<std::uint8_t>(output_.samples);
             Reset(output_);

@@ -47,11 +47,11 @@ LmsOutput MakeOutput(int mean_samples, int first, int last, bool partial_scans) 
     out.samples = mean_samples;
     out.first = first;
     out.last = last;
-    out.mode = partial_scans            ? LmsOutputMode::kPartialScans
-               : mean && sub_range      ? LmsOutputMode::kMeanSubRange
-               : mean                   ? LmsOutputMode::kMeanValues
-               : sub_range              ? LmsOutputMode::kSubRange
-                                        : LmsOutputMode::kAllValues;
+    out.mode = partial_scans       ? LmsOutputMode::kPartialScans
+               : mean && sub_range ? LmsOutputMode::kMeanSubRange
+               : mean              ? LmsOutputMode::kMeanValues
+               : sub_range         ? LmsOutputMode::kSubRange
+                                   : LmsOutputMode::kAllValues;
     return out;
 }
 
@@ -154,10 +154,10 @@ std::string OutputProblem(const LmsOutput& output, const LmsVariant& variant) {
     if (output.SubRange()) {
         const int n = variant.BeamCount();
         if (output.first < 1 || output.first > output.last || output.last > n) {
-            return "sub-range " + std::to_string(output.first) + "-" +
-                   std::to_string(output.last) + " (the " + std::to_string(variant.fov_deg) +
-                   " deg / " + std::to_string(variant.resolution_cdeg) +
-                   " cdeg variant has values 1 to " + std::to_string(n) + ")";
+            return "sub-range " + std::to_string(output.first) + "-" + std::to_string(output.last) +
+                   " (the " + std::to_string(variant.fov_deg) + " deg / " +
+                   std::to_string(variant.resolution_cdeg) + " cdeg variant has values 1 to " +
+                   std::to_string(n) + ")";
         }
     }
     return {};

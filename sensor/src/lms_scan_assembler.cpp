@@ -63,8 +63,7 @@ LmsScanAssembler::Result LmsScanAssembler::Add(Payload payload, MeasuredValues& 
     }
 }
 
-LmsScanAssembler::Result LmsScanAssembler::Merge(const MeasuredValues& part,
-                                                 MeasuredValues& scan) {
+LmsScanAssembler::Result LmsScanAssembler::Merge(const MeasuredValues& part, MeasuredValues& scan) {
     const int s = sweeps_per_scan_;
     if ((part.interlace_index * s) % 4 != 0) return Result::kMalformed;
     const int j = part.interlace_index * s / 4;

@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "sistr/core/error.hpp"
-
 #include "sistr/sensor/lms_emulator.hpp"
 #include "sistr/sensor/lms_logger.hpp"
 #include "sistr/sensor/lms_measuring_mode.hpp"
@@ -127,7 +126,8 @@ TEST(LmsModesEndToEnd, AConfigurationSurvivesAReconnect) {
 }
 
 TEST(LmsModesEndToEnd, TheLoggerRefusesASubRangePastTheLastValueBeforeConnecting) {
-    LmsLoggerConfig config = Config(1, 500000, {180, 50, true}, MakeOutput(0, 1, 362, false), false);
+    LmsLoggerConfig config =
+        Config(1, 500000, {180, 50, true}, MakeOutput(0, 1, 362, false), false);
     EXPECT_THROW(LmsLogger logger(config), Error);
 }
 

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "sistr/core/error.hpp"
-
 #include "sistr/sensor/lms_device.hpp"
 #include "sistr/sensor/lms_measuring_mode.hpp"
 #include "sistr/sensor/lms_mode_messages.hpp"

@@ -14,9 +14,7 @@ struct LmsMeasuringMode {
     std::uint16_t flag_mask = 0;  // the bits above the range: fields, dazzle or reflector levels
     const char* name = "";
 
-    std::uint16_t RangeMask() const {
-        return static_cast<std::uint16_t>((1u << range_bits) - 1u);
-    }
+    std::uint16_t RangeMask() const { return static_cast<std::uint16_t>((1u << range_bits) - 1u); }
     // The special codes sit at the top of the range bits: in the 13-bit modes 8183 (above the
     // maximum range) and 8186..8191 (errors, reference "Measured values"). For the wider modes
     // the emulator moves them up by the same offset from the top (an assumption: the reference
