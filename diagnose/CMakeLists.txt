@@ -28,6 +28,7 @@ sistr_add_library(diagnose SOURCES
     src/smooth_fit.cpp
     src/correlates.cpp
     src/empirical_fit.cpp
+    src/identifiability.cpp
     src/residual_figures.cpp
     src/odometry_calibration.cpp
     src/recording_calibration.cpp

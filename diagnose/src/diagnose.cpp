@@ -12,6 +12,7 @@
 #include "effect_fits.hpp"
 #include "empirical_fit.hpp"
 #include "explain.hpp"
+#include "identifiability.hpp"
 #include "locate.hpp"
 #include "residual_figures.hpp"
 #include "self_referenced_diagnosis.hpp"
@@ -159,6 +160,14 @@ std::string Taken(const Candidate& c) {
     return name;
 }
 
+// One entry per candidate, the reason of the last round that met it.
+void NoteNotNamed(Diagnosis& d, const std::string& candidate, double estimated,
+                  const std::string& why) {
+    std::erase_if(d.not_named,
+                  [&](const CandidateNotNamed& n) { return n.candidate == candidate; });
+    d.not_named.push_back({candidate, estimated, why});
+}
+
 struct Refitted {
     std::size_t effect = 0;  // index into the diagnosis's effects
     Candidate fit;
@@ -266,6 +275,13 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     const bool anything_located = !d.regions.empty() || options.always_try_effects;
     for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
         std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
+        // Issue 22 part 1: a contender the recording cannot show is not named, and says why.
+        IdentifiabilityGates gates(s, model, scan_residual, scan_regions);
+        for (Candidate& c : candidates) {
+            if (c.veto.empty() &&
+                DeltaBic(c.delta_nll, c.parameters, log_n) <= options.model.min_delta_bic)
+                c.veto = gates.WhyNot(c);
+        }
         // Spec 6.1: a located region's pattern as a fitted term, ranked with the named effects.
         const auto empirical_start = Clock::now();
         std::vector<Candidate> empirical =
@@ -274,7 +290,8 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
         // the misfit (its likelihood gain at least the term's, whatever the gates then say of
         // its size this round), the pattern is that effect's, and the term is not offered.
         double best_named = 0.0;
-        for (const Candidate& c : candidates) best_named = std::min(best_named, c.delta_nll);
+        for (const Candidate& c : candidates)
+            if (c.veto.empty()) best_named = std::min(best_named, c.delta_nll);
         for (Candidate& c : empirical) {
             c.seconds = std::chrono::duration<double>(Clock::now() - empirical_start).count();
             if (c.delta_nll >= best_named) {
@@ -297,19 +314,21 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             }
         }
         bool accepted = false;
+        // A candidate the recording cannot show takes no trial: the next one gets it.
+        int tried = 0;
         for (std::size_t i = 0;
-             i < std::min<std::size_t>(static_cast<std::size_t>(options.model.candidates_tried),
-                                       candidates.size()) &&
-             !accepted;
-             ++i) {
+             i < candidates.size() && tried < options.model.candidates_tried && !accepted; ++i) {
             Candidate& c = candidates[i];
-            if (DeltaBic(c.delta_nll, c.parameters, log_n) > options.model.min_delta_bic) break;
-            if (!IsLargeEnough(c, s, options.model)) {
-                log("candidate " + Taken(c) + ": below the smallest effect reported");
+            const double estimated = DeltaBic(c.delta_nll, c.parameters, log_n);
+            if (estimated > options.model.min_delta_bic) break;
+            if (!c.veto.empty()) {
+                log("candidate " + Taken(c) + ": not named: " + c.veto);
+                NoteNotNamed(d, Taken(c), estimated, c.veto);
                 continue;
             }
-            if (!c.veto.empty()) {
-                log("candidate " + Taken(c) + ": not this effect: " + c.veto);
+            ++tried;
+            if (!IsLargeEnough(c, s, options.model)) {
+                log("candidate " + Taken(c) + ": below the smallest effect reported");
                 continue;
             }
             const Evaluation after = s.Evaluate(c.model);
@@ -330,6 +349,8 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
                 }
             }
             d.effects.push_back(e);
+            std::erase_if(d.not_named,
+                          [&](const CandidateNotNamed& n) { return n.candidate == Taken(c); });
             taken.insert(TakenKey(c.params));
             model = c.model;
             current = after;

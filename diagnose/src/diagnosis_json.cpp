@@ -156,6 +156,9 @@ std::string FormatDiagnosis(const Diagnosis& d) {
         }
         line(where);
     }
+    for (const CandidateNotNamed& n : d.not_named)
+        line("not named: " + n.candidate + " (estimated delta BIC " +
+             Fixed("%.0f", n.estimated_delta_bic) + "): " + n.why);
     std::string timing = "time per stage:";
     for (const StageTime& t : d.timings)
         timing += " " + t.stage + " " + Fixed("%.2f", t.seconds) + " s;";

@@ -8,6 +8,7 @@
 
 #include "continuous_fit.hpp"
 #include "effect_fit_parts.hpp"
+#include "printf_text.hpp"
 
 namespace sistr::diagnose {
 namespace {
@@ -116,32 +117,51 @@ namespace {
 // A footprint straddling a depth edge reads between its surfaces; a thin beam reads one or the
 // other. The footprint's wider likelihood at edges also soaks up misfit that has nothing to do
 // with a footprint (a mount a little off moves every edge), so mixed pixels are named only when
-// the readings of the straddling beams do lie between the surfaces: in a quarter of them at
-// least (a real footprint: more than half), and far more often than the outliers would.
+// there are depth edges under the beams (a range step of diagnose.identify.edge_step_m to a
+// neighbouring beams' ranges, all three within reach: a slope is no edge) and the readings of the
+// beams straddling them do lie between the surfaces: in a quarter of them at least (a real
+// footprint: more than half), and far more often than the outliers would. Readings put down to
+// smoke are no footprint's: smoke's short returns also lie between the surfaces.
 std::string BetweenTheSurfacesVeto(const DiagnoseState& s, const FullModel& cur,
                                    const GeometryParams& g) {
     const NominalModel::MixedPixels& t = s.Nominal().mixed_pixels;
+    const NominalModel::Identify& id = s.Nominal().identify;
     const ScanPrediction p = s.Predict(g, s.FitScans());
     const ScanObservations& obs = s.Observations();
     const auto beams = static_cast<std::size_t>(obs.beams);
     const double margin = t.between_margin_sd * cur.range.sd_m;
-    double between = 0.0, by_chance = 0.0;
+    // NaN beyond the reach: a floor running out of range is no depth edge.
+    auto range = [&](std::size_t scan, std::size_t b) {
+        const float r = p.true_m[scan * beams + b];
+        return std::isfinite(r) && r < obs.max_range_m ? static_cast<double>(r) : NAN;
+    };
+    double between = 0.0, by_chance = 0.0, at_edges = 0.0;
     for (const MixedPixelSpread& x : p.mixed) {
+        const std::size_t scan = x.sample / beams, b = x.sample % beams;
+        if (cur.range.InSmoke(obs.t[p.scans[scan]], static_cast<int>(b), obs.beam_angle_deg[b]))
+            continue;
+        const bool edge =
+            b > 0 && b + 1 < beams &&
+            std::abs(range(scan, b - 1) - 2 * range(scan, b) + range(scan, b + 1)) > id.edge_step_m;
+        if (!edge) continue;
+        at_edges += 1.0;
         const double lo = x.near_m + margin, hi = x.far_m - margin;
         if (hi <= lo) continue;
-        const float r = obs.measured_m[p.scans[x.sample / beams] * beams + x.sample % beams];
+        const float r = obs.measured_m[p.scans[scan] * beams + b];
         if (r > lo && r < hi) ++between;
         by_chance += cur.range.outlier_fraction * (hi - lo) / obs.max_range_m;
     }
-    const auto straddling = static_cast<double>(p.mixed.size());
-    if (between >= t.min_between_share * straddling &&
+    if (at_edges < id.mixed_min_edge_beams) {
+        return PrintfText(
+            "no depth edges under the beams show it: %.0f of the fit subset's beams straddle "
+            "one (needs %d)",
+            at_edges, id.mixed_min_edge_beams);
+    }
+    if (between >= t.min_between_share * at_edges &&
         between > t.chance_factor * by_chance + t.chance_extra)
         return {};
-    char why[160];
-    std::snprintf(why, sizeof why,
-                  "only %.0f of %.0f beams straddling an edge read between its surfaces", between,
-                  straddling);
-    return why;
+    return PrintfText("only %.0f of %.0f beams straddling a depth edge read between its surfaces",
+                      between, at_edges);
 }
 
 }  // namespace

@@ -79,3 +79,37 @@ diagnose:
   # under 0.01 on the thousands of samples a region holds (docs/diagnose.md, section 6.1).
   empirical:
     min_explained_fraction: 0.2
+  # Issue 22 part 1: an effect is named only where the recording can show it (docs/diagnose.md
+  # section 4b gives each gate, its measurements and the catalogue cases that set it).
+  identify:
+    # noise_level: the residual must be noise. A pattern of rms a in noise sd explains
+    # a^2 / (a^2 + sd^2) (held out); a pattern that alone would widen the noise by the smallest
+    # noise_level named (10 %) explains 0.17. Below 0.1 nothing structured is left for a wider
+    # noise to stand in for; white noise scores about 0.01.
+    noise_max_explained_fraction: 0.1
+    # range_bias, range_scale, warmup_drift: after the effect, the residual's smooth function of
+    # its own variable (range_m; time_s) may explain no more than this share beyond what the
+    # table's forms on that variable still could (a line in range; a constant and an exponential
+    # settling in time): a shape the named form does not have is left to the empirical term.
+    shape_max_excess_fraction: 0.1
+    # mount_misalignment: after the mount, no smooth function of incidence_deg or range_m may
+    # explain this share of the residual (an incidence or range law the mount only imitates).
+    mount_max_explained_fraction: 0.2
+    # pose_latency: the latency must move the prediction of this many samples of the fit subset
+    # by this many range sd (motion across depth edges and slopes); a static or edge-free
+    # recording moves none.
+    latency_moved_sigmas: 3.0
+    latency_min_moved: 100
+    # mixed_pixels: a depth edge is a range step of this size between a footprint's rays, and
+    # this many straddling beams of the fit subset must be on one (a slope is no edge).
+    edge_step_m: 0.05
+    mixed_min_edge_beams: 20
+    # obscurant: smoke's short returns sit at the volume return near the sensor, far short of
+    # the target (the catalogue's: 0.6-0.9 of its range short); a geometric offset moves the
+    # readings a few per cent. The median short reading must be short by this share at least.
+    smoke_min_shortfall: 0.3
+    # stiction: where commands fall below the fitted v_min (and above the nominal one), the
+    # encoders must not have moved: they made at most this share of the motion the model without
+    # stiction predicts there, and that motion is this many encoder sd (else nothing shows it).
+    stiction_max_moved_fraction: 0.5
+    stiction_min_sigmas: 5.0

@@ -168,6 +168,21 @@ void Unexplained(std::ostream& html, const Diagnosis& d) {
     html << "</tbody></table>\n";
 }
 
+// Issue 22 part 1: the candidates whose fit would have been accepted but that the recording
+// cannot show, each with why.
+void NotNamed(std::ostream& html, const Diagnosis& d) {
+    if (d.not_named.empty()) return;
+    html << "<h2>Candidates not named: the recording cannot show them</h2>\n<table><thead><tr>"
+            "<th>candidate</th><th>estimated delta BIC</th><th>why not</th></tr></thead>"
+            "<tbody>\n";
+    for (const auto& n : d.not_named) {
+        html << "<tr><td>" << EscapeHtml(n.candidate) << "</td><td class=\"n\">"
+             << Fixed(n.estimated_delta_bic, 1) << "</td><td>" << EscapeHtml(n.why)
+             << "</td></tr>\n";
+    }
+    html << "</tbody></table>\n";
+}
+
 void Timings(std::ostream& html, const Diagnosis& d) {
     html << "<h2>Time per "
             "stage</h2>\n<table><thead><tr><th>stage</th><th>s</th></tr></thead><tbody>\n";
@@ -275,6 +290,7 @@ std::filesystem::path WriteDiagnosisReport(const Diagnosis& d, const std::string
     Baseline(html, d);
     Regions(html, d);
     Effects(html, d);
+    NotNamed(html, d);
     Unexplained(html, d);
     Figures(html, out_dir, figures, notes);
     Timings(html, d);

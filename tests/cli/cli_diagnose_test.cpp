@@ -253,6 +253,34 @@ TEST(CliDiagnose, APeriodicErrorAcrossTheBeamsIsAnEmpiricalTermOnTheBeamAndNoNam
               std::string::npos);
 }
 
+// Issue 22 part 1: a noise level needs residuals that are noise. The same 25 mm beam pattern,
+// with the empirical term switched off by a model file (no term can then explain it first):
+// noise_level gains BIC (-25,190 at the first round, docs/diagnose.md 4a) but the beam explains
+// 0.72 of the residual, so it is not named, and both --verbose and the summary say why.
+TEST(CliDiagnose, APeriodicErrorAcrossTheBeamsIsNotNamedNoiseLevelAndTheOutputSaysWhy) {
+    const TempDir dir("diagnose-not-noise");
+    ASSERT_EQ(RecordClearCharacterisation(dir / "clear").status, 0);
+    CopyWithBeamPattern(dir / "clear", dir / "rec", 25.0, 20.0);
+    const auto no_term =
+        dir.Write("no_term.yaml", "diagnose:\n  empirical:\n    min_explained_fraction: 1.0\n");
+    const auto out = dir / "d.json";
+    const CommandResult run =
+        RunSistr({"diagnose", (dir / "rec").string(), "--json", out.string(), "--model",
+                  no_term.string(), "--verbose", "--report", (dir / "report").string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto d = ReadJson(out);
+    for (const std::string& name : EffectNames(d)) EXPECT_NE(name, "noise_level") << run.out;
+    EXPECT_TRUE(d["mismatch"].get<bool>());
+    const std::string said = run.out + run.err;
+    EXPECT_NE(said.find("candidate noise_level: not named: the residual is not noise: a smooth "
+                        "function of beam explains"),
+              std::string::npos)
+        << said;
+    EXPECT_NE(said.find("not named: noise_level (estimated delta BIC"), std::string::npos) << said;
+    EXPECT_NE(ReadText(dir / "report/diagnosis.html").find("Candidates not named"),
+              std::string::npos);
+}
+
 TEST(CliDiagnose, AModelFileWithAnUnknownKeyIsRefusedNamingFileLineAndKey) {
     const TempDir dir("diagnose-model-bad");
     ASSERT_EQ(RecordClearCharacterisation(dir / "rec").status, 0);

@@ -83,7 +83,7 @@ def signatures(answer, res):
     nominal_sd = np.hypot(0.0111, res.unit_m / np.sqrt(12.0))
     scans_clean = not (set(effects) & {"range_bias", "range_scale", "warmup_drift", "noise_level",
                                        "mount_misalignment", "pose_latency", "mixed_pixels",
-                                       "obscurant"})
+                                       "obscurant"}) and not answer.get("outside")
     if scans_clean:
         med, sd, out = np.median(res.residual()), res.robust_sd(), res.outliers()
         checks.append((f"scans nominal: median {med * 1e3:+.2f} mm, sd {sd * 1e3:.2f} mm, "
@@ -167,7 +167,7 @@ def coverage(answers):
     values = defaultdict(set)
     pairs = nulls = 0
     for a in answers:
-        nulls += not a["effects"]
+        nulls += not a["effects"] and not a.get("outside")
         pairs += len(a["effects"]) >= 2
         for e in a["effects"]:
             values[e["name"]].add(json.dumps(e["params"], sort_keys=True))

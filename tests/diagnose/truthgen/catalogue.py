@@ -104,6 +104,10 @@ def _e(name, **params):
     return {"name": name, **params}
 
 
+def _o(name, **params):
+    return {"name": name, **params}
+
+
 def _deg(d):
     return math.radians(d)
 
@@ -114,6 +118,7 @@ SCENE_WHAT = {
     "posts": "downward scanner over posts, low boxes and a wire",
     "board": "level scanner facing a white board 3 m ahead (the characterisation)",
     "room": "level scanner among walls, a board, a pillar and crates",
+    "floor": "downward scanner over a bare floor",
 }
 MOTION_WHAT = {
     "xsweep": "sweeps along x with a step in y", "ysweep": "sweeps along y with a step in x",
@@ -228,4 +233,29 @@ def build():
     add("c33-urbanb-ygraded", 133, "urban_b",
         graded_speeds("y", 0.8, 4.8, [0.08, 0.11, 0.15, 0.3], start=(2.7, 0.8, 2.1)),
         None, 37.5, 0.0137, MOUNT_B, DOWN_RPY, [_e("stiction", axis="y", v_min=0.13)])
+    # Physics outside the table (outside.py), to tune the identifiability gates on (issue 22
+    # part 1): other seeds, magnitudes, scenes and motions than the held-out set's. The answer
+    # is no named effect; an empirical term or an unexplained region on the right variable.
+    add("c34-urban-xsweep", 134, "urban", x_sweep(1.3), None, 37.5, 0.0137, MOUNT_A, DOWN_RPY,
+        outside=[_o("axes_not_square", k=0.02)])
+    add("c35-posts-heights", 135, "posts", height_moves(1.4, 1.9), None, 37.5, 0.012, MOUNT_C,
+        DOWN_RPY, outside=[_o("range_quadratic", c_per_m=0.006)])
+    add("c36-urban-ysweep", 136, "urban", y_sweep(1.5), None, 37.5, 0.0137, MOUNT_A, DOWN_RPY,
+        outside=[_o("beam_periodic", amplitude_m=0.022, period_beams=31.0, phase_rad=1.1)])
+    add("c37-urbanb-xsweep", 137, "urban_b", x_sweep(1.6, speed=0.3), None, 37.5, 0.015,
+        MOUNT_B, DOWN_RPY, outside=[_o("incidence_bias", b_m=0.018)])
+    add("c38-posts-xsweep", 138, "posts", x_sweep(1.5), None, 37.5, 0.011, MOUNT_C, DOWN_RPY,
+        outside=[_o("carriage_vibration", amplitude_m=0.011, frequency_hz=3.3, phase_rad=0.7)])
+    add("c39-room-yawsweep", 139, "room", level_yaw_sweep(rate=0.3), None, 37.5, 0.0137,
+        MOUNT_LEVEL, LEVEL_RPY, outside=[_o("thermal_step", step_m=-0.032, t_step_s=11.0)])
+    add("c40-urbanb-ysweep", 140, "urban_b", y_sweep(1.2), None, 37.5, 0.0137, MOUNT_B,
+        DOWN_RPY, outside=[_o("angle_scale", epsilon=0.01)])
+    # The two the issue names: smoke over a scanner that never moves, above a floor with no
+    # depth edge (no latency or footprint can show there); and rig axes not square over posts.
+    add("c41-floor-hold", 141, "floor", Trajectory(_down(2.5, 2.5)).hold(36.0), 36.0, 37.5,
+        0.0137, MOUNT_A, DOWN_RPY, [_obscurant(11.0, 9.0, 27.0, 50, 310)],
+        scene_def={"format": "sistr-scene/1", "floor_z": 0.0, "boxes": [], "cylinders": [],
+                   "wires": []})
+    add("c42-urbanb-xbackforth", 142, "urban_b", back_and_forth_x(2.4, reps=2), None, 37.5,
+        0.0137, MOUNT_B, DOWN_RPY, outside=[_o("axes_not_square", k=-0.016)])
     return c

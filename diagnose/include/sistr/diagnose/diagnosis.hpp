@@ -78,6 +78,15 @@ struct ResidualImage {
     std::vector<float> values;
 };
 
+// Issue 22 part 1: a candidate that would have been named (its estimated delta BIC clears the
+// margin) but that the recording cannot show, and why (docs/diagnose.md section 4b). For the
+// terminal and the report; not in the JSON (spec section 6 has no place for it).
+struct CandidateNotNamed {
+    std::string candidate;  // "noise_level", "stiction:x", "empirical:beam"
+    double estimated_delta_bic = 0.0;
+    std::string why;
+};
+
 struct StageTime {
     std::string stage;
     double seconds = 0.0;
@@ -89,6 +98,7 @@ struct Diagnosis {
     std::vector<DiagnosisRegion> regions;
     std::vector<DiagnosedEffect> effects;
     std::vector<UnexplainedRegion> unexplained;
+    std::vector<CandidateNotNamed> not_named;  // in the order the rounds met them
     std::vector<StageTime> timings;
     // For the report: residuals before and after, as images and as samples for histograms.
     ResidualImage residual_before, residual_after;

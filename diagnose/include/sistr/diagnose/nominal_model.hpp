@@ -85,6 +85,21 @@ struct NominalModel {
         double min_explained_fraction = 0.0;
         bool operator==(const Empirical&) const = default;
     } empirical;
+    // diagnose.identify: when the recording can show an effect at all (issue 22 part 1; the
+    // gates of docs/diagnose.md section 4b).
+    struct Identify {
+        double noise_max_explained_fraction = 0.0;  // noise_level: the residual is noise
+        double shape_max_excess_fraction = 0.0;     // bias, scale, drift: the form fits the shape
+        double mount_max_explained_fraction = 0.0;  // mount: nothing left on incidence or range
+        double latency_moved_sigmas = 0.0;          // pose_latency: a prediction visibly moved
+        int latency_min_moved = 0;                  //   in this many samples of the fit subset
+        double edge_step_m = 0.0;                   // mixed_pixels: a depth edge under a beam
+        int mixed_min_edge_beams = 0;               //   under this many straddling beams
+        double smoke_min_shortfall = 0.0;           // obscurant: short returns this share short
+        double stiction_max_moved_fraction = 0.0;   // stiction: the encoders still there
+        double stiction_min_sigmas = 0.0;           //   where the band's motion is this visible
+        bool operator==(const Identify&) const = default;
+    } identify;
     std::filesystem::path file;  // where it was read from; empty: the built-in model
     bool operator==(const NominalModel&) const = default;
 };
