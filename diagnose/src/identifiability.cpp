@@ -66,8 +66,12 @@ double HeldOutFormFraction(const std::vector<double>& x, const std::vector<doubl
     return ss_tot > 0.0 ? std::clamp(1.0 - ss_res / ss_tot, 0.0, 1.0) : 0.0;
 }
 
-Basis Constant() { return {[](double) { return 1.0; }}; }
-Basis Line() { return {[](double) { return 1.0; }, [](double x) { return x; }}; }
+Basis Constant() {
+    return {[](double) { return 1.0; }};
+}
+Basis Line() {
+    return {[](double) { return 1.0; }, [](double x) { return x; }};
+}
 // A constant and a settling exponential from t0, the warm-up drift's form.
 std::vector<Basis> Settling(double t0) {
     std::vector<Basis> out;
@@ -186,9 +190,9 @@ std::string IdentifiabilityGates::ShapeFits(const Candidate& c) {
             const Shape shape = ShapeOn(s_, model, residual, r, test.v, test.forms);
             if (shape.Excess() < limit) continue;
             return "its form does not fit the shape: after it a smooth function of " +
-                   std::string(VariableName(test.v)) + " still explains " +
-                   Share(shape.smooth) + " of the residual, the table's forms there " +
-                   Share(shape.forms) + " (the excess must be under " + Share(limit) + ")";
+                   std::string(VariableName(test.v)) + " still explains " + Share(shape.smooth) +
+                   " of the residual, the table's forms there " + Share(shape.forms) +
+                   " (the excess must be under " + Share(limit) + ")";
         }
     }
     return {};

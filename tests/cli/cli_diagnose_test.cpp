@@ -262,7 +262,7 @@ TEST(CliDiagnose, APeriodicErrorAcrossTheBeamsIsNotNamedNoiseLevelAndTheOutputSa
     ASSERT_EQ(RecordClearCharacterisation(dir / "clear").status, 0);
     CopyWithBeamPattern(dir / "clear", dir / "rec", 25.0, 20.0);
     const auto no_term =
-        dir.Write("no_term.yaml", "diagnose:\n  empirical:\n    min_explained_fraction: 1.0\n");
+        dir.Write("no_term.yaml", "diagnose:\n  empirical:\n    min_explained_fraction: 0.99\n");
     const auto out = dir / "d.json";
     const CommandResult run =
         RunSistr({"diagnose", (dir / "rec").string(), "--json", out.string(), "--model",
