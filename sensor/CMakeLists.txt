@@ -15,6 +15,7 @@ sistr_add_library(sensor SOURCES
     src/lms_config_messages.cpp
     src/lms_mode_messages.cpp
     src/lms_measuring_mode.cpp
+    src/lms_field_flags.cpp
     src/lms_output_mode.cpp
     src/lms_output_composer.cpp
     src/lms_stream.cpp

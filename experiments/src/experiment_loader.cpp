@@ -42,7 +42,15 @@ Experiment ReadExperiment(const YamlFields& y, const YAML::Node& root) {
         const std::string problem = sensor::OutputProblem(
             e.sensor_link.output,
             sensor::LmsVariant::FromDegrees(e.sensor.fov_deg, e.sensor.res_deg, true));
-        if (!problem.empty()) y.Fail(root["sensor"], "sensor", "the LMS200 refuses " + problem);
+        if (!problem.empty()) {
+            // Named at the key that asks for it: a sample count is the mean's, else the range.
+            const auto& out = e.sensor_link.output;
+            const bool samples_wrong = out.Mean() && (out.samples < sensor::kLmsMinMeanSamples ||
+                                                      out.samples > sensor::kLmsMaxMeanSamples);
+            const char* key = samples_wrong ? "mean" : "subrange";
+            y.Fail(root["sensor"][key], std::string("sensor.") + key,
+                   "the LMS200 refuses " + problem);
+        }
     }
     if (root["scene"]) {
         std::filesystem::path scene = y.String(root["scene"], "scene");

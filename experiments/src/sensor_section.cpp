@@ -86,6 +86,16 @@ recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
     }
     if (node["max_range_m"])
         sensor.max_range_m = y.PositiveNumber(node["max_range_m"], "sensor.max_range_m");
+    // The emulated unit reports ranges in the 8 m / 80 m modes' 13 bits (8182 units, 8183 and
+    // up are its codes): 8.182 m in mm, 81.82 m in cm (docs/lms200.md, the 80 m range).
+    const bool mm = sensor.units == recording::RangeUnit::kMillimetre;
+    const double reach_m = mm ? 8.182 : 81.82;
+    if (sensor.max_range_m > reach_m) {
+        y.Fail(node["max_range_m"], "sensor.max_range_m",
+               "expected at most " + std::string(mm ? "8.182 (mm" : "81.82 (cm") +
+                   ": the LMS200's 8 m / 80 m range; units: cm for up to 80 m), got " +
+                   std::to_string(sensor.max_range_m));
+    }
     if (node["mount"]) sensor.mount = y.PoseOf(node["mount"], "sensor.mount");
     return sensor;
 }

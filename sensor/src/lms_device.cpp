@@ -1,5 +1,6 @@
 #include "sistr/sensor/lms_device.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "lms_output_composer.hpp"
@@ -131,15 +132,22 @@ void LmsDevice::Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& o
         }
         case kLmsScanRequest: {
             const auto scan = DecodeScanRequest(request);
+            // 30 01 is the only 0x30 request the reference and the drivers know.
             if (!scan || scan.value.kind != 0x01) return nak();
-            MeasuredScan latest = latest_scan_;
-            const int n = Variant().BeamCount();
-            if (static_cast<int>(latest.values.size()) != n) latest.values.assign(n, kLmsNotValid);
-            const std::vector<std::uint8_t> telegram = ScanTelegram(latest, latest_index_);
-            out.bytes.push_back(kLmsAck);
-            out.bytes.insert(out.bytes.end(), telegram.begin(), telegram.end());
-            ++counters_.requests;
-            return;
+            return Reply(OnRequestTelegram(LmsOutput{}), out);
+        }
+        case kLmsMeanValuesRequest:
+        case kLmsSubRangeRequest:
+        case kLmsMeanSubRangeRequest: {
+            const std::optional<LmsOutput> output = OutputOfRequest(request);
+            if (!output) return nak();
+            // A request is refused as a malformed one is: the telegram listing gives these
+            // requests no reply code for "fault" (0x20's 02).
+            if (!OutputProblem(*output, Variant()).empty()) {
+                NoteError(kLmsErrorRequestRejected);
+                return nak();
+            }
+            return Reply(OnRequestTelegram(*output), out);
         }
         case kLmsStatusRequest: {
             if (request.size() != 1) return nak();
@@ -168,6 +176,7 @@ void LmsDevice::Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& o
             if (wanted.Valid()) {
                 angle_deg_ = variant.value.angle_deg;
                 resolution_cdeg_ = variant.value.resolution_cdeg;
+                history_.clear();
                 // A sub-range the new variant does not have ends the stream; a mean restarts.
                 if (!OutputProblem(Output(), Variant()).empty()) {
                     mode_ = kLmsModeOnRequest;
@@ -213,6 +222,8 @@ detail::ComposeContext LmsDevice::Context(std::uint8_t real_time_index) const {
     detail::ComposeContext context;
     context.variant = Variant();
     context.measuring_mode = FindMeasuringMode(config_.measuring_mode);
+    context.flags =
+        MakeFlagRule(device_config_.fields, context.variant.MetresPerUnit(), config_.availability);
     if (SendsRealTimeIndex()) context.real_time_index = real_time_index;
     return context;
 }
@@ -231,8 +242,34 @@ std::optional<std::vector<std::uint8_t>> LmsDevice::StreamTelegram(const Measure
 }
 
 void LmsDevice::SetLatestScan(const MeasuredScan& scan, std::uint8_t real_time_index) {
-    latest_scan_ = scan;
+    if (static_cast<int>(scan.values.size()) != Variant().BeamCount()) return;
+    if (history_.size() >= static_cast<std::size_t>(kLmsMaxMeanSamples)) history_.pop_front();
+    history_.push_back(scan);
     latest_index_ = real_time_index;
+}
+
+std::vector<std::uint8_t> LmsDevice::OnRequestTelegram(const LmsOutput& output) const {
+    // Scans of another variant (before a 0x3B) are not averaged with this one's.
+    const int n = Variant().BeamCount();
+    std::vector<const MeasuredScan*> scans;
+    for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+        if (static_cast<int>(it->values.size()) != n) break;
+        scans.insert(scans.begin(), &*it);
+        if (static_cast<int>(scans.size()) >= std::max(1, output.samples)) break;
+    }
+    const MeasuredScan not_valid{
+        0.0, std::vector<std::uint16_t>(static_cast<std::size_t>(n), kLmsNotValid)};
+    if (scans.empty()) scans.push_back(&not_valid);
+    // A mean over fewer scans than asked (the unit has not measured n yet) says so in its
+    // samples byte.
+    LmsOutput composed = output;
+    if (composed.Mean()) composed.samples = static_cast<int>(scans.size());
+    detail::LmsOutputComposer composer;
+    composer.Reset(composed);
+    std::optional<std::vector<std::uint8_t>> payload;
+    for (const MeasuredScan* scan : scans)
+        payload = composer.Compose(*scan, 0, Context(latest_index_));
+    return *payload;
 }
 
 }  // namespace sistr::sensor

@@ -8,15 +8,17 @@
 namespace sistr::sensor {
 namespace {
 
-// sicktoolbox _extractSickMeasurementValues: the range mask and the flag bits of each mode.
+// sicktoolbox _extractSickMeasurementValues: the range mask and the flag bits of each mode
+// (0x00: bit 13 field A, 14 field B, 15 dazzle, as the reference's "Measured values" has them;
+// 0x02: 13 A, 14 B, 15 C; 0x04: 14 A, 15 B; 0x06: 15 A).
 constexpr std::array<LmsMeasuringMode, 8> kModes{{
-    {0x00, 13, 0xE000, "8 m / 80 m; fields A, B and dazzle"},
+    {0x00, 13, 0xE000, "8 m / 80 m; fields A, B and dazzle", 0x2000, 0x4000, 0, 0x8000},
     {0x01, 13, 0xE000, "8 m / 80 m; reflector bits in 8 levels"},
-    {0x02, 13, 0xE000, "8 m / 80 m; fields A, B and C"},
+    {0x02, 13, 0xE000, "8 m / 80 m; fields A, B and C", 0x2000, 0x4000, 0x8000, 0},
     {0x03, 14, 0xC000, "16 m; reflector bits in 4 levels"},
-    {0x04, 14, 0xC000, "16 m; fields A and B"},
+    {0x04, 14, 0xC000, "16 m; fields A and B", 0x4000, 0x8000, 0, 0},
     {0x05, 15, 0x8000, "32 m; reflector bit in 2 levels"},
-    {0x06, 15, 0x8000, "32 m; field A"},
+    {0x06, 15, 0x8000, "32 m; field A", 0x8000, 0, 0, 0},
     {0x0F, 16, 0x0000, "32 m; immediate, no flags"},
 }};
 

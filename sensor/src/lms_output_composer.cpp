@@ -18,7 +18,9 @@ MeasuredValues LmsOutputComposer::Block(std::vector<std::uint16_t> values_13bit,
     MeasuredValues block;
     block.interlace_index = interlace_index;
     block.millimetres = context.variant.millimetres;
-    for (std::uint16_t& v : values_13bit) v = EncodeRangeForMode(v, *context.measuring_mode);
+    for (std::uint16_t& v : values_13bit) {
+        v = EncodeValueForMode(v, *context.measuring_mode, context.flags);
+    }
     block.values = std::move(values_13bit);
     block.real_time_index = context.real_time_index;
     return block;

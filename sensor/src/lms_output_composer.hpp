@@ -1,7 +1,7 @@
 #pragma once
 // Turns the emulated unit's sweeps into the telegrams of its measured-value mode
 // (lms_output_mode.hpp): every scan, a slice of it, the mean of n scans, or one mirror sweep's
-// interlaced share. Values are re-encoded for the configured measuring mode.
+// interlaced share. Values are re-encoded for the configured measuring mode, with its flags.
 //
 // Means are of the scans the source measured (smoke returns included), per beam over the
 // samples that carry a range, rounded half up to the unit; a beam with no range in any sample
@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "sistr/sensor/lms_field_flags.hpp"
 #include "sistr/sensor/lms_measuring_mode.hpp"
 #include "sistr/sensor/lms_output_mode.hpp"
 #include "sistr/sensor/scan_source.hpp"
@@ -20,6 +21,7 @@ namespace sistr::sensor::detail {
 struct ComposeContext {
     LmsVariant variant;
     const LmsMeasuringMode* measuring_mode = nullptr;
+    LmsFlagRule flags;                            // field and dazzle bits (lms_field_flags.hpp)
     std::optional<std::uint8_t> real_time_index;  // appended when the configuration asks
 };
 

@@ -145,6 +145,33 @@ ModeChange ModeChangeOf(const LmsOutput& output) {
     return change;
 }
 
+std::vector<std::uint8_t> EncodeOnRequest(const LmsOutput& output) {
+    const std::uint8_t code = output.mode == LmsOutputMode::kMeanValues ? kLmsMeanValuesRequest
+                              : output.mode == LmsOutputMode::kSubRange ? kLmsSubRangeRequest
+                              : output.mode == LmsOutputMode::kMeanSubRange
+                                  ? kLmsMeanSubRangeRequest
+                                  : std::uint8_t{0};
+    if (code == 0) {
+        throw Error(std::string("LMS200 output: ") + DescribeOutput(output) +
+                    " has no on-request telegram (all values: 30 01; partial scans: streamed)");
+    }
+    std::vector<std::uint8_t> request = Encode(ModeChangeOf(output));
+    request.erase(request.begin(), request.begin() + 2);  // 20 and the mode byte
+    request.insert(request.begin(), code);
+    return request;
+}
+
+std::optional<LmsOutput> OutputOfRequest(Payload request) {
+    if (request.empty()) return std::nullopt;
+    const std::uint8_t mode = request[0] == kLmsMeanValuesRequest     ? kLmsModeMeanValues
+                              : request[0] == kLmsSubRangeRequest     ? kLmsModeSubRange
+                              : request[0] == kLmsMeanSubRangeRequest ? kLmsModeMeanSubRange
+                                                                      : std::uint8_t{0};
+    if (mode == 0) return std::nullopt;
+    ModeChange change{mode, "", {request.begin() + 1, request.end()}};
+    return OutputOfModeChange(change);
+}
+
 std::string OutputProblem(const LmsOutput& output, const LmsVariant& variant) {
     if (output.Mean() &&
         (output.samples < kLmsMinMeanSamples || output.samples > kLmsMaxMeanSamples)) {

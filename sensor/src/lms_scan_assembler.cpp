@@ -70,6 +70,8 @@ LmsScanAssembler::Result LmsScanAssembler::Merge(const MeasuredValues& part, Mea
     const auto n = static_cast<std::size_t>(variant_.BeamCount());
     const std::size_t expected = (n - static_cast<std::size_t>(j) + s - 1) / s;
     if (part.values.size() != expected) return Result::kMalformed;
+    if (j == 0) synchronised_ = true;
+    if (!synchronised_) return Result::kPart;  // the scan began before the stream did
     if (j == 0 || merging_.values.size() != n) {
         merging_ = part;
         merging_.values.assign(n, mode_->RangeMask());

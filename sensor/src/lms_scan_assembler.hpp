@@ -4,7 +4,9 @@
 //   sub-ranges: the values outside first..last are "not valid" (recorded as 0, no return);
 //   partial scans: the S interlaced sweeps of one scan (interlace index i places its values at
 //     beams j, j + S, ... with j = i * S / 4) merge into one scan once all S have arrived in
-//     order; a scan missing a sweep is not delivered and counts as incomplete.
+//     order; a scan missing a sweep is not delivered and counts as incomplete. A stream that
+//     starts mid-scan (the first sweep that arrives is not offset 0) is not a loss: its sweeps
+//     are skipped until the first offset-0 sweep, which starts the first merge.
 // Values keep the measuring mode's range bits, flags dropped, the mode's special codes kept
 // (RecordedRange(v, mode) maps them for the recording).
 #include <cstdint>
@@ -35,7 +37,8 @@ class LmsScanAssembler {
     const LmsMeasuringMode* mode_;
     int sweeps_per_scan_;
     MeasuredValues merging_;
-    unsigned received_ = 0;  // bit j: sweep j of the scan being merged
+    unsigned received_ = 0;      // bit j: sweep j of the scan being merged
+    bool synchronised_ = false;  // an offset-0 sweep has arrived
 };
 
 }  // namespace sistr::sensor::detail

@@ -10,8 +10,10 @@ sistr_add_test(sensor_tests SOURCES
 # sensor: the LMS200 codec and emulated device (lms_*_test.cpp).
 sistr_add_test(sensor_protocol_tests
     SOURCES lms_crc_test.cpp lms_messages_test.cpp lms_stream_test.cpp lms_device_test.cpp
-        lms_modes_test.cpp
+        lms_modes_test.cpp lms_flags_test.cpp lms_on_request_test.cpp lms_scan_assembler_test.cpp
     LIBS sistr::sensor)
+# The partial-scan merge is the logger's private part (sensor/src/lms_scan_assembler.hpp).
+target_include_directories(sensor_protocol_tests PRIVATE ${PROJECT_SOURCE_DIR}/sensor/src)
 
 # Emulator and logger: links, in-process over TCP, and in separate processes (pty, TCP).
 sistr_add_test(sensor_link_tests

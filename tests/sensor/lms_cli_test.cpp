@@ -1,6 +1,7 @@
 // sistr lms-emulator and sistr lms-log as a user runs them: two processes over TCP, a scans.csv.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -41,6 +42,111 @@ TEST(LmsCli, LogsFiveScansFromTheStandaloneEmulatorToScansCsv) {
     EXPECT_EQ(rows, 5);
     emulator.Signal(SIGTERM);
     EXPECT_EQ(emulator.Wait(std::chrono::seconds(10)), std::optional<int>(0));
+}
+
+// The emulator's TCP address, from its first line.
+std::string EmulatorAddress(sistr::testing::ChildProcess& emulator) {
+    const auto line = emulator.ReadLine(std::chrono::seconds(10));
+    const std::string prefix = "lms emulator: tcp ";
+    if (!line || line->rfind(prefix, 0) != 0) return "";
+    return line->substr(prefix.size());
+}
+
+struct CsvScans {
+    std::size_t columns = 0;
+    std::vector<std::vector<double>> rows;  // t, r0, r1, ...
+};
+
+CsvScans ReadCsv(const std::string& file) {
+    CsvScans c;
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    c.columns = sistr::recording::SplitCsvLine(line).size();
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        for (const auto f : sistr::recording::SplitCsvLine(line))
+            row.push_back(std::stod(std::string(f)));
+        c.rows.push_back(std::move(row));
+    }
+    return c;
+}
+
+// lms-log against a fresh standalone emulator (wall clock, 500000 baud) with `options`.
+struct Logged {
+    sistr::testing::CommandResult result;
+    CsvScans scans;
+};
+Logged LogWith(const std::vector<std::string>& emulator_options,
+               const std::vector<std::string>& options) {
+    std::vector<std::string> emulator_args{SISTR_CLI_PATH, "lms-emulator", "--tcp", "0"};
+    emulator_args.insert(emulator_args.end(), emulator_options.begin(), emulator_options.end());
+    sistr::testing::ChildProcess emulator(emulator_args);
+    const std::string address = EmulatorAddress(emulator);
+    EXPECT_FALSE(address.empty());
+    sistr::testing::TempDir dir("lms_cli_modes");
+    const std::string csv = (dir / "scans.csv").string();
+    std::vector<std::string> args{SISTR_CLI_PATH, "lms-log", "--tcp", address, "--out", csv};
+    args.insert(args.end(), options.begin(), options.end());
+    Logged logged{sistr::testing::RunCommand(args), ReadCsv(csv)};
+    emulator.Signal(SIGTERM);
+    EXPECT_EQ(emulator.Wait(std::chrono::seconds(10)), std::optional<int>(0));
+    return logged;
+}
+
+TEST(LmsCli, LogsTheMeanOfFiveScansOfTheFloor) {
+    const Logged r = LogWith({}, {"--scans", "3", "--mean", "5"});
+    ASSERT_EQ(r.result.status, 0) << r.result.err;
+    EXPECT_NE(r.result.out.find(", mean of 5 scans"), std::string::npos) << r.result.out;
+    EXPECT_NE(r.result.out.find("3 scans, 0 dropped"), std::string::npos) << r.result.out;
+    ASSERT_EQ(r.scans.columns, 362u);
+    ASSERT_EQ(r.scans.rows.size(), 3u);
+    for (std::size_t k = 0; k < r.scans.rows.size(); ++k) {
+        const auto& row = r.scans.rows[k];
+        // The floor 2 m below; one scan's noise (sd 11.1 mm in the demo source) shrinks by
+        // sqrt(5) in a mean: 27 mm is 5.4 sd of the mean.
+        EXPECT_NEAR(row[1 + 180], 2000.0, 27.0);
+        // A mean is of 5 scans of two sweeps: 10 sweeps (0.133 s) apart.
+        if (k > 0) EXPECT_NEAR(row[0] - r.scans.rows[k - 1][0], 10.0 / 75.0, 1e-9);
+    }
+}
+
+TEST(LmsCli, LogsValues170To190AndRecordsTheOtherBeamsAsNoReturn) {
+    const Logged r = LogWith({}, {"--scans", "4", "--subrange", "170-190"});
+    ASSERT_EQ(r.result.status, 0) << r.result.err;
+    EXPECT_NE(r.result.out.find(", values 170-190"), std::string::npos) << r.result.out;
+    ASSERT_EQ(r.scans.rows.size(), 4u);
+    for (const auto& row : r.scans.rows) {
+        for (int b = 0; b < 361; ++b) {
+            const double range = row[static_cast<std::size_t>(1 + b)];
+            // Values 170..190 are beams 169..189, within 5 deg of straight down.
+            if (b >= 169 && b <= 189) {
+                EXPECT_NEAR(range, 2000.0, 60.0) << b;
+            } else {
+                EXPECT_EQ(range, 0.0) << b;
+            }
+        }
+    }
+}
+
+TEST(LmsCli, MergesQuarterDegreePartialScansWithoutADroppedScan) {
+    const Logged r = LogWith({"--variant", "100/0.25"},
+                             {"--variant", "100/0.25", "--scans", "8", "--partial-scans"});
+    ASSERT_EQ(r.result.status, 0) << r.result.err;
+    EXPECT_NE(r.result.out.find(", partial scans (merged)"), std::string::npos) << r.result.out;
+    // A log that joins mid-scan waits for the next offset-0 sweep: no scan counts as dropped.
+    EXPECT_NE(r.result.out.find("8 scans, 0 dropped"), std::string::npos) << r.result.out;
+    ASSERT_EQ(r.scans.columns, 402u);
+    ASSERT_EQ(r.scans.rows.size(), 8u);
+    for (std::size_t k = 0; k < r.scans.rows.size(); ++k) {
+        const auto& row = r.scans.rows[k];
+        for (int b = 0; b < 401; ++b) {
+            // Every beam, from each of the four interlaced sweeps, sees the floor 2 m below.
+            const double angle = (b - 200) * 0.25 * M_PI / 180.0;
+            EXPECT_NEAR(row[static_cast<std::size_t>(1 + b)], 2000.0 / std::cos(angle), 60.0) << b;
+        }
+        if (k > 0) EXPECT_NEAR(row[0] - r.scans.rows[k - 1][0], 4.0 / 75.0, 1e-9);
+    }
 }
 
 }  // namespace

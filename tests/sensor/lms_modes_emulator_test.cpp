@@ -131,12 +131,15 @@ TEST(LmsModesEndToEnd, TheLoggerRefusesASubRangePastTheLastValueBeforeConnecting
     EXPECT_THROW(LmsLogger logger(config), Error);
 }
 
-// Telegrams per second of wall time, from the first to the k-th arrival.
-double WallRate(LmsOutput output, std::uint64_t k) {
+// Scans delivered per second of wall time, from the first to the k-th arrival.
+// `dropped`, when given, receives the logger's dropped-scan count.
+double WallRate(LmsOutput output, std::uint64_t k, int baud = 38400,
+                LmsVariant variant = {180, 50, true}, std::uint64_t* dropped = nullptr) {
     SweepStampSource source;
-    LmsEmulator emulator(source, {{}, LmsClockMode::kWall});
+    LmsEmulator emulator(source, {{variant}, LmsClockMode::kWall});
     const int port = emulator.StartTcp(0);
-    const Logged r = Log(Config(port, 38400, {180, 50, true}, output, true), k);
+    const Logged r = Log(Config(port, baud, variant, output, true), k);
+    if (dropped != nullptr) *dropped = r.counters.dropped_scans;
     emulator.Stop();
     EXPECT_EQ(r.scans.size(), k);
     return static_cast<double>(k - 1) / (r.infos.back().arrival_s - r.infos.front().arrival_s);
@@ -158,6 +161,16 @@ TEST(LmsModesWallClock, At38400BaudValues1To10ArriveWithEveryScan) {
     // 35 bytes framed (LEN 29: B7, first, last, count, 20, index, status): 9.1 ms < 26.7 ms.
     const double expected = 75.0 / 2.0;
     EXPECT_NEAR(WallRate(MakeOutput(0, 1, 10, false), 40), expected, 0.05 * expected);
+}
+
+TEST(LmsModesWallClock, At500000BaudEveryQuarterDegreeSweepArrivesAndMergesAt18Point75PerSecond) {
+    // 100 / 0.25 deg partial scans: 101 or 100 values + index, 213 or 211 bytes framed, 4.3 ms
+    // on the line against 13.3 ms a sweep, so all 75 sweeps/s arrive; four make a scan.
+    const double expected = 75.0 / 4.0;
+    std::uint64_t dropped = 1;
+    EXPECT_NEAR(WallRate(MakeOutput(0, 0, 0, true), 20, 500000, {100, 25, true}, &dropped),
+                expected, 0.05 * expected);
+    EXPECT_EQ(dropped, 0u);
 }
 
 }  // namespace modes_test

@@ -36,6 +36,13 @@ std::uint8_t ModeResult(LmsDevice& device, const Bytes& request) {
 // The payload of a framed telegram (STX, ADDR, LEN lo hi | payload | CRC lo hi).
 Bytes PayloadOf(const Bytes& telegram) { return {telegram.begin() + 4, telegram.end() - 2}; }
 
+// Fields off: these tests look at the ranges alone (lms_flags_test.cpp checks the flag bits).
+LmsDeviceConfig WithoutFields(LmsVariant variant = LmsDeviceConfig{}.variant) {
+    LmsDeviceConfig config{variant};
+    config.fields = {0.0, 0.0, 0.0};
+    return config;
+}
+
 MeasuredScan Scan(std::size_t n, std::uint16_t value) { return {0.0, std::vector(n, value)}; }
 
 TEST(LmsModeRequests, AreTheBytesSicktoolboxSends) {
@@ -84,7 +91,7 @@ TEST(LmsModeTelegrams, MeanSubRangeBFHasSamplesFirstLastThenTheCountWord) {
 }
 
 TEST(LmsDeviceModes, MeanValuesAreTheRoundedMeansOfTheScansMeasured) {
-    LmsDevice device;  // 180 / 0.5, mm
+    LmsDevice device(WithoutFields());  // 180 / 0.5, mm
     ASSERT_EQ(ModeResult(device, {0x20, 0x26, 0x03}), kLmsModeOk);
     EXPECT_TRUE(device.Streaming());
     // Beam 0: 1000, 1001, 1003 -> 1001.33 -> 1001; beam 1: 2000, 2001, 2002 -> 2001; beam 2:
@@ -117,7 +124,7 @@ TEST(LmsDeviceModes, MeanValuesAreTheRoundedMeansOfTheScansMeasured) {
 }
 
 TEST(LmsDeviceModes, SubRangeSendsExactlyValuesFirstToLast) {
-    LmsDevice device;
+    LmsDevice device(WithoutFields());
     ASSERT_EQ(ModeResult(device, {0x20, 0x27, 0x05, 0x00, 0x07, 0x00}), kLmsModeOk);
     MeasuredScan s = Scan(361, 0);
     for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<std::uint16_t>(i);
@@ -155,7 +162,7 @@ TEST(LmsDeviceModes, AnUnknownModeByteIsAFault) {
 }
 
 TEST(LmsDeviceModes, PartialScansAtQuarterDegreeCarryFourOffsetsThatMergeIntoTheFullScan) {
-    LmsDevice device(LmsDeviceConfig{LmsVariant{100, 25, true}});
+    LmsDevice device(WithoutFields(LmsVariant{100, 25, true}));
     ASSERT_EQ(ModeResult(device, {0x20, 0x2A}), kLmsModeOk);
     EXPECT_EQ(device.SweepsPerMeasurement(), 1);
     MeasuredScan s = Scan(401, 0);

@@ -10,12 +10,14 @@
 // unit refuses (a parameter out of range, a mode change or configuration it does not take) is
 // answered with its refusal code and noted for the error request 0x32.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "sistr/sensor/lms_field_flags.hpp"
 #include "sistr/sensor/lms_messages.hpp"
 #include "sistr/sensor/lms_output_mode.hpp"
 #include "sistr/sensor/lms_stream.hpp"
@@ -31,16 +33,18 @@ struct ComposeContext;
 // The 0x32 reply's (type, number) pairs the emulator notes. The reference gives the pairs'
 // layout only; these numbers are the emulator's own, one per kind of refusal.
 inline constexpr std::uint8_t kLmsErrorTypeTelegram = 0x01;
-inline constexpr std::uint8_t kLmsErrorBadCrc = 0x01;          // a request failed its CRC
-inline constexpr std::uint8_t kLmsErrorModeRejected = 0x02;    // 0x20 answered 01 or 02
-inline constexpr std::uint8_t kLmsErrorConfigRejected = 0x03;  // 0x77 answered 00
-inline constexpr std::size_t kLmsMaxErrorEntries = 16;         // older ones are dropped
+inline constexpr std::uint8_t kLmsErrorBadCrc = 0x01;           // a request failed its CRC
+inline constexpr std::uint8_t kLmsErrorModeRejected = 0x02;     // 0x20 answered 01 or 02
+inline constexpr std::uint8_t kLmsErrorConfigRejected = 0x03;   // 0x77 answered 00
+inline constexpr std::uint8_t kLmsErrorRequestRejected = 0x04;  // 0x36/37/3F NAKed: bad range
+inline constexpr std::size_t kLmsMaxErrorEntries = 16;          // older ones are dropped
 
 struct LmsDeviceConfig {
     LmsVariant variant;        // angle, resolution and units at power-on
     int power_on_baud = 9600;  // reference: "Power-on baud rate 9600"
     std::string type = "LMS200;30106";
     std::uint8_t availability = 0;  // configuration block C at power-on
+    LmsFields fields{};             // what sets the field bits (lms_field_flags.hpp)
 };
 
 struct LmsDeviceOutput {
@@ -89,13 +93,15 @@ class LmsDevice {
     // (counted from 1) in the current mode, or nullopt while a mean is still incomplete.
     std::optional<std::vector<std::uint8_t>> StreamTelegram(const MeasuredScan& scan,
                                                             std::int64_t sweep);
-    // The scan a 0x30 request is answered with (none yet: every value 8191, not valid).
+    // The scan a 0x30 request is answered with (none yet: every value 8191, not valid). The
+    // newest 250 are kept for the on-request means (0x36, 0x3F: the newest n of them).
     void SetLatestScan(const MeasuredScan& scan, std::uint8_t real_time_index);
 
   private:
     void Answer(std::span<const std::uint8_t> request, LmsDeviceOutput& out);
     ModeReply ChangeMode(const ModeChange& change, LmsDeviceOutput& out);
     void Reply(std::span<const std::uint8_t> payload, LmsDeviceOutput& out);
+    std::vector<std::uint8_t> OnRequestTelegram(const LmsOutput& output) const;
     void NoteError(std::uint8_t number);
     detail::ComposeContext Context(std::uint8_t real_time_index) const;
     bool AcceptsConfig(const LmsConfig& c) const;
@@ -107,7 +113,7 @@ class LmsDevice {
     std::uint16_t angle_deg_;
     std::uint16_t resolution_cdeg_;
     LmsConfig config_;
-    MeasuredScan latest_scan_;
+    std::deque<MeasuredScan> history_;  // newest last, at most kLmsMaxMeanSamples
     std::uint8_t latest_index_ = 0;
     LmsDeviceCounters counters_;
     std::unique_ptr<detail::LmsOutputComposer> composer_;

@@ -13,6 +13,12 @@ struct LmsMeasuringMode {
     int range_bits = 13;
     std::uint16_t flag_mask = 0;  // the bits above the range: fields, dazzle or reflector levels
     const char* name = "";
+    // Where the mode puts each flag (0: the mode does not carry it). The reflector modes carry
+    // reflector levels instead, which the emulator leaves at 0 (it models no reflectivity).
+    std::uint16_t field_a_bit = 0;
+    std::uint16_t field_b_bit = 0;
+    std::uint16_t field_c_bit = 0;
+    std::uint16_t dazzle_bit = 0;
 
     std::uint16_t RangeMask() const { return static_cast<std::uint16_t>((1u << range_bits) - 1u); }
     // The special codes sit at the top of the range bits: in the 13-bit modes 8183 (above the
@@ -29,8 +35,8 @@ struct LmsMeasuringMode {
 const LmsMeasuringMode* FindMeasuringMode(std::uint8_t code);
 
 // A value of the scan source (13-bit convention: a range, or a special code >= 8183) as the
-// device sends it in `mode`: codes moved to the mode's, flags clear (the emulator evaluates no
-// fields).
+// device sends it in `mode`: codes moved to the mode's, flags clear (lms_field_flags.hpp adds
+// them).
 std::uint16_t EncodeRangeForMode(std::uint16_t value_13bit, const LmsMeasuringMode& mode);
 
 // The recording's range of one value sent in `mode` (0 = no return): the range bits, with the

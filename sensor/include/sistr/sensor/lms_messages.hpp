@@ -30,6 +30,15 @@ inline constexpr std::uint8_t kLmsMeasuredValues = 0xB0;  // reply to 0x30, and 
 inline constexpr std::uint8_t kLmsMeanValues = 0xB6;
 inline constexpr std::uint8_t kLmsSubRangeValues = 0xB7;
 inline constexpr std::uint8_t kLmsMeanSubRangeValues = 0xBF;
+// The same three outputs on request, one telegram per request: the LMS2xx telegram listing's
+// "request mean measured values", "request measured value sub-range" and "request mean
+// measured value sub-range", whose codes gearbox's sickacfr driver (sickdefines.h) and other
+// public LMS2xx drivers quote; the replies are the request's + 0x80, i.e. 0xB6, 0xB7, 0xBF.
+// Their parameters (lms_output_mode.hpp) are assumed laid out as those of 0x20 26/27/28: no
+// driver we could read builds these requests, and the team's reference lists only 0x30 01.
+inline constexpr std::uint8_t kLmsMeanValuesRequest = 0x36;
+inline constexpr std::uint8_t kLmsSubRangeRequest = 0x37;
+inline constexpr std::uint8_t kLmsMeanSubRangeRequest = 0x3F;
 inline constexpr std::uint8_t ReplyCode(std::uint8_t request) { return request + 0x80; }
 
 // Mode bytes of 0x20 (reference; sicktoolbox sick_lms_2xx_operating_mode_t / _baud_t).

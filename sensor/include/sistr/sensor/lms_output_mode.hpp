@@ -9,10 +9,13 @@
 //   partial scans  0x2A              every mirror sweep as it is measured, 0xB0 with the count
 //                                    word's interlace index (0.25 deg units: 0, 1, 2, 3 at
 //                                    0.25 deg; 0, 2 at 0.5 deg; 0 at 1 deg)
+// The three outputs that take parameters also come on request, one telegram per request
+// (lms_messages.hpp): 0x36 n -> 0xB6, 0x37 first last -> 0xB7, 0x3F n first last -> 0xBF.
 // The emulator, the logger and the recording share this description.
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sistr/sensor/lms_messages.hpp"
 #include "sistr/sensor/lms_variant.hpp"
@@ -61,6 +64,14 @@ std::uint8_t TelegramCodeOf(LmsOutputMode mode);
 // as sent; OutputProblem judges them.
 std::optional<LmsOutput> OutputOfModeChange(const ModeChange& change);
 ModeChange ModeChangeOf(const LmsOutput& output);
+
+// The on-request telegram for a mean, sub-range or mean sub-range output (payload, command
+// byte first: 36 n | 37 first(u16) last(u16) | 3F n first last); throws sistr::Error for the
+// outputs that have none (all values: 30 01; partial scans: streamed only).
+std::vector<std::uint8_t> EncodeOnRequest(const LmsOutput& output);
+// The output such a request asks for (nullopt: another command, or the wrong size).
+// Parameters are taken as sent; OutputProblem judges them.
+std::optional<LmsOutput> OutputOfRequest(Payload request);
 
 // Why the device refuses `output` for `variant` (empty: it accepts it): a sample count outside
 // 2..250, a sub-range that is empty, starts at 0 or ends past the variant's last value.
