@@ -39,9 +39,9 @@ TEST(CliRunModes, AMeanSubRangeRunRecordsItsModeAndOnlyItsBeams) {
     const TempDir dir("run-mean-subrange");
     const auto out = RunInMode(dir, "mean: 4, subrange: [150, 210]");
     const auto sensor = RunSensor(out);
-    EXPECT_EQ(sensor["output"],
-              (nlohmann::json{{"mode", "mean_subrange"}, {"samples", 4}, {"first", 150},
-                              {"last", 210}}));
+    EXPECT_EQ(
+        sensor["output"],
+        (nlohmann::json{{"mode", "mean_subrange"}, {"samples", 4}, {"first", 150}, {"last", 210}}));
     EXPECT_EQ(sensor["dropped_scans"], 0);
     const auto scans = recording::ReadScansCsv(out / "scans.csv", 361);
     // 3.5 s at 37.5 scans/s, one mean per 4 scans: about 30 rows.
@@ -62,7 +62,8 @@ TEST(CliRunModes, AMeanSubRangeRunRecordsItsModeAndOnlyItsBeams) {
 
 TEST(CliRunModes, APartialScanRunMergesEverySweepAndSaysSo) {
     const TempDir dir("run-partial");
-    const auto out = RunInMode(dir, "fov_deg: 100, res_deg: 0.25, baud: 500000, partial_scans: true");
+    const auto out =
+        RunInMode(dir, "fov_deg: 100, res_deg: 0.25, baud: 500000, partial_scans: true");
     const auto sensor = RunSensor(out);
     EXPECT_EQ(sensor["output"], (nlohmann::json{{"mode", "partial_scans"}}));
     EXPECT_EQ(sensor["dropped_scans"], 0);

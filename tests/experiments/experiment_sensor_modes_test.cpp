@@ -36,7 +36,8 @@ TEST(ExperimentSensorModes, MeanSubrangeAndPartialScansParseToTheirOutputs) {
     EXPECT_EQ(Load("sensor: {mean: 10}\n").sensor_link.output, sensor::MakeOutput(10, 0, 0, false));
     EXPECT_EQ(Load("sensor: {subrange: [1, 10]}\n").sensor_link.output,
               sensor::MakeOutput(0, 1, 10, false));
-    const sensor::LmsOutput both = Load("sensor: {mean: 5, subrange: [100, 200]}\n").sensor_link.output;
+    const sensor::LmsOutput both =
+        Load("sensor: {mean: 5, subrange: [100, 200]}\n").sensor_link.output;
     EXPECT_EQ(both.mode, sensor::LmsOutputMode::kMeanSubRange);
     EXPECT_EQ(both.samples, 5);
     EXPECT_EQ(both.first, 100);

@@ -29,9 +29,9 @@ Bytes Answer(LmsDevice& device, const Bytes& payload) {
 // value is 4000, 4001, ..., 4000 + k - 1 (oldest first; beyond every field, so no flag bits).
 LmsDevice& Measured(LmsDevice& device, int k) {
     for (int i = 0; i < k; ++i) {
-        device.SetLatestScan({0.0, std::vector<std::uint16_t>(101, static_cast<std::uint16_t>(
-                                                                       4000 + i))},
-                             static_cast<std::uint8_t>(i));
+        device.SetLatestScan(
+            {0.0, std::vector<std::uint16_t>(101, static_cast<std::uint16_t>(4000 + i))},
+            static_cast<std::uint8_t>(i));
     }
     return device;
 }
@@ -65,19 +65,19 @@ TEST(LmsOnRequest, AMeanBeforeEnoughScansSaysHowManyItAveraged) {
 
 TEST(LmsOnRequest, ASubRangeIsValuesFirstToLastOfTheNewestScanInB7) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
-    Measured(device, 2);  // newest: 4001 = A1 0F
+    Measured(device, 2);                                                 // newest: 4001 = A1 0F
     const Bytes reply = Answer(device, {0x37, 0x63, 0x00, 0x65, 0x00});  // values 99..101
     // B7 | first 99 | last 101 | count 0x4003 | 3 x 4001 | status
-    EXPECT_EQ(reply, (Bytes{0xB7, 0x63, 0x00, 0x65, 0x00, 0x03, 0x40, 0xA1, 0x0F, 0xA1, 0x0F,
-                            0xA1, 0x0F, 0x10}));
+    EXPECT_EQ(reply, (Bytes{0xB7, 0x63, 0x00, 0x65, 0x00, 0x03, 0x40, 0xA1, 0x0F, 0xA1, 0x0F, 0xA1,
+                            0x0F, 0x10}));
 }
 
 TEST(LmsOnRequest, AMeanSubRangeIsBFWithSamplesFirstLastThenTheCountWord) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
     Measured(device, 5);  // newest two: 4003, 4004: mean 4003.5 -> 4004 = A4 0F
     const Bytes reply = Answer(device, {0x3F, 0x02, 0x01, 0x00, 0x02, 0x00});
-    EXPECT_EQ(reply, (Bytes{0xBF, 0x02, 0x01, 0x00, 0x02, 0x00, 0x02, 0x40, 0xA4, 0x0F, 0xA4,
-                            0x0F, 0x10}));
+    EXPECT_EQ(reply, (Bytes{0xBF, 0x02, 0x01, 0x00, 0x02, 0x00, 0x02, 0x40, 0xA4, 0x0F, 0xA4, 0x0F,
+                            0x10}));
 }
 
 TEST(LmsOnRequest, BeforeAnyScanEveryValueIsNotValid) {
@@ -94,8 +94,7 @@ TEST(LmsOnRequest, ARangeTheUnitDoesNotHaveIsNakedNotedForTheErrorRequestAndServ
     EXPECT_EQ(Answer(device, {0x3F, 0xFB, 0x01, 0x00, 0x01, 0x00}), Bytes{kLmsNak});  // 251
     EXPECT_EQ(Answer(device, {0x36}), Bytes{kLmsNak});  // no sample count
     // 0x32: three refusals noted (type 01, number 04), the malformed one is only a NAK.
-    EXPECT_EQ(Answer(device, {0x32}),
-              (Bytes{0xB2, 0x01, 0x04, 0x01, 0x04, 0x01, 0x04, 0x10}));
+    EXPECT_EQ(Answer(device, {0x32}), (Bytes{0xB2, 0x01, 0x04, 0x01, 0x04, 0x01, 0x04, 0x10}));
     EXPECT_EQ(Answer(device, {0x36, 0x02})[0], 0xB6);
 }
 

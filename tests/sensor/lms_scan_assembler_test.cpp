@@ -1,9 +1,10 @@
 // The logger's merge of interlaced partial scans (lms_scan_assembler.hpp) when the stream does
 // not begin with a scan's first sweep: the sweeps before the first offset-0 one belong to a
 // scan whose start the logger never saw, which is not a dropped scan.
+#include "lms_scan_assembler.hpp"
+
 #include <gtest/gtest.h>
 
-#include "lms_scan_assembler.hpp"
 #include "sistr/sensor/lms_output_mode.hpp"
 
 namespace sistr::sensor {
