@@ -107,7 +107,9 @@ TEST(LmsCli, LogsTheMeanOfFiveScansOfTheFloor) {
         // sqrt(5) in a mean: 27 mm is 5.4 sd of the mean.
         EXPECT_NEAR(row[1 + 180], 2000.0, 27.0);
         // A mean is of 5 scans of two sweeps: 10 sweeps (0.133 s) apart.
-        if (k > 0) EXPECT_NEAR(row[0] - r.scans.rows[k - 1][0], 10.0 / 75.0, 1e-9);
+        if (k > 0) {
+            EXPECT_NEAR(row[0] - r.scans.rows[k - 1][0], 10.0 / 75.0, 1e-9);
+        }
     }
 }
 
@@ -145,7 +147,9 @@ TEST(LmsCli, MergesQuarterDegreePartialScansWithoutADroppedScan) {
             const double angle = (b - 200) * 0.25 * M_PI / 180.0;
             EXPECT_NEAR(row[static_cast<std::size_t>(1 + b)], 2000.0 / std::cos(angle), 60.0) << b;
         }
-        if (k > 0) EXPECT_NEAR(row[0] - r.scans.rows[k - 1][0], 4.0 / 75.0, 1e-9);
+        if (k > 0) {
+            EXPECT_NEAR(row[0] - r.scans.rows[k - 1][0], 4.0 / 75.0, 1e-9);
+        }
     }
 }
 
