@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "experiment_sections.hpp"
+#include "sistr/core/error.hpp"
 
 namespace sistr::experiments {
 
