@@ -11,11 +11,7 @@
 # run checks, on code the bit-identity test runs here too), the
 # truth generator's three Python-only ones too (they run no code a sanitizer instruments, 45 s of
 # a core), and the diagnose held-out set with its recordings' check (34 diagnoses, about 80 s of
-# two cores in Release; the Release pass runs them, as it does not run the catalogue), and the
-# LMS measured-value modes' rate tests at the wall clock, the sub-range stream at the
-# accelerated clock and a run in the mean sub-range mode: under ASan the stream did not end in 9
-# minutes and the run recorded no scan (2026-12-22: not yet understood, a bug to find;
-# docs/reliability.md). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says
+# two cores in Release; the Release pass runs them, as it does not run the catalogue). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says
 # why). docs/reliability.md has the times.
 # SANITIZE_EXCLUDE (a ctest regex) leaves tests out, e.g. for a quicker run by hand.
 set -euo pipefail
@@ -24,7 +20,7 @@ heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
 heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue'
 heavy+='|CliMapWander\.PosesAreBitIdentical)'
-release_only='^((Tuning|HeldOut)/CliMapWander\.|diagnose_held_out_|LmsModesWallClock\.|LmsModesEndToEnd\.ASubRange|CliRunModes\.AMeanSubRange)'
+release_only='^((Tuning|HeldOut)/CliMapWander\.|diagnose_held_out_)'
 exclude="${SANITIZE_EXCLUDE:-^\$}|$release_only"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)

@@ -36,6 +36,12 @@ LmsScanAssembler::Result LmsScanAssembler::Add(Payload payload, MeasuredValues& 
         scan.values = Widen(block, first);
         return Result::kScan;
     };
+    // The count is read before the block moves: the order in which a call's arguments are
+    // evaluated is unspecified (clang reads them left to right, GCC right to left).
+    const auto sub_range = [&](int first, MeasuredValues block) {
+        const std::size_t count = block.values.size();
+        return whole(std::move(block), first, count);
+    };
     switch (payload[0]) {
         case kLmsMeasuredValues: {
             auto d = DecodeMeasuredValues(payload);
@@ -51,12 +57,12 @@ LmsScanAssembler::Result LmsScanAssembler::Add(Payload payload, MeasuredValues& 
         case kLmsSubRangeValues: {
             auto d = DecodeSubRangeValues(payload);
             if (!d) return Result::kMalformed;
-            return whole(std::move(d.value.block), d.value.first, d.value.block.values.size());
+            return sub_range(d.value.first, std::move(d.value.block));
         }
         case kLmsMeanSubRangeValues: {
             auto d = DecodeMeanSubRangeValues(payload);
             if (!d) return Result::kMalformed;
-            return whole(std::move(d.value.block), d.value.first, d.value.block.values.size());
+            return sub_range(d.value.first, std::move(d.value.block));
         }
         default:
             return Result::kMalformed;
