@@ -71,6 +71,7 @@ Command AddLmsLogCommand(CLI::App& app) {
         int mean = 0;
         std::string subrange;
         bool partial_scans = false;
+        std::string measuring_mode;  // "": keep the unit's
     };
     auto args = std::make_shared<Arguments>();
     auto* tcp = command->add_option("--tcp", args->tcp,
@@ -91,6 +92,11 @@ Command AddLmsLogCommand(CLI::App& app) {
                         "beams are recorded as 0");
     command->add_flag("--partial-scans", args->partial_scans,
                       "Stream every mirror sweep's partial scan (mode 0x2A) and merge them");
+    command
+        ->add_option("--measuring-mode", args->measuring_mode,
+                     "Set the unit's measuring mode: 8m (0x00, to 8.182 m in mm), 16m (0x04, to "
+                     "16.374 m), 32m (0x06, to 32.758 m); default: keep the unit's")
+        ->check(CLI::IsMember({"8m", "16m", "32m"}));
     return {command, [args]() {
                 if (args->tcp.empty() == args->device.empty())
                     throw Error("lms-log: give one of --tcp HOST:PORT or --device PATH");
@@ -103,6 +109,11 @@ Command AddLmsLogCommand(CLI::App& app) {
                 const auto [first, last] = args->subrange.empty() ? std::pair<int, int>{0, 0}
                                                                   : ParseSubRange(args->subrange);
                 config.output = sensor::MakeOutput(args->mean, first, last, args->partial_scans);
+                if (!args->measuring_mode.empty()) {
+                    config.measuring_mode = args->measuring_mode == "8m"    ? 0x00
+                                            : args->measuring_mode == "16m" ? 0x04
+                                                                            : 0x06;
+                }
                 std::optional<recording::CsvWriter> csv;
                 if (!args->out.empty()) {
                     std::string header = "t";
@@ -121,7 +132,10 @@ Command AddLmsLogCommand(CLI::App& app) {
                     std::cout << "lms-log: " << handshake.type << " at " << handshake.baud
                               << " baud on " << config.endpoint.Name()
                               << (handshake.real_time_indices ? ", real-time indices on" : "")
-                              << ", " << sensor::DescribeOutput(config.output) << std::endl;
+                              << ", " << sensor::DescribeOutput(config.output)
+                              << ", measuring mode "
+                              << sensor::DescribeMeasuringMode(handshake.config.measuring_mode)
+                              << std::endl;
                     const auto end = logger.Run(
                         [&](const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info) {
                             if (!csv) return;

@@ -10,6 +10,7 @@
 #include "sistr/core/error.hpp"
 #include "sistr/recording/csv_writer.hpp"
 #include "sistr/recording/scene.hpp"
+#include "sistr/sensor/lms_measuring_mode.hpp"
 
 namespace sistr::experiments {
 namespace {
@@ -129,7 +130,15 @@ void RecordingDirectory::Finish(std::string_view status, const std::string& mess
                      {"dropped_scans", sensor.dropped_scans},
                      {"garbage_bytes", sensor.garbage_bytes},
                      {"problem", sensor.problem}};
-    if (!sensor.unit.empty()) run["sensor"]["output"] = OutputJson(sensor.output);
+    if (!sensor.unit.empty()) {
+        run["sensor"]["output"] = OutputJson(sensor.output);
+        // Which ranges the scans could hold: beyond max_range (in the recording's units) the
+        // unit said "above maximum", recorded as 0 like no return.
+        const sensor::LmsMeasuringMode* mode = sensor::FindMeasuringMode(sensor.measuring_mode);
+        run["sensor"]["measuring_mode"] = {{"code", sensor.measuring_mode},
+                                           {"name", mode != nullptr ? mode->name : "unknown"},
+                                           {"max_range", mode != nullptr ? mode->MaxRange() : 0}};
+    }
     run["finished_utc"] = UtcNow();
     // Events: where the trajectory was clipped, and when the air changed.
     run["events"] = Json::array();

@@ -5,6 +5,19 @@
 #include "sistr/core/error.hpp"
 
 namespace sistr::experiments {
+namespace {
+
+// sensor.measuring_mode: the modes with field flags of each range (lms_measuring_mode.hpp).
+std::optional<std::uint8_t> ReadMeasuringMode(const YamlFields& y, const YAML::Node& node) {
+    if (!node["measuring_mode"]) return std::nullopt;
+    const std::string mode =
+        y.Choice(node["measuring_mode"], "sensor.measuring_mode", {"8m", "16m", "32m"});
+    return mode == "8m"    ? std::uint8_t{0x00}
+           : mode == "16m" ? std::uint8_t{0x04}
+                           : std::uint8_t{0x06};
+}
+
+}  // namespace
 
 SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
     SensorLink link;
@@ -53,6 +66,7 @@ SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
         last = static_cast<int>(y.Integer(r[1], "sensor.subrange"));
         if (last == 0) y.Fail(r, "sensor.subrange", "values are counted from 1");
     }
+    link.measuring_mode = ReadMeasuringMode(y, node);
     const bool partial =
         node["partial_scans"] && y.Boolean(node["partial_scans"], "sensor.partial_scans");
     try {
@@ -66,7 +80,7 @@ SensorLink ReadSensorLink(const YamlFields& y, const YAML::Node& node) {
 recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
     y.ExpectMap(node, "sensor",
                 {"model", "fov_deg", "res_deg", "units", "max_range_m", "mount", "link", "baud",
-                 "device", "host", "port", "mean", "subrange", "partial_scans"});
+                 "device", "host", "port", "mean", "subrange", "partial_scans", "measuring_mode"});
     recording::SensorInfo sensor;
     if (node["model"]) sensor.model = y.Choice(node["model"], "sensor.model", {"LMS200"});
     sensor.fov_deg = y.NumberOr(node, "sensor", "fov_deg", sensor.fov_deg);
@@ -87,15 +101,30 @@ recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
     }
     if (node["max_range_m"])
         sensor.max_range_m = y.PositiveNumber(node["max_range_m"], "sensor.max_range_m");
-    // The emulated unit reports ranges in the 8 m / 80 m modes' 13 bits (8182 units, 8183 and
-    // up are its codes): 8.182 m in mm, 81.82 m in cm (docs/lms200.md, the 80 m range).
+    // What the unit can send as a range in its units (lms_measuring_mode.hpp, MaxRange): in cm
+    // the 8 m / 80 m modes' 81.82 m (the LMS200 reaches 80 m); in mm 8.182 m in the 8 m modes,
+    // 16.374 m in the 16 m and 32.758 m in the 32 m modes. A longer return is "above maximum"
+    // on the wire (recorded 0), so a max_range_m beyond the logged mode's reach is refused
+    // rather than silently cut (docs/lms200.md, measuring modes).
     const bool mm = sensor.units == recording::RangeUnit::kMillimetre;
-    const double reach_m = mm ? 8.182 : 81.82;
+    const std::uint8_t mode = ReadMeasuringMode(y, node).value_or(std::uint8_t{0x00});
+    const double reach_m = !mm ? 81.82 : mode == 0x00 ? 8.182 : mode == 0x04 ? 16.374 : 32.758;
     if (sensor.max_range_m > reach_m) {
+        std::string expected;
+        if (!mm) {
+            expected = "at most 81.82 (cm: the LMS200's 80 m range)";
+        } else if (sensor.max_range_m <= 32.758) {
+            expected = "at most " + std::string(mode == 0x00 ? "8.182" : "16.374") +
+                       " in measuring_mode " + (mode == 0x00 ? "8m (the default" : "16m (") +
+                       "; mm); beyond 8.182 m set measuring_mode: 16m (to 16.374) or 32m (to "
+                       "32.758), or units: cm (to 81.82)";
+        } else {
+            expected =
+                "at most 32.758 (mm: the 32 m measuring modes' 15 range bits; units: cm "
+                "for up to 81.82)";
+        }
         y.Fail(node["max_range_m"], "sensor.max_range_m",
-               "expected at most " + std::string(mm ? "8.182 (mm" : "81.82 (cm") +
-                   ": the LMS200's 8 m / 80 m range; units: cm for up to 80 m), got " +
-                   std::to_string(sensor.max_range_m));
+               "expected " + expected + ", got " + std::to_string(sensor.max_range_m));
     }
     if (node["mount"]) sensor.mount = y.PoseOf(node["mount"], "sensor.mount");
     return sensor;

@@ -157,6 +157,7 @@ void SensorSession::Connect() {
     config.baud = s.experiment.sensor_link.baud;
     config.variant = VariantOf(s.experiment.sensor);
     config.output = s.experiment.sensor_link.output;
+    config.measuring_mode = s.experiment.sensor_link.measuring_mode;
     s.summary.output = config.output;
     if (Emulated(s.experiment.sensor_link)) {
         // The emulated unit counts sweeps from the run's t = 0; in-process no scan is lost, so
@@ -173,10 +174,12 @@ void SensorSession::Connect() {
     s.logger->Connect();
     const sensor::LmsHandshake& handshake = s.logger->Handshake();
     s.summary.type = handshake.type;
+    s.summary.measuring_mode = handshake.config.measuring_mode;
     s.Say("sensor: " + s.summary.unit + " (" + handshake.type + ", " +
           std::to_string(handshake.baud) + " baud" +
           (handshake.real_time_indices ? ", real-time indices" : "") + ", " +
-          sensor::DescribeOutput(config.output) + ")");
+          sensor::DescribeOutput(config.output) + ", measuring mode " +
+          sensor::DescribeMeasuringMode(handshake.config.measuring_mode) + ")");
 }
 
 void SensorSession::StartLogging(const std::filesystem::path& scans_csv, ScanSink also) {

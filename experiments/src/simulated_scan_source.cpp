@@ -1,11 +1,6 @@
 #include "simulated_scan_source.hpp"
 
 namespace sistr::experiments {
-namespace {
-// The LMS200 reports a beam without an echo as "measured value above the maximum" (reference:
-// special range 8183); the recording format stores it as 0.
-constexpr std::uint16_t kLmsAboveMaximum = 8183;
-}  // namespace
 
 SimulatedScanSource::SimulatedScanSource(TruePoseHistory& poses, sensor::MeasurementModel model,
                                          std::uint64_t seed, double end_t_s,
@@ -32,8 +27,10 @@ bool SimulatedScanSource::Measure(double t_s, const sensor::LmsVariant& variant,
     model_.SimulateScan(*pose, t_s, rng_, ranges_);
     scan.t_s = t_s;
     scan.values.resize(ranges_.size());
+    // The model's ranges are in the units up to max_range_m, 0 for no echo within it: the
+    // source contract's "above maximum" (scan_source.hpp), which the device encodes for its mode.
     for (std::size_t b = 0; b < ranges_.size(); ++b) {
-        scan.values[b] = ranges_[b] == 0 ? kLmsAboveMaximum : ranges_[b];
+        scan.values[b] = ranges_[b] == 0 ? sensor::kScanAboveMaximum : ranges_[b];
     }
     return true;
 }

@@ -11,7 +11,7 @@ LmsDemoSource::LmsDemoSource(double height_m, std::uint64_t seed, double noise_s
 
 bool LmsDemoSource::Measure(double t_s, const LmsVariant& variant, MeasuredScan& scan) {
     const int n = variant.BeamCount();
-    const double max_range_m = variant.millimetres ? 8.1 : 81.0;
+    const double max_range_m = variant.millimetres ? 32.758 : 81.0;
     std::normal_distribution<double> noise(0.0, noise_sd_m_);
     scan.t_s = t_s;
     scan.values.resize(static_cast<std::size_t>(n));
@@ -19,7 +19,7 @@ bool LmsDemoSource::Measure(double t_s, const LmsVariant& variant, MeasuredScan&
         const double angle_rad = (i - (n - 1) / 2.0) * variant.ResolutionDeg() * M_PI / 180.0;
         const double c = std::cos(angle_rad);
         const double range_m = c > 1e-9 ? height_m_ / c + noise(rng_) : INFINITY;
-        std::uint16_t value = kLmsAboveMaximum;
+        std::uint16_t value = kScanAboveMaximum;
         if (range_m <= max_range_m) {
             value = static_cast<std::uint16_t>(
                 std::floor(std::max(0.0, range_m) / variant.MetresPerUnit() + 0.5));

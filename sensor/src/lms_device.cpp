@@ -258,7 +258,7 @@ std::vector<std::uint8_t> LmsDevice::OnRequestTelegram(const LmsOutput& output) 
         if (static_cast<int>(scans.size()) >= std::max(1, output.samples)) break;
     }
     const MeasuredScan not_valid{
-        0.0, std::vector<std::uint16_t>(static_cast<std::size_t>(n), kLmsNotValid)};
+        0.0, std::vector<std::uint16_t>(static_cast<std::size_t>(n), kScanNotValid)};
     if (scans.empty()) scans.push_back(&not_valid);
     // A mean over fewer scans than asked (the unit has not measured n yet) says so in its
     // samples byte.

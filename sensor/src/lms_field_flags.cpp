@@ -2,6 +2,7 @@
 #include "sistr/sensor/lms_field_flags.hpp"
 
 #include "sistr/sensor/lms_messages.hpp"
+#include "sistr/sensor/scan_source.hpp"
 
 namespace sistr::sensor {
 
@@ -15,19 +16,19 @@ LmsFlagRule MakeFlagRule(const LmsFields& fields, double metres_per_unit,
     return rule;
 }
 
-std::uint16_t EncodeValueForMode(std::uint16_t value_13bit, const LmsMeasuringMode& mode,
+std::uint16_t EncodeValueForMode(std::uint16_t source_value, const LmsMeasuringMode& mode,
                                  const LmsFlagRule& rule) {
-    const auto range = static_cast<std::uint16_t>(value_13bit & kLmsRangeMask);
     std::uint16_t flags = 0;
-    if (range < kLmsAboveMaximum) {
-        const double r = range;
+    // Only a range the mode sends as a range lies in a field ("above maximum" lies in none).
+    if (!IsScanCode(source_value) && source_value <= mode.MaxRange()) {
+        const double r = source_value;
         if (r < rule.a_units) flags |= mode.field_a_bit;
         if (r < rule.b_units) flags |= mode.field_b_bit;
         if (r < rule.c_units) flags |= mode.field_c_bit;
-    } else if (range == kLmsDazzled && rule.dazzle) {
+    } else if (source_value == kScanDazzled && rule.dazzle) {
         flags |= mode.dazzle_bit;
     }
-    return static_cast<std::uint16_t>(EncodeRangeForMode(value_13bit, mode) | flags);
+    return static_cast<std::uint16_t>(EncodeRangeForMode(source_value, mode) | flags);
 }
 
 }  // namespace sistr::sensor

@@ -152,7 +152,8 @@ const LmsHandshake& LmsLogger::Handshake() {
                                                     " refused");
     }
 
-    // 5. Configuration: units and real-time indices, written in installation mode if needed.
+    // 5. Configuration: units, real-time indices and the measuring mode, written in
+    //    installation mode if needed.
     const auto read = DecodeConfigReply(Transact(Encode(ConfigRead{}), config_.reply_timeout_s));
     if (!read)
         throw LmsError(LmsErrorKind::kUnexpectedReply,
@@ -160,6 +161,7 @@ const LmsHandshake& LmsLogger::Handshake() {
     LmsConfig wanted = read.value.config;
     wanted.units = v.millimetres ? kLmsUnitsMm : kLmsUnitsCm;
     if (config_.real_time_indices) wanted.availability |= kLmsAvailabilityRealTimeIndices;
+    if (config_.measuring_mode) wanted.measuring_mode = *config_.measuring_mode;
     if (!(wanted == read.value.config)) {
         expect_mode_ok(Transact(Encode(ModeChange{kLmsModeInstallation, kLmsPassword, {}}),
                                 config_.mode_timeout_s),

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "sistr/sensor/lms_messages.hpp"
+#include "sistr/sensor/scan_source.hpp"
 
 namespace sistr::sensor {
 namespace {
@@ -31,11 +32,22 @@ const LmsMeasuringMode* FindMeasuringMode(std::uint8_t code) {
     return nullptr;
 }
 
-std::uint16_t EncodeRangeForMode(std::uint16_t value_13bit, const LmsMeasuringMode& mode) {
-    const auto range = static_cast<std::uint16_t>(value_13bit & kLmsRangeMask);
-    if (range < kLmsAboveMaximum) return range;
-    // 8183 -> AboveMaximum(), 8186..8191 -> the same distance below the top.
-    return static_cast<std::uint16_t>(mode.AboveMaximum() + (range - kLmsAboveMaximum));
+std::string DescribeMeasuringMode(std::uint8_t code) {
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    std::string text = "0x";
+    text += kHex[code >> 4];
+    text += kHex[code & 0xF];
+    const LmsMeasuringMode* mode = FindMeasuringMode(code);
+    if (mode == nullptr) return text + " (unknown)";
+    return text + " (" + mode->name + ", ranges to " + std::to_string(mode->MaxRange()) + " units)";
+}
+
+std::uint16_t EncodeRangeForMode(std::uint16_t source_value, const LmsMeasuringMode& mode) {
+    if (IsScanCode(source_value)) {
+        // kScanAboveMaximum -> AboveMaximum(), kScanNotValid -> RangeMask(), and so on.
+        return static_cast<std::uint16_t>(mode.RangeMask() - (kScanNotValid - source_value));
+    }
+    return source_value > mode.MaxRange() ? mode.AboveMaximum() : source_value;
 }
 
 std::uint16_t RecordedRange(std::uint16_t value, std::uint8_t measuring_mode) {

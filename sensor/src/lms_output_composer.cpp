@@ -13,15 +13,15 @@ void LmsOutputComposer::Reset(const LmsOutput& output) {
     samples_ = 0;
 }
 
-MeasuredValues LmsOutputComposer::Block(std::vector<std::uint16_t> values_13bit,
+MeasuredValues LmsOutputComposer::Block(std::vector<std::uint16_t> source_values,
                                         const ComposeContext& context, int interlace_index) const {
     MeasuredValues block;
     block.interlace_index = interlace_index;
     block.millimetres = context.variant.millimetres;
-    for (std::uint16_t& v : values_13bit) {
+    for (std::uint16_t& v : source_values) {
         v = EncodeValueForMode(v, *context.measuring_mode, context.flags);
     }
-    block.values = std::move(values_13bit);
+    block.values = std::move(source_values);
     block.real_time_index = context.real_time_index;
     return block;
 }
@@ -31,15 +31,15 @@ std::vector<std::uint16_t> LmsOutputComposer::Slice(const std::vector<std::uint1
     return {v.begin() + (output_.first - 1), v.begin() + output_.last};
 }
 
-bool LmsOutputComposer::Accumulate(const std::vector<std::uint16_t>& values) {
+bool LmsOutputComposer::Accumulate(const std::vector<std::uint16_t>& values,
+                                   const LmsMeasuringMode& mode) {
     if (sums_.size() != values.size()) {
         sums_.assign(values.size(), 0);
         counts_.assign(values.size(), 0);
     }
     for (std::size_t i = 0; i < values.size(); ++i) {
-        const auto range = static_cast<std::uint16_t>(values[i] & kLmsRangeMask);
-        if (range < kLmsAboveMaximum) {
-            sums_[i] += range;
+        if (!IsScanCode(values[i]) && values[i] <= mode.MaxRange()) {
+            sums_[i] += values[i];
             ++counts_[i];
         }
     }
@@ -71,7 +71,7 @@ std::optional<std::vector<std::uint8_t>> LmsOutputComposer::Compose(const Measur
         }
         case LmsOutputMode::kMeanValues:
         case LmsOutputMode::kMeanSubRange: {
-            if (!Accumulate(Slice(scan.values))) return std::nullopt;
+            if (!Accumulate(Slice(scan.values), *context.measuring_mode)) return std::nullopt;
             std::vector<std::uint16_t> mean(sums_.size());
             for (std::size_t i = 0; i < mean.size(); ++i) {
                 mean[i] = counts_[i] == 0 ? last_[i]

@@ -37,10 +37,11 @@ class LmsOutputComposer {
                                                      const ComposeContext& context);
 
   private:
-    MeasuredValues Block(std::vector<std::uint16_t> values_13bit, const ComposeContext& context,
+    MeasuredValues Block(std::vector<std::uint16_t> source_values, const ComposeContext& context,
                          int interlace_index = 0) const;
     std::vector<std::uint16_t> Slice(const std::vector<std::uint16_t>& values) const;
-    bool Accumulate(const std::vector<std::uint16_t>& values);  // true: the mean is complete
+    // true: the mean is complete. Only what `mode` sends as a range enters the mean.
+    bool Accumulate(const std::vector<std::uint16_t>& values, const LmsMeasuringMode& mode);
 
     LmsOutput output_;
     std::vector<std::uint32_t> sums_;

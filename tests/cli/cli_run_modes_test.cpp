@@ -75,6 +75,44 @@ TEST(CliRunModes, APartialScanRunMergesEverySweepAndSaysSo) {
     EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
 }
 
+// Ranges beyond 8.18 m in mm (issue 23): the experiment asks for the 32 m measuring mode, the
+// logger sets it in the handshake, and the floor seen 10 deg below the horizon from 2.1 m
+// (12.09 m / cos(azimuth)) is recorded in mm out to max_range_m 20, 0 beyond.
+TEST(CliRunModes, A32mModeRunRecordsTheFloorFrom12To20MetresInMm) {
+    const TempDir dir("run-32m");
+    const auto file = dir.Write(
+        "far.yaml",
+        "name: far\nkind: rig_sweep\nseed: 3\nsensor: {mount: {xyz: [0, 0, 0], rpy_deg: [0, 10, "
+        "0]}, units: mm, max_range_m: 20, measuring_mode: 32m}\npath:\n  start: {xyz: [0.6, "
+        "1.6, 2.1]}\n  hold_s: 2\n  waypoints: []\n");
+    const auto out = dir / "rec";
+    const CommandResult run = RunSistr({"run", file.string(), "--out", out.string(), "--no-store"});
+    ASSERT_EQ(run.status, 0) << run.out << run.err;
+    const auto sensor = RunSensor(out);
+    EXPECT_EQ(sensor["measuring_mode"]["code"], 6);
+    EXPECT_EQ(sensor["measuring_mode"]["max_range"], 32758);
+    std::ifstream in(out / "recording.json");
+    const auto meta = nlohmann::json::parse(in);
+    EXPECT_EQ(meta["sensor"]["units"], "mm");
+    EXPECT_EQ(meta["sensor"]["max_range_m"], 20.0);
+    const auto scans = recording::ReadScansCsv(out / "scans.csv", 361);
+    ASSERT_GE(scans.Scans(), 20u);
+    std::size_t beyond_12m = 0;
+    for (std::size_t k = 0; k < scans.Scans(); ++k) {
+        const auto row = scans.Row(k);
+        // Straight ahead (beam 180): 2.1 m / sin 10 deg = 12.09 m, noise 11 mm.
+        EXPECT_NEAR(row[180], 12093, 60) << k;
+        for (const auto r : row) {
+            ASSERT_TRUE(r == 0 || (r >= 12000 && r <= 20000)) << k << " " << r;
+            if (r > 12100) ++beyond_12m;
+        }
+        // At 60 deg off the axis the floor is 24.2 m away: beyond max_range_m.
+        EXPECT_EQ(row[60], 0) << k;
+    }
+    EXPECT_GT(beyond_12m, 50u * scans.Scans());
+    EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
+}
+
 TEST(Conformance, MeasuredValueModeRecordingsPassTheIndependentChecker) {
     SISTR_SKIP_WITHOUT_SHARED(kChecker);
     for (const char* keys : {"mean: 10", "subrange: [1, 10]", "mean: 3, subrange: [100, 260]",

@@ -82,8 +82,48 @@ TEST(ExperimentSensorModes, TheEightyMetreRangeNeedsCentimetres) {
     EXPECT_EQ(Load("sensor: {units: cm, max_range_m: 80}\n").sensor.max_range_m, 80.0);
     const std::string e = LoadError("sensor:\n  units: mm\n  max_range_m: 80\n");
     EXPECT_NE(e.find("experiment.yaml:9:"), std::string::npos) << e;
-    EXPECT_NE(e.find("sensor.max_range_m: expected at most 8.182"), std::string::npos) << e;
+    EXPECT_NE(e.find("sensor.max_range_m: expected at most 32.758"), std::string::npos) << e;
     EXPECT_NE(e.find("units: cm"), std::string::npos) << e;
+    const std::string cm = LoadError("sensor:\n  units: cm\n  max_range_m: 90\n");
+    EXPECT_NE(cm.find("expected at most 81.82"), std::string::npos) << cm;
+}
+
+TEST(ExperimentSensorModes, RangesBeyond8mInMmNeedThe16mOr32mMeasuringMode) {
+    const Experiment e = Load("sensor: {units: mm, max_range_m: 20, measuring_mode: 32m}\n");
+    EXPECT_EQ(e.sensor.max_range_m, 20.0);
+    EXPECT_EQ(e.sensor_link.measuring_mode, std::optional<std::uint8_t>{0x06});
+    EXPECT_EQ(Load("sensor: {max_range_m: 16, measuring_mode: 16m}\n").sensor_link.measuring_mode,
+              std::optional<std::uint8_t>{0x04});
+    EXPECT_EQ(Load("sensor: {max_range_m: 8}\n").sensor_link.measuring_mode, std::nullopt);
+    EXPECT_EQ(Load("sensor: {max_range_m: 32.758, measuring_mode: 32m}\n").sensor.max_range_m,
+              32.758);
+    // In the unit's 8 m start mode a 20 m return would be "above maximum": refused, naming
+    // the mode that carries it.
+    const std::string eight = LoadError("sensor:\n  max_range_m: 20\n");
+    EXPECT_NE(eight.find("experiment.yaml:8:"), std::string::npos) << eight;
+    EXPECT_NE(eight.find("sensor.max_range_m: expected at most 8.182 in measuring_mode 8m"),
+              std::string::npos)
+        << eight;
+    EXPECT_NE(eight.find("measuring_mode: 16m (to 16.374) or 32m (to 32.758)"), std::string::npos)
+        << eight;
+    EXPECT_NE(eight.find("got 20"), std::string::npos) << eight;
+    const std::string sixteen = LoadError("sensor:\n  measuring_mode: 16m\n  max_range_m: 20\n");
+    EXPECT_NE(sixteen.find("expected at most 16.374 in measuring_mode 16m"), std::string::npos)
+        << sixteen;
+    const std::string bad_mode = LoadError("sensor:\n  measuring_mode: 64m\n");
+    EXPECT_NE(bad_mode.find("sensor.measuring_mode"), std::string::npos) << bad_mode;
+    EXPECT_NE(bad_mode.find("64m"), std::string::npos) << bad_mode;
+}
+
+TEST(ExperimentSensorModes, FortyMetresInMmAreRefusedWithFileLineKeyValueAndExpected) {
+    const std::string e =
+        LoadError("sensor:\n  units: mm\n  measuring_mode: 32m\n  max_range_m: 40\n");
+    EXPECT_NE(e.find("experiment.yaml:10:"), std::string::npos) << e;
+    EXPECT_NE(e.find("sensor.max_range_m"), std::string::npos) << e;
+    EXPECT_NE(e.find("got 40"), std::string::npos) << e;
+    EXPECT_NE(e.find("expected at most 32.758 (mm: the 32 m measuring modes' 15 range bits"),
+              std::string::npos)
+        << e;
 }
 
 }  // namespace sensor_modes_test

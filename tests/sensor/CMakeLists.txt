@@ -18,7 +18,7 @@ target_include_directories(sensor_protocol_tests PRIVATE ${PROJECT_SOURCE_DIR}/s
 # Emulator and logger: links, in-process over TCP, and in separate processes (pty, TCP).
 sistr_add_test(sensor_link_tests
     SOURCES lms_link_test.cpp lms_emulator_test.cpp lms_process_test.cpp
-        lms_modes_emulator_test.cpp
+        lms_modes_emulator_test.cpp lms_range_modes_test.cpp
     LIBS sistr::sensor sistr_test_support)
 
 # The emulator in a process of its own, for the tests that talk to it over a pty or TCP.

@@ -131,6 +131,32 @@ TEST(LmsCli, LogsValues170To190AndRecordsTheOtherBeamsAsNoReturn) {
     }
 }
 
+// The demo floor 2 m below is 8.18 m away 75.9 deg off the axis: further out, in mm, the
+// 8 m start mode says "above maximum" (recorded 0), the 32 m mode sends the range.
+TEST(LmsCli, InThe32mMeasuringModeLogsTheFloorBeyond8mInMm) {
+    const Logged far = LogWith({}, {"--scans", "3", "--measuring-mode", "32m"});
+    ASSERT_EQ(far.result.status, 0) << far.result.err;
+    EXPECT_NE(far.result.out.find("measuring mode 0x06 (32 m; field A, ranges to 32758 units)"),
+              std::string::npos)
+        << far.result.out;
+    ASSERT_EQ(far.scans.rows.size(), 3u);
+    const double deg = 3.14159265358979 / 180.0;
+    for (const auto& row : far.scans.rows) {
+        // Beam 20 is 80 deg off the axis: 2 m / cos 80 deg = 11.52 m; beam 10, 85 deg: 22.95 m.
+        EXPECT_NEAR(row[1 + 20], 2000.0 / std::cos(80.0 * deg), 60.0);
+        EXPECT_NEAR(row[1 + 10], 2000.0 / std::cos(85.0 * deg), 60.0);
+        EXPECT_NEAR(row[1 + 350], 2000.0 / std::cos(85.0 * deg), 60.0);
+        EXPECT_EQ(row[1 + 0], 0.0);  // 90 deg: parallel to the floor
+    }
+    const Logged eight = LogWith({}, {"--scans", "3", "--measuring-mode", "8m"});
+    ASSERT_EQ(eight.result.status, 0) << eight.result.err;
+    ASSERT_EQ(eight.scans.rows.size(), 3u);
+    for (const auto& row : eight.scans.rows) {
+        EXPECT_EQ(row[1 + 20], 0.0);
+        EXPECT_NEAR(row[1 + 60], 2000.0 / std::cos(60.0 * deg), 60.0);
+    }
+}
+
 TEST(LmsCli, MergesQuarterDegreePartialScansWithoutADroppedScan) {
     const Logged r = LogWith({"--variant", "100/0.25"},
                              {"--variant", "100/0.25", "--scans", "8", "--partial-scans"});

@@ -48,8 +48,8 @@ Bytes FirstFiveValues(std::uint8_t measuring_mode, std::uint8_t units, std::uint
     scan.values[0] = static_cast<std::uint16_t>(per_m / 2);
     scan.values[1] = static_cast<std::uint16_t>(per_m * 3 / 2);
     scan.values[2] = static_cast<std::uint16_t>(per_m * 5 / 2);
-    scan.values[3] = kLmsDazzled;
-    scan.values[4] = kLmsAboveMaximum;
+    scan.values[3] = kScanDazzled;
+    scan.values[4] = kScanAboveMaximum;
     const auto telegram = device.StreamTelegram(scan, 1);
     // STX ADDR LEN LEN | B0 count count | values...
     return {telegram->begin() + 7, telegram->begin() + 17};

@@ -98,14 +98,14 @@ TEST(LmsDeviceModes, MeanValuesAreTheRoundedMeansOfTheScansMeasured) {
     // no return twice, 1500 once -> 1500 (the valid samples); beam 3 never returns -> 8183.
     const std::uint16_t b0[] = {1000, 1001, 1003};
     const std::uint16_t b1[] = {2000, 2001, 2002};
-    const std::uint16_t b2[] = {8183, 1500, 8183};
+    const std::uint16_t b2[] = {kScanAboveMaximum, 1500, kScanAboveMaximum};
     std::optional<Bytes> telegram;
     for (int k = 0; k < 3; ++k) {
         MeasuredScan s = Scan(361, 4000);
         s.values[0] = b0[k];
         s.values[1] = b1[k];
         s.values[2] = b2[k];
-        s.values[3] = kLmsAboveMaximum;
+        s.values[3] = kScanAboveMaximum;
         telegram = device.StreamTelegram(s, 2 * (k + 1));
         if (k < 2) {
             EXPECT_FALSE(telegram) << "a mean of 3 is sent after the third scan";
@@ -220,7 +220,7 @@ TEST(LmsDeviceConfig, MeasuringModesSetTheRangeBitsAndTheirSpecialCodes) {
     // In 32 m mode "above maximum" is 32767 - 8 = 32759; ranges pass unchanged.
     ASSERT_EQ(ModeResult(device, {0x20, 0x24}), kLmsModeOk);
     MeasuredScan s = Scan(361, 450);
-    s.values[0] = kLmsAboveMaximum;
+    s.values[0] = kScanAboveMaximum;
     const auto d = DecodeMeasuredValues(PayloadOf(*device.StreamTelegram(s, 2)));
     ASSERT_TRUE(d);
     EXPECT_EQ(d.value.values[0], 32759);

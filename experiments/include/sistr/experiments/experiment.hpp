@@ -100,6 +100,9 @@ struct SensorLink {
     bool link_given =
         false;  // the file chose the emulator's link: insist on it even with a real rig
     sensor::LmsOutput output;  // the measured-value mode the logger asks for
+    // The measuring mode the logger sets (sensor.measuring_mode: 8m 0x00, 16m 0x04, 32m 0x06);
+    // nullopt: the unit's own (the emulator starts in 8 m mode).
+    std::optional<std::uint8_t> measuring_mode;
 };
 
 struct Experiment {

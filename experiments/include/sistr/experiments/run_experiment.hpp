@@ -35,6 +35,9 @@ struct SensorSummary {
     std::uint64_t garbage_bytes = 0;
     std::string problem;       // "" when the sensor side ended cleanly
     sensor::LmsOutput output;  // the measured-value mode the scans were taken in
+    // The measuring mode the unit logged in (configuration block D, read back after the
+    // handshake): how many range bits its values had, so the longest range it could report.
+    std::uint8_t measuring_mode = 0x00;
 };
 
 struct RunResult {

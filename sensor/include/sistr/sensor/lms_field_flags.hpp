@@ -37,7 +37,7 @@ LmsFlagRule MakeFlagRule(const LmsFields& fields, double metres_per_unit,
 
 // The value as sent in `mode`: EncodeRangeForMode's value with the mode's flag bits set by the
 // rule above.
-std::uint16_t EncodeValueForMode(std::uint16_t value_13bit, const LmsMeasuringMode& mode,
+std::uint16_t EncodeValueForMode(std::uint16_t source_value, const LmsMeasuringMode& mode,
                                  const LmsFlagRule& rule);
 
 }  // namespace sistr::sensor

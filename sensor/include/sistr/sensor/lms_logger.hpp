@@ -62,6 +62,9 @@ struct LmsLoggerConfig {
     LmsVariant variant;             // angle, resolution and units to set
     bool real_time_indices = true;  // enable them in the configuration
     LmsOutput output;               // the measured-value mode to stream in
+    // The measuring mode to set (configuration block D, lms_measuring_mode.hpp), nullopt: keep
+    // the unit's. Ranges beyond 8.18 m in mm need a 16 m or 32 m mode.
+    std::optional<std::uint8_t> measuring_mode;
     LmsAnchor anchor;
     std::function<double()> clock;  // the run's clock, s (default: steady time since construction)
     bool unwrap_by_arrival = true;  // resolve index wraps from arrival times (wall-clock links)
@@ -113,7 +116,8 @@ class LmsLogger {
     // Decodes scans until max_scans (0: no limit) were delivered, Stop() was called, or no
     // telegram came for idle_timeout_s. MeasuredScan::values: the measuring mode's range bits
     // (flags dropped, special codes kept; RecordedRange(v, info.measuring_mode) maps them for
-    // the recording), beams outside a sub-range "not valid".
+    // the recording), beams outside a sub-range "not valid". These are the wire's values, not a
+    // scan source's kScan* convention (scan_source.hpp).
     LmsRunEnd Run(const ScanCallback& on_scan, std::uint64_t max_scans = 0,
                   double idle_timeout_s = 2.0);
     void Stop() { stop_ = true; }  // from any thread

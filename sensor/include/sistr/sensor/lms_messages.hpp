@@ -77,6 +77,8 @@ inline constexpr std::uint16_t kLmsRangeMask = 0x1FFF;     // bits 0-12 of a val
 inline constexpr std::uint16_t kLmsFlagFieldA = 0x2000;
 inline constexpr std::uint16_t kLmsFlagFieldB = 0x4000;
 inline constexpr std::uint16_t kLmsFlagDazzle = 0x8000;
+// The 13-bit modes' special codes on the wire (a scan source speaks kScan*, scan_source.hpp;
+// the device places them for its mode, lms_measuring_mode.hpp).
 inline constexpr std::uint16_t kLmsAboveMaximum = 8183;
 inline constexpr std::uint16_t kLmsChannelError = 8186;
 inline constexpr std::uint16_t kLmsLowSignalToNoise = 8187;

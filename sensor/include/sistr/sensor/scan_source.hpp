@@ -9,9 +9,23 @@
 
 namespace sistr::sensor {
 
-// One complete scan as the device measured it: ranges in the variant's units, beam 0 first
-// (right, -y of the sensor), with the LMS200's special codes for no return (8183 above maximum
-// range, 8186-8191 errors) already applied.
+// A beam's outcome as a source gives it: a range in the variant's units (mm or cm), 0 ..
+// kScanMaxRange, free of any measuring mode's bit width, or one of the named codes below. The
+// device encodes it for its active measuring mode (EncodeRangeForMode): a range the mode cannot
+// carry becomes the mode's "above maximum", a code becomes the mode's code. The codes keep the
+// reference's 13-bit layout, counted down from the top of 16 bits (8183 = 8191 - 8 -> 0xFFF7),
+// so a mode of any width can place them the same distance below its own top.
+inline constexpr std::uint16_t kScanAboveMaximum = 0xFFF7;      // no echo within reach (8183)
+inline constexpr std::uint16_t kScanChannelError = 0xFFFA;      // 8186
+inline constexpr std::uint16_t kScanLowSignalToNoise = 0xFFFB;  // 8187
+inline constexpr std::uint16_t kScanOverflow = 0xFFFD;          // 8189
+inline constexpr std::uint16_t kScanDazzled = 0xFFFE;           // 8190
+inline constexpr std::uint16_t kScanNotValid = 0xFFFF;          // 8191
+inline constexpr std::uint16_t kScanMaxRange = kScanAboveMaximum - 1;  // 65.526 m in mm
+inline constexpr bool IsScanCode(std::uint16_t value) { return value >= kScanAboveMaximum; }
+
+// One complete scan as the device measured it: beam 0 first (right, -y of the sensor), each
+// value a range or a code in the convention above.
 struct MeasuredScan {
     double t_s = 0.0;  // run clock: when all its beams were taken (recording format, section 2)
     std::vector<std::uint16_t> values;
