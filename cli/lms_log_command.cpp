@@ -72,6 +72,7 @@ Command AddLmsLogCommand(CLI::App& app) {
         std::string subrange;
         bool partial_scans = false;
         std::string measuring_mode;  // "": keep the unit's
+        bool request = false;
     };
     auto args = std::make_shared<Arguments>();
     auto* tcp = command->add_option("--tcp", args->tcp,
@@ -92,6 +93,9 @@ Command AddLmsLogCommand(CLI::App& app) {
                         "beams are recorded as 0");
     command->add_flag("--partial-scans", args->partial_scans,
                       "Stream every mirror sweep's partial scan (mode 0x2A) and merge them");
+    command->add_flag("--request", args->request,
+                      "Poll the unit scan by scan (30 01, or 36 / 37 / 3F with --mean / "
+                      "--subrange) instead of streaming; not with --partial-scans");
     command
         ->add_option("--measuring-mode", args->measuring_mode,
                      "Set the unit's measuring mode: 8m (0x00, to 8.182 m in mm), 16m (0x04, to "
@@ -109,6 +113,7 @@ Command AddLmsLogCommand(CLI::App& app) {
                 const auto [first, last] = args->subrange.empty() ? std::pair<int, int>{0, 0}
                                                                   : ParseSubRange(args->subrange);
                 config.output = sensor::MakeOutput(args->mean, first, last, args->partial_scans);
+                config.on_request = args->request;
                 if (!args->measuring_mode.empty()) {
                     config.measuring_mode = args->measuring_mode == "8m"    ? 0x00
                                             : args->measuring_mode == "16m" ? 0x04
@@ -133,7 +138,7 @@ Command AddLmsLogCommand(CLI::App& app) {
                               << " baud on " << config.endpoint.Name()
                               << (handshake.real_time_indices ? ", real-time indices on" : "")
                               << ", " << sensor::DescribeOutput(config.output)
-                              << ", measuring mode "
+                              << (config.on_request ? " on request" : "") << ", measuring mode "
                               << sensor::DescribeMeasuringMode(handshake.config.measuring_mode)
                               << std::endl;
                     const auto end = logger.Run(

@@ -18,6 +18,22 @@ bool LmsLogger::IsScanTelegram(std::uint8_t code) const {
            code == kLmsMeanSubRangeValues;
 }
 
+std::vector<std::uint8_t> LmsLogger::PollRequest() const {
+    if (config_.output.mode == LmsOutputMode::kAllValues) return {kLmsScanRequest, 0x01};
+    return EncodeOnRequest(config_.output);
+}
+
+bool LmsLogger::NothingMeasuredYet(const MeasuredValues& scan) const {
+    // Polled before its first scan (or right after a variant change) the unit answers every
+    // value "not valid": no scan to deliver.
+    const LmsMeasuringMode* mode = FindMeasuringMode(handshake_.config.measuring_mode);
+    const std::uint16_t not_valid = mode != nullptr ? mode->RangeMask() : kLmsNotValid;
+    for (const std::uint16_t v : scan.values) {
+        if (v != not_valid) return false;
+    }
+    return true;
+}
+
 LmsLoggerCounters LmsLogger::Counters() const {
     LmsLoggerCounters c = counters_;
     c.stream = decoder_.Counters();
@@ -29,24 +45,44 @@ LmsRunEnd LmsLogger::Run(const ScanCallback& on_scan, std::uint64_t max_scans,
     std::vector<std::uint8_t> buffer(4096);
     double last_telegram_s = Now();
     const std::uint64_t start_scans = counters_.scans;
+    // Polling: one request outstanding at a time, re-sent when its reply is late.
+    const std::vector<std::uint8_t> poll = config_.on_request
+                                               ? EncodeTelegram(kLmsDeviceAddress, PollRequest())
+                                               : std::vector<std::uint8_t>{};
+    bool waiting = false;
+    double asked_s = 0.0;
     while (!stop_) {
         if (max_scans > 0 && counters_.scans - start_scans >= max_scans)
             return LmsRunEnd::kScanCount;
-        const std::size_t n = link_->Read(buffer, 0.05);
+        if (!poll.empty() && (!waiting || Now() - asked_s > config_.reply_timeout_s)) {
+            link_->Write(poll);
+            waiting = true;
+            asked_s = Now();
+        }
+        const std::size_t n = link_->Read(buffer, waiting ? 0.005 : 0.05);
         decoder_.Feed(std::span(buffer).first(n));
         LmsEvent event;
         while (decoder_.Next(event)) {
             if (event.kind != LmsEventKind::kTelegram) continue;
-            last_telegram_s = Now();
+            // Polling, replies come whether or not the unit measures: only a new scan counts.
+            if (poll.empty()) last_telegram_s = Now();
             if (!IsScanTelegram(event.payload[0]) || !assembler_) {
                 ++counters_.other_telegrams;
                 continue;
             }
+            waiting = false;  // the poll's reply (a streamed telegram changes nothing)
             MeasuredValues scan;
             const auto result = assembler_->Add(event.payload, scan);
             if (result == detail::LmsScanAssembler::Result::kMalformed) ++counters_.malformed_scans;
             if (result == detail::LmsScanAssembler::Result::kIncomplete) ++counters_.dropped_scans;
             if (result != detail::LmsScanAssembler::Result::kScan) continue;
+            if (!poll.empty() && NothingMeasuredYet(scan)) continue;
+            if (!poll.empty() && scan.real_time_index) {
+                // Asked again before the unit measured a new scan: the same one.
+                if (last_polled_index_ == scan.real_time_index) continue;
+                last_polled_index_ = scan.real_time_index;
+            }
+            last_telegram_s = Now();
             Deliver(scan, event.payload, on_scan);
             if (max_scans > 0 && counters_.scans - start_scans >= max_scans)
                 return LmsRunEnd::kScanCount;

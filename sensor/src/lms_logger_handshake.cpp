@@ -43,6 +43,8 @@ LmsLogger::LmsLogger(LmsLoggerConfig config) : config_(std::move(config)) {
         !problem.empty()) {
         throw Error("LMS logger: the LMS200 refuses " + problem);
     }
+    if (config_.on_request && config_.output.mode == LmsOutputMode::kPartialScans)
+        throw Error("LMS logger: partial scans are streamed only (no on-request telegram)");
     if (!config_.clock) {
         const auto start = std::chrono::steady_clock::now();
         config_.clock = [start] {
@@ -180,10 +182,14 @@ const LmsHandshake& LmsLogger::Handshake() {
     handshake_.variant = {variant.value.angle_deg, variant.value.resolution_cdeg,
                           wanted.units == kLmsUnitsMm};
 
-    // 6. Continuous output in the measured-value mode asked for.
-    expect_mode_ok(
-        Transact(Encode(ModeChangeOf(config_.output)), config_.mode_timeout_s),
-        (std::string("continuous output (") + OutputModeName(config_.output.mode) + ")").c_str());
+    // 6. Continuous output in the measured-value mode asked for (polling: the unit stays in
+    //    values on request, where the handshake left it).
+    if (!config_.on_request) {
+        expect_mode_ok(
+            Transact(Encode(ModeChangeOf(config_.output)), config_.mode_timeout_s),
+            (std::string("continuous output (") + OutputModeName(config_.output.mode) + ")")
+                .c_str());
+    }
     assembler_ = std::make_unique<detail::LmsScanAssembler>(config_.output, handshake_.variant,
                                                             wanted.measuring_mode);
     return handshake_;

@@ -157,6 +157,35 @@ TEST(LmsCli, InThe32mMeasuringModeLogsTheFloorBeyond8mInMm) {
     }
 }
 
+// --request polls (30 01 / 36 / 37 / 3F, one reply each) instead of streaming: each row is a
+// distinct scan of the floor, later than the one before.
+TEST(LmsCli, PollsScansOnRequestInEachMeasuredValueMode) {
+    for (const std::vector<std::string>& mode :
+         std::vector<std::vector<std::string>>{{},
+                                               {"--mean", "3"},
+                                               {"--subrange", "170-190"},
+                                               {"--mean", "3", "--subrange", "170-190"}}) {
+        std::vector<std::string> options{"--scans", "4", "--request"};
+        options.insert(options.end(), mode.begin(), mode.end());
+        const Logged r = LogWith({}, options);
+        ASSERT_EQ(r.result.status, 0) << r.result.err;
+        EXPECT_NE(r.result.out.find(" on request, measuring mode"), std::string::npos)
+            << r.result.out;
+        EXPECT_NE(r.result.out.find("4 scans"), std::string::npos) << r.result.out;
+        ASSERT_EQ(r.scans.rows.size(), 4u) << mode.size();
+        for (std::size_t k = 0; k < r.scans.rows.size(); ++k) {
+            const auto& row = r.scans.rows[k];
+            EXPECT_NEAR(row[1 + 180], 2000.0, 60.0) << mode.size();
+            if (k > 0) EXPECT_GT(row[0], r.scans.rows[k - 1][0]) << mode.size();
+        }
+    }
+    const Logged partial = LogWith({"--variant", "100/0.25"},
+                                   {"--variant", "100/0.25", "--request", "--partial-scans"});
+    EXPECT_NE(partial.result.status, 0);
+    EXPECT_NE(partial.result.err.find("partial scans are streamed only"), std::string::npos)
+        << partial.result.err;
+}
+
 TEST(LmsCli, MergesQuarterDegreePartialScansWithoutADroppedScan) {
     const Logged r = LogWith({"--variant", "100/0.25"},
                              {"--variant", "100/0.25", "--scans", "8", "--partial-scans"});

@@ -28,8 +28,7 @@ Bytes Reply(LmsDevice& device, const Bytes& payload) {
 
 // The first value's two bytes (little-endian) of the 0xB0 telegram a 100 / 1 deg unit in
 // `measuring_mode` and `units` streams for a scan whose first value is `source_value`.
-Bytes FirstValueBytes(std::uint8_t measuring_mode, std::uint8_t units,
-                      std::uint16_t source_value) {
+Bytes FirstValueBytes(std::uint8_t measuring_mode, std::uint8_t units, std::uint16_t source_value) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, units == kLmsUnitsMm}});
     if (measuring_mode != kLmsMeasuring8m80m || units != kLmsUnitsMm) {
         EXPECT_EQ(Reply(device, {0x20, 0x00, 'S', 'I', 'C', 'K', '_', 'L', 'M', 'S'}),
@@ -83,9 +82,9 @@ TEST(LmsRangeModes, EightyMetresInCmAreA13BitRangeAndBeyondIsAboveMaximum) {
 }
 
 TEST(LmsRangeModes, EveryNamedCodeLandsAtTheSameDistanceBelowEachModesTop) {
-    const std::array<std::uint16_t, 6> codes{kScanAboveMaximum, kScanChannelError,
+    const std::array<std::uint16_t, 6> codes{kScanAboveMaximum,     kScanChannelError,
                                              kScanLowSignalToNoise, kScanOverflow,
-                                             kScanDazzled, kScanNotValid};
+                                             kScanDazzled,          kScanNotValid};
     const std::array<std::uint16_t, 6> below_top{8, 5, 4, 2, 1, 0};
     const std::array<std::uint8_t, 8> modes{0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x0F};
     for (const std::uint8_t code : modes) {

@@ -65,6 +65,12 @@ struct LmsLoggerConfig {
     // The measuring mode to set (configuration block D, lms_measuring_mode.hpp), nullopt: keep
     // the unit's. Ranges beyond 8.18 m in mm need a 16 m or 32 m mode.
     std::optional<std::uint8_t> measuring_mode;
+    // Poll instead of streaming: the unit stays in "values on request" (0x25) and Run asks for
+    // each scan (30 01, or 36 / 37 / 3F for a mean, a sub-range, a mean sub-range; partial
+    // scans are streamed only and refused), the next request once the reply came (or after
+    // reply_timeout_s). A reply with the previous one's real-time index is the same scan again
+    // and is not delivered, nor is an all-"not valid" reply (the unit has no scan yet).
+    bool on_request = false;
     LmsAnchor anchor;
     std::function<double()> clock;  // the run's clock, s (default: steady time since construction)
     bool unwrap_by_arrival = true;  // resolve index wraps from arrival times (wall-clock links)
@@ -128,6 +134,8 @@ class LmsLogger {
     void Deliver(const MeasuredValues& values, std::span<const std::uint8_t> payload,
                  const ScanCallback& on_scan);
     bool IsScanTelegram(std::uint8_t code) const;
+    std::vector<std::uint8_t> PollRequest() const;  // on_request: the request for one scan
+    bool NothingMeasuredYet(const MeasuredValues& scan) const;
     double Now() const;
 
     LmsLoggerConfig config_;
@@ -141,6 +149,7 @@ class LmsLogger {
     double last_arrival_s_ = 0.0;
     double first_anchor_t_s_ = 0.0;
     std::int64_t first_sweep_ = 0;
+    std::optional<std::uint8_t> last_polled_index_;  // on_request: the last delivered scan's
 };
 
 }  // namespace sistr::sensor
