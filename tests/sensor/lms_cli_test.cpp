@@ -176,7 +176,9 @@ TEST(LmsCli, PollsScansOnRequestInEachMeasuredValueMode) {
         for (std::size_t k = 0; k < r.scans.rows.size(); ++k) {
             const auto& row = r.scans.rows[k];
             EXPECT_NEAR(row[1 + 180], 2000.0, 60.0) << mode.size();
-            if (k > 0) EXPECT_GT(row[0], r.scans.rows[k - 1][0]) << mode.size();
+            if (k > 0) {
+                EXPECT_GT(row[0], r.scans.rows[k - 1][0]) << mode.size();
+            }
         }
     }
     const Logged partial = LogWith({"--variant", "100/0.25"},
