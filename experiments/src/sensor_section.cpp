@@ -114,9 +114,10 @@ recording::SensorInfo ReadSensor(const YamlFields& y, const YAML::Node& node) {
         if (!mm) {
             expected = "at most 81.82 (cm: the LMS200's 80 m range)";
         } else if (sensor.max_range_m <= 32.758) {
-            expected = "at most " + std::string(mode == 0x00 ? "8.182" : "16.374") +
-                       " in measuring_mode " + (mode == 0x00 ? "8m (the default" : "16m (") +
-                       "; mm); beyond 8.182 m set measuring_mode: 16m (to 16.374) or 32m (to "
+            expected = std::string(mode == 0x00 ? "at most 8.182 in measuring_mode 8m (the "
+                                                  "unit's start mode; mm)"
+                                                : "at most 16.374 in measuring_mode 16m (mm)") +
+                       "; beyond 8.182 m set measuring_mode: 16m (to 16.374) or 32m (to "
                        "32.758), or units: cm (to 81.82)";
         } else {
             expected =
