@@ -131,6 +131,63 @@ TEST(LmsCli, LogsValues170To190AndRecordsTheOtherBeamsAsNoReturn) {
     }
 }
 
+// The demo floor 2 m below is 8.18 m away 75.9 deg off the axis: further out, in mm, the
+// 8 m start mode says "above maximum" (recorded 0), the 32 m mode sends the range.
+TEST(LmsCli, InThe32mMeasuringModeLogsTheFloorBeyond8mInMm) {
+    const Logged far = LogWith({}, {"--scans", "3", "--measuring-mode", "32m"});
+    ASSERT_EQ(far.result.status, 0) << far.result.err;
+    EXPECT_NE(far.result.out.find("measuring mode 0x06 (32 m; field A, ranges to 32758 units)"),
+              std::string::npos)
+        << far.result.out;
+    ASSERT_EQ(far.scans.rows.size(), 3u);
+    const double deg = 3.14159265358979 / 180.0;
+    for (const auto& row : far.scans.rows) {
+        // Beam 20 is 80 deg off the axis: 2 m / cos 80 deg = 11.52 m; beam 10, 85 deg: 22.95 m.
+        EXPECT_NEAR(row[1 + 20], 2000.0 / std::cos(80.0 * deg), 60.0);
+        EXPECT_NEAR(row[1 + 10], 2000.0 / std::cos(85.0 * deg), 60.0);
+        EXPECT_NEAR(row[1 + 350], 2000.0 / std::cos(85.0 * deg), 60.0);
+        EXPECT_EQ(row[1 + 0], 0.0);  // 90 deg: parallel to the floor
+    }
+    const Logged eight = LogWith({}, {"--scans", "3", "--measuring-mode", "8m"});
+    ASSERT_EQ(eight.result.status, 0) << eight.result.err;
+    ASSERT_EQ(eight.scans.rows.size(), 3u);
+    for (const auto& row : eight.scans.rows) {
+        EXPECT_EQ(row[1 + 20], 0.0);
+        EXPECT_NEAR(row[1 + 60], 2000.0 / std::cos(60.0 * deg), 60.0);
+    }
+}
+
+// --request polls (30 01 / 36 / 37 / 3F, one reply each) instead of streaming: each row is a
+// distinct scan of the floor, later than the one before.
+TEST(LmsCli, PollsScansOnRequestInEachMeasuredValueMode) {
+    for (const std::vector<std::string>& mode :
+         std::vector<std::vector<std::string>>{{},
+                                               {"--mean", "3"},
+                                               {"--subrange", "170-190"},
+                                               {"--mean", "3", "--subrange", "170-190"}}) {
+        std::vector<std::string> options{"--scans", "4", "--request"};
+        options.insert(options.end(), mode.begin(), mode.end());
+        const Logged r = LogWith({}, options);
+        ASSERT_EQ(r.result.status, 0) << r.result.err;
+        EXPECT_NE(r.result.out.find(" on request, measuring mode"), std::string::npos)
+            << r.result.out;
+        EXPECT_NE(r.result.out.find("4 scans"), std::string::npos) << r.result.out;
+        ASSERT_EQ(r.scans.rows.size(), 4u) << mode.size();
+        for (std::size_t k = 0; k < r.scans.rows.size(); ++k) {
+            const auto& row = r.scans.rows[k];
+            EXPECT_NEAR(row[1 + 180], 2000.0, 60.0) << mode.size();
+            if (k > 0) {
+                EXPECT_GT(row[0], r.scans.rows[k - 1][0]) << mode.size();
+            }
+        }
+    }
+    const Logged partial = LogWith({"--variant", "100/0.25"},
+                                   {"--variant", "100/0.25", "--request", "--partial-scans"});
+    EXPECT_NE(partial.result.status, 0);
+    EXPECT_NE(partial.result.err.find("partial scans are streamed only"), std::string::npos)
+        << partial.result.err;
+}
+
 TEST(LmsCli, MergesQuarterDegreePartialScansWithoutADroppedScan) {
     const Logged r = LogWith({"--variant", "100/0.25"},
                              {"--variant", "100/0.25", "--scans", "8", "--partial-scans"});
