@@ -42,6 +42,7 @@ add_subdirectory(mapping)
 add_subdirectory(landing)
 add_subdirectory(diagnose)
 add_subdirectory(experiments)
+add_subdirectory(console)
 add_subdirectory(reports)
 add_subdirectory(cli)
 

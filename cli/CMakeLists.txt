@@ -4,6 +4,7 @@ add_executable(sistr
     progress_display.cpp
     run_source.cpp
     run_command.cpp
+    console_session.cpp
     check_command.cpp
     rig_emulator_command.cpp
     report_command.cpp
@@ -20,7 +21,8 @@ add_executable(sistr
     diagnose_command.cpp
     lz_command.cpp)
 target_link_libraries(sistr PRIVATE sistr::recording sistr::experiments sistr::mapping
-    sistr::landing sistr::diagnose sistr::reports sistr::rig sistr::sensor sistr::store CLI11::CLI11
+    sistr::landing sistr::diagnose sistr::reports sistr::rig sistr::sensor sistr::store sistr::console
+    CLI11::CLI11
     nlohmann_json::nlohmann_json)
 sistr_set_warnings(sistr)
 # build/sistr, where the README's commands find it.

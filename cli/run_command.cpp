@@ -4,8 +4,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
+#include "console_session.hpp"
 #include "progress_display.hpp"
 #include "run_source.hpp"
 #include "signals.hpp"
@@ -31,6 +33,7 @@ struct RunArguments {
     std::string shard;  // K/N
     std::string store;  // the native store; default: runs.sqlite beside the recording(s)
     bool no_store = false;
+    std::optional<int> console_port;  // --console [PORT]: serve the operator's console
 };
 
 // --store, else $SISTR_STORE, else runs.sqlite in the folder that holds the recording(s).
@@ -83,7 +86,7 @@ int ExitCodeFor(rig::RunStatus status) {
 }
 
 int RunOne(const experiments::Experiment& experiment, const std::filesystem::path& out,
-           const std::filesystem::path& store_file) {
+           const std::filesystem::path& store_file, std::optional<int> console_port = {}) {
     experiments::RunOptions options;
     options.out_dir = out;
     options.store_file = store_file;
@@ -93,7 +96,13 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
     options.progress = [&progress](double done_s, double total_s) {
         progress.Update(done_s, total_s);
     };
+    std::optional<ConsoleSession> console;
+    if (console_port) {
+        console.emplace(*console_port, experiment.name);
+        console->Attach(options);
+    }
     const experiments::RunResult result = experiments::RunExperiment(experiment, options);
+    if (console) console->Finished(result);
     progress.Finish();
     if (result.recording_dir.empty()) {
         std::cout << "no recording written: nothing was received from the rig\n";
@@ -190,18 +199,32 @@ Command AddRunCommand(CLI::App& app) {
                         "Native store to record into as well (default: $SISTR_STORE, else "
                         "runs.sqlite beside the recording)");
     command->add_flag("--no-store", args->no_store, "Write the recording directory only");
+    command
+        ->add_option("--console", args->console_port,
+                     "Serve the operator's console on 127.0.0.1:PORT while the run flies "
+                     "(no PORT or 0: a free port; docs/console.md)")
+        ->expected(0, 1)
+        ->default_str("0")
+        ->check(CLI::Range(0, 65535));
     command->add_option("--shard", args->shard,
                         "Run only the K-th of N disjoint parts of a campaign (K/N)");
     return {command, [args]() {
                 InstallStopHandlers();
-                if (experiments::IsCampaignFile(args->file)) return RunCampaign(*args);
+                if (experiments::IsCampaignFile(args->file)) {
+                    if (args->console_port)
+                        throw Error("--console: " + args->file +
+                                    " is a campaign; the console serves one experiment so far "
+                                    "(run each of its runs' experiments alone to watch them)");
+                    return RunCampaign(*args);
+                }
                 if (!args->shard.empty())
                     throw Error("--shard: " + args->file + " is an experiment, not a campaign");
                 experiments::Experiment experiment = experiments::LoadExperiment(args->file);
                 ApplyOverrides(*args, experiment);
                 const std::filesystem::path out = args->out;
                 return RunOne(experiment, out,
-                              StoreFile(*args, std::filesystem::absolute(out).parent_path()));
+                              StoreFile(*args, std::filesystem::absolute(out).parent_path()),
+                              args->console_port);
             }};
 }
 

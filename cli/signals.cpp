@@ -15,6 +15,8 @@ extern "C" void HandleStop(int) {
 
 const std::atomic<bool>& StopRequested() { return g_stop; }
 
+void RequestStop() { g_stop.store(true); }
+
 void InstallStopHandlers(void (*on_signal)()) {
     g_on_signal = on_signal;
     struct sigaction action {};

@@ -7,6 +7,8 @@ packages=(
     build-essential cmake pkg-config python3
     libeigen3-dev libmodbus-dev libgeographiclib-dev libceres-dev
     libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev libnanoflann-dev
+    # The operator's console's HTTP server (docs/console.md).
+    libcpp-httplib-dev
     # OpenCV by component: libopencv-dev would pull in every module (~700 MiB, 193 packages);
     # these three are ~34 MiB (see README, "Dependencies").
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev

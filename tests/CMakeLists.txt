@@ -9,6 +9,7 @@ add_subdirectory(mapping)
 add_subdirectory(landing)
 add_subdirectory(cli)
 add_subdirectory(store)
+add_subdirectory(console)
 add_subdirectory(diagnose)
 add_subdirectory(reliability)
 

@@ -116,11 +116,12 @@ void RecordingDirectory::Append(const GantrySample& sample) {
 
 void RecordingDirectory::Finish(std::string_view status, const std::string& message,
                                 std::size_t cycles, const SensorSummary& sensor,
-                                const PlannedRun& plan) {
+                                const PlannedRun& plan, const std::string& stopped_by) {
     gantry_->Flush();
     Json run = Json::parse(run_json_);
     run["status"] = status;
     run["message"] = message;
+    if (!stopped_by.empty()) run["stopped_by"] = stopped_by;
     run["cycles"] = cycles;
     run["sensor"] = {{"unit", sensor.unit.empty() ? "none" : sensor.unit},
                      {"type", sensor.type},

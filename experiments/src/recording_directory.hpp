@@ -24,9 +24,11 @@ class RecordingDirectory {
     void WriteAircraftTrack(const Trajectory& track, const Experiment& experiment);
     // Appends one sample; pushes rows to disk at least every `flush_every` samples.
     void Append(const GantrySample& sample);
-    // Flushes and records the final status ("completed", "connection_lost", ...) and message.
+    // Flushes and records the final status ("completed", "connection_lost", ...) and message,
+    // and who stopped the run (`stopped_by`, "" : not recorded).
     void Finish(std::string_view status, const std::string& message, std::size_t cycles,
-                const SensorSummary& sensor, const PlannedRun& plan);
+                const SensorSummary& sensor, const PlannedRun& plan,
+                const std::string& stopped_by = "");
 
     const std::filesystem::path& Dir() const { return dir_; }
 

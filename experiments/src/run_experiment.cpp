@@ -162,9 +162,12 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
                     throw Error("store: " + problem);
             }
             if (options.progress) options.progress(sample.t, total_s);
+            if (options.observe) options.observe(sample, total_s);
         },
         options.stop_requested);
     true_poses.Close();
+    if (result.outcome.status == rig::RunStatus::kInterrupted && options.stopped_by)
+        result.stopped_by = options.stopped_by();
     if (sensor) {
         result.sensor = sensor->Finish();
         // The logger can fail after the motion ended, draining the last scans (a slow simulated
@@ -181,7 +184,7 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
     if (!result.sensor.problem.empty()) log("sensor: " + result.sensor.problem);
     try {
         recording.Finish(rig::RunStatusName(result.outcome.status), result.outcome.message,
-                         result.outcome.cycles, result.sensor, result.plan);
+                         result.outcome.cycles, result.sensor, result.plan, result.stopped_by);
     } catch (const Error& e) {
         // The disk may be full: the store still gets its final status below.
         result.recording_problem = e.what();

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "sistr/core/gantry_sample.hpp"
 #include "sistr/experiments/experiment.hpp"
 #include "sistr/experiments/planned_run.hpp"
 #include "sistr/rig/gantry_controller.hpp"
@@ -22,6 +23,12 @@ struct RunOptions {
     std::function<void(const std::string&)> log;        // progress lines for the operator
     // Called after every gantry cycle with the run time done and the run's length (s).
     std::function<void(double done_s, double total_s)> progress;
+    // Called after every gantry cycle with its sample and the run's length (s), on the loop's
+    // thread: it must not wait (the console hands it on through a queue that never blocks).
+    std::function<void(const GantrySample& sample, double total_s)> observe;
+    // Asked once when the run was stopped on request: who asked ("operator" for the console's
+    // Stop), written as recording.json's run.stopped_by; "" writes nothing.
+    std::function<std::string()> stopped_by;
 };
 
 // What the LMS200 side of a run did.
@@ -46,6 +53,7 @@ struct RunResult {
     std::int64_t store_run_id = 0;  // the run's id in the native store (0: not stored)
     std::string store_problem;      // "" unless the store failed during the run
     std::string recording_problem;  // "" unless recording.json could not be finished
+    std::string stopped_by;         // who asked for the stop (RunOptions::stopped_by), or ""
 
     bool Complete() const {
         return outcome.status == rig::RunStatus::kCompleted && recording_problem.empty();

@@ -1,0 +1,89 @@
+#pragma once
+// The operator's console: an HTTP server on 127.0.0.1 that shows a run while it flies and relays
+// the operator's Stop (docs/console.md).
+//
+//   GET  /status   the run as last seen (console_status.hpp), JSON
+//   GET  /events   server-sent events, one status per publish tick (20 per second)
+//   POST /stop     the controlled stop Ctrl-C gives; header X-Sistr-Token required (else 403)
+//   POST /estop    the drives' e-stop; the same token rule; 501 while no handler is given
+//   GET  on /stop or /estop: 405
+//
+// The control loop only calls Publish, which never waits (frame_queue.hpp). A publisher thread
+// drains the queue every tick into the status that requests read; each events client waits for
+// the next tick on its own server thread, so a slow or vanished client loses ticks, and nothing
+// else.
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "sistr/console/console_frame.hpp"
+#include "sistr/console/console_status.hpp"
+#include "sistr/console/frame_queue.hpp"
+
+namespace sistr::console {
+
+struct ConsoleConfig {
+    int port = 0;                        // on 127.0.0.1, in [0, 65535]; 0 = a free port
+    std::string run_name;                // shown as "run"
+    std::string token;                   // "" = RandomToken()
+    std::function<void()> on_stop;       // POST /stop; called on a server thread
+    std::function<void()> on_estop;      // POST /estop; empty = answered 501
+    std::size_t queue_capacity = 1024;   // frames between two ticks; the oldest go first
+    std::chrono::milliseconds tick{50};  // publish period: 20 updates per second
+};
+
+class ConsoleServer {
+  public:
+    // Throws sistr::Error for a port outside [0, 65535].
+    explicit ConsoleServer(ConsoleConfig config);
+    ~ConsoleServer();  // Stop()
+    ConsoleServer(const ConsoleServer&) = delete;
+    ConsoleServer& operator=(const ConsoleServer&) = delete;
+
+    // Binds and starts serving. Throws sistr::Error naming the address when it cannot listen
+    // (the port in use: choose another, or 0 for a free one).
+    void Start();
+    // Ends every events stream and request, then the server. Idempotent.
+    void Stop();
+
+    int Port() const { return port_; }
+    const std::string& Token() const { return config_.token; }
+    // http://127.0.0.1:PORT/?token=T, the line the operator opens.
+    std::string Url() const;
+
+    // Control loop side: never blocks (a frame may be lost, a cycle never).
+    void Publish(const ConsoleFrame& frame) { queue_.Push(frame); }
+    // Rare updates from the run's thread (start, end, log lines): they take the status lock.
+    void SetState(const std::string& state);
+    void PostEvent(const std::string& text);
+
+    // A copy of the status as requests see it now.
+    ConsoleStatus Status() const;
+
+  private:
+    struct Http;  // the httplib server, kept out of this header
+    void PublishLoop();
+    void RegisterRoutes();
+    // Waits until a status newer than `seen` is published (or the server stops); false once
+    // stopped.
+    bool WaitForUpdate(std::uint64_t seen, ConsoleStatus& out);
+
+    ConsoleConfig config_;
+    FrameQueue queue_;
+    std::unique_ptr<Http> http_;
+    int port_ = 0;
+    std::thread listener_;
+    std::thread publisher_;
+
+    mutable std::mutex mutex_;
+    std::condition_variable updated_;
+    ConsoleStatus status_;
+    bool stopping_ = false;
+};
+
+}  // namespace sistr::console

@@ -1,0 +1,202 @@
+#include "sistr/console/console_server.hpp"
+
+#include <httplib.h>
+#include <sys/socket.h>
+
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "sistr/console/console_token.hpp"
+#include "sistr/core/error.hpp"
+
+namespace sistr::console {
+namespace {
+
+constexpr const char* kHost = "127.0.0.1";  // loopback only: the controls stop a real rig
+constexpr const char* kTokenHeader = "X-Sistr-Token";
+// A client that stops reading holds only its own server thread, and only this long.
+constexpr int kWriteTimeoutS = 2;
+
+void Reply(httplib::Response& res, int status, const nlohmann::json& body) {
+    res.status = status;
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(body.dump(), "application/json");
+}
+
+}  // namespace
+
+struct ConsoleServer::Http {
+    httplib::Server server;
+    std::atomic<bool> listening_done{false};
+};
+
+ConsoleServer::ConsoleServer(ConsoleConfig config)
+    : config_(std::move(config)), queue_(config_.queue_capacity), http_(std::make_unique<Http>()) {
+    if (config_.port < 0 || config_.port > 65535) {
+        throw Error("console: port " + std::to_string(config_.port) +
+                    " is outside 0-65535 (0 picks a free port)");
+    }
+    if (config_.token.empty()) config_.token = RandomToken();
+    status_.run = config_.run_name;
+    status_.state = "starting";
+}
+
+ConsoleServer::~ConsoleServer() { Stop(); }
+
+std::string ConsoleServer::Url() const {
+    return std::string("http://") + kHost + ":" + std::to_string(port_) +
+           "/?token=" + config_.token;
+}
+
+void ConsoleServer::Start() {
+    RegisterRoutes();
+    http_->server.set_write_timeout(kWriteTimeoutS, 0);
+    // httplib's default also sets SO_REUSEPORT, which lets a second server (another run, another
+    // program of the same user) bind the same port and take half the connections: the console
+    // must own its port or say it cannot.
+    http_->server.set_socket_options([](socket_t sock) {
+        const int yes = 1;
+        ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    });
+    if (config_.port == 0) {
+        port_ = http_->server.bind_to_any_port(kHost);
+    } else {
+        port_ = http_->server.bind_to_port(kHost, config_.port) ? config_.port : -1;
+    }
+    if (port_ <= 0) {
+        throw Error(std::string("console: cannot listen on ") + kHost + ":" +
+                    std::to_string(config_.port) +
+                    " (in use? give another port to --console, or 0 for a free one)");
+    }
+    listener_ = std::thread([this] {
+        http_->server.listen_after_bind();
+        http_->listening_done = true;
+    });
+    publisher_ = std::thread([this] { PublishLoop(); });
+}
+
+void ConsoleServer::Stop() {
+    {
+        const std::lock_guard lock(mutex_);
+        if (stopping_) return;
+        stopping_ = true;
+    }
+    updated_.notify_all();
+    if (publisher_.joinable()) publisher_.join();
+    if (listener_.joinable()) {
+        // httplib's stop() is a no-op until its accept loop runs; the socket is already bound, so
+        // that is a matter of the thread being scheduled.
+        while (!http_->server.is_running() && !http_->listening_done) std::this_thread::yield();
+        http_->server.stop();
+        listener_.join();
+    }
+}
+
+void ConsoleServer::SetState(const std::string& state) {
+    {
+        const std::lock_guard lock(mutex_);
+        status_.state = state;
+        ++status_.sequence;
+    }
+    updated_.notify_all();
+}
+
+void ConsoleServer::PostEvent(const std::string& text) {
+    const std::lock_guard lock(mutex_);
+    status_.last_event = ConsoleEvent{status_.frame ? status_.frame->sample.t : 0.0, text};
+}
+
+ConsoleStatus ConsoleServer::Status() const {
+    const std::lock_guard lock(mutex_);
+    ConsoleStatus copy = status_;
+    copy.frames_dropped = queue_.Dropped();
+    return copy;
+}
+
+void ConsoleServer::PublishLoop() {
+    std::vector<ConsoleFrame> frames;
+    std::unique_lock lock(mutex_);
+    while (!stopping_) {
+        lock.unlock();
+        frames.clear();
+        queue_.DrainInto(frames);
+        lock.lock();
+        if (!frames.empty()) status_.frame = frames.back();
+        // Every tick is an update, frames or not: a stream that goes quiet means a dead server.
+        ++status_.sequence;
+        updated_.notify_all();
+        updated_.wait_for(lock, config_.tick, [this] { return stopping_; });
+    }
+}
+
+bool ConsoleServer::WaitForUpdate(std::uint64_t seen, ConsoleStatus& out) {
+    std::unique_lock lock(mutex_);
+    updated_.wait(lock, [&] { return stopping_ || status_.sequence > seen; });
+    if (stopping_) return false;
+    out = status_;
+    out.frames_dropped = queue_.Dropped();
+    return true;
+}
+
+void ConsoleServer::RegisterRoutes() {
+    httplib::Server& server = http_->server;
+    server.Get("/", [](const httplib::Request&, httplib::Response& res) {
+        // The page (scan plot, strip charts, buttons) comes with issue 24's next part.
+        res.set_content(
+            "sistr console: GET /status, GET /events (server-sent events), POST /stop and "
+            "POST /estop with header X-Sistr-Token (docs/console.md)\n",
+            "text/plain");
+    });
+    server.Get("/status", [this](const httplib::Request&, httplib::Response& res) {
+        res.set_header("Cache-Control", "no-store");
+        res.set_content(StatusJson(Status()), "application/json");
+    });
+    server.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+        res.set_header("Cache-Control", "no-store");
+        auto seen = std::make_shared<std::uint64_t>(0);
+        res.set_chunked_content_provider(
+            "text/event-stream", [this, seen](std::size_t, httplib::DataSink& sink) {
+                ConsoleStatus status;
+                if (!WaitForUpdate(*seen, status)) {
+                    sink.done();
+                    return true;
+                }
+                *seen = status.sequence;
+                const std::string event = "data: " + StatusJson(status) + "\n\n";
+                // A failed write (client gone, or not reading within the write timeout) ends
+                // this stream only.
+                return sink.write(event.data(), event.size());
+            });
+    });
+    // `action` is copied: config_ is fixed once the routes are registered.
+    const auto control = [this](const char* what, std::function<void()> action) {
+        return [this, what, action](const httplib::Request& req, httplib::Response& res) {
+            if (req.get_header_value(kTokenHeader) != config_.token) {
+                Reply(res, 403,
+                      {{"error", std::string(what) + " needs the run's token in the header " +
+                                     kTokenHeader + " (it is in the console line sistr printed)"}});
+                return;
+            }
+            if (!action) {
+                Reply(res, 501,
+                      {{"error", std::string(what) +
+                                     " is not wired to the rig by this console: use the rig's "
+                                     "own controls (its e-stop button, or Ctrl-C for a stop)"}});
+                return;
+            }
+            action();
+            Reply(res, 202, {{"accepted", what}});
+        };
+    };
+    const auto only_post = [](const httplib::Request&, httplib::Response& res) {
+        res.set_header("Allow", "POST");
+        Reply(res, 405, {{"error", "controls are POST requests with the header X-Sistr-Token"}});
+    };
+    server.Post("/stop", control("stop", config_.on_stop));
+    server.Post("/estop", control("estop", config_.on_estop));
+    server.Get("/stop", only_post);
+    server.Get("/estop", only_post);
+}
+
+}  // namespace sistr::console

@@ -1,0 +1,3 @@
+# The console over real loopback sockets: servers on port 0, started and stopped by each test.
+sistr_add_test(console_tests SOURCES frame_queue_test.cpp console_server_test.cpp
+    LIBS sistr::console PkgConfig::cpp-httplib nlohmann_json::nlohmann_json)
