@@ -17,6 +17,7 @@ constexpr const char* kHost = "127.0.0.1";  // loopback only: the controls stop 
 constexpr const char* kTokenHeader = "X-Sistr-Token";
 // A client that stops reading holds only its own server thread, and only this long.
 constexpr int kWriteTimeoutS = 2;
+constexpr int kKeepAliveS = 1;
 
 void Reply(httplib::Response& res, int status, const nlohmann::json& body) {
     res.status = status;
@@ -52,6 +53,9 @@ std::string ConsoleServer::Url() const {
 void ConsoleServer::Start() {
     RegisterRoutes();
     http_->server.set_write_timeout(kWriteTimeoutS, 0);
+    // An idle kept-alive connection holds a server thread until this runs out, and so holds up
+    // Stop (httplib's default is 5 s).
+    http_->server.set_keep_alive_timeout(kKeepAliveS);
     // httplib's default also sets SO_REUSEPORT, which lets a second server (another run, another
     // program of the same user) bind the same port and take half the connections: the console
     // must own its port or say it cannot.

@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "sistr/core/error.hpp"
 
@@ -155,6 +160,71 @@ TEST(ConsoleServer, EventsDeliverAtLeastTenUpdatesASecondWhileTheLoopRunsFlatOut
     // The loop outran the console by far and lost frames, not time: the queue dropped them.
     EXPECT_GT(pushed.load(), 100u * static_cast<std::uint64_t>(events));
     EXPECT_GT(server.Status().frames_dropped, 0u);
+}
+
+// A raw client that sends its request for the stream and then never reads a byte.
+class StalledClient {
+  public:
+    explicit StalledClient(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+        const int small = 1024;  // a small window, so the server's writes back up early
+        ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
+        sockaddr_in addr{};
+        addr.sin_family = AF_INET;
+        addr.sin_port = htons(static_cast<std::uint16_t>(port));
+        addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
+        const std::string request = "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+        connected_ = connected_ && ::send(fd_, request.data(), request.size(), 0) ==
+                                       static_cast<ssize_t>(request.size());
+    }
+    ~StalledClient() { ::close(fd_); }
+    StalledClient(const StalledClient&) = delete;
+    StalledClient& operator=(const StalledClient&) = delete;
+    bool Connected() const { return connected_; }
+
+  private:
+    int fd_;
+    bool connected_ = false;
+};
+
+// Events with a run time seen by a reading client in one second.
+int MovingEventsInOneSecond(int port) {
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(5, 0);
+    int events = 0;
+    std::string buffer;
+    const auto start = steady_clock::now();
+    client.Get("/events", [&](const char* data, std::size_t length) {
+        buffer.append(data, length);
+        for (auto end = buffer.find("\n\n"); end != std::string::npos; end = buffer.find("\n\n")) {
+            if (!nlohmann::json::parse(buffer.substr(6, end - 6))["t"].is_null()) ++events;
+            buffer.erase(0, end + 2);
+        }
+        return steady_clock::now() - start < std::chrono::seconds(1);
+    });
+    return events;
+}
+
+TEST(ConsoleServer, ClientsThatNeverReadCostOthersNoEventsAndDoNotHoldUpTheStop) {
+    auto server = std::make_unique<ConsoleServer>(ConsoleConfig{});
+    server->Start();
+    std::atomic<bool> running{true};
+    std::thread loop([&] {
+        for (double t = 0.0; running; t += 0.01) server->Publish(FrameAt(t, 1e9));
+    });
+    std::vector<std::unique_ptr<StalledClient>> stalled;
+    for (int i = 0; i < 3; ++i) {
+        stalled.push_back(std::make_unique<StalledClient>(server->Port()));
+        ASSERT_TRUE(stalled.back()->Connected());
+    }
+    EXPECT_GE(MovingEventsInOneSecond(server->Port()), 10);
+
+    // Stop ends the stalled streams too: within the 2 s write timeout of one blocked write.
+    const auto stop_start = steady_clock::now();
+    server->Stop();
+    EXPECT_LT(steady_clock::now() - stop_start, std::chrono::seconds(3));
+    running = false;
+    loop.join();
 }
 
 TEST(ConsoleServer, RefusesAPortInUseNamingTheAddress) {
