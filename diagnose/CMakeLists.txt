@@ -28,7 +28,9 @@ sistr_add_library(diagnose SOURCES
     src/smooth_fit.cpp
     src/correlates.cpp
     src/empirical_fit.cpp
+    src/encoder_motion.cpp
     src/identifiability.cpp
+    src/round_candidates.cpp
     src/residual_figures.cpp
     src/odometry_calibration.cpp
     src/recording_calibration.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "correlates.hpp"
@@ -12,9 +11,9 @@
 #include "effect_fits.hpp"
 #include "empirical_fit.hpp"
 #include "explain.hpp"
-#include "identifiability.hpp"
 #include "locate.hpp"
 #include "residual_figures.hpp"
+#include "round_candidates.hpp"
 #include "self_referenced_diagnosis.hpp"
 #include "sistr/diagnose/diagnosis.hpp"
 
@@ -146,20 +145,6 @@ std::pair<Effect, std::optional<Axis>> TakenKey(const EffectParams& p) {
     return {EffectOf(p), AxisOf(p)};
 }
 
-// "servo_lag:x", "empirical:beam" for the log.
-std::string Taken(const Candidate& c) {
-    std::string name(EffectName(EffectOf(c.params)));
-    if (const auto* term = std::get_if<EmpiricalParams>(&c.params)) {
-        name += ':';
-        name += VariableName(term->variable);
-    }
-    if (const std::optional<Axis> axis = AxisOf(c.params)) {
-        name += ':';
-        name += AxisName(Index(*axis));
-    }
-    return name;
-}
-
 // One entry per candidate, the reason of the last round that met it.
 void NoteNotNamed(Diagnosis& d, const std::string& candidate, double estimated,
                   const std::string& why) {
@@ -274,45 +259,8 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
     TakenEffects taken;
     const bool anything_located = !d.regions.empty() || options.always_try_effects;
     for (int round = 0; anything_located && round < options.model.max_effects; ++round) {
-        std::vector<Candidate> candidates = FitCandidates(s, model, taken, scan_regions);
-        // Issue 22 part 1: a contender the recording cannot show is not named, and says why.
-        IdentifiabilityGates gates(s, model, scan_residual, scan_regions);
-        for (Candidate& c : candidates) {
-            if (c.veto.empty() &&
-                DeltaBic(c.delta_nll, c.parameters, log_n) <= options.model.min_delta_bic)
-                c.veto = gates.WhyNot(c);
-        }
-        // Spec 6.1: a located region's pattern as a fitted term, ranked with the named effects.
-        const auto empirical_start = Clock::now();
-        std::vector<Candidate> empirical =
-            FitEmpirical(s, model, current, scan_residual, scan_regions, log);
-        // A term stands for physics outside the table: where a named effect explains as much of
-        // the misfit (its likelihood gain at least the term's, whatever the gates then say of
-        // its size this round), the pattern is that effect's, and the term is not offered.
-        double best_named = 0.0;
-        for (const Candidate& c : candidates)
-            if (c.veto.empty()) best_named = std::min(best_named, c.delta_nll);
-        for (Candidate& c : empirical) {
-            c.seconds = std::chrono::duration<double>(Clock::now() - empirical_start).count();
-            if (c.delta_nll >= best_named) {
-                log("  " + Taken(c) + ": a named effect explains as much; not offered");
-                continue;
-            }
-            candidates.push_back(std::move(c));
-        }
-        std::sort(candidates.begin(), candidates.end(),
-                  [&](const Candidate& a, const Candidate& b) {
-                      return DeltaBic(a.delta_nll, a.parameters, log_n) <
-                             DeltaBic(b.delta_nll, b.parameters, log_n);
-                  });
-        if (options.log) {
-            for (const Candidate& c : candidates) {
-                char took[32];
-                std::snprintf(took, sizeof took, " (%.2f s)", c.seconds);
-                log("  fitted " + Taken(c) + ": estimated delta BIC " +
-                    std::to_string(DeltaBic(c.delta_nll, c.parameters, log_n)) + took);
-            }
-        }
+        std::vector<Candidate> candidates =
+            RoundCandidates(s, model, current, taken, scan_regions, scan_residual, log_n, log);
         bool accepted = false;
         // A candidate the recording cannot show takes no trial: the next one gets it.
         int tried = 0;
@@ -322,18 +270,18 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
             const double estimated = DeltaBic(c.delta_nll, c.parameters, log_n);
             if (estimated > options.model.min_delta_bic) break;
             if (!c.veto.empty()) {
-                log("candidate " + Taken(c) + ": not named: " + c.veto);
-                NoteNotNamed(d, Taken(c), estimated, c.veto);
+                log("candidate " + CandidateName(c) + ": not named: " + c.veto);
+                NoteNotNamed(d, CandidateName(c), estimated, c.veto);
                 continue;
             }
             ++tried;
             if (!IsLargeEnough(c, s, options.model)) {
-                log("candidate " + Taken(c) + ": below the smallest effect reported");
+                log("candidate " + CandidateName(c) + ": below the smallest effect reported");
                 continue;
             }
             const Evaluation after = s.Evaluate(c.model);
             const double delta_bic = DeltaBic(after.Nll() - current.Nll(), c.parameters, log_n);
-            log("candidate " + Taken(c) + ": delta BIC " + std::to_string(delta_bic));
+            log("candidate " + CandidateName(c) + ": delta BIC " + std::to_string(delta_bic));
             if (delta_bic > options.model.min_delta_bic) continue;
             DiagnosedEffect e;
             e.params = c.params;
@@ -349,8 +297,9 @@ Diagnosis Diagnose(const recording::Recording& recording, const DiagnoseOptions&
                 }
             }
             d.effects.push_back(e);
-            std::erase_if(d.not_named,
-                          [&](const CandidateNotNamed& n) { return n.candidate == Taken(c); });
+            std::erase_if(d.not_named, [&](const CandidateNotNamed& n) {
+                return n.candidate == CandidateName(c);
+            });
             taken.insert(TakenKey(c.params));
             model = c.model;
             current = after;

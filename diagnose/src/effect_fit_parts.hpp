@@ -19,6 +19,21 @@ double Median(std::vector<double> v);
 void Residuals(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& m,
                std::vector<double>& e, std::vector<double>& truth, std::vector<double>& t);
 Candidate Make(EffectParams params, const FullModel& model, double delta_nll, int parameters);
+// Calls fn(measured, true) for each reading of `p` inside `r`'s smoke (its time span and beams),
+// measured 0 for no return and true not finite where the model sees nothing.
+template <typename Fn>
+void ForEachSmokeReading(const DiagnoseState& s, const ScanPrediction& p, const RangeModel& r,
+                         Fn&& fn) {
+    const ScanObservations& obs = s.Observations();
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    for (std::size_t j = 0; j < p.scans.size(); ++j) {
+        const double t = obs.t[p.scans[j]];
+        for (std::size_t b = 0; b < beams; ++b) {
+            if (!r.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b])) continue;
+            fn(obs.measured_m[p.scans[j] * beams + b], p.true_m[j * beams + b]);
+        }
+    }
+}
 
 // Range effects; `base` is the current model's NLL on `p` (the fit subset).
 Candidate FitBias(const DiagnoseState& s, const ScanPrediction& p, const FullModel& cur,

@@ -9,6 +9,7 @@
 
 #include "correlates.hpp"
 #include "effect_fit_parts.hpp"
+#include "encoder_motion.hpp"
 #include "printf_text.hpp"
 
 namespace sistr::diagnose {
@@ -220,11 +221,24 @@ std::string IdentifiabilityGates::MountConstrained(const Candidate& c) {
 }
 
 // A latency shows only where the carriage moves across depth edges or slopes: the predictions
-// it changes by more than the noise.
+// it changes by more than the noise, at scans where the carriage moves over the latency's span.
 std::string IdentifiabilityGates::MotionAcrossEdges(const Candidate& c) {
     const NominalModel::Identify& id = s_.Nominal().identify;
+    const auto* latency = std::get_if<PoseLatencyParams>(&c.params);
+    const double latency_s = latency != nullptr ? latency->latency_s : 0.0;
+    const EncoderMotion motion(s_.Gantry(), s_.Nominal(), id.latency_motion_window_s);
     std::vector<std::uint32_t> scans;
-    for (std::size_t i = 0; i < s_.FitScans().size(); i += 2) scans.push_back(s_.FitScans()[i]);
+    for (std::size_t i = 0; i < s_.FitScans().size(); i += 2) {
+        const std::uint32_t k = s_.FitScans()[i];
+        const double t = s_.Observations().t[k];
+        if (motion.Sigmas(t - latency_s, t) >= id.latency_motion_sigmas) scans.push_back(k);
+    }
+    if (scans.empty()) {
+        return PrintfText(
+            "the carriage does not move over the latency's span: at no scan of the fit subset do "
+            "the encoders, averaged over %.2f s, move by %.0f sd of their noise in %.0f ms",
+            id.latency_motion_window_s, id.latency_motion_sigmas, 1e3 * std::abs(latency_s));
+    }
     const ScanPrediction now = s_.Predict(cur_.geometry, scans);
     const ScanPrediction moved = s_.Predict(c.model.geometry, scans);
     const double visible = id.latency_moved_sigmas * cur_.range.sd_m;
@@ -247,27 +261,20 @@ std::string IdentifiabilityGates::MotionAcrossEdges(const Candidate& c) {
 std::string IdentifiabilityGates::SmokeSignature(const Candidate& c) {
     const RangeModel& r = c.model.range;
     const ScanPrediction p = s_.Predict(cur_.geometry, s_.ScansBetween(r.t0, r.t1));
-    const ScanObservations& obs = s_.Observations();
-    const auto beams = static_cast<std::size_t>(obs.beams);
+    const auto max_range_m = s_.Observations().max_range_m;
     const double margin = s_.Nominal().locate.short_sigmas * cur_.range.sd_m;
     std::vector<double> shortfall;
     std::size_t longer = 0;
-    for (std::size_t j = 0; j < p.scans.size(); ++j) {
-        const double t = obs.t[p.scans[j]];
-        for (std::size_t b = 0; b < beams; ++b) {
-            if (!r.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b])) continue;
-            const float m = obs.measured_m[p.scans[j] * beams + b];
-            const float tr = p.true_m[j * beams + b];
-            if (m == 0.0f) continue;
-            if (!std::isfinite(tr) || tr >= obs.max_range_m) {
-                shortfall.push_back(1.0 - m / obs.max_range_m);
-            } else if (m < tr - margin) {
-                shortfall.push_back((tr - m) / tr);
-            } else if (m > tr + margin) {
-                ++longer;
-            }
+    ForEachSmokeReading(s_, p, r, [&](float m, float tr) {
+        if (m == 0.0f) return;
+        if (!std::isfinite(tr) || tr >= max_range_m) {
+            shortfall.push_back(1.0 - m / max_range_m);
+        } else if (m < tr - margin) {
+            shortfall.push_back((tr - m) / tr);
+        } else if (m > tr + margin) {
+            ++longer;
         }
-    }
+    });
     const NominalModel::Identify& id = s_.Nominal().identify;
     if (shortfall.empty()) return {};  // lost returns alone: nothing geometric reads that way
     const double median = Median(shortfall);

@@ -73,24 +73,17 @@ void FitVisibility(const DiagnoseState& s, const ScanPrediction& p, RangeModel& 
 
 // Of the beams in the smoke that lose their target: the share that return from the volume.
 void FitSmokeReturns(const DiagnoseState& s, const ScanPrediction& p, RangeModel& r) {
-    const ScanObservations& obs = s.Observations();
-    const auto beams = static_cast<std::size_t>(obs.beams);
+    const auto max_range_m = s.Observations().max_range_m;
     const double short_sigmas = s.Nominal().locate.short_sigmas;
     std::vector<double> shorts;
     std::size_t lost = 0;
-    for (std::size_t j = 0; j < p.scans.size(); ++j) {
-        const double t = obs.t[p.scans[j]];
-        for (std::size_t b = 0; b < beams; ++b) {
-            if (!r.InSmoke(t, static_cast<int>(b), obs.beam_angle_deg[b])) continue;
-            const float m = obs.measured_m[p.scans[j] * beams + b];
-            const float tr = p.true_m[j * beams + b];
-            if (m == 0.0f) {
-                if (std::isfinite(tr) && tr < obs.max_range_m) ++lost;
-            } else if (!std::isfinite(tr) || m < tr - short_sigmas * r.sd_m) {
-                shorts.push_back(m);
-            }
+    ForEachSmokeReading(s, p, r, [&](float m, float tr) {
+        if (m == 0.0f) {
+            if (std::isfinite(tr) && tr < max_range_m) ++lost;
+        } else if (!std::isfinite(tr) || m < tr - short_sigmas * r.sd_m) {
+            shorts.push_back(m);
         }
-    }
+    });
     if (shorts.size() > 10) {
         r.smoke_mean_m = Median(shorts);
         for (double& v : shorts) v = std::abs(v - r.smoke_mean_m);

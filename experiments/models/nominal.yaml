@@ -100,6 +100,12 @@ diagnose:
     # recording moves none.
     latency_moved_sigmas: 3.0
     latency_min_moved: 100
+    # ... counted only at scans where the carriage moves over the latency's span: the encoders,
+    # averaged over this window about the scan and about the scan less the latency, differ by
+    # this many sd of that difference on some axis (encoder noise alone moves edge beams too, and
+    # a latency that merely re-times the noise improves a still recording's fit).
+    latency_motion_window_s: 0.2
+    latency_motion_sigmas: 4.0
     # mixed_pixels: a depth edge is a range step of this size between a footprint's rays, and
     # this many straddling beams of the fit subset must be on one (a slope is no edge).
     edge_step_m: 0.05

@@ -5,6 +5,7 @@
 // and the 80 m range, which is the 8 m / 80 m modes' 13 range bits in cm.
 #include <gtest/gtest.h>
 
+#include "lms_device_reply.hpp"
 #include "sistr/sensor/lms_device.hpp"
 #include "sistr/sensor/lms_field_flags.hpp"
 #include "sistr/sensor/lms_measuring_mode.hpp"
@@ -14,15 +15,7 @@ namespace flags_test {  // named: the unity build joins this file with other LMS
 
 using Bytes = std::vector<std::uint8_t>;
 
-Bytes Reply(LmsDevice& device, const Bytes& payload) {
-    const LmsDeviceOutput out = device.Receive(EncodeTelegram(kLmsDeviceAddress, payload));
-    LmsStreamDecoder decoder;
-    decoder.Feed(out.bytes);
-    LmsEvent ack;
-    LmsEvent reply;
-    if (!decoder.Next(ack) || ack.kind != LmsEventKind::kAck || !decoder.Next(reply)) return {};
-    return reply.payload;
-}
+using lms_test::Reply;
 
 // A 100 / 1 deg unit (101 values) configured to `measuring_mode`, `units`, `availability`.
 void Configure(LmsDevice& device, std::uint8_t measuring_mode, std::uint8_t units,

@@ -6,6 +6,7 @@
 // team's reference ("Requests and replies", "Measured values").
 #include <gtest/gtest.h>
 
+#include "lms_device_reply.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/sensor/lms_device.hpp"
 #include "sistr/sensor/lms_measuring_mode.hpp"
@@ -17,16 +18,7 @@ namespace modes_test {  // named: the unity build joins this file with other LMS
 
 using Bytes = std::vector<std::uint8_t>;
 
-// The ACKed reply's payload to `payload`, or empty when the device did not ACK and reply.
-Bytes Reply(LmsDevice& device, const Bytes& payload) {
-    const LmsDeviceOutput out = device.Receive(EncodeTelegram(kLmsDeviceAddress, payload));
-    LmsStreamDecoder decoder;
-    decoder.Feed(out.bytes);
-    LmsEvent ack;
-    LmsEvent reply;
-    if (!decoder.Next(ack) || ack.kind != LmsEventKind::kAck || !decoder.Next(reply)) return {};
-    return reply.payload;
-}
+using lms_test::Reply;
 
 std::uint8_t ModeResult(LmsDevice& device, const Bytes& request) {
     const Bytes reply = Reply(device, request);

@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "lms_device_reply.hpp"
 #include "sistr/sensor/lms_device.hpp"
 #include "sistr/sensor/lms_emulator.hpp"
 #include "sistr/sensor/lms_logger.hpp"
@@ -16,15 +17,7 @@ namespace range_modes_test {  // named: the unity build joins this file with oth
 
 using Bytes = std::vector<std::uint8_t>;
 
-Bytes Reply(LmsDevice& device, const Bytes& payload) {
-    const LmsDeviceOutput out = device.Receive(EncodeTelegram(kLmsDeviceAddress, payload));
-    LmsStreamDecoder decoder;
-    decoder.Feed(out.bytes);
-    LmsEvent ack;
-    LmsEvent reply;
-    if (!decoder.Next(ack) || ack.kind != LmsEventKind::kAck || !decoder.Next(reply)) return {};
-    return reply.payload;
-}
+using lms_test::Reply;
 
 // The first value's two bytes (little-endian) of the 0xB0 telegram a 100 / 1 deg unit in
 // `measuring_mode` and `units` streams for a scan whose first value is `source_value`.

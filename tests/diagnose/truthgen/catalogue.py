@@ -258,4 +258,7 @@ def build():
                    "wires": []})
     add("c42-urbanb-xbackforth", 142, "urban_b", back_and_forth_x(2.4, reps=2), None, 37.5,
         0.0137, MOUNT_B, DOWN_RPY, outside=[_o("axes_not_square", k=-0.016)])
+    # A still scanner over clutter, in smoke: nothing moves, so a latency has nothing to show.
+    add("c43-urbanb-hold", 202, "urban_b", Trajectory(_down(2.6, 2.3, 2.05)).hold(34.0), 34.0,
+        37.5, 0.0137, MOUNT_B, DOWN_RPY, [_obscurant(10.0, 7.0, 21.0, 60, 300)])
     return c

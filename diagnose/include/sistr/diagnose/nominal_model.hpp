@@ -93,6 +93,8 @@ struct NominalModel {
         double mount_max_explained_fraction = 0.0;  // mount: nothing left on incidence or range
         double latency_moved_sigmas = 0.0;          // pose_latency: a prediction visibly moved
         int latency_min_moved = 0;                  //   in this many samples of the fit subset
+        double latency_motion_window_s = 0.0;       //   at scans where the encoders move
+        double latency_motion_sigmas = 0.0;         //   by this many sd over the latency's span
         double edge_step_m = 0.0;                   // mixed_pixels: a depth edge under a beam
         int mixed_min_edge_beams = 0;               //   under this many straddling beams
         double smoke_min_shortfall = 0.0;           // obscurant: short returns this share short
