@@ -11,6 +11,7 @@ add_executable(sistr
     calibrate_smoke_command.cpp
     regress_command.cpp
     bench_command.cpp
+    console_load_bench.cpp
     lms_emulator_command.cpp
     lms_log_command.cpp
     carmen_command.cpp

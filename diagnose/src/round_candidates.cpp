@@ -48,9 +48,9 @@ std::vector<Candidate> RoundCandidates(DiagnoseState& s, const FullModel& model,
     for (const Candidate& c : candidates)
         if (c.veto.empty()) best_named = std::min(best_named, c.delta_nll);
     for (Candidate& c : empirical) {
-        c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                  empirical_start)
-                        .count();
+        c.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - empirical_start)
+                .count();
         if (c.delta_nll >= best_named) {
             log("  " + CandidateName(c) + ": a named effect explains as much; not offered");
             continue;

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -134,7 +135,9 @@ Trajectory BenchTrajectory(double duration_s, double rate_hz) {
 }
 
 // Runs the controller against a fresh in-process emulator; the sink stamps every sample.
-std::vector<Clock::time_point> TimedRun(const ControllerConfig& config, int cycles) {
+std::vector<Clock::time_point> TimedRun(
+    const ControllerConfig& config, int cycles,
+    const std::function<void(const GantrySample&)>& observer = {}) {
     DriveEmulatorServer server(DriveEmulatorConfig{});
     server.Start();
     RigEndpoint endpoint;
@@ -144,17 +147,21 @@ std::vector<Clock::time_point> TimedRun(const ControllerConfig& config, int cycl
     stamps.reserve(static_cast<std::size_t>(cycles));
     const RunOutcome outcome =
         controller.Run(BenchTrajectory((cycles - 1) / config.rate_hz, config.rate_hz),
-                       [&](const GantrySample&) { stamps.push_back(Clock::now()); });
+                       [&](const GantrySample& sample) {
+                           stamps.push_back(Clock::now());
+                           if (observer) observer(sample);
+                       });
     if (outcome.status != RunStatus::kCompleted) {
         throw Error("loop benchmark: controller run failed: " + outcome.message);
     }
     return stamps;
 }
 
-LatencyStats ControllerLoop(int transactions) {
+LatencyStats ControllerLoop(int transactions,
+                            const std::function<void(const GantrySample&)>& observer = {}) {
     ControllerConfig config;
     config.clock = ClockMode::kAccelerated;
-    const std::vector<Clock::time_point> stamps = TimedRun(config, transactions + 1);
+    const std::vector<Clock::time_point> stamps = TimedRun(config, transactions + 1, observer);
     std::vector<double> cycle_us;
     for (std::size_t k = 1; k < stamps.size(); ++k)
         cycle_us.push_back(Microseconds(stamps[k] - stamps[k - 1]));
@@ -198,6 +205,12 @@ LoopBenchmarkReport RunLoopBenchmark(int transactions, double wall_seconds, doub
     report.controller_over_bare = report.controller.rate_hz / report.bare.rate_hz;
     report.wall = WallLoop(wall_seconds, wall_rate_hz);
     return report;
+}
+
+LatencyStats RunControllerLoop(int transactions,
+                               const std::function<void(const GantrySample&)>& observer) {
+    if (transactions < 2) throw Error("loop benchmark: transactions must be >= 2");
+    return ControllerLoop(transactions, observer);
 }
 
 std::string FormatLoopBenchmark(const LoopBenchmarkReport& report) {

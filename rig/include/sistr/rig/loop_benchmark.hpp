@@ -7,7 +7,10 @@
 // (c) GantryController on the wall clock at a fixed rate for a fixed time.
 // Used by `sistr_bench_loop` and `sistr bench loop`.
 #include <cstddef>
+#include <functional>
 #include <string>
+
+#include "sistr/core/gantry_sample.hpp"
 
 namespace sistr::rig {
 
@@ -42,6 +45,11 @@ struct LoopBenchmarkReport {
 // Throws sistr::Error when a loopback server cannot be set up or a loop fails.
 LoopBenchmarkReport RunLoopBenchmark(int transactions = 20000, double wall_seconds = 5.0,
                                      double wall_rate_hz = 1000.0);
+
+// (b) alone, every sample also handed to `observer` (what a watcher of the loop costs it: the
+// console's bench, `sistr bench console`).
+LatencyStats RunControllerLoop(int transactions,
+                               const std::function<void(const GantrySample&)>& observer = {});
 
 // The report as a text table.
 std::string FormatLoopBenchmark(const LoopBenchmarkReport& report);
