@@ -80,6 +80,36 @@ void Disable(ModbusLink& link, const RegisterLayout& layout) {
         link.Write(layout.CommandAddress(regs::kControlWord), control);
 }
 
+// The e-stop asked for by the caller (the operator's console): asserted in the command block,
+// then the status read back to say whether the rig confirms it. Either way the run ends as an
+// e-stop: the drives are also disabled, so a rig that ignores the register still stops.
+RunOutcome AssertEmergencyStop(ModbusLink& link, const RegisterLayout& layout, std::size_t k,
+                               double t, std::size_t cycles) {
+    RunOutcome outcome;
+    outcome.cycles = cycles;
+    const std::array<std::uint16_t, 1> asserted = {1};
+    if (auto failure = link.Write(layout.CommandAddress(regs::kEmergencyStop), asserted)) {
+        Disable(link, layout);
+        outcome.status = RunStatus::kConnectionLost;
+        outcome.message = "the e-stop asked for before " + WhereInRun(k, t) +
+                          " could not be written to the rig at " + link.Where() + ": " +
+                          Refusal(*failure, layout) + "; use the rig's own e-stop";
+        return outcome;
+    }
+    StatusBlock status{};
+    const bool confirmed = !link.Read(layout.status_base, status) &&
+                           (StatusAt(status, regs::kStatusWord) & regs::kStatusEmergencyStop) != 0;
+    Disable(link, layout);
+    outcome.status = RunStatus::kEmergencyStop;
+    outcome.message =
+        "emergency stop asserted on request before " + WhereInRun(k, t) + " (the rig at " +
+        link.Where() +
+        (confirmed ? " reports it" : " does not report it; the drives were disabled") +
+        "): release the e-stop (command register 0x0005 = 0) and reset the drive "
+        "faults before the next run";
+    return outcome;
+}
+
 }  // namespace
 
 GantryController::GantryController(RigEndpoint endpoint, ControllerConfig config)
@@ -110,7 +140,8 @@ Pose GantryController::ReadEncoders() {
 
 RunOutcome GantryController::Run(const Trajectory& setpoints,
                                  const std::function<void(const GantrySample&)>& on_sample,
-                                 const std::atomic<bool>* stop_requested) {
+                                 const std::atomic<bool>* stop_requested,
+                                 const std::atomic<bool>* estop_requested) {
     if (setpoints.empty()) throw Error("gantry controller: the setpoint trajectory is empty");
     const RegisterLayout& layout = endpoint_.layout;
     ModbusLink link(endpoint_);
@@ -147,6 +178,8 @@ RunOutcome GantryController::Run(const Trajectory& setpoints,
     StatusBlock status{};
     for (std::size_t k = 0; k <= last_cycle; ++k) {
         const double t = static_cast<double>(k) / config_.rate_hz;
+        if (estop_requested != nullptr && estop_requested->load())
+            return AssertEmergencyStop(link, layout, k, t, outcome.cycles);
         if (stop_requested != nullptr && stop_requested->load()) {
             Disable(link, layout);
             outcome.status = RunStatus::kInterrupted;

@@ -105,6 +105,26 @@ TEST(ControllerWithEmulator, EmergencyStopRegisterStopsMotionWithinOneCycleAndEn
     EXPECT_GT(samples[21].commanded[Axis::kX] - samples[20].commanded[Axis::kX], 0.0015);
 }
 
+TEST(ControllerWithEmulator, AnEmergencyStopRequestAssertsTheDrivesEStopAndEndsTheRunAsAnEStop) {
+    EmulatorProcess emulator;
+    GantryController controller(emulator.Endpoint(), ControllerConfig{});
+    std::atomic<bool> estop{false};
+    std::size_t delivered = 0;
+    const RunOutcome outcome = controller.Run(
+        Swing(2.0), [&](const GantrySample&) { estop.store(++delivered == 30); }, nullptr, &estop);
+    EXPECT_EQ(outcome.status, RunStatus::kEmergencyStop) << outcome.message;
+    EXPECT_EQ(outcome.cycles, 30u);  // asserted before the 31st cycle's exchange
+    EXPECT_NE(outcome.message.find("asserted on request"), std::string::npos) << outcome.message;
+    EXPECT_NE(outcome.message.find("reports it"), std::string::npos) << outcome.message;
+    // The drives saw the e-stop register itself, not only a disable: latched e-stop fault, every
+    // axis standing.
+    const RawClient::Status status = RawClient(emulator.Port()).ReadStatus();
+    EXPECT_TRUE(RawClient::At(status, regs::kStatusWord) & regs::kStatusEmergencyStop);
+    EXPECT_EQ(RawClient::At(status, regs::kFaultCode),
+              static_cast<std::uint16_t>(regs::FaultCode::kEmergencyStop));
+    for (Axis axis : kAllAxes) EXPECT_EQ(RawClient::Velocity(status, axis), 0.0) << AxisName(axis);
+}
+
 TEST(ControllerWithEmulator, AStopRequestEndsTheRunAtTheNextCycleWithTheDrivesDisabled) {
     EmulatorProcess emulator;
     GantryController controller(emulator.Endpoint(), ControllerConfig{});

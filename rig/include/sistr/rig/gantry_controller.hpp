@@ -69,10 +69,13 @@ class GantryController {
     // Plays `setpoints` (world frame, times from 0) sampled at the loop rate, from t = 0 to its
     // last time; each cycle's sample goes to `on_sample` before the next cycle starts. Stops at
     // the first failure or when `stop_requested` becomes true, bringing the rig to a controlled
-    // stop where the link still allows.
+    // stop where the link still allows. When `estop_requested` becomes true the controller
+    // asserts the drives' e-stop (command register kEmergencyStop = 1; it never releases it) and
+    // the run ends kEmergencyStop, as when the rig's own e-stop is pressed.
     RunOutcome Run(const Trajectory& setpoints,
                    const std::function<void(const GantrySample&)>& on_sample,
-                   const std::atomic<bool>* stop_requested = nullptr);
+                   const std::atomic<bool>* stop_requested = nullptr,
+                   const std::atomic<bool>* estop_requested = nullptr);
 
   private:
     RigEndpoint endpoint_;
