@@ -16,9 +16,10 @@ sistr_add_library(landing SOURCES
     src/landing_zone_json.cpp
     src/landing_zone_run.cpp
     src/recording_point_cloud.cpp
+    src/scan_projection.cpp
     src/landing_scan_flatness.cpp
     src/landing_pass.cpp)
 target_link_libraries(sistr_landing
-    PUBLIC Eigen3::Eigen
-    PRIVATE sistr::core sistr::recording sistr::mapping nlohmann_json::nlohmann_json
+    PUBLIC Eigen3::Eigen sistr::core sistr::recording
+    PRIVATE sistr::mapping nlohmann_json::nlohmann_json
             OpenCV::core OpenCV::imgproc)

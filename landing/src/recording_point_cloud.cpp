@@ -7,6 +7,7 @@
 
 #include "sistr/core/error.hpp"
 #include "sistr/landing/landing_point_cloud.hpp"
+#include "sistr/landing/scan_projection.hpp"
 #include "sistr/mapping/mapping_run.hpp"
 #include "sistr/recording/recording.hpp"
 
@@ -35,12 +36,7 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
         throw Error((recording_dir / "gantry.csv").string() +
                     ": no gantry samples to place the scans");
     const recording::SensorInfo& sensor = rec.metadata.sensor;
-    const double metres = recording::MetresPerUnit(sensor.units);
-    const Eigen::Matrix3d R_CS = sensor.mount.Rotation();
-    const Eigen::Vector3d t_CS = sensor.mount.Translation();
-    std::vector<Eigen::Vector3d> d_S(static_cast<std::size_t>(sensor.BeamCount()));
-    for (int i = 0; i < sensor.BeamCount(); ++i)
-        d_S[static_cast<std::size_t>(i)] = sensor.BeamDirection(i);
+    const ScanGeometry geometry(sensor);
 
     // The mapper's corrected carriage pose per scan time (it never reads the scene either).
     std::map<double, Pose> corrected;
@@ -73,18 +69,10 @@ RecordingPointCloud ReadRecordingPointCloud(const std::filesystem::path& recordi
             pose =
                 Interpolate(before.encoder, after->encoder, (t - before.t) / (after->t - before.t));
         }
-        const Eigen::Matrix3d R_WC = pose.Rotation();
-        ProjectedScan scan;
-        scan.t = t;
-        scan.sensor_w = pose.Translation() + R_WC * t_CS;
-        scan.R_WS = R_WC * R_CS;
-        const auto row = rec.scans.Row(s);
-        for (std::size_t i = 0; i < row.size(); ++i) {
-            if (row[i] == 0) continue;  // no return
-            const double r_m = row[i] * metres;
-            scan.points_w.push_back(scan.sensor_w + scan.R_WS * (r_m * d_S[i]));  // spec section 1
-            scan.beams.push_back(static_cast<int>(i));
-            range_sum += r_m;
+        ProjectedScan scan = geometry.Project(t, pose, rec.scans.Row(s));
+        for (const int beam : scan.beams) {
+            range_sum +=
+                rec.scans.Row(s)[static_cast<std::size_t>(beam)] * geometry.MetresPerUnit();
             ++returns;
         }
         cloud.scans.push_back(std::move(scan));
