@@ -5,6 +5,7 @@ add_executable(sistr
     run_source.cpp
     run_command.cpp
     console_session.cpp
+    console_scan_view.cpp
     check_command.cpp
     rig_emulator_command.cpp
     report_command.cpp

@@ -33,7 +33,8 @@ struct RunArguments {
     std::string shard;  // K/N
     std::string store;  // the native store; default: runs.sqlite beside the recording(s)
     bool no_store = false;
-    std::optional<int> console_port;  // --console [PORT]: serve the operator's console
+    std::optional<int> console_port;         // --console [PORT]: serve the operator's console
+    std::string console_bind = "127.0.0.1";  // --console-bind ADDR
 };
 
 // --store, else $SISTR_STORE, else runs.sqlite in the folder that holds the recording(s).
@@ -86,7 +87,8 @@ int ExitCodeFor(rig::RunStatus status) {
 }
 
 int RunOne(const experiments::Experiment& experiment, const std::filesystem::path& out,
-           const std::filesystem::path& store_file, std::optional<int> console_port = {}) {
+           const std::filesystem::path& store_file,
+           const std::optional<ConsoleOptions>& console_options = {}) {
     experiments::RunOptions options;
     options.out_dir = out;
     options.store_file = store_file;
@@ -97,8 +99,8 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
         progress.Update(done_s, total_s);
     };
     std::optional<ConsoleSession> console;
-    if (console_port) {
-        console.emplace(*console_port, experiment.name);
+    if (console_options) {
+        console.emplace(*console_options, experiment);
         console->Attach(options);
     }
     const experiments::RunResult result = experiments::RunExperiment(experiment, options);
@@ -199,13 +201,20 @@ Command AddRunCommand(CLI::App& app) {
                         "Native store to record into as well (default: $SISTR_STORE, else "
                         "runs.sqlite beside the recording)");
     command->add_flag("--no-store", args->no_store, "Write the recording directory only");
+    auto* console_option = command
+                               ->add_option("--console", args->console_port,
+                                            "Serve the operator's console on 127.0.0.1:PORT (or "
+                                            "--console-bind) while the run flies "
+                                            "(no PORT or 0: a free port; docs/console.md)")
+                               ->expected(0, 1)
+                               ->default_str("0")
+                               ->check(CLI::Range(0, 65535));
     command
-        ->add_option("--console", args->console_port,
-                     "Serve the operator's console on 127.0.0.1:PORT while the run flies "
-                     "(no PORT or 0: a free port; docs/console.md)")
-        ->expected(0, 1)
-        ->default_str("0")
-        ->check(CLI::Range(0, 65535));
+        ->add_option("--console-bind", args->console_bind,
+                     "The IPv4 address the console listens on (default 127.0.0.1, this machine "
+                     "only: anyone who reaches it and has the token can stop the rig)")
+        ->check(CLI::ValidIPV4)
+        ->needs(console_option);
     command->add_option("--shard", args->shard,
                         "Run only the K-th of N disjoint parts of a campaign (K/N)");
     return {command, [args]() {
@@ -222,9 +231,12 @@ Command AddRunCommand(CLI::App& app) {
                 experiments::Experiment experiment = experiments::LoadExperiment(args->file);
                 ApplyOverrides(*args, experiment);
                 const std::filesystem::path out = args->out;
+                std::optional<ConsoleOptions> console;
+                if (args->console_port)
+                    console = ConsoleOptions{*args->console_port, args->console_bind};
                 return RunOne(experiment, out,
                               StoreFile(*args, std::filesystem::absolute(out).parent_path()),
-                              args->console_port);
+                              console);
             }};
 }
 

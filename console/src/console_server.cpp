@@ -5,15 +5,17 @@
 
 #include <atomic>
 #include <nlohmann/json.hpp>
+#include <utility>
 #include <vector>
 
+#include "console_page.hpp"
+#include "pose_history.hpp"
 #include "sistr/console/console_token.hpp"
 #include "sistr/core/error.hpp"
 
 namespace sistr::console {
 namespace {
 
-constexpr const char* kHost = "127.0.0.1";  // loopback only: the controls stop a real rig
 constexpr const char* kTokenHeader = "X-Sistr-Token";
 // A client that stops reading holds only its own server thread, and only this long.
 constexpr int kWriteTimeoutS = 2;
@@ -33,7 +35,13 @@ struct ConsoleServer::Http {
 };
 
 ConsoleServer::ConsoleServer(ConsoleConfig config)
-    : config_(std::move(config)), queue_(config_.queue_capacity), http_(std::make_unique<Http>()) {
+    : config_(std::move(config)),
+      queue_(config_.queue_capacity),
+      scans_(config_.scan_queue_capacity),
+      http_(std::make_unique<Http>()),
+      poses_(std::make_unique<PoseHistory>()) {
+    if (config_.bind_address.empty())
+        throw Error("console: the bind address is empty (give an IPv4 address, e.g. 127.0.0.1)");
     if (config_.port < 0 || config_.port > 65535) {
         throw Error("console: port " + std::to_string(config_.port) +
                     " is outside 0-65535 (0 picks a free port)");
@@ -46,7 +54,7 @@ ConsoleServer::ConsoleServer(ConsoleConfig config)
 ConsoleServer::~ConsoleServer() { Stop(); }
 
 std::string ConsoleServer::Url() const {
-    return std::string("http://") + kHost + ":" + std::to_string(port_) +
+    return "http://" + config_.bind_address + ":" + std::to_string(port_) +
            "/?token=" + config_.token;
 }
 
@@ -64,14 +72,15 @@ void ConsoleServer::Start() {
         ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
     });
     if (config_.port == 0) {
-        port_ = http_->server.bind_to_any_port(kHost);
+        port_ = http_->server.bind_to_any_port(config_.bind_address);
     } else {
-        port_ = http_->server.bind_to_port(kHost, config_.port) ? config_.port : -1;
+        port_ = http_->server.bind_to_port(config_.bind_address, config_.port) ? config_.port : -1;
     }
     if (port_ <= 0) {
-        throw Error(std::string("console: cannot listen on ") + kHost + ":" +
+        throw Error("console: cannot listen on " + config_.bind_address + ":" +
                     std::to_string(config_.port) +
-                    " (in use? give another port to --console, or 0 for a free one)");
+                    " (in use? give another port to --console, or 0 for a free one; an address "
+                    "not of this machine? check --console-bind)");
     }
     listener_ = std::thread([this] {
         http_->server.listen_after_bind();
@@ -108,25 +117,78 @@ void ConsoleServer::SetState(const std::string& state) {
 
 void ConsoleServer::PostEvent(const std::string& text) {
     const std::lock_guard lock(mutex_);
-    status_.last_event = ConsoleEvent{status_.frame ? status_.frame->sample.t : 0.0, text};
+    AddEvent({status_.frame ? status_.frame->sample.t : 0.0, text});
+}
+
+void ConsoleServer::AddEvent(ConsoleEvent event) {
+    status_.last_event = event;
+    status_.events.push_back(std::move(event));
+    if (status_.events.size() > kEventsKept) status_.events.pop_front();
+}
+
+void ConsoleServer::SetObscurantPlan(std::vector<ObscurantPhase> phases) {
+    std::sort(phases.begin(), phases.end(), [](const ObscurantPhase& a, const ObscurantPhase& b) {
+        return a.from_t_s < b.from_t_s;
+    });
+    const std::lock_guard lock(mutex_);
+    obscurant_plan_ = std::move(phases);
 }
 
 ConsoleStatus ConsoleServer::Status() const {
     const std::lock_guard lock(mutex_);
     ConsoleStatus copy = status_;
     copy.frames_dropped = queue_.Dropped();
+    copy.scans_dropped = scans_.Dropped();
     return copy;
+}
+
+void ConsoleServer::Update(const std::vector<ConsoleFrame>& frames, const ConsoleScan* newest_scan,
+                           std::optional<ScanView> view) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!frames.empty()) {
+        if (!seen_frame_) first_frame_wall_ = now;
+        seen_frame_ = true;
+        status_.frame = frames.back();
+    }
+    if (status_.frame) {
+        const ConsoleFrame& f = *status_.frame;
+        // The rate so far (run seconds per wall second) carried to the end.
+        const double elapsed_s = std::chrono::duration<double>(now - first_frame_wall_).count();
+        if (f.sample.t > 0.0 && f.total_s > 0.0)
+            status_.eta_s = std::max(0.0, elapsed_s * (f.total_s - f.sample.t) / f.sample.t);
+        // The phase in force at t: the last one that began by then.
+        const ObscurantPhase* phase = nullptr;
+        for (const ObscurantPhase& p : obscurant_plan_)
+            if (p.from_t_s <= f.sample.t) phase = &p;
+        if (phase && (!status_.obscurant || status_.obscurant->from_t_s != phase->from_t_s)) {
+            status_.obscurant = *phase;
+            AddEvent({f.sample.t, "obscurant: " + phase->text});
+        }
+    }
+    if (newest_scan) status_.link = newest_scan->link;
+    if (view) status_.scan = std::move(view);
 }
 
 void ConsoleServer::PublishLoop() {
     std::vector<ConsoleFrame> frames;
+    std::vector<ConsoleScan> scans;
     std::unique_lock lock(mutex_);
     while (!stopping_) {
         lock.unlock();
         frames.clear();
+        scans.clear();
         queue_.DrainInto(frames);
+        scans_.DrainInto(scans);
+        for (const ConsoleFrame& frame : frames) poses_->Add(frame);
+        // Described before the status lock is taken: log lines from the run wait for nothing.
+        std::optional<ScanView> view;
+        Pose encoder;
+        if (!scans.empty() && config_.describe_scan &&
+            poses_->EncoderAt(scans.back().t_s, encoder)) {
+            view = config_.describe_scan(scans.back(), encoder);
+        }
         lock.lock();
-        if (!frames.empty()) status_.frame = frames.back();
+        Update(frames, scans.empty() ? nullptr : &scans.back(), std::move(view));
         // Every tick is an update, frames or not: a stream that goes quiet means a dead server.
         ++status_.sequence;
         updated_.notify_all();
@@ -140,18 +202,13 @@ bool ConsoleServer::WaitForUpdate(std::uint64_t seen, ConsoleStatus& out) {
     if (stopping_) return false;
     out = status_;
     out.frames_dropped = queue_.Dropped();
+    out.scans_dropped = scans_.Dropped();
     return true;
 }
 
 void ConsoleServer::RegisterRoutes() {
     httplib::Server& server = http_->server;
-    server.Get("/", [](const httplib::Request&, httplib::Response& res) {
-        // The page (scan plot, strip charts, buttons) comes with issue 24's next part.
-        res.set_content(
-            "sistr console: GET /status, GET /events (server-sent events), POST /stop and "
-            "POST /estop with header X-Sistr-Token (docs/console.md)\n",
-            "text/plain");
-    });
+    AddPageRoutes(server);
     server.Get("/status", [this](const httplib::Request&, httplib::Response& res) {
         res.set_header("Cache-Control", "no-store");
         res.set_content(StatusJson(Status()), "application/json");

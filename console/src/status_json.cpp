@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "sistr/console/console_status.hpp"
@@ -13,6 +14,37 @@ nlohmann::ordered_json PoseJson(const Pose& pose) {
     return json;
 }
 
+// Millimetre precision is all a plot needs, and keeps an event of 361 beams near 10 kB.
+nlohmann::ordered_json Rounded(const std::vector<double>& values) {
+    nlohmann::ordered_json json = nlohmann::ordered_json::array();
+    for (const double v : values) {
+        if (std::isfinite(v)) {
+            json.push_back(std::round(v * 1000.0) / 1000.0);
+        } else {
+            json.push_back(nullptr);
+        }
+    }
+    return json;
+}
+
+nlohmann::ordered_json ScanJson(const ScanView& scan) {
+    return {{"t", scan.t_s},
+            {"start_deg", scan.start_deg},
+            {"res_deg", scan.res_deg},
+            {"ranges_m", Rounded(scan.ranges_m)},
+            {"across_m", Rounded(scan.across_m)},
+            {"height_m", Rounded(scan.height_m)},
+            {"classes", scan.classes},
+            {"flat", scan.flat},
+            {"why", scan.why},
+            {"sensor_height_m", scan.sensor_height_m},
+            {"half_width_m", scan.half_width_m}};
+}
+
+nlohmann::ordered_json EventJson(const ConsoleEvent& event) {
+    return {{"t", event.t_s}, {"text", event.text}};
+}
+
 }  // namespace
 
 std::string StatusJson(const ConsoleStatus& status) {
@@ -21,6 +53,8 @@ std::string StatusJson(const ConsoleStatus& status) {
     json["state"] = status.state;
     json["t"] = nullptr;
     json["progress"] = nullptr;
+    json["eta_s"] = nullptr;
+    if (status.eta_s) json["eta_s"] = *status.eta_s;
     json["pose"] = nullptr;
     if (status.frame) {
         const ConsoleFrame& f = *status.frame;
@@ -29,10 +63,26 @@ std::string StatusJson(const ConsoleStatus& status) {
         json["pose"] = {{"commanded", PoseJson(f.sample.commanded)},
                         {"encoder", PoseJson(f.sample.encoder)}};
     }
-    json["last_event"] = nullptr;
-    if (status.last_event)
-        json["last_event"] = {{"t", status.last_event->t_s}, {"text", status.last_event->text}};
+    json["obscurant"] = nullptr;
+    if (status.obscurant) {
+        json["obscurant"] = {{"kind", status.obscurant->kind},
+                             {"since_t", status.obscurant->from_t_s},
+                             {"text", status.obscurant->text}};
+    }
+    json["scan"] = status.scan ? ScanJson(*status.scan) : nlohmann::ordered_json(nullptr);
+    json["link"] = nullptr;
+    if (status.link) {
+        json["link"] = {{"scans", status.link->scans},
+                        {"crc_failures", status.link->crc_failures},
+                        {"dropped_scans", status.link->dropped_scans},
+                        {"garbage_bytes", status.link->garbage_bytes}};
+    }
+    json["last_event"] =
+        status.last_event ? EventJson(*status.last_event) : nlohmann::ordered_json(nullptr);
+    json["events"] = nlohmann::ordered_json::array();
+    for (const ConsoleEvent& event : status.events) json["events"].push_back(EventJson(event));
     json["frames_dropped"] = status.frames_dropped;
+    json["scans_dropped"] = status.scans_dropped;
     json["sequence"] = status.sequence;
     return json.dump();
 }

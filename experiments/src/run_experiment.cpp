@@ -65,6 +65,7 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
                     " set `clip: true` to clip it to the rig):" +
                     DescribeViolations(result.plan.violations));
     }
+    if (options.planned) options.planned(result.plan);
 
     // The built-in emulator, unless the experiment names a real rig; it tells the simulated
     // sensor where the carriage really is.
@@ -142,7 +143,7 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
                 store->AppendScan(t, ranges, telegram);
             };
         }
-        sensor->StartLogging(recording.Dir() / "scans.csv", to_store);
+        sensor->StartLogging(recording.Dir() / "scans.csv", to_store, options.observe_scan);
     }
 
     const double total_s = Duration(result.plan.setpoints);
@@ -164,10 +165,13 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
             if (options.progress) options.progress(sample.t, total_s);
             if (options.observe) options.observe(sample, total_s);
         },
-        options.stop_requested);
+        options.stop_requested, options.estop_requested);
     true_poses.Close();
-    if (result.outcome.status == rig::RunStatus::kInterrupted && options.stopped_by)
-        result.stopped_by = options.stopped_by();
+    const bool estop_asked = options.estop_requested != nullptr && options.estop_requested->load();
+    const bool stopped_on_request =
+        result.outcome.status == rig::RunStatus::kInterrupted ||
+        (result.outcome.status == rig::RunStatus::kEmergencyStop && estop_asked);
+    if (stopped_on_request && options.stopped_by) result.stopped_by = options.stopped_by();
     if (sensor) {
         result.sensor = sensor->Finish();
         // The logger can fail after the motion ended, draining the last scans (a slow simulated

@@ -108,6 +108,7 @@ struct SensorSession::Impl {
     }
 
     SensorSession::ScanSink also;
+    std::function<void(const LiveScan&)> observe;
 
     void Record(const sensor::MeasuredScan& scan, const sensor::LmsScanInfo& info,
                 std::vector<std::int32_t>& row) {
@@ -117,6 +118,12 @@ struct SensorSession::Impl {
         writer->Append(scan.t_s, row);
         if (also) also(scan.t_s, row, info.telegram);
         const std::uint64_t n = ++received;
+        if (observe) {
+            // On the logging thread, which runs the logger: its counters are its own to read.
+            const sensor::LmsLoggerCounters counters = logger->Counters();
+            observe({scan.t_s, row, n, counters.stream.crc_failures, counters.dropped_scans,
+                     counters.stream.garbage_bytes});
+        }
         if (n % kFlushEveryScans == 0) writer->Flush();
     }
 
@@ -182,9 +189,11 @@ void SensorSession::Connect() {
           sensor::DescribeMeasuringMode(handshake.config.measuring_mode) + ")");
 }
 
-void SensorSession::StartLogging(const std::filesystem::path& scans_csv, ScanSink also) {
+void SensorSession::StartLogging(const std::filesystem::path& scans_csv, ScanSink also,
+                                 std::function<void(const LiveScan&)> observe) {
     Impl& s = *impl_;
     s.also = std::move(also);
+    s.observe = std::move(observe);
     s.writer =
         std::make_unique<recording::ScansCsvWriter>(scans_csv, s.experiment.sensor.BeamCount());
     s.thread = std::thread([&s] { s.Log(); });

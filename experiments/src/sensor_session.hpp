@@ -36,9 +36,10 @@ class SensorSession {
     // Every recorded scan: its time, ranges (recording units, 0 = no return) and raw telegram.
     using ScanSink = std::function<void(double t_s, std::span<const std::int32_t> ranges,
                                         std::span<const std::uint8_t> telegram)>;
-    // From now on scans go to `scans_csv` (and to `also`, if set), on a thread of the session's
-    // own.
-    void StartLogging(const std::filesystem::path& scans_csv, ScanSink also = {});
+    // From now on scans go to `scans_csv` (and to `also` and `observe`, if set), on a thread of
+    // the session's own.
+    void StartLogging(const std::filesystem::path& scans_csv, ScanSink also = {},
+                      std::function<void(const LiveScan&)> observe = {});
     const std::string& Unit() const;
     // Set once logging stopped on an error (scans.csv could not be written, the unit went away):
     // what happened. The run then stops, for a rig must not move unrecorded.

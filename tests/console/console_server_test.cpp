@@ -119,6 +119,24 @@ TEST(ConsoleServer, ControlsRefuseAMissingOrWrongTokenWith403AndAGetWith405) {
     EXPECT_EQ(estop->status, 501);
 }
 
+TEST(ConsoleServer, AnEStopWithTheTokenReachesTheHandlerGivenOnceAndIsAccepted) {
+    int estops = 0, stops = 0;
+    ConsoleConfig config;
+    config.on_stop = [&stops] { ++stops; };
+    config.on_estop = [&estops] { ++estops; };
+    ConsoleServer server(config);
+    server.Start();
+    httplib::Client client("127.0.0.1", server.Port());
+    EXPECT_EQ(client.Post("/estop")->status, 403);
+    EXPECT_EQ(estops, 0);
+    const auto estop = client.Post("/estop", {{"X-Sistr-Token", server.Token()}}, "", "");
+    ASSERT_TRUE(estop);
+    EXPECT_EQ(estop->status, 202);
+    EXPECT_EQ(nlohmann::json::parse(estop->body)["accepted"], "estop");
+    EXPECT_EQ(estops, 1);
+    EXPECT_EQ(stops, 0);
+}
+
 TEST(ConsoleServer, EventsDeliverAtLeastTenUpdatesASecondWhileTheLoopRunsFlatOut) {
     ConsoleServer server(ConsoleConfig{});
     server.Start();

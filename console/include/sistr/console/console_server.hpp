@@ -1,25 +1,29 @@
 #pragma once
-// The operator's console: an HTTP server on 127.0.0.1 that shows a run while it flies and relays
-// the operator's Stop (docs/console.md).
+// The operator's console: an HTTP server (on 127.0.0.1 unless told otherwise) that shows a run
+// while it flies and relays the operator's Stop and E-stop (docs/console.md).
 //
+//   GET  /         the page (console.html with /console.js and /console.css)
 //   GET  /status   the run as last seen (console_status.hpp), JSON
 //   GET  /events   server-sent events, one status per publish tick (20 per second)
 //   POST /stop     the controlled stop Ctrl-C gives; header X-Sistr-Token required (else 403)
 //   POST /estop    the drives' e-stop; the same token rule; 501 while no handler is given
 //   GET  on /stop or /estop: 405
 //
-// The control loop only calls Publish, which never waits (frame_queue.hpp). A publisher thread
-// drains the queue every tick into the status that requests read; each events client waits for
-// the next tick on its own server thread, so a slow or vanished client loses ticks, and nothing
-// else.
+// The control loop and the sensor's logging thread only call Publish, which never waits
+// (frame_queue.hpp). A publisher thread drains the queues every tick into the status that
+// requests read (describing the newest scan there); each events client waits for the next tick on
+// its own server thread, so a slow or vanished client loses ticks, and nothing else.
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "sistr/console/console_frame.hpp"
 #include "sistr/console/console_status.hpp"
@@ -27,19 +31,28 @@
 
 namespace sistr::console {
 
+class PoseHistory;  // src/pose_history.hpp
+
+// Turns the newest scan into what the page draws, given the carriage's encoder pose nearest the
+// scan's time; called on the publisher thread, at most once per tick.
+using ScanDescriber = std::function<ScanView(const ConsoleScan& scan, const Pose& encoder)>;
+
 struct ConsoleConfig {
-    int port = 0;                        // on 127.0.0.1, in [0, 65535]; 0 = a free port
-    std::string run_name;                // shown as "run"
-    std::string token;                   // "" = RandomToken()
-    std::function<void()> on_stop;       // POST /stop; called on a server thread
-    std::function<void()> on_estop;      // POST /estop; empty = answered 501
-    std::size_t queue_capacity = 1024;   // frames between two ticks; the oldest go first
-    std::chrono::milliseconds tick{50};  // publish period: 20 updates per second
+    std::string bind_address = "127.0.0.1";  // an IPv4 address; loopback: the controls move a rig
+    int port = 0;                            // in [0, 65535]; 0 = a free port
+    std::string run_name;                    // shown as "run"
+    std::string token;                       // "" = RandomToken()
+    std::function<void()> on_stop;           // POST /stop; called on a server thread
+    std::function<void()> on_estop;          // POST /estop; empty = answered 501
+    ScanDescriber describe_scan;             // empty: scans give the link counters only
+    std::size_t queue_capacity = 1024;       // frames between two ticks; the oldest go first
+    std::size_t scan_queue_capacity = 8;     // scans between two ticks (the newest is shown)
+    std::chrono::milliseconds tick{50};      // publish period: 20 updates per second
 };
 
 class ConsoleServer {
   public:
-    // Throws sistr::Error for a port outside [0, 65535].
+    // Throws sistr::Error for a port outside [0, 65535] or an empty bind address.
     explicit ConsoleServer(ConsoleConfig config);
     ~ConsoleServer();  // Stop()
     ConsoleServer(const ConsoleServer&) = delete;
@@ -53,14 +66,19 @@ class ConsoleServer {
 
     int Port() const { return port_; }
     const std::string& Token() const { return config_.token; }
-    // http://127.0.0.1:PORT/?token=T, the line the operator opens.
+    // http://ADDRESS:PORT/?token=T, the line the operator opens.
     std::string Url() const;
 
     // Control loop side: never blocks (a frame may be lost, a cycle never).
     void Publish(const ConsoleFrame& frame) { queue_.Push(frame); }
-    // Rare updates from the run's thread (start, end, log lines): they take the status lock.
+    // Sensor side: never blocks either.
+    void Publish(const ConsoleScan& scan) { scans_.Push(scan); }
+    // Rare updates from the run's thread (start, end, log lines, the plan): they take the status
+    // lock.
     void SetState(const std::string& state);
     void PostEvent(const std::string& text);
+    // The obscurant's phases, by start time; each one reached is posted as an event.
+    void SetObscurantPlan(std::vector<ObscurantPhase> phases);
 
     // A copy of the status as requests see it now.
     ConsoleStatus Status() const;
@@ -68,6 +86,11 @@ class ConsoleServer {
   private:
     struct Http;  // the httplib server, kept out of this header
     void PublishLoop();
+    // One tick's update of status_ from what the queues held (the status lock held); `view`:
+    // the newest scan described.
+    void Update(const std::vector<ConsoleFrame>& frames, const ConsoleScan* newest_scan,
+                std::optional<ScanView> view);
+    void AddEvent(ConsoleEvent event);
     void RegisterRoutes();
     // Waits until a status newer than `seen` is published (or the server stops); false once
     // stopped.
@@ -75,6 +98,7 @@ class ConsoleServer {
 
     ConsoleConfig config_;
     FrameQueue queue_;
+    ScanQueue scans_;
     std::unique_ptr<Http> http_;
     int port_ = 0;
     std::thread listener_;
@@ -84,6 +108,10 @@ class ConsoleServer {
     std::condition_variable updated_;
     ConsoleStatus status_;
     bool stopping_ = false;
+    std::vector<ObscurantPhase> obscurant_plan_;
+    std::chrono::steady_clock::time_point first_frame_wall_{};  // for the ETA
+    bool seen_frame_ = false;
+    std::unique_ptr<PoseHistory> poses_;  // the publisher thread's own
 };
 
 }  // namespace sistr::console

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 
 #include "sistr/core/gantry_sample.hpp"
@@ -15,6 +16,17 @@
 #include "sistr/sensor/lms_output_mode.hpp"
 
 namespace sistr::experiments {
+
+// One scan as the logger recorded it, with the link's counters so far: what an observer of the
+// run (the operator's console) is handed.
+struct LiveScan {
+    double t_s = 0.0;                      // on the run's clock
+    std::span<const std::int32_t> ranges;  // recording units (scans.csv), 0 = no return
+    std::uint64_t scans = 0;               // recorded so far, this one included
+    std::uint64_t crc_failures = 0;
+    std::uint64_t dropped_scans = 0;  // gaps in the unit's scan counter
+    std::uint64_t garbage_bytes = 0;
+};
 
 struct RunOptions {
     std::filesystem::path out_dir;     // the recording directory (created)
@@ -26,6 +38,13 @@ struct RunOptions {
     // Called after every gantry cycle with its sample and the run's length (s), on the loop's
     // thread: it must not wait (the console hands it on through a queue that never blocks).
     std::function<void(const GantrySample& sample, double total_s)> observe;
+    // Called with every recorded scan on the sensor's logging thread: it must not wait either.
+    std::function<void(const LiveScan& scan)> observe_scan;
+    // Called once the run is planned and checked, before anything moves.
+    std::function<void(const PlannedRun& plan)> planned;
+    // Set true to assert the drives' e-stop (the console's E-stop): the run ends
+    // emergency_stop, and stopped_by is asked as for a requested stop.
+    const std::atomic<bool>* estop_requested = nullptr;
     // Asked once when the run was stopped on request: who asked ("operator" for the console's
     // Stop), written as recording.json's run.stopped_by; "" writes nothing.
     std::function<std::string()> stopped_by;
