@@ -3,3 +3,12 @@ sistr_add_test(console_tests SOURCES frame_queue_test.cpp console_server_test.cp
     console_page_test.cpp console_live_status_test.cpp console_bind_test.cpp
     LIBS sistr::console PkgConfig::cpp-httplib nlohmann_json::nlohmann_json)
 
+# A real browser: headless Chromium watches an accelerated run and presses Stop through the page.
+# Skipped, by name, where Chromium is absent (exit 77).
+add_test(NAME ConsoleChromium.ABrowserSeesTheScanAndPoseChangeAndStopsTheRunThroughThePage
+    COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/chromium_console_test.py
+        --sistr $<TARGET_FILE:sistr>
+        --example ${PROJECT_SOURCE_DIR}/experiments/examples/field_smoke.yaml
+        --chromium /usr/bin/chromium)
+set_tests_properties(ConsoleChromium.ABrowserSeesTheScanAndPoseChangeAndStopsTheRunThroughThePage
+    PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
