@@ -20,7 +20,10 @@ packages=(
     mbpoll python3-pymodbus python3-serial-asyncio
     # numpy for the independent truth generator of sistr diagnose (tests/diagnose).
     python3-numpy
-    # For the report test: headless Chromium renders report.html (tests/cli/cli_html_report_test.cpp).
+    # Headless Chromium (its --headless gives --dump-dom, --screenshot and the DevTools protocol,
+    # so chromium-headless-shell is not needed): it renders report.html
+    # (tests/cli/cli_html_report_test.cpp) and drives the operator's console page
+    # (tests/console/chromium_console_test.py).
     chromium
     # The ASan + UBSan test run and the libFuzzer targets (docs/reliability.md); the format check.
     clang-14 libclang-rt-14-dev clang-format-14

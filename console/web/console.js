@@ -10,7 +10,10 @@ const token = new URLSearchParams(location.search).get('token') || '';
 const poseHistory = [];  // {t, commanded, encoder}, oldest first, the last HISTORY_S only
 
 const $ = (id) => document.getElementById(id);
-const colour = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+// The stylesheet's colours, read once: a scan draws hundreds of points 20 times a second.
+const colours = {};
+const colour = (name) => (colours[name] ??=
+    getComputedStyle(document.documentElement).getPropertyValue(name).trim());
 const fixed = (value, digits) => (value === null || value === undefined ? '-' : value.toFixed(digits));
 
 // Axis values as people read them: metres to the millimetre, angles in degrees.
