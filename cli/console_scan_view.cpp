@@ -26,8 +26,7 @@ console::ScanDescriber MakeScanDescriber(const recording::SensorInfo& sensor) {
     auto geometry = std::make_shared<const landing::ScanGeometry>(sensor);
     const double start_deg = sensor.BeamAngleDeg(0);
     const double res_deg = sensor.res_deg;
-    return [geometry, start_deg, res_deg](const console::ConsoleScan& scan,
-                                          const Pose& encoder) {
+    return [geometry, start_deg, res_deg](const console::ConsoleScan& scan, const Pose& encoder) {
         const std::span<const std::int32_t> ranges(scan.ranges.data(), scan.beams);
         const landing::ProjectedScan projected = geometry->Project(scan.t_s, encoder, ranges);
         const landing::ScanFlatnessConfig config;

@@ -20,8 +20,9 @@ class PoseHistory {
     // The encoder pose of the frame nearest `t_s`; false when there is none yet.
     bool EncoderAt(double t_s, Pose& out) const {
         if (frames_.empty()) return false;
-        auto after = std::lower_bound(frames_.begin(), frames_.end(), t_s,
-                                      [](const ConsoleFrame& f, double t) { return f.sample.t < t; });
+        auto after =
+            std::lower_bound(frames_.begin(), frames_.end(), t_s,
+                             [](const ConsoleFrame& f, double t) { return f.sample.t < t; });
         if (after == frames_.end()) {
             --after;
         } else if (after != frames_.begin() &&

@@ -16,7 +16,6 @@
 #include <string>
 #include <thread>
 
-
 namespace sistr::console {
 namespace {
 
@@ -101,8 +100,7 @@ TEST(ConsoleLiveStatus, TheObscurantInForceIsShownAndEachChangePostedAsAnEvent) 
     server.Start();
     httplib::Client client("127.0.0.1", server.Port());
     server.Publish(LiveFrameAt(5.0, 20.0));
-    const auto clear =
-        StatusWhen(client, [](const auto& j) { return !j["obscurant"].is_null(); });
+    const auto clear = StatusWhen(client, [](const auto& j) { return !j["obscurant"].is_null(); });
     EXPECT_EQ(clear["obscurant"]["kind"], "none");
     server.Publish(LiveFrameAt(12.5, 20.0));
     const auto lit = StatusWhen(

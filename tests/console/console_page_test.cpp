@@ -13,7 +13,6 @@
 #include <sstream>
 #include <string>
 
-
 namespace sistr::console {
 namespace {
 
