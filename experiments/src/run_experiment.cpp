@@ -33,19 +33,19 @@ double LargestAxisDifference(const Pose& a, const Pose& b) {
 }
 
 // A real rig starts wherever it was left: bring it to the run's first pose first (not recorded).
-void ApproachStart(rig::GantryController& controller, const Pose& start, const RunOptions& options,
-                   const std::function<void(const std::string&)>& log) {
+// Throws sistr::Error when the rig cannot be reached; returns how the move ended otherwise (a
+// stop or an e-stop asked for meanwhile ends it as it would end the run).
+rig::RunOutcome ApproachStart(rig::GantryController& controller, const Pose& start,
+                              const RunOptions& options,
+                              const std::function<void(const std::string&)>& log) {
     constexpr double kAtStartTolerance = 0.001;  // m or rad: within the encoder noise
     const Pose here = controller.ReadEncoders();
-    if (LargestAxisDifference(here, start) <= kAtStartTolerance) return;
+    if (LargestAxisDifference(here, start) <= kAtStartTolerance) return {};
     const double period_s = 0.01;
     const Trajectory approach = rig::PlanMove(here, start, rig::RigLimits::Sistr(), 0.0, period_s);
     log("moving the carriage to the start pose (" + std::to_string(Duration(approach)) + " s)");
-    const rig::RunOutcome outcome = controller.Run(
-        approach, [](const GantrySample&) {}, options.stop_requested);
-    if (outcome.status != rig::RunStatus::kCompleted) {
-        throw Error("moving to the start pose failed, nothing recorded: " + outcome.message);
-    }
+    return controller.Run(
+        approach, [](const GantrySample&) {}, options.stop_requested, options.estop_requested);
 }
 
 }  // namespace
@@ -92,11 +92,22 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
 
     rig::GantryController controller(endpoint, experiment.rig.controller);
     if (experiment.rig.endpoint) {
+        rig::RunOutcome approach;
         try {
-            ApproachStart(controller, result.plan.setpoints.front().pose, options, log);
+            approach = ApproachStart(controller, result.plan.setpoints.front().pose, options, log);
         } catch (const Error& e) {
-            // The rig could not be reached or moved: nothing was recorded, say so plainly.
+            // The rig could not be reached: nothing was recorded, say so plainly.
             result.outcome = {rig::RunStatus::kConnectionFailed, e.what(), 0};
+            return result;
+        }
+        if (approach.status != rig::RunStatus::kCompleted) {
+            // Stopped, e-stopped or failed on the way: the status says which; nothing recorded.
+            const bool asked = approach.status == rig::RunStatus::kInterrupted ||
+                               approach.status == rig::RunStatus::kEmergencyStop;
+            result.outcome = {
+                approach.status,
+                "moving to the start pose failed, nothing recorded: " + approach.message, 0};
+            if (asked && options.stopped_by) result.stopped_by = options.stopped_by();
             return result;
         }
     }

@@ -238,6 +238,36 @@ TEST(CliConsole, EStopThroughTheConsoleAssertsTheDrivesEStopAndEndsTheRunStopped
     EXPECT_EQ(RunField(out, "cycles"), std::to_string(GantryRows(out)));
 }
 
+TEST(CliConsole, EStopWhileARealRigApproachesTheStartPoseStopsTheApproachAsAnEStop) {
+    const TempDir dir("console-estop-approach");
+    // A "real" rig left 4.5 m from the sweep's start: the controller first moves it there, on
+    // the wall clock, for some seconds.
+    ChildProcess rig({SISTR_CLI_PATH, "rig-emulator", "--port", "0", "--home", "5.0", "5.0", "1.0",
+                      "0", "0", "0"});
+    const auto banner = rig.ReadLine(seconds(10));
+    ASSERT_TRUE(banner.has_value());
+    const auto colon = banner->rfind(':', banner->find(" (Modbus"));
+    const std::string port = banner->substr(colon + 1, banner->find(' ', colon) - colon - 1);
+    ChildProcess run({SISTR_CLI_PATH, "run", ExamplePath("rig_sweep.yaml").string(), "--out",
+                      (dir / "rec").string(), "--no-store", "--rig", "127.0.0.1:" + port,
+                      "--console", "0"});
+    const auto console = ReadConsoleLine(run);
+    ASSERT_TRUE(console.has_value()) << run.DrainStderr();
+    httplib::Client client("127.0.0.1", console->port);
+    const auto estop = client.Post("/estop", {{"X-Sistr-Token", console->token}}, "", "");
+    ASSERT_TRUE(estop);
+    EXPECT_EQ(estop->status, 202);
+
+    const auto exit_status = run.Wait(seconds(30));
+    ASSERT_TRUE(exit_status.has_value());
+    const std::string err = run.DrainStderr();
+    EXPECT_EQ(*exit_status, 3) << run.DrainStdout() << err;
+    EXPECT_NE(err.find("moving to the start pose failed"), std::string::npos) << err;
+    EXPECT_NE(err.find("emergency stop asserted on request"), std::string::npos) << err;
+    EXPECT_NE(err.find("reports it"), std::string::npos) << err;        // the drives latched it
+    EXPECT_FALSE(std::filesystem::exists(dir / "rec" / "gantry.csv"));  // nothing recorded
+}
+
 TEST(CliConsole, ConsoleBindListensOnTheAddressGivenAndNoOther) {
     const TempDir dir("console-bind");
     const auto out = dir / "rec";
