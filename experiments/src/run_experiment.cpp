@@ -33,19 +33,19 @@ double LargestAxisDifference(const Pose& a, const Pose& b) {
 }
 
 // A real rig starts wherever it was left: bring it to the run's first pose first (not recorded).
-void ApproachStart(rig::GantryController& controller, const Pose& start, const RunOptions& options,
-                   const std::function<void(const std::string&)>& log) {
+// Throws sistr::Error when the rig cannot be reached; returns how the move ended otherwise (a
+// stop or an e-stop asked for meanwhile ends it as it would end the run).
+rig::RunOutcome ApproachStart(rig::GantryController& controller, const Pose& start,
+                              const RunOptions& options,
+                              const std::function<void(const std::string&)>& log) {
     constexpr double kAtStartTolerance = 0.001;  // m or rad: within the encoder noise
     const Pose here = controller.ReadEncoders();
-    if (LargestAxisDifference(here, start) <= kAtStartTolerance) return;
+    if (LargestAxisDifference(here, start) <= kAtStartTolerance) return {};
     const double period_s = 0.01;
     const Trajectory approach = rig::PlanMove(here, start, rig::RigLimits::Sistr(), 0.0, period_s);
     log("moving the carriage to the start pose (" + std::to_string(Duration(approach)) + " s)");
-    const rig::RunOutcome outcome = controller.Run(
-        approach, [](const GantrySample&) {}, options.stop_requested);
-    if (outcome.status != rig::RunStatus::kCompleted) {
-        throw Error("moving to the start pose failed, nothing recorded: " + outcome.message);
-    }
+    return controller.Run(
+        approach, [](const GantrySample&) {}, options.stop_requested, options.estop_requested);
 }
 
 }  // namespace
@@ -65,6 +65,7 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
                     " set `clip: true` to clip it to the rig):" +
                     DescribeViolations(result.plan.violations));
     }
+    if (options.planned) options.planned(result.plan);
 
     // The built-in emulator, unless the experiment names a real rig; it tells the simulated
     // sensor where the carriage really is.
@@ -91,11 +92,22 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
 
     rig::GantryController controller(endpoint, experiment.rig.controller);
     if (experiment.rig.endpoint) {
+        rig::RunOutcome approach;
         try {
-            ApproachStart(controller, result.plan.setpoints.front().pose, options, log);
+            approach = ApproachStart(controller, result.plan.setpoints.front().pose, options, log);
         } catch (const Error& e) {
-            // The rig could not be reached or moved: nothing was recorded, say so plainly.
+            // The rig could not be reached: nothing was recorded, say so plainly.
             result.outcome = {rig::RunStatus::kConnectionFailed, e.what(), 0};
+            return result;
+        }
+        if (approach.status != rig::RunStatus::kCompleted) {
+            // Stopped, e-stopped or failed on the way: the status says which; nothing recorded.
+            const bool asked = approach.status == rig::RunStatus::kInterrupted ||
+                               approach.status == rig::RunStatus::kEmergencyStop;
+            result.outcome = {
+                approach.status,
+                "moving to the start pose failed, nothing recorded: " + approach.message, 0};
+            if (asked && options.stopped_by) result.stopped_by = options.stopped_by();
             return result;
         }
     }
@@ -142,7 +154,7 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
                 store->AppendScan(t, ranges, telegram);
             };
         }
-        sensor->StartLogging(recording.Dir() / "scans.csv", to_store);
+        sensor->StartLogging(recording.Dir() / "scans.csv", to_store, options.observe_scan);
     }
 
     const double total_s = Duration(result.plan.setpoints);
@@ -164,10 +176,13 @@ RunResult RunExperiment(const Experiment& experiment, const RunOptions& options)
             if (options.progress) options.progress(sample.t, total_s);
             if (options.observe) options.observe(sample, total_s);
         },
-        options.stop_requested);
+        options.stop_requested, options.estop_requested);
     true_poses.Close();
-    if (result.outcome.status == rig::RunStatus::kInterrupted && options.stopped_by)
-        result.stopped_by = options.stopped_by();
+    const bool estop_asked = options.estop_requested != nullptr && options.estop_requested->load();
+    const bool stopped_on_request =
+        result.outcome.status == rig::RunStatus::kInterrupted ||
+        (result.outcome.status == rig::RunStatus::kEmergencyStop && estop_asked);
+    if (stopped_on_request && options.stopped_by) result.stopped_by = options.stopped_by();
     if (sensor) {
         result.sensor = sensor->Finish();
         // The logger can fail after the motion ended, draining the last scans (a slow simulated
