@@ -5,6 +5,8 @@ sistr_add_library(store SOURCES
     src/sqlite_handle.cpp
     src/run_store.cpp
     src/run_writer.cpp
+    src/writer_lock.cpp
+    src/interrupted_runs.cpp
     src/interchange.cpp
     src/merge_store.cpp)
 target_link_libraries(sistr_store PUBLIC sistr::core sistr::recording

@@ -18,6 +18,7 @@ constexpr std::size_t kGantryColumns = 13;
 GantryCsvWriter::GantryCsvWriter(const std::filesystem::path& file)
     : path_(file), file_(std::make_unique<LineFile>(file)) {
     file_->Write(std::string(kGantryHeader) + "\n");
+    file_->Flush();
 }
 
 GantryCsvWriter::~GantryCsvWriter() = default;

@@ -37,6 +37,7 @@ std::string Row(double t, std::span<const T> ranges) {
 ScansCsvWriter::ScansCsvWriter(const std::filesystem::path& file, int beams)
     : path_(file), file_(std::make_unique<LineFile>(file)), beams_(beams) {
     file_->Write(Header(beams) + "\n");
+    file_->Flush();  // a run killed before its first scan still leaves a valid, empty scans.csv
 }
 
 ScansCsvWriter::~ScansCsvWriter() = default;

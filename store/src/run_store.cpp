@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "interrupted_runs.hpp"
 #include "range_blob.hpp"
 #include "schema.hpp"
 #include "sistr/core/error.hpp"
@@ -54,6 +55,9 @@ std::size_t CountRows(sqlite3* db, const std::filesystem::path& file, const char
 RunStore::RunStore(const std::filesystem::path& file, OpenMode mode) : file_(file) {
     try {
         Open(mode);
+        // Once Open's statements are finalized: a statement still open would hold a read
+        // snapshot that cannot become the write transaction this takes.
+        MarkRunsWithoutWriter(db_, file_);
     } catch (...) {
         sqlite3_close(db_);
         db_ = nullptr;

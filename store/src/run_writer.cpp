@@ -11,6 +11,7 @@
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scene.hpp"
 #include "sqlite_handle.hpp"
+#include "writer_lock.hpp"
 
 namespace sistr::store {
 namespace {
@@ -55,8 +56,19 @@ RunWriter::RunWriter(RunStore& store, const RunDocuments& documents, WriterConfi
     insert.Bind(4, std::string_view(documents.metadata_json));
     insert.Bind(5, std::string_view(documents.experiment_text));
     insert.Bind(6, std::string_view(documents.scene_json));
-    insert.Step();
-    run_id_ = sqlite3_last_insert_rowid(store_.db_);
+    // The run becomes visible with its lock held: a store opened in between never sees it
+    // "recording" without a writer.
+    Exec(store_.db_, store_.file_, "SAVEPOINT new_run");
+    try {
+        insert.Step();
+        run_id_ = sqlite3_last_insert_rowid(store_.db_);
+        lock_ = std::make_unique<WriterLock>(store_.file_, run_id_);
+        Exec(store_.db_, store_.file_, "RELEASE new_run");
+    } catch (const Error&) {
+        lock_.reset();
+        sqlite3_exec(store_.db_, "ROLLBACK TO new_run; RELEASE new_run", nullptr, nullptr, nullptr);
+        throw;
+    }
     last_commit_ = std::chrono::steady_clock::now();
 }
 
@@ -127,6 +139,7 @@ void RunWriter::Close(const std::string& status) {
     update.Bind(2, run_id_);
     update.Step();
     closed_ = true;
+    lock_.reset();  // after the status is committed: no one sees the run unlocked and "recording"
 }
 
 void RunWriter::Close(const std::string& status, const std::string& metadata_json) {
@@ -140,6 +153,7 @@ void RunWriter::Close(const std::string& status, const std::string& metadata_jso
     update.Bind(3, run_id_);
     update.Step();
     closed_ = true;
+    lock_.reset();  // after the status is committed: no one sees the run unlocked and "recording"
 }
 
 // One savepoint per batch: a transaction of its own, or nested in the caller's (an import).

@@ -72,7 +72,8 @@ TEST(CliDiskFull, AStoreThatCannotGrowFailsTheRunAndOpensCleanlyAfterwards) {
     EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
     const store::RunStore store(store_file, store::OpenMode::kExistingOnly);  // quick_check passes
     ASSERT_EQ(store.ListRuns().size(), 1u);
-    EXPECT_EQ(store.ListRuns().front().status, "recording");  // never finished: it says so
+    // Never finished, and its recorder is gone: opening the store marks it so.
+    EXPECT_EQ(store.ListRuns().front().status, "interrupted");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "cli_support.hpp"
@@ -61,8 +62,9 @@ TEST(CliStoreRun, NoStoreWritesTheDirectoryOnly) {
     EXPECT_FALSE(std::filesystem::exists(dir / "runs.sqlite"));
 }
 
-TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommittedBeforeTheKill) {
-    const TempDir dir("store-kill");
+// `sistr run` of the ten-second sweep on the wall clock into DIR/rec and DIR/runs.sqlite,
+// SIGKILLed once it has recorded 100 samples; `while_live` is called just before the kill.
+void KillRecorderMidRun(const TempDir& dir, const std::function<void()>& while_live) {
     const auto file = dir.Write("long.yaml", kLongSweep);
     const auto out = dir / "rec";
     ChildProcess run(
@@ -72,21 +74,59 @@ TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommit
         std::this_thread::sleep_for(milliseconds(10));
     }
     ASSERT_GE(GantryRows(out), 100u);
+    while_live();
     run.Signal(SIGKILL);
-    ASSERT_TRUE(run.Wait(seconds(10)).has_value());
+    ASSERT_EQ(run.Wait(seconds(10)), -SIGKILL);
+}
+
+TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommittedBeforeTheKill) {
+    const TempDir dir("store-kill");
     const auto store = dir / "runs.sqlite";
+    std::string live_runs;
+    KillRecorderMidRun(dir, [&] { live_runs = RunSistr({"runs", "--store", store.string()}).out; });
+    // While the recorder lived, its run was left alone: it holds its writer lock.
+    EXPECT_NE(live_runs.find("recording"), std::string::npos) << live_runs;
+    EXPECT_EQ(live_runs.find("interrupted"), std::string::npos) << live_runs;
     const CommandResult runs = RunSistr({"runs", "--store", store.string()});
     ASSERT_EQ(runs.status, 0) << runs.out << runs.err;  // opens cleanly (quick_check passes)
     EXPECT_NE(runs.out.find("long-sweep"), std::string::npos) << runs.out;
+    // The kernel dropped the dead recorder's lock: the store says what happened.
+    EXPECT_NE(runs.out.find("interrupted"), std::string::npos) << runs.out;
+    EXPECT_EQ(runs.out.find("recording"), std::string::npos) << runs.out;
     const auto exported = dir / "exported";
     ASSERT_EQ(
         RunSistr({"export", "1", "--store", store.string(), "--out", exported.string()}).status, 0);
+    EXPECT_EQ(RunField(exported, "status"), "interrupted");
     // At 100 Hz, commits every 100 ms: at least the samples older than one commit interval are
     // there, and none that the directory (flushed every 10 samples) does not have.
+    const auto out = dir / "rec";
     const std::size_t stored = GantryRows(exported);
     EXPECT_GE(stored + 20, GantryRows(out));
     EXPECT_GE(stored, 80u);
     EXPECT_EQ(RecordingError(exported), "");
+    // The directory the recorder wrote is whole rows to its last byte.
+    EXPECT_EQ(RecordingError(out, /*need_scans=*/true), "");
+
+    // The report of the stored run shows its status in the conditions table.
+    const CommandResult report =
+        RunSistr({"report", "1", "--store", store.string(), "--out", (dir / "report").string()});
+    ASSERT_EQ(report.status, 0) << report.out << report.err;
+    EXPECT_NE(ReadText(dir / "report/report.html").find("<th>run.status</th><td>interrupted</td>"),
+              std::string::npos);
+}
+
+// Conformance: what a killed recorder leaves behind is a recording by the independent checker.
+TEST(CliStoreRun, TheDirectoryOfARecorderKilledMidRunPassesTheIndependentChecker) {
+    SISTR_SKIP_WITHOUT_SHARED(kChecker);
+    const TempDir dir("store-kill-checker");
+    KillRecorderMidRun(dir, [] {});
+    const CommandResult check = CheckRecording(dir / "rec", /*need_scans=*/true);
+    EXPECT_EQ(check.status, 0) << check.out;
+    const CommandResult exported_run = RunSistr(
+        {"export", "1", "--store", (dir / "runs.sqlite").string(), "--out", (dir / "x").string()});
+    ASSERT_EQ(exported_run.status, 0) << exported_run.err;
+    const CommandResult check_exported = CheckRecording(dir / "x", /*need_scans=*/true);
+    EXPECT_EQ(check_exported.status, 0) << check_exported.out;
 }
 
 }  // namespace

@@ -1,11 +1,17 @@
-// A writer killed with SIGKILL mid-run: every sample it reported committed is in the store,
-// and the store opens cleanly (quick_check) afterwards.
+// A writer killed with SIGKILL mid-run: every sample it reported committed is in the store, the
+// store opens cleanly (quick_check) afterwards, and the run, whose writer lock the kernel dropped
+// with the process, is marked interrupted; a writer still alive (in another process or in this
+// one) keeps its run "recording".
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <memory>
+#include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
 #include "sistr/store/run_store.hpp"
+#include "sistr/store/run_writer.hpp"
+#include "store_test_support.hpp"
 #include "temp_dir.hpp"
 
 namespace sistr::store {
@@ -28,6 +34,11 @@ TEST(StoreKill, SigkilledWriterKeepsEverySampleCommittedBeforeTheKill) {
         const std::size_t count = std::stoull(line->substr(10));
         EXPECT_GT(count, committed);
         committed = count;
+        if (commits == 2) {
+            // Opened while the writer lives: its lock is held, the run is left alone.
+            const RunStore live(file, OpenMode::kExistingOnly);
+            EXPECT_EQ(live.Summary(run).status, "recording");
+        }
     }
     writer.Signal(SIGKILL);
     ASSERT_EQ(writer.Wait(10s), -SIGKILL);
@@ -38,7 +49,42 @@ TEST(StoreKill, SigkilledWriterKeepsEverySampleCommittedBeforeTheKill) {
     for (std::size_t i = 1; i < samples.size(); ++i) {
         ASSERT_GT(samples[i].t, samples[i - 1].t) << "sample " << i;
     }
-    EXPECT_EQ(store.Summary(run).status, "recording");
+    EXPECT_EQ(store.Summary(run).status, "interrupted");
+    const auto meta = nlohmann::json::parse(store.Documents(run).metadata_json);
+    EXPECT_EQ(meta["run"]["status"], "interrupted");
+    EXPECT_NE(meta["run"]["message"].get<std::string>().find("writer lock"), std::string::npos)
+        << meta.dump();
+    EXPECT_EQ(meta["name"], "killed");  // the rest of recording.json is kept
+}
+
+TEST(StoreKill, AWriterAliveInThisProcessKeepsItsRunRecordingUntilItIsGoneUnclosed) {
+    testing::TempDir tmp("store-kill-in-process");
+    const auto file = tmp / "runs.sqlite";
+    RunStore store(file);
+    auto writer = std::make_unique<RunWriter>(
+        store, RunDocuments{testing::MinimalMetadataJson("live"), "", ""});
+    const std::int64_t run = writer->RunId();
+    GantrySample sample;
+    writer->AppendGantry(sample);
+    writer->Flush();
+    // A second connection of the same process: the lock belongs to the writer's descriptor, not
+    // to the process, so it is seen as held.
+    EXPECT_EQ(RunStore(file, OpenMode::kExistingOnly).Summary(run).status, "recording");
+    writer.reset();  // gone without Close, as a recorder that threw
+    EXPECT_EQ(RunStore(file, OpenMode::kExistingOnly).Summary(run).status, "interrupted");
+}
+
+TEST(StoreKill, AClosedRunKeepsItsStatusWhenTheStoreIsOpenedAgain) {
+    testing::TempDir tmp("store-kill-closed");
+    const auto file = tmp / "runs.sqlite";
+    std::int64_t run = 0;
+    {
+        RunStore store(file);
+        RunWriter writer(store, {testing::MinimalMetadataJson("closed"), "", ""});
+        run = writer.RunId();
+        writer.Close("completed");
+    }
+    EXPECT_EQ(RunStore(file, OpenMode::kExistingOnly).Summary(run).status, "completed");
 }
 
 }  // namespace

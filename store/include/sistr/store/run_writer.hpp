@@ -4,8 +4,13 @@
 // commit (checked on every append), when `max_buffered_rows` are waiting, and on Flush and Close.
 // With WAL and synchronous=NORMAL a process killed by SIGKILL keeps every committed row (only an OS
 // crash or power cut can lose the last commits), and the store opens cleanly afterwards.
+//
+// A writer holds its run's writer lock from its construction to Close (or its destruction): a
+// run left "recording" whose lock is free, because the writer died or was destroyed unclosed, is
+// marked "interrupted" the next time any process opens the store (writer_lock.hpp says how).
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,10 +27,13 @@ struct WriterConfig {
     std::size_t max_buffered_rows = 16384;
 };
 
+class WriterLock;
+
 class RunWriter {
   public:
-    // Inserts the run (committed at once, status "recording"). Throws sistr::Error when
-    // recording.json's text or the scene is invalid (the store is then unchanged).
+    // Inserts the run (committed at once, status "recording") and takes its writer lock before
+    // the run is visible to other connections. Throws sistr::Error when recording.json's text or
+    // the scene is invalid, or the lock cannot be taken (the store is then unchanged).
     RunWriter(RunStore& store, const RunDocuments& documents, WriterConfig config = {});
     ~RunWriter();  // commits what is buffered; errors there are lost, call Close to see them
     RunWriter(const RunWriter&) = delete;
@@ -46,7 +54,7 @@ class RunWriter {
     void DeclareScansFile();
 
     void Flush();                           // commits the buffer now
-    void Close(const std::string& status);  // commits and sets the run's status
+    void Close(const std::string& status);  // commits, sets the run's status, releases the lock
     // Commits and sets the run's status and its final recording.json (a run that recorded
     // writes its metadata again at the end: status, counters, events). Throws sistr::Error when
     // the text is not a valid recording.json.
@@ -67,6 +75,7 @@ class RunWriter {
     };
     RunStore& store_;
     WriterConfig config_;
+    std::unique_ptr<WriterLock> lock_;
     std::int64_t run_id_ = 0;
     int beams_ = 0;
     bool closed_ = false;
