@@ -4,9 +4,11 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <vector>
 
 #include "sistr/core/error.hpp"
 #include "sistr/core/number_format.hpp"
+#include "sistr/reports/run_conditions.hpp"
 
 namespace sistr::reports {
 namespace {
@@ -31,6 +33,18 @@ void Conditions(std::ostream& html, const RunConditions& c) {
     for (const auto& [label, value] : c.rows) {
         html << "<tr><th>" << EscapeHtml(label) << "</th><td>" << EscapeHtml(value)
              << "</td></tr>\n";
+    }
+    html << "</tbody></table>\n";
+}
+
+// run.events as a table: an operator reads when the air changed or the path was clipped.
+void Events(std::ostream& html, const std::vector<RunEvent>& events) {
+    if (events.empty()) return;
+    html << "<h3>Events</h3>\n<table class=\"events\"><thead><tr><th>time (s)</th><th>kind</th>"
+            "<th>text</th></tr></thead><tbody>\n";
+    for (const RunEvent& e : events) {
+        html << "<tr><td class=\"n\">" << EscapeHtml(e.t_s) << "</td><td>" << EscapeHtml(e.kind)
+             << "</td><td>" << EscapeHtml(e.text) << "</td></tr>\n";
     }
     html << "</tbody></table>\n";
 }
@@ -135,6 +149,7 @@ void WriteHtmlReport(const Report& report, const std::filesystem::path& out) {
     for (const RunReport& run : report.runs) {
         html << "<h2>Run " << EscapeHtml(run.conditions.name) << "</h2>\n<h3>Conditions</h3>\n";
         Conditions(html, run.conditions);
+        Events(html, run.conditions.events);
         for (const std::string& note : run.notes)
             html << "<p class=\"note\">" << EscapeHtml(note) << "</p>\n";
         if (run.tracking) {

@@ -54,6 +54,46 @@ void Flatten(const std::string& label, const Json& value, Rows& rows) {
     }
 }
 
+std::string ValueText(const Json& value) {
+    return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+RunEvent ReadEvent(const Json& entry) {
+    RunEvent event;
+    if (!entry.is_object()) {
+        event.text = entry.dump();
+        return event;
+    }
+    std::string described;
+    for (const auto& [key, value] : entry.items()) {
+        if (key == "t" && value.is_number()) {
+            event.t_s = Fixed(value.get<double>(), 3);
+        } else if (key == "kind") {
+            event.kind = ValueText(value);
+        } else if (key == "text") {
+            event.text = ValueText(value);
+        } else {
+            described += (described.empty() ? "" : ", ") + key + ": " + ValueText(value);
+        }
+    }
+    if (event.text.empty())
+        event.text = described;
+    else if (!described.empty())
+        event.text += " (" + described + ")";
+    return event;
+}
+
+// The run object's rows, with its events (a list) taken apart into `events`.
+void RunObject(const Json& run, RunConditions& c) {
+    for (const auto& [key, value] : run.items()) {
+        if (key == "events" && value.is_array()) {
+            for (const Json& entry : value) c.events.push_back(ReadEvent(entry));
+        } else {
+            Flatten("run." + key, value, c.rows);
+        }
+    }
+}
+
 }  // namespace
 
 RunConditions ReadRunConditions(const std::filesystem::path& dir) {
@@ -79,7 +119,13 @@ RunConditions ReadRunConditions(const std::filesystem::path& dir) {
     const Json sensor_unknown = Json::parse(meta.sensor_unknown_json);
     for (const auto& [key, value] : sensor_unknown.items()) Flatten("sensor." + key, value, rows);
     const Json unknown = Json::parse(meta.unknown_json);
-    for (const auto& [key, value] : unknown.items()) Flatten(key, value, rows);
+    for (const auto& [key, value] : unknown.items()) {
+        if (key == "run" && value.is_object()) {
+            RunObject(value, c);
+        } else {
+            Flatten(key, value, rows);
+        }
+    }
     return c;
 }
 

@@ -81,5 +81,37 @@ TEST(CliReport, ARecordingWithNeitherGantryNorScansHasNothingToReport) {
     EXPECT_NE(report.err.find("nothing to report"), std::string::npos) << report.err;
 }
 
+// run.events is a table of time, kind and text (an obscurant change, which has no text, is
+// described by its keys), each cell escaped; the conditions table no longer shows it as JSON.
+TEST(CliReport, TheRunsEventsAreATableOfTimeKindAndText) {
+    const TempDir dir("report-events");
+    const auto rec = dir / "rec";
+    std::filesystem::create_directories(rec);
+    for (const char* file : {"gantry.csv", "scans.csv", "scene.json"}) {
+        std::filesystem::copy_file(StoredLog("clear") / file, rec / file);
+    }
+    std::ifstream original(StoredLog("clear") / "recording.json");
+    nlohmann::ordered_json meta = nlohmann::ordered_json::parse(original);
+    meta["run"]["events"] = nlohmann::ordered_json::parse(R"([
+        {"t": 0.25, "kind": "clip", "text": "z 6.2 m > limit 6.1 m & clipped"},
+        {"t": 1.5, "kind": "obscurant", "type": "uniform", "visibility_m": 15.0}])");
+    std::ofstream(rec / "recording.json") << meta.dump(2);
+    const auto out = dir / "r";
+    const CommandResult report = RunSistr({"report", rec.string(), "--out", out.string()});
+    ASSERT_EQ(report.status, 0) << report.out << report.err;
+    const std::string html = ReadText(out / "report.html");
+    EXPECT_NE(html.find("<h3>Events</h3>\n<table class=\"events\"><thead><tr><th>time (s)</th>"
+                        "<th>kind</th><th>text</th></tr></thead><tbody>\n"
+                        "<tr><td class=\"n\">0.250</td><td>clip</td>"
+                        "<td>z 6.2 m &gt; limit 6.1 m &amp; clipped</td></tr>\n"
+                        "<tr><td class=\"n\">1.500</td><td>obscurant</td>"
+                        "<td>type: uniform, visibility_m: 15.0</td></tr>\n</tbody></table>"),
+              std::string::npos)
+        << html.substr(0, 4000);
+    EXPECT_EQ(html.find("run.events"), std::string::npos);
+    EXPECT_EQ(html.find("&quot;kind&quot;"), std::string::npos);  // no raw JSON left
+    EXPECT_NE(html.find("<th>run.status</th><td>completed</td>"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sistr::testing
