@@ -8,6 +8,7 @@ add_executable(sistr
     check_command.cpp
     rig_emulator_command.cpp
     report_command.cpp
+    campaign_report_command.cpp
     calibrate_smoke_command.cpp
     regress_command.cpp
     bench_command.cpp

@@ -4,6 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+namespace sistr::reports {
+struct CampaignStatistics;
+}
+
 namespace sistr::cli {
 
 enum ExitCode : int {
@@ -25,6 +29,10 @@ Command AddCheckCommand(CLI::App& app);
 Command AddRigEmulatorCommand(CLI::App& app);
 Command AddBenchCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
+Command AddCampaignReportCommand(CLI::App& app);
+// One line per swept value of a campaign report (campaign_report_command.cpp; `sistr run
+// CAMPAIGN` prints it too).
+void PrintCampaignStatistics(const reports::CampaignStatistics& stats);
 Command AddCalibrateSmokeCommand(CLI::App& app);
 Command AddRegressCommand(CLI::App& app);
 Command AddLmsEmulatorCommand(CLI::App& app);

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
         sistr::cli::AddCheckCommand(app),
         sistr::cli::AddRigEmulatorCommand(app),
         sistr::cli::AddReportCommand(app),
+        sistr::cli::AddCampaignReportCommand(app),
         sistr::cli::AddCalibrateSmokeCommand(app),
         sistr::cli::AddRegressCommand(app),
         sistr::cli::AddBenchCommand(app),

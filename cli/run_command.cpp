@@ -16,6 +16,7 @@
 #include "sistr/experiments/experiment.hpp"
 #include "sistr/experiments/run_experiment.hpp"
 #include "sistr/recording/json_fields.hpp"
+#include "sistr/reports/campaign_report.hpp"
 #include "sistr/reports/report.hpp"
 #include "sistr/reports/tracking_report.hpp"
 
@@ -159,16 +160,31 @@ int RunCampaign(const RunArguments& args) {
                   << campaign.runs.size() << "): " << campaign.runs[i].conditions << '\n';
         const int code = RunOne(experiment, out / campaign.runs[i].name, StoreFile(args, out));
         worst = std::max(worst, code);
-        index["runs"].push_back({{"name", campaign.runs[i].name},
-                                 {"conditions", campaign.runs[i].conditions},
-                                 {"recording", campaign.runs[i].name},
-                                 {"exit_status", code}});
+        nlohmann::ordered_json entry{{"name", campaign.runs[i].name},
+                                     {"conditions", campaign.runs[i].conditions},
+                                     {"swept", nlohmann::ordered_json::object()}};
+        for (const auto& [key, value] : campaign.runs[i].swept) entry["swept"][key] = value;
+        if (campaign.runs[i].seed) entry["seed"] = *campaign.runs[i].seed;
+        entry["repeat"] = campaign.runs[i].repeat;
+        entry["recording"] = campaign.runs[i].name;
+        entry["exit_status"] = code;
+        index["runs"].push_back(entry);
         recording::WriteJsonFile(out / "campaign.json", index);
         if (code == kExitInterrupted) break;
     }
     recording::WriteJsonFile(out / "campaign.json", index);
     std::cout << "campaign " << campaign.name << ": " << index["runs"].size() << " runs in "
               << out.string() << " (index: " << (out / "campaign.json").string() << ")\n";
+    try {
+        // The campaign's answer: its swept value against the middle beams' statistics.
+        PrintCampaignStatistics(reports::WriteCampaignReport(out, out / "report"));
+        std::cout << "campaign report: "
+                  << (out / "report" / reports::CampaignReportFiles{}.html).string() << '\n';
+    } catch (const Error& e) {
+        // The runs are recorded and their exit statuses stand; a campaign without a completed
+        // run with scans (gantry only, or every run failed) has no page, and the user is told.
+        std::cerr << "sistr: no campaign report: " << e.what() << '\n';
+    }
     return worst;
 }
 

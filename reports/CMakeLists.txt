@@ -17,6 +17,9 @@ sistr_add_library(reports SOURCES
     src/landing_figures.cpp
     src/landing_zone_page.cpp
     src/section_page.cpp
+    src/campaign_statistics.cpp
+    src/campaign_figure.cpp
+    src/campaign_report.cpp
     src/map_report.cpp)
 target_link_libraries(sistr_reports PUBLIC sistr::core sistr::recording sistr::diagnose sistr::landing
     sistr::mapping

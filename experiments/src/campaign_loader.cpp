@@ -170,11 +170,15 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
             for (long long r = 0; r < repeat; ++r) {
                 YAML::Node run_root = YAML::Clone(base_root);
                 std::string conditions;
+                CampaignRun run;
                 for (std::size_t a = 0; a < axes.size(); ++a) {
                     SetAt(run_root, axes[a].key_path, axes[a].values[at[a]]);
+                    run.swept.emplace_back(axes[a].key, Flow(axes[a].values[at[a]]));
                     conditions += (conditions.empty() ? "" : ", ") + axes[a].key + "=" +
-                                  Flow(axes[a].values[at[a]]);
+                                  run.swept.back().second;
                 }
+                if (!seeds.empty()) run.seed = seeds[s];
+                run.repeat = static_cast<int>(r + 1);
                 if (!seeds.empty()) {
                     run_root["seed"] = seeds[s];
                     conditions += (conditions.empty() ? "" : ", ") + std::string("seed=") +
@@ -187,7 +191,6 @@ Campaign LoadCampaign(const std::filesystem::path& file) {
                 std::snprintf(name, sizeof(name), "%s-%03zu", campaign.name.c_str(),
                               campaign.runs.size() + 1);
                 run_root["name"] = std::string(name);
-                CampaignRun run;
                 run.name = name;
                 run.conditions = conditions;
                 try {

@@ -26,7 +26,8 @@ std::string UtcNowText() {
 std::string MarkedInterrupted(const std::string& metadata_json, const std::string& message) {
     nlohmann::ordered_json meta = nlohmann::ordered_json::parse(metadata_json, nullptr, false);
     if (!meta.is_object()) return metadata_json;
-    if (!meta.contains("run") || !meta["run"].is_object()) meta["run"] = nlohmann::ordered_json::object();
+    if (!meta.contains("run") || !meta["run"].is_object())
+        meta["run"] = nlohmann::ordered_json::object();
     meta["run"]["status"] = kInterruptedStatus;
     meta["run"]["message"] = message;
     return meta.dump(2) + "\n";
@@ -58,8 +59,7 @@ void MarkRunsWithoutWriter(sqlite3* db, const std::filesystem::path& file) {
             "no process held its writer lock when the store was opened at " +
             UtcNowText() + "; the samples and scans committed before are kept";
         {
-            Statement mark(db, file,
-                           "UPDATE runs SET status = ?, metadata_json = ? WHERE id = ?");
+            Statement mark(db, file, "UPDATE runs SET status = ?, metadata_json = ? WHERE id = ?");
             for (const auto& [id, metadata_json] : orphans) {
                 mark.Bind(1, std::string_view(kInterruptedStatus));
                 mark.Bind(2, std::string_view(MarkedInterrupted(metadata_json, message)));

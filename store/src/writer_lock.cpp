@@ -32,16 +32,17 @@ WriterLock::WriterLock(const std::filesystem::path& store_file, std::int64_t run
     const std::filesystem::path file = WriterLockFile(store_file);
     fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
     if (fd_ < 0) {
-        throw Error(file.string() + ": cannot open the store's writer lock file: " +
-                    std::strerror(errno));
+        throw Error(file.string() +
+                    ": cannot open the store's writer lock file: " + std::strerror(errno));
     }
     struct flock lock = RunByte(F_WRLCK, run);
     if (::fcntl(fd_, F_OFD_SETLK, &lock) != 0) {
         const int error = errno;
         ::close(fd_);
         throw Error(file.string() + ": cannot lock run " + std::to_string(run) +
-                    (error == EAGAIN || error == EACCES ? ": another writer holds it"
-                                                        : std::string(": ") + std::strerror(error)));
+                    (error == EAGAIN || error == EACCES
+                         ? ": another writer holds it"
+                         : std::string(": ") + std::strerror(error)));
     }
 }
 
@@ -51,8 +52,8 @@ WriterLockProbe::WriterLockProbe(const std::filesystem::path& store_file)
     : file_(WriterLockFile(store_file)) {
     fd_ = ::open(file_.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd_ < 0 && errno != ENOENT) {
-        throw Error(file_.string() + ": cannot read the store's writer lock file: " +
-                    std::strerror(errno));
+        throw Error(file_.string() +
+                    ": cannot read the store's writer lock file: " + std::strerror(errno));
     }
 }
 

@@ -5,7 +5,9 @@
 // `sistr check` validates every one and `--shard K/N` can take a disjoint part of it.
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sistr/experiments/experiment.hpp"
@@ -15,6 +17,11 @@ namespace sistr::experiments {
 struct CampaignRun {
     std::string name;        // "<campaign>-003": also the run's recording folder
     std::string conditions;  // "obscurant={type: uniform, visibility_m: 15}, seed=2"
+    // Each swept key with the value this run has, as YAML flow text, in the file's order:
+    // {"obscurant", "{type: uniform, visibility_m: 15}"}. What a campaign report groups by.
+    std::vector<std::pair<std::string, std::string>> swept;
+    std::optional<long long> seed;  // the campaign's seed for this run, when it lists seeds
+    int repeat = 1;                 // 1..repeat
     Experiment experiment;
 };
 
