@@ -1,5 +1,6 @@
 sistr_add_library(core SOURCES
     src/axis.cpp
+    src/liveness_lock.cpp
     src/number_format.cpp
     src/pose.cpp
     src/statistics.cpp

@@ -12,6 +12,7 @@ sistr_add_library(recording SOURCES
     src/scene.cpp
     src/scans_csv.cpp
     src/recording.cpp
+    src/recorder_lock.cpp
     src/gz_line_reader.cpp
     src/carmen_log.cpp
     src/carmen_clock.cpp

@@ -5,7 +5,6 @@ sistr_add_library(store SOURCES
     src/sqlite_handle.cpp
     src/run_store.cpp
     src/run_writer.cpp
-    src/writer_lock.cpp
     src/interrupted_runs.cpp
     src/interchange.cpp
     src/merge_store.cpp)

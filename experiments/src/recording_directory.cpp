@@ -59,6 +59,7 @@ RecordingDirectory::RecordingDirectory(const std::filesystem::path& dir, const E
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw Error(dir.string() + ": cannot create the recording directory: " + ec.message());
+    lock_ = std::make_unique<recording::RecorderLock>(dir);
     metadata_.name = e.name;
     metadata_.sensor = e.sensor;
     metadata_.scene_path = "scene.json";
@@ -163,6 +164,7 @@ void RecordingDirectory::Finish(std::string_view status, const std::string& mess
     unknown["run"] = run;
     metadata_.unknown_json = unknown.dump();
     recording::WriteRecordingMetadata(dir_, metadata_);
+    lock_->Release();
 }
 
 }  // namespace sistr::experiments

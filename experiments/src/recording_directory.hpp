@@ -10,14 +10,17 @@
 #include "sistr/experiments/planned_run.hpp"
 #include "sistr/experiments/run_experiment.hpp"
 #include "sistr/recording/gantry_csv.hpp"
+#include "sistr/recording/recorder_lock.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 
 namespace sistr::experiments {
 
 class RecordingDirectory {
   public:
-    // Creates DIR and writes recording.json with run.status "running", the scene (the
-    // experiment's, validated, or the floor alone) and a copy of the experiment file.
+    // Creates DIR, locks DIR/recorder.lock for as long as it records (a reader tells a dead
+    // recorder's "running" from a live one by it: sistr/recording/recorder_lock.hpp) and writes
+    // recording.json with run.status "running", the scene (the experiment's, validated, or the
+    // floor alone) and a copy of the experiment file.
     RecordingDirectory(const std::filesystem::path& dir, const Experiment& experiment,
                        const std::string& rig_description);
 
@@ -25,7 +28,7 @@ class RecordingDirectory {
     // Appends one sample; pushes rows to disk at least every `flush_every` samples.
     void Append(const GantrySample& sample);
     // Flushes and records the final status ("completed", "connection_lost", ...) and message,
-    // and who stopped the run (`stopped_by`, "" : not recorded).
+    // and who stopped the run (`stopped_by`, "" : not recorded); then removes recorder.lock.
     void Finish(std::string_view status, const std::string& message, std::size_t cycles,
                 const SensorSummary& sensor, const PlannedRun& plan,
                 const std::string& stopped_by = "");
@@ -34,6 +37,7 @@ class RecordingDirectory {
 
   private:
     std::filesystem::path dir_;
+    std::unique_ptr<recording::RecorderLock> lock_;
     recording::RecordingMetadata metadata_;
     std::string run_json_;  // the "run" object, without status
     std::unique_ptr<recording::GantryCsvWriter> gantry_;

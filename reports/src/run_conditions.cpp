@@ -7,6 +7,7 @@
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/core/number_format.hpp"
+#include "sistr/recording/recorder_lock.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scene.hpp"
 
@@ -83,11 +84,16 @@ RunEvent ReadEvent(const Json& entry) {
     return event;
 }
 
-// The run object's rows, with its events (a list) taken apart into `events`.
-void RunObject(const Json& run, RunConditions& c) {
+// The run object's rows, with its events (a list) taken apart into `events`. A "running" run
+// whose recorder is gone was interrupted, which recording.json, never rewritten, cannot say.
+void RunObject(const Json& run, const std::filesystem::path& dir, RunConditions& c) {
     for (const auto& [key, value] : run.items()) {
         if (key == "events" && value.is_array()) {
             for (const Json& entry : value) c.events.push_back(ReadEvent(entry));
+        } else if (key == "status" && value == "running" && recording::RecorderGone(dir)) {
+            c.rows.emplace_back("run.status",
+                                "interrupted (recording.json says running, but no process holds "
+                                "its recorder.lock: the recorder died)");
         } else {
             Flatten("run." + key, value, c.rows);
         }
@@ -121,7 +127,7 @@ RunConditions ReadRunConditions(const std::filesystem::path& dir) {
     const Json unknown = Json::parse(meta.unknown_json);
     for (const auto& [key, value] : unknown.items()) {
         if (key == "run" && value.is_object()) {
-            RunObject(value, c);
+            RunObject(value, dir, c);
         } else {
             Flatten(key, value, rows);
         }

@@ -44,13 +44,13 @@ void MarkRunsWithoutWriter(sqlite3* db, const std::filesystem::path& file) {
     if (!AnyRunRecording(db, file)) return;
     Exec(db, file, "BEGIN IMMEDIATE");
     try {
-        const WriterLockProbe locks(file);
+        const LivenessProbe locks(WriterLockFile(file));
         std::vector<std::pair<std::int64_t, std::string>> orphans;
         {
             Statement recording(db, file,
                                 "SELECT id, metadata_json FROM runs WHERE status = 'recording'");
             while (recording.Step()) {
-                if (!locks.WriterAlive(recording.Int(0)))
+                if (!locks.Held(recording.Int(0)))
                     orphans.emplace_back(recording.Int(0), recording.Text(1));
             }
         }

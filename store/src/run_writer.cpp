@@ -62,7 +62,7 @@ RunWriter::RunWriter(RunStore& store, const RunDocuments& documents, WriterConfi
     try {
         insert.Step();
         run_id_ = sqlite3_last_insert_rowid(store_.db_);
-        lock_ = std::make_unique<WriterLock>(store_.file_, run_id_);
+        lock_ = std::make_unique<LivenessLock>(WriterLockFile(store_.file_), run_id_);
         Exec(store_.db_, store_.file_, "RELEASE new_run");
     } catch (const Error&) {
         lock_.reset();

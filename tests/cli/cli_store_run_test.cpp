@@ -31,6 +31,7 @@ TEST(CliStoreRun, ARunIsStoredBesideItsDirectoryAndExportsToTheSameFiles) {
     const CommandResult runs = RunSistr({"runs", "--store", store.string()});
     EXPECT_NE(runs.out.find("rig-sweep"), std::string::npos) << runs.out;
     EXPECT_NE(runs.out.find("completed"), std::string::npos) << runs.out;
+    EXPECT_FALSE(std::filesystem::exists(out / "recorder.lock"));  // removed once finished
     const auto exported = dir / "exported";
     ASSERT_EQ(
         RunSistr({"export", "1", "--store", store.string(), "--out", exported.string()}).status, 0);
@@ -83,7 +84,15 @@ TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommit
     const TempDir dir("store-kill");
     const auto store = dir / "runs.sqlite";
     std::string live_runs;
-    KillRecorderMidRun(dir, [&] { live_runs = RunSistr({"runs", "--store", store.string()}).out; });
+    KillRecorderMidRun(dir, [&] {
+        live_runs = RunSistr({"runs", "--store", store.string()}).out;
+        ASSERT_EQ(
+            RunSistr({"report", (dir / "rec").string(), "--out", (dir / "live").string()}).status,
+            0);
+    });
+    // The directory's report while it recorded: running, its recorder holding recorder.lock.
+    EXPECT_NE(ReadText(dir / "live/report.html").find("<th>run.status</th><td>running</td>"),
+              std::string::npos);
     // While the recorder lived, its run was left alone: it holds its writer lock.
     EXPECT_NE(live_runs.find("recording"), std::string::npos) << live_runs;
     EXPECT_EQ(live_runs.find("interrupted"), std::string::npos) << live_runs;
@@ -112,6 +121,15 @@ TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommit
         RunSistr({"report", "1", "--store", store.string(), "--out", (dir / "report").string()});
     ASSERT_EQ(report.status, 0) << report.out << report.err;
     EXPECT_NE(ReadText(dir / "report/report.html").find("<th>run.status</th><td>interrupted</td>"),
+              std::string::npos);
+    // So does the report of the directory, whose recording.json nobody could rewrite: its
+    // recorder.lock is there and no process holds it.
+    EXPECT_EQ(RunField(out, "status"), "running");
+    const CommandResult of_dir =
+        RunSistr({"report", out.string(), "--out", (dir / "report-dir").string()});
+    ASSERT_EQ(of_dir.status, 0) << of_dir.out << of_dir.err;
+    EXPECT_NE(ReadText(dir / "report-dir/report.html")
+                  .find("<th>run.status</th><td>interrupted (recording.json says running"),
               std::string::npos);
 }
 

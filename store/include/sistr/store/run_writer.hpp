@@ -18,6 +18,10 @@
 #include "sistr/core/gantry_sample.hpp"
 #include "sistr/store/run_store.hpp"
 
+namespace sistr {
+class LivenessLock;
+}
+
 namespace sistr::store {
 
 struct WriterConfig {
@@ -26,8 +30,6 @@ struct WriterConfig {
     // still commits in bounded time and memory.
     std::size_t max_buffered_rows = 16384;
 };
-
-class WriterLock;
 
 class RunWriter {
   public:
@@ -75,7 +77,7 @@ class RunWriter {
     };
     RunStore& store_;
     WriterConfig config_;
-    std::unique_ptr<WriterLock> lock_;
+    std::unique_ptr<LivenessLock> lock_;
     std::int64_t run_id_ = 0;
     int beams_ = 0;
     bool closed_ = false;
