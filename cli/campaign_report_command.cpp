@@ -2,7 +2,11 @@
 // (reports/campaign_report.hpp) from the directory `sistr run CAMPAIGN --out DIR` wrote, which
 // writes it itself at the end of a campaign; this command writes it again, for other beams.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include "sistr/reports/campaign_report.hpp"

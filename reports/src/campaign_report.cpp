@@ -1,7 +1,10 @@
 #include "sistr/reports/campaign_report.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "campaign_figure.hpp"

@@ -3,6 +3,9 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "sistr/core/error.hpp"
 #include "sistr/reports/campaign_report.hpp"

@@ -7,6 +7,7 @@
 
 #include "sistr/core/error.hpp"
 #include "sistr/recording/gantry_csv.hpp"
+#include "sistr/recording/recorder_lock.hpp"
 #include "sistr/recording/recording.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scans_csv.hpp"
@@ -69,6 +70,9 @@ LoadedRecording LoadRecording(const fs::path& dir) {
     if (fs::is_regular_file(experiment)) r.documents.experiment_text = ReadText(experiment);
     r.status = RunKey(meta, "status");
     if (r.status.empty()) r.status = "imported";
+    // A directory whose recorder died says "running" for ever; its recorder.lock, held by no
+    // process, tells. (recording.json itself is stored as it is.)
+    if (r.status == "running" && recording::RecorderGone(dir)) r.status = "interrupted";
     return r;
 }
 

@@ -131,6 +131,11 @@ TEST(CliStoreRun, ARecorderKilledMidRunLeavesAStoreThatOpensWithTheSamplesCommit
     EXPECT_NE(ReadText(dir / "report-dir/report.html")
                   .find("<th>run.status</th><td>interrupted (recording.json says running"),
               std::string::npos);
+    // And an import of the directory into another store.
+    const auto other = (dir / "other.sqlite").string();
+    ASSERT_EQ(RunSistr({"import", out.string(), "--store", other}).status, 0);
+    const std::string imported = RunSistr({"runs", "--store", other}).out;
+    EXPECT_NE(imported.find("interrupted"), std::string::npos) << imported;
 }
 
 // Conformance: what a killed recorder leaves behind is a recording by the independent checker.
