@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "shared_material.hpp"
@@ -59,6 +61,31 @@ TEST(GantryCsv, RoundTripsEveryDoubleExactly) {
     ASSERT_EQ(back.size(), 2u);
     EXPECT_EQ(back[0].commanded, a.commanded);
     EXPECT_EQ(back[1].encoder, b.encoder);
+    fs::remove(file);
+}
+
+// What is on disk at any moment (what a SIGKILL leaves) ends at a row's end: rows reach the
+// kernel whole, never split where a stdio buffer happened to fill (4 KiB: 20-odd rows here).
+TEST(GantryCsv, TheFileOnDiskEndsAtAWholeRowBetweenFlushes) {
+    const fs::path file = TempFile("whole-rows");
+    std::size_t rows_seen = 0;
+    {
+        GantryCsvWriter writer(file);
+        GantrySample s{0.0, Pose::FromXyzRpy(0.1, 1.0 / 3.0, 2.1, 0, 1e-17, -M_PI),
+                       Pose::FromXyzRpy(0.1000004, 2.0 / 3.0, 3, 4, 5, 6)};
+        for (int i = 0; i < 2000; ++i) {
+            s.t = 0.01 * i;
+            writer.Append(s);
+            if (i % 97 != 0) continue;
+            std::ifstream in(file, std::ios::binary);
+            const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+            ASSERT_FALSE(bytes.empty()) << "the header is flushed at once";
+            ASSERT_EQ(bytes.back(), '\n') << "after " << i + 1 << " rows: " << bytes.size();
+            rows_seen = static_cast<std::size_t>(std::count(bytes.begin(), bytes.end(), '\n'));
+        }
+    }
+    EXPECT_GT(rows_seen, 100u);  // written without a Flush, once enough was buffered
+    EXPECT_EQ(ReadGantryCsv(file).size(), 2000u);
     fs::remove(file);
 }
 
