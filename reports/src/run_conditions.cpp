@@ -7,6 +7,7 @@
 #include "html_report.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/core/number_format.hpp"
+#include "sistr/recording/recorder_lock.hpp"
 #include "sistr/recording/recording_metadata.hpp"
 #include "sistr/recording/scene.hpp"
 
@@ -54,6 +55,51 @@ void Flatten(const std::string& label, const Json& value, Rows& rows) {
     }
 }
 
+std::string ValueText(const Json& value) {
+    return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+RunEvent ReadEvent(const Json& entry) {
+    RunEvent event;
+    if (!entry.is_object()) {
+        event.text = entry.dump();
+        return event;
+    }
+    std::string described;
+    for (const auto& [key, value] : entry.items()) {
+        if (key == "t" && value.is_number()) {
+            event.t_s = Fixed(value.get<double>(), 3);
+        } else if (key == "kind") {
+            event.kind = ValueText(value);
+        } else if (key == "text") {
+            event.text = ValueText(value);
+        } else {
+            described += (described.empty() ? "" : ", ") + key + ": " + ValueText(value);
+        }
+    }
+    if (event.text.empty())
+        event.text = described;
+    else if (!described.empty())
+        event.text += " (" + described + ")";
+    return event;
+}
+
+// The run object's rows, with its events (a list) taken apart into `events`. A "running" run
+// whose recorder is gone was interrupted, which recording.json, never rewritten, cannot say.
+void RunObject(const Json& run, const std::filesystem::path& dir, RunConditions& c) {
+    for (const auto& [key, value] : run.items()) {
+        if (key == "events" && value.is_array()) {
+            for (const Json& entry : value) c.events.push_back(ReadEvent(entry));
+        } else if (key == "status" && value == "running" && recording::RecorderGone(dir)) {
+            c.rows.emplace_back("run.status",
+                                "interrupted (recording.json says running, but no process holds "
+                                "its recorder.lock: the recorder died)");
+        } else {
+            Flatten("run." + key, value, c.rows);
+        }
+    }
+}
+
 }  // namespace
 
 RunConditions ReadRunConditions(const std::filesystem::path& dir) {
@@ -79,7 +125,13 @@ RunConditions ReadRunConditions(const std::filesystem::path& dir) {
     const Json sensor_unknown = Json::parse(meta.sensor_unknown_json);
     for (const auto& [key, value] : sensor_unknown.items()) Flatten("sensor." + key, value, rows);
     const Json unknown = Json::parse(meta.unknown_json);
-    for (const auto& [key, value] : unknown.items()) Flatten(key, value, rows);
+    for (const auto& [key, value] : unknown.items()) {
+        if (key == "run" && value.is_object()) {
+            RunObject(value, dir, c);
+        } else {
+            Flatten(key, value, rows);
+        }
+    }
     return c;
 }
 
