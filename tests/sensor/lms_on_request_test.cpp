@@ -3,6 +3,7 @@
 // them, lms_messages.hpp), byte for byte, from the scans the emulated unit measured last.
 #include <gtest/gtest.h>
 
+#include "lms_device_reply.hpp"
 #include "sistr/core/error.hpp"
 #include "sistr/sensor/lms_device.hpp"
 #include "sistr/sensor/lms_mode_messages.hpp"
@@ -13,17 +14,7 @@ namespace on_request_test {  // named: the unity build joins this file with othe
 
 using Bytes = std::vector<std::uint8_t>;
 
-// ACK and the reply's payload; {0x15} for a NAK.
-Bytes Answer(LmsDevice& device, const Bytes& payload) {
-    const LmsDeviceOutput out = device.Receive(EncodeTelegram(kLmsDeviceAddress, payload));
-    if (out.bytes == Bytes{kLmsNak}) return {kLmsNak};
-    LmsStreamDecoder decoder;
-    decoder.Feed(out.bytes);
-    LmsEvent ack;
-    LmsEvent reply;
-    if (!decoder.Next(ack) || ack.kind != LmsEventKind::kAck || !decoder.Next(reply)) return {};
-    return reply.payload;
-}
+using lms_test::ReplyOrNak;  // ACK and the reply's payload; {0x15} for a NAK
 
 // A 100 / 1 deg unit (101 values, mm, no real-time index) that measured scans whose every
 // value is 4000, 4001, ..., 4000 + k - 1 (oldest first; beyond every field, so no flag bits).
@@ -48,7 +39,7 @@ TEST(LmsOnRequest, TheRequestsAreTheStreamModesParametersBehindTheirOwnCodes) {
 TEST(LmsOnRequest, AMeanOfFourIsTheMeanOfTheFourNewestScansInB6) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
     Measured(device, 10);  // the newest four: 4006..4009, mean 4007.5 rounded half up 4008
-    const Bytes reply = Answer(device, {0x36, 0x04});
+    const Bytes reply = ReplyOrNak(device, {0x36, 0x04});
     ASSERT_EQ(reply.size(), 1u + 1u + 2u + 2u * 101u + 1u);
     // B6 | samples 4 | count 0x4065 (101 values, mm) | 4008 = A8 0F ... | status 0x10
     EXPECT_EQ(Bytes(reply.begin(), reply.begin() + 6), (Bytes{0xB6, 0x04, 0x65, 0x40, 0xA8, 0x0F}));
@@ -59,14 +50,14 @@ TEST(LmsOnRequest, AMeanOfFourIsTheMeanOfTheFourNewestScansInB6) {
 TEST(LmsOnRequest, AMeanBeforeEnoughScansSaysHowManyItAveraged) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
     Measured(device, 3);  // 4000, 4001, 4002: mean 4001
-    const Bytes reply = Answer(device, {0x36, 0x0A});
+    const Bytes reply = ReplyOrNak(device, {0x36, 0x0A});
     EXPECT_EQ(Bytes(reply.begin(), reply.begin() + 6), (Bytes{0xB6, 0x03, 0x65, 0x40, 0xA1, 0x0F}));
 }
 
 TEST(LmsOnRequest, ASubRangeIsValuesFirstToLastOfTheNewestScanInB7) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
-    Measured(device, 2);                                                 // newest: 4001 = A1 0F
-    const Bytes reply = Answer(device, {0x37, 0x63, 0x00, 0x65, 0x00});  // values 99..101
+    Measured(device, 2);                                                     // newest: 4001 = A1 0F
+    const Bytes reply = ReplyOrNak(device, {0x37, 0x63, 0x00, 0x65, 0x00});  // values 99..101
     // B7 | first 99 | last 101 | count 0x4003 | 3 x 4001 | status
     EXPECT_EQ(reply, (Bytes{0xB7, 0x63, 0x00, 0x65, 0x00, 0x03, 0x40, 0xA1, 0x0F, 0xA1, 0x0F, 0xA1,
                             0x0F, 0x10}));
@@ -75,35 +66,35 @@ TEST(LmsOnRequest, ASubRangeIsValuesFirstToLastOfTheNewestScanInB7) {
 TEST(LmsOnRequest, AMeanSubRangeIsBFWithSamplesFirstLastThenTheCountWord) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
     Measured(device, 5);  // newest two: 4003, 4004: mean 4003.5 -> 4004 = A4 0F
-    const Bytes reply = Answer(device, {0x3F, 0x02, 0x01, 0x00, 0x02, 0x00});
+    const Bytes reply = ReplyOrNak(device, {0x3F, 0x02, 0x01, 0x00, 0x02, 0x00});
     EXPECT_EQ(reply, (Bytes{0xBF, 0x02, 0x01, 0x00, 0x02, 0x00, 0x02, 0x40, 0xA4, 0x0F, 0xA4, 0x0F,
                             0x10}));
 }
 
 TEST(LmsOnRequest, BeforeAnyScanEveryValueIsNotValid) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
-    const Bytes reply = Answer(device, {0x37, 0x01, 0x00, 0x01, 0x00});
+    const Bytes reply = ReplyOrNak(device, {0x37, 0x01, 0x00, 0x01, 0x00});
     EXPECT_EQ(reply, (Bytes{0xB7, 0x01, 0x00, 0x01, 0x00, 0x01, 0x40, 0xFF, 0x1F, 0x10}));
 }
 
 TEST(LmsOnRequest, ARangeTheUnitDoesNotHaveIsNakedNotedForTheErrorRequestAndServingGoesOn) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
     Measured(device, 2);
-    EXPECT_EQ(Answer(device, {0x36, 0x01}), Bytes{kLmsNak});                          // n < 2
-    EXPECT_EQ(Answer(device, {0x37, 0x01, 0x00, 0x66, 0x00}), Bytes{kLmsNak});        // 102
-    EXPECT_EQ(Answer(device, {0x3F, 0xFB, 0x01, 0x00, 0x01, 0x00}), Bytes{kLmsNak});  // 251
-    EXPECT_EQ(Answer(device, {0x36}), Bytes{kLmsNak});  // no sample count
+    EXPECT_EQ(ReplyOrNak(device, {0x36, 0x01}), Bytes{kLmsNak});                          // n < 2
+    EXPECT_EQ(ReplyOrNak(device, {0x37, 0x01, 0x00, 0x66, 0x00}), Bytes{kLmsNak});        // 102
+    EXPECT_EQ(ReplyOrNak(device, {0x3F, 0xFB, 0x01, 0x00, 0x01, 0x00}), Bytes{kLmsNak});  // 251
+    EXPECT_EQ(ReplyOrNak(device, {0x36}), Bytes{kLmsNak});  // no sample count
     // 0x32: three refusals noted (type 01, number 04), the malformed one is only a NAK.
-    EXPECT_EQ(Answer(device, {0x32}), (Bytes{0xB2, 0x01, 0x04, 0x01, 0x04, 0x01, 0x04, 0x10}));
-    EXPECT_EQ(Answer(device, {0x36, 0x02})[0], 0xB6);
+    EXPECT_EQ(ReplyOrNak(device, {0x32}), (Bytes{0xB2, 0x01, 0x04, 0x01, 0x04, 0x01, 0x04, 0x10}));
+    EXPECT_EQ(ReplyOrNak(device, {0x36, 0x02})[0], 0xB6);
 }
 
 TEST(LmsOnRequest, ThirtyZeroOneStillAnswersAllValuesAndOtherThirtyModesAreNaked) {
     LmsDevice device(LmsDeviceConfig{LmsVariant{100, 100, true}});
     Measured(device, 1);
-    const Bytes all = Answer(device, {0x30, 0x01});
+    const Bytes all = ReplyOrNak(device, {0x30, 0x01});
     EXPECT_EQ(Bytes(all.begin(), all.begin() + 5), (Bytes{0xB0, 0x65, 0x40, 0xA0, 0x0F}));
-    EXPECT_EQ(Answer(device, {0x30, 0x04}), Bytes{kLmsNak});
+    EXPECT_EQ(ReplyOrNak(device, {0x30, 0x04}), Bytes{kLmsNak});
 }
 
 }  // namespace on_request_test
