@@ -1,12 +1,16 @@
 #include "console_session.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "console_scan_view.hpp"
 #include "signals.hpp"
+#include "sistr/core/error.hpp"
 
 namespace sistr::cli {
 namespace {
@@ -42,15 +46,13 @@ std::vector<console::ObscurantPhase> ObscurantPhases(
     return phases;
 }
 
-console::ConsoleConfig MakeConfig(const ConsoleOptions& options,
-                                  const experiments::Experiment& experiment,
+console::ConsoleConfig MakeConfig(const ConsoleOptions& options, const std::string& title,
                                   std::atomic<bool>& operator_stop,
                                   std::atomic<bool>& estop_requested) {
     console::ConsoleConfig config;
     config.bind_address = options.bind_address;
     config.port = options.port;
-    config.run_name = experiment.name;
-    config.describe_scan = MakeScanDescriber(experiment.sensor);
+    config.run_name = title;
     // Marked before the stop is asked for, so the run reads it when it sees the stop.
     config.on_stop = [&operator_stop] {
         operator_stop = true;
@@ -73,11 +75,55 @@ console::ConsoleScan ToConsoleScan(const experiments::LiveScan& scan) {
     return copy;
 }
 
+console::ConsoleConfig ExperimentConfig(const ConsoleOptions& options,
+                                        const experiments::Experiment& experiment,
+                                        std::atomic<bool>& operator_stop,
+                                        std::atomic<bool>& estop_requested) {
+    console::ConsoleConfig config =
+        MakeConfig(options, experiment.name, operator_stop, estop_requested);
+    config.describe_scan = MakeScanDescriber(experiment.sensor);
+    return config;
+}
+
+console::CampaignProgress Listing(const experiments::Campaign& campaign,
+                                  const std::vector<std::size_t>& listed) {
+    console::CampaignProgress progress;
+    progress.name = campaign.name;
+    for (const std::size_t i : listed) {
+        const experiments::CampaignRun& run = campaign.runs[i];
+        progress.runs.push_back({run.name, run.swept, run.seed, "pending", false});
+    }
+    return progress;
+}
+
+std::vector<std::size_t> OwnedRuns(const experiments::Campaign& campaign,
+                                   const experiments::Shard& shard) {
+    std::vector<std::size_t> owned;
+    for (std::size_t i = 0; i < campaign.runs.size(); ++i)
+        if (shard.Owns(i)) owned.push_back(i);
+    return owned;
+}
+
 }  // namespace
 
 ConsoleSession::ConsoleSession(const ConsoleOptions& options,
                                const experiments::Experiment& experiment)
-    : server_(MakeConfig(options, experiment, operator_stop_, estop_requested_)) {
+    : options_(options),
+      server_(ExperimentConfig(options, experiment, operator_stop_, estop_requested_)) {
+    server_.Start();
+    std::cout << "console: " << server_.Url() << '\n' << std::flush;
+}
+
+// The server is told the campaign before it listens: the first status a client reads lists it.
+ConsoleSession::ConsoleSession(const ConsoleOptions& options, const experiments::Campaign& campaign,
+                               const experiments::Shard& shard, const std::filesystem::path& out)
+    : options_(options), listed_runs_(OwnedRuns(campaign, shard)), server_([&] {
+          console::ConsoleConfig config =
+              MakeConfig(options, campaign.name, operator_stop_, estop_requested_);
+          config.reports_root = out;
+          return config;
+      }()) {
+    server_.SetCampaign(Listing(campaign, listed_runs_));
     server_.Start();
     std::cout << "console: " << server_.Url() << '\n' << std::flush;
 }
@@ -102,7 +148,44 @@ void ConsoleSession::Attach(experiments::RunOptions& options) {
 }
 
 void ConsoleSession::Finished(const experiments::RunResult& result) {
-    server_.SetState(std::string(rig::RunStatusName(result.outcome.status)));
+    const std::string status(rig::RunStatusName(result.outcome.status));
+    finished_status_ = status;
+    signals_at_end_ = StopSignalCount();  // before a client can see the end
+    server_.SetState(status);
+    if (current_listed_) server_.SetCampaignRun(*current_listed_, status, false);
+}
+
+void ConsoleSession::BeginCampaignRun(std::size_t index,
+                                      const experiments::Experiment& experiment) {
+    const auto listed = std::find(listed_runs_.begin(), listed_runs_.end(), index);
+    if (listed == listed_runs_.end()) {
+        throw Error("console: campaign run " + std::to_string(index) +
+                    " is not one the console lists (not of this shard?)");
+    }
+    current_listed_ = static_cast<std::size_t>(listed - listed_runs_.begin());
+    server_.BeginRun(experiment.name, MakeScanDescriber(experiment.sensor));
+    server_.SetCampaignRun(*current_listed_, "running", false);
+    server_.PostEvent("campaign: " + experiment.name + " begins (" +
+                      std::to_string(*current_listed_ + 1) + " of " +
+                      std::to_string(listed_runs_.size()) + ")");
+}
+
+void ConsoleSession::ReportWritten() {
+    if (!current_listed_) return;  // one experiment: its report is beside it, not served
+    server_.SetCampaignRun(*current_listed_, finished_status_, true);
+}
+
+void ConsoleSession::EndCampaign(bool has_page) {
+    signals_at_end_ = StopSignalCount();
+    server_.EndCampaign(has_page);
+}
+
+void ConsoleSession::Linger() const {
+    const auto until = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(options_.linger_s));
+    while (std::chrono::steady_clock::now() < until && StopSignalCount() == signals_at_end_)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
 }  // namespace sistr::cli

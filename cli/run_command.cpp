@@ -36,7 +36,13 @@ struct RunArguments {
     bool no_store = false;
     std::optional<int> console_port;         // --console [PORT]: serve the operator's console
     std::string console_bind = "127.0.0.1";  // --console-bind ADDR
+    double console_linger_s = 0.0;           // --console-linger SECONDS
 };
+
+std::optional<ConsoleOptions> ConsoleOptionsOf(const RunArguments& args) {
+    if (!args.console_port) return std::nullopt;
+    return ConsoleOptions{*args.console_port, args.console_bind, args.console_linger_s};
+}
 
 // --store, else $SISTR_STORE, else runs.sqlite in the folder that holds the recording(s).
 std::filesystem::path StoreFile(const RunArguments& args, const std::filesystem::path& beside) {
@@ -87,9 +93,9 @@ int ExitCodeFor(rig::RunStatus status) {
     }
 }
 
+// `console` (may be null) watches the run and must outlive it.
 int RunOne(const experiments::Experiment& experiment, const std::filesystem::path& out,
-           const std::filesystem::path& store_file,
-           const std::optional<ConsoleOptions>& console_options = {}) {
+           const std::filesystem::path& store_file, ConsoleSession* console) {
     experiments::RunOptions options;
     options.out_dir = out;
     options.store_file = store_file;
@@ -99,11 +105,7 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
     options.progress = [&progress](double done_s, double total_s) {
         progress.Update(done_s, total_s);
     };
-    std::optional<ConsoleSession> console;
-    if (console_options) {
-        console.emplace(*console_options, experiment);
-        console->Attach(options);
-    }
+    if (console) console->Attach(options);
     const experiments::RunResult result = experiments::RunExperiment(experiment, options);
     if (console) console->Finished(result);
     progress.Finish();
@@ -135,12 +137,14 @@ int RunOne(const experiments::Experiment& experiment, const std::filesystem::pat
         reports::WriteReport({result.recording_dir}, report_dir);
         std::cout << "report: " << (report_dir / "report.html").string() << " (summary in "
                   << (report_dir / "summary.txt").string() << ")\n";
+        if (console) console->ReportWritten();
     }
     return ExitCodeFor(result.outcome.status);
 }
 
 // Every run of the campaign this shard owns, each into OUT/<run name>/, and OUT/campaign.json
-// listing them with their conditions and outcome.
+// listing them with their conditions and outcome. A stop (Ctrl-C, or the console's Stop or
+// E-stop) ends the run in flight and starts no other.
 int RunCampaign(const RunArguments& args) {
     const experiments::Campaign campaign = experiments::LoadCampaign(args.file);
     const experiments::Shard shard =
@@ -152,15 +156,21 @@ int RunCampaign(const RunArguments& args) {
     index["file"] = campaign.file.string();
     index["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
     index["runs"] = nlohmann::ordered_json::array();
+    std::optional<ConsoleSession> console;
+    if (const auto options = ConsoleOptionsOf(args))
+        console.emplace(*options, campaign, shard, out);
     int worst = kExitOk;
     for (std::size_t i = 0; i < campaign.runs.size(); ++i) {
         if (!shard.Owns(i)) continue;
-        if (StopRequested()) break;
+        // The console's E-stop between two runs asks for no Ctrl-C stop, and ends the campaign.
+        if (StopRequested() || (console && console->OperatorStopped())) break;
         experiments::Experiment experiment = campaign.runs[i].experiment;
         ApplyOverrides(args, experiment);
         std::cout << "=== " << campaign.runs[i].name << " (" << i + 1 << " of "
                   << campaign.runs.size() << "): " << campaign.runs[i].conditions << '\n';
-        const int code = RunOne(experiment, out / campaign.runs[i].name, StoreFile(args, out));
+        if (console) console->BeginCampaignRun(i, experiment);
+        const int code = RunOne(experiment, out / campaign.runs[i].name, StoreFile(args, out),
+                                console ? &*console : nullptr);
         worst = std::max(worst, code);
         nlohmann::ordered_json entry{{"name", campaign.runs[i].name},
                                      {"conditions", campaign.runs[i].conditions},
@@ -172,20 +182,26 @@ int RunCampaign(const RunArguments& args) {
         entry["exit_status"] = code;
         index["runs"].push_back(entry);
         recording::WriteJsonFile(out / "campaign.json", index);
-        if (code == kExitInterrupted) break;
+        if (code == kExitInterrupted || (console && console->OperatorStopped())) break;
     }
     recording::WriteJsonFile(out / "campaign.json", index);
     std::cout << "campaign " << campaign.name << ": " << index["runs"].size() << " runs in "
               << out.string() << " (index: " << (out / "campaign.json").string() << ")\n";
+    bool has_page = false;
     try {
         // The campaign's answer: its swept value against the middle beams' statistics.
         PrintCampaignStatistics(reports::WriteCampaignReport(out, out / "report"));
         std::cout << "campaign report: "
                   << (out / "report" / reports::CampaignReportFiles{}.html).string() << '\n';
+        has_page = true;
     } catch (const Error& e) {
         // The runs are recorded and their exit statuses stand; a campaign without a completed
         // run with scans (gantry only, or every run failed) has no page, and the user is told.
         std::cerr << "sistr: no campaign report: " << e.what() << '\n';
+    }
+    if (console) {
+        console->EndCampaign(has_page);
+        console->Linger();
     }
     return worst;
 }
@@ -231,28 +247,30 @@ Command AddRunCommand(CLI::App& app) {
                      "only: anyone who reaches it and has the token can stop the rig)")
         ->check(CLI::ValidIPV4)
         ->needs(console_option);
+    command
+        ->add_option("--console-linger", args->console_linger_s,
+                     "Keep the console serving this many seconds after the end, so its report "
+                     "links can still be opened (Ctrl-C ends it sooner)")
+        ->check(CLI::Range(0.0, 86400.0))
+        ->needs(console_option);
     command->add_option("--shard", args->shard,
                         "Run only the K-th of N disjoint parts of a campaign (K/N)");
     return {command, [args]() {
                 InstallStopHandlers();
-                if (experiments::IsCampaignFile(args->file)) {
-                    if (args->console_port)
-                        throw Error("--console: " + args->file +
-                                    " is a campaign; the console serves one experiment so far "
-                                    "(run each of its runs' experiments alone to watch them)");
-                    return RunCampaign(*args);
-                }
+                if (experiments::IsCampaignFile(args->file)) return RunCampaign(*args);
                 if (!args->shard.empty())
                     throw Error("--shard: " + args->file + " is an experiment, not a campaign");
                 experiments::Experiment experiment = experiments::LoadExperiment(args->file);
                 ApplyOverrides(*args, experiment);
                 const std::filesystem::path out = args->out;
-                std::optional<ConsoleOptions> console;
-                if (args->console_port)
-                    console = ConsoleOptions{*args->console_port, args->console_bind};
-                return RunOne(experiment, out,
-                              StoreFile(*args, std::filesystem::absolute(out).parent_path()),
-                              console);
+                std::optional<ConsoleSession> console;
+                if (const auto options = ConsoleOptionsOf(*args))
+                    console.emplace(*options, experiment);
+                const int code = RunOne(
+                    experiment, out, StoreFile(*args, std::filesystem::absolute(out).parent_path()),
+                    console ? &*console : nullptr);
+                if (console) console->Linger();
+                return code;
             }};
 }
 

@@ -6,6 +6,8 @@
 namespace sistr::cli {
 
 const std::atomic<bool>& StopRequested();
+// How many SIGINT/SIGTERM arrived: a wait after a stop can still be ended by the next Ctrl-C.
+int StopSignalCount();
 // The same stop from inside the program (the console's Stop): the run ends as for Ctrl-C.
 void RequestStop();
 // Installs the handlers; `on_signal` (may be null) is called from the handler and must be

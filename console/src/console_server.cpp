@@ -3,13 +3,18 @@
 #include <httplib.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <atomic>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "console_page.hpp"
 #include "pose_history.hpp"
+#include "report_files.hpp"
 #include "sistr/console/console_token.hpp"
 #include "sistr/core/error.hpp"
 
@@ -47,6 +52,7 @@ ConsoleServer::ConsoleServer(ConsoleConfig config)
                     " is outside 0-65535 (0 picks a free port)");
     }
     if (config_.token.empty()) config_.token = RandomToken();
+    describe_scan_ = config_.describe_scan;
     status_.run = config_.run_name;
     status_.state = "starting";
 }
@@ -134,6 +140,77 @@ void ConsoleServer::SetObscurantPlan(std::vector<ObscurantPhase> phases) {
     obscurant_plan_ = std::move(phases);
 }
 
+void ConsoleServer::BeginRun(const std::string& run_name, ScanDescriber describe) {
+    {
+        const std::lock_guard describe_lock(describe_mutex_);
+        describe_scan_ = std::move(describe);
+    }
+    std::vector<ConsoleFrame> stale_frames;
+    std::vector<ConsoleScan> stale_scans;
+    queue_.DrainInto(stale_frames);
+    scans_.DrainInto(stale_scans);
+    {
+        const std::lock_guard lock(mutex_);
+        ++run_generation_;
+        status_.run = run_name;
+        status_.state = "starting";
+        status_.frame.reset();
+        status_.scan.reset();
+        status_.link.reset();
+        status_.obscurant.reset();
+        status_.eta_s.reset();
+        obscurant_plan_.clear();
+        seen_frame_ = false;
+        ++status_.sequence;
+    }
+    updated_.notify_all();
+}
+
+void ConsoleServer::SetCampaign(CampaignProgress campaign) {
+    {
+        const std::lock_guard lock(mutex_);
+        status_.campaign = std::move(campaign);
+        ++status_.sequence;
+    }
+    updated_.notify_all();
+}
+
+void ConsoleServer::SetCampaignRun(std::size_t index, const std::string& status, bool has_report) {
+    {
+        const std::lock_guard lock(mutex_);
+        if (!status_.campaign || index >= status_.campaign->runs.size()) {
+            throw Error("console: campaign run " + std::to_string(index) + " set to '" + status +
+                        "', but the campaign lists " +
+                        std::to_string(status_.campaign ? status_.campaign->runs.size() : 0) +
+                        " runs");
+        }
+        CampaignRunStatus& run = status_.campaign->runs[index];
+        run.status = status;
+        run.has_report = has_report;
+        ++status_.sequence;
+    }
+    updated_.notify_all();
+}
+
+void ConsoleServer::EndCampaign(bool has_page) {
+    {
+        const std::lock_guard lock(mutex_);
+        if (!status_.campaign) throw Error("console: EndCampaign without a campaign set");
+        status_.campaign->ended = true;
+        status_.campaign->has_page = has_page;
+        ++status_.sequence;
+    }
+    updated_.notify_all();
+}
+
+bool ConsoleServer::IsCampaignRun(const std::string& name) const {
+    const std::lock_guard lock(mutex_);
+    if (!status_.campaign) return false;
+    const auto& runs = status_.campaign->runs;
+    return std::any_of(runs.begin(), runs.end(),
+                       [&name](const CampaignRunStatus& run) { return run.name == name; });
+}
+
 ConsoleStatus ConsoleServer::Status() const {
     const std::lock_guard lock(mutex_);
     ConsoleStatus copy = status_;
@@ -174,21 +251,29 @@ void ConsoleServer::PublishLoop() {
     std::vector<ConsoleScan> scans;
     std::unique_lock lock(mutex_);
     while (!stopping_) {
+        const std::uint64_t generation = run_generation_;
         lock.unlock();
         frames.clear();
         scans.clear();
         queue_.DrainInto(frames);
         scans_.DrainInto(scans);
+        if (generation != poses_generation_) {
+            // A campaign's next run: its clock starts again at 0.
+            *poses_ = PoseHistory{};
+            poses_generation_ = generation;
+        }
         for (const ConsoleFrame& frame : frames) poses_->Add(frame);
         // Described before the status lock is taken: log lines from the run wait for nothing.
         std::optional<ScanView> view;
         Pose encoder;
-        if (!scans.empty() && config_.describe_scan &&
-            poses_->EncoderAt(scans.back().t_s, encoder)) {
-            view = config_.describe_scan(scans.back(), encoder);
+        if (!scans.empty() && poses_->EncoderAt(scans.back().t_s, encoder)) {
+            const std::lock_guard describe_lock(describe_mutex_);
+            if (describe_scan_) view = describe_scan_(scans.back(), encoder);
         }
         lock.lock();
-        Update(frames, scans.empty() ? nullptr : &scans.back(), std::move(view));
+        // Frames taken before BeginRun are the previous run's.
+        if (generation == run_generation_)
+            Update(frames, scans.empty() ? nullptr : &scans.back(), std::move(view));
         // Every tick is an update, frames or not: a stream that goes quiet means a dead server.
         ++status_.sequence;
         updated_.notify_all();
@@ -258,6 +343,41 @@ void ConsoleServer::RegisterRoutes() {
     server.Post("/estop", control("estop", config_.on_estop));
     server.Get("/stop", only_post);
     server.Get("/estop", only_post);
+    if (!config_.reports_root.empty()) RegisterReportRoutes();
+}
+
+void ConsoleServer::RegisterReportRoutes() {
+    httplib::Server& server = http_->server;
+    const auto serve = [](const std::filesystem::path& report_dir, const std::string& relative,
+                          httplib::Response& res) {
+        const auto file = FileUnder(report_dir, relative);
+        std::ifstream in;
+        if (file) in.open(*file, std::ios::binary);
+        if (!file || !in) {
+            // The server's own paths stay out of the answer: it may be read from another machine.
+            Reply(res, 404,
+                  {{"error", "no report file '" + relative +
+                                 "' (only files inside the report directory are served)"}});
+            return;
+        }
+        res.set_header("Cache-Control", "no-store");
+        res.set_content(std::string(std::istreambuf_iterator<char>(in), {}),
+                        ReportContentType(*file));
+    };
+    // httplib matches the decoded path, so "%2e%2e" arrives here as ".." and FileUnder refuses it.
+    server.Get(R"(/runs/([^/]+)/report/(.+))",
+               [this, serve](const httplib::Request& req, httplib::Response& res) {
+                   const std::string run = req.matches[1].str();
+                   if (!IsCampaignRun(run)) {
+                       Reply(res, 404, {{"error", "'" + run + "' is not a run of this campaign"}});
+                       return;
+                   }
+                   serve(config_.reports_root / run / "report", req.matches[2].str(), res);
+               });
+    server.Get(R"(/campaign/report/(.+))",
+               [this, serve](const httplib::Request& req, httplib::Response& res) {
+                   serve(config_.reports_root / "report", req.matches[1].str(), res);
+               });
 }
 
 }  // namespace sistr::console

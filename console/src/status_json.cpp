@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "sistr/console/console_status.hpp"
 #include "sistr/core/axis.hpp"
@@ -45,7 +47,33 @@ nlohmann::ordered_json EventJson(const ConsoleEvent& event) {
     return {{"t", event.t_s}, {"text", event.text}};
 }
 
+nlohmann::ordered_json CampaignJson(const CampaignProgress& campaign) {
+    nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+    for (const CampaignRunStatus& run : campaign.runs) {
+        nlohmann::ordered_json swept = nlohmann::ordered_json::object();
+        for (const auto& [key, value] : run.swept) swept[key] = value;
+        runs.push_back({{"name", run.name},
+                        {"swept", swept},
+                        {"seed", run.seed ? nlohmann::ordered_json(*run.seed)
+                                          : nlohmann::ordered_json(nullptr)},
+                        {"status", run.status},
+                        {"report", run.has_report ? nlohmann::ordered_json(RunReportLink(run.name))
+                                                  : nlohmann::ordered_json(nullptr)}});
+    }
+    return {{"name", campaign.name},
+            {"ended", campaign.ended},
+            {"page", campaign.has_page ? nlohmann::ordered_json(CampaignPageLink())
+                                       : nlohmann::ordered_json(nullptr)},
+            {"runs", runs}};
+}
+
 }  // namespace
+
+std::string RunReportLink(const std::string& run_name) {
+    return "/runs/" + run_name + "/report/report.html";
+}
+
+std::string CampaignPageLink() { return "/campaign/report/campaign.html"; }
 
 std::string StatusJson(const ConsoleStatus& status) {
     nlohmann::ordered_json json;
@@ -84,6 +112,8 @@ std::string StatusJson(const ConsoleStatus& status) {
     json["frames_dropped"] = status.frames_dropped;
     json["scans_dropped"] = status.scans_dropped;
     json["sequence"] = status.sequence;
+    json["campaign"] =
+        status.campaign ? CampaignJson(*status.campaign) : nlohmann::ordered_json(nullptr);
     return json.dump();
 }
 

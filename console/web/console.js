@@ -46,7 +46,9 @@ function renderRun(status) {
   $('run-progress-text').textContent =
       status.progress === null ? '-' : (100 * status.progress).toFixed(1) + ' %';
   $('run-eta').textContent = 'ETA ' + formatDuration(status.eta_s);
-  const over = status.state !== 'running' && status.state !== 'starting';
+  // A campaign can be stopped between its runs too, until its last one ends.
+  const over = status.campaign ? status.campaign.ended
+                               : status.state !== 'running' && status.state !== 'starting';
   $('stop-button').disabled = over || !token;
   $('estop-button').disabled = over || !token;
 }
@@ -192,6 +194,45 @@ function renderPanels(status) {
   }));
 }
 
+function link(href, text) {
+  const a = document.createElement('a');
+  a.href = href;
+  a.textContent = text;
+  return a;
+}
+
+let campaignShown = '';  // the campaign as last drawn: its table is rebuilt only when it changes
+
+function renderCampaign(campaign) {
+  $('campaign').hidden = !campaign;
+  if (!campaign) return;
+  const key = JSON.stringify(campaign);
+  if (key === campaignShown) return;
+  campaignShown = key;
+  $('campaign-name').textContent = campaign.name;
+  const done = campaign.runs.filter((r) => r.status !== 'pending' && r.status !== 'running');
+  $('campaign-state').textContent = (campaign.ended ? 'ended, ' : '') +
+      `${done.length} of ${campaign.runs.length} runs done`;
+  $('campaign-page').replaceChildren(
+      ...(campaign.page ? [link(campaign.page, 'the campaign\'s page')] : []));
+  $('campaign-rows').replaceChildren(...campaign.runs.map((run) => {
+    const row = document.createElement('tr');
+    row.className = 'run-' + run.status;
+    const cells = [run.name,
+                   Object.entries(run.swept).map(([k, v]) => `${k}=${v}`).join(', '),
+                   run.seed === null ? '-' : String(run.seed), run.status];
+    for (const text of cells) {
+      const cell = document.createElement('td');
+      cell.textContent = text;
+      row.appendChild(cell);
+    }
+    const report = document.createElement('td');
+    if (run.report) report.appendChild(link(run.report, 'report'));
+    row.appendChild(report);
+    return row;
+  }));
+}
+
 async function control(path, question) {
   if (!window.confirm(question)) return;
   const message = $('control-message');
@@ -217,6 +258,7 @@ function connect() {
     renderPose(status);
     renderScan(status.scan);
     renderPanels(status);
+    renderCampaign(status.campaign);
   };
   source.onerror = () => {
     $('connection').textContent = 'not connected (the run may have ended)';

@@ -2,7 +2,7 @@ sistr_add_test(cli_tests SOURCES cli_run_test.cpp cli_check_test.cpp stock_modbu
     cli_characterisation_test.cpp cli_regress_test.cpp
     cli_campaign_test.cpp cli_carmen_test.cpp cli_html_report_test.cpp cli_store_run_test.cpp
     cli_disk_full_test.cpp cli_diagnose_test.cpp cli_conformance_test.cpp cli_run_modes_test.cpp
-    cli_console_test.cpp cli_bench_test.cpp
+    cli_console_test.cpp cli_console_campaign_test.cpp cli_bench_test.cpp
     cli_support.cpp
     LIBS sistr::recording sistr::store sistr_test_support nlohmann_json::nlohmann_json ZLIB::ZLIB
     PkgConfig::cpp-httplib)

@@ -309,15 +309,5 @@ TEST(CliConsole, ConsoleBindWithoutConsoleOrWithAMalformedAddressIsAUsageError) 
     EXPECT_FALSE(std::filesystem::exists(dir / "b" / "recording.json"));
 }
 
-TEST(CliConsole, ACampaignWithConsoleIsRefusedBeforeAnythingRuns) {
-    const TempDir dir("console-campaign");
-    const auto out = dir / "sweep";
-    const CommandResult run = RunSistr(
-        {"run", ExamplePath("smoke_sweep.yaml").string(), "--out", out.string(), "--console"});
-    EXPECT_EQ(run.status, 1) << run.out << run.err;
-    EXPECT_NE(run.err.find("--console"), std::string::npos) << run.err;
-    EXPECT_FALSE(std::filesystem::exists(out / "campaign.json"));
-}
-
 }  // namespace
 }  // namespace sistr::testing

@@ -8,6 +8,8 @@
 //   POST /stop     the controlled stop Ctrl-C gives; header X-Sistr-Token required (else 403)
 //   POST /estop    the drives' e-stop; the same token rule; 501 while no handler is given
 //   GET  on /stop or /estop: 405
+//   GET  /runs/<name>/report/<file>, /campaign/report/<file>   a campaign's reports, read from
+//        its --out directory (reports_root): only files inside that report directory, else 404
 //
 // The control loop and the sensor's logging thread only call Publish, which never waits
 // (frame_queue.hpp). A publisher thread drains the queues every tick into the status that
@@ -17,6 +19,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -45,6 +48,7 @@ struct ConsoleConfig {
     std::function<void()> on_stop;           // POST /stop; called on a server thread
     std::function<void()> on_estop;          // POST /estop; empty = answered 501
     ScanDescriber describe_scan;             // empty: scans give the link counters only
+    std::filesystem::path reports_root;      // a campaign's --out directory; empty: no reports
     std::size_t queue_capacity = 1024;       // frames between two ticks; the oldest go first
     std::size_t scan_queue_capacity = 8;     // scans between two ticks (the newest is shown)
     std::chrono::milliseconds tick{50};      // publish period: 20 updates per second
@@ -80,6 +84,16 @@ class ConsoleServer {
     // The obscurant's phases, by start time; each one reached is posted as an event.
     void SetObscurantPlan(std::vector<ObscurantPhase> phases);
 
+    // A campaign: the next run begins. The live view (frame, scan, link, obscurant, ETA) starts
+    // afresh under `run_name`, its scans described by `describe` (may be empty); frames of the
+    // run before that the publisher still held are dropped, not shown as this run's.
+    void BeginRun(const std::string& run_name, ScanDescriber describe);
+    // The campaign's runs, all pending; then each run's status as it moves, by its index there.
+    void SetCampaign(CampaignProgress campaign);
+    void SetCampaignRun(std::size_t index, const std::string& status, bool has_report);
+    // No run is left to start; `has_page`: its own page is written.
+    void EndCampaign(bool has_page);
+
     // A copy of the status as requests see it now.
     ConsoleStatus Status() const;
 
@@ -92,6 +106,9 @@ class ConsoleServer {
                 std::optional<ScanView> view);
     void AddEvent(ConsoleEvent event);
     void RegisterRoutes();
+    void RegisterReportRoutes();
+    // Is `name` a run of the campaign served (so a report directory may be read)?
+    bool IsCampaignRun(const std::string& name) const;
     // Waits until a status newer than `seen` is published (or the server stops); false once
     // stopped.
     bool WaitForUpdate(std::uint64_t seen, ConsoleStatus& out);
@@ -111,7 +128,11 @@ class ConsoleServer {
     std::vector<ObscurantPhase> obscurant_plan_;
     std::chrono::steady_clock::time_point first_frame_wall_{};  // for the ETA
     bool seen_frame_ = false;
+    std::uint64_t run_generation_ = 0;    // BeginRun's count: frames of older runs are dropped
     std::unique_ptr<PoseHistory> poses_;  // the publisher thread's own
+    std::uint64_t poses_generation_ = 0;  // the run poses_ holds frames of (publisher's own)
+    std::mutex describe_mutex_;           // BeginRun swaps the describer the publisher calls
+    ScanDescriber describe_scan_;
 };
 
 }  // namespace sistr::console
