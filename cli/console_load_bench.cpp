@@ -134,8 +134,17 @@ std::string RunConsoleLoadBench(const ConsoleLoadBenchConfig& config) {
     double slowest_events = 1e300;
     for (int round = 1; round <= config.rounds; ++round) {
         // Alone: no console at all; watched: the console fed every cycle, the clients reading.
-        const rig::LatencyStats a = rig::RunControllerLoop(config.transactions);
-        const Loaded w = LoopWithClients(server, config.transactions, config.clients);
+        // The order alternates, so that whichever loop of a pair a drifting machine favours,
+        // it favours each side in half of the rounds.
+        rig::LatencyStats a;
+        Loaded w;
+        if (round % 2 == 1) {
+            a = rig::RunControllerLoop(config.transactions);
+            w = LoopWithClients(server, config.transactions, config.clients);
+        } else {
+            w = LoopWithClients(server, config.transactions, config.clients);
+            a = rig::RunControllerLoop(config.transactions);
+        }
         ratios.push_back(w.rate_hz / a.rate_hz);
         slowest_events = std::min(slowest_events, w.events_per_client_s);
         std::snprintf(line, sizeof line, "%-6d %14.0f %14.0f %8.3f %18.1f\n", round, a.rate_hz,
