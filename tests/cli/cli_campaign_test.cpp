@@ -96,22 +96,8 @@ TEST(CliCampaign, TwoShardsRunDisjointHalves) {
     EXPECT_EQ(report.status, 0) << report.err;
 }
 
-// A sheet 3 m ahead (the seed paper's characterisation, 20 scans), swept over the air: clear, the
-// paper's smoke of 15 m visibility, and a blinding 2 m; two seeds each.
-std::string SheetBase() {
-    return std::string(R"(name: sheet
-kind: rig_sweep
-scene: )") +
-           SISTR_SOURCE_DIR + R"(/experiments/scenes/characterisation_sheet.json
-scans: 20
-sensor: {mount: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}}
-path:
-  start: {xyz: [1.5, 2.7, 1.0]}
-  hold_s: 0.8
-  waypoints: []
-)";
-}
-
+// The sheet (SheetExperimentYaml, held 0.8 s) swept over the air: clear, the paper's smoke of
+// 15 m visibility, and a blinding 2 m; two seeds each.
 constexpr const char* kSheetSmoke = R"(campaign: sheet-smoke
 experiment: sheet.yaml
 sweep:
@@ -142,7 +128,7 @@ double MiddleBeamsMeanM(const std::filesystem::path& recording) {
 TEST(CliCampaign,
      TheCampaignsPageGivesTheSweptValueAgainstTheMiddleBeamsStatisticsAndTheSeedsSpread) {
     const TempDir dir("campaign-report");
-    dir.Write("sheet.yaml", SheetBase());
+    dir.Write("sheet.yaml", SheetExperimentYaml(0.8));
     const auto file = dir.Write("sheet_smoke.yaml", kSheetSmoke);
     const auto out = dir / "out";
     const CommandResult run = RunSistr({"run", file.string(), "--out", out.string()});

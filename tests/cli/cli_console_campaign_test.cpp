@@ -24,24 +24,6 @@ namespace {
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-// A sheet 3 m ahead held 0.5 s on the wall clock (20 scans), so each run takes about a second and
-// a poller sees it running.
-std::string CampaignSheet(double hold_s) {
-    return std::string(R"(name: sheet
-kind: rig_sweep
-scene: )") +
-           SISTR_SOURCE_DIR + R"(/experiments/scenes/characterisation_sheet.json
-scans: 20
-sensor: {mount: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}}
-path:
-  start: {xyz: [1.5, 2.7, 1.0]}
-  hold_s: )" +
-           std::to_string(hold_s) +
-           R"(
-  waypoints: []
-)";
-}
-
 constexpr const char* kTwoRuns = R"(campaign: watched
 experiment: sheet.yaml
 sweep: {key: obscurant, values: [{type: none}, {type: uniform, visibility_m: 15}]}
@@ -84,7 +66,7 @@ int HttpStatusOf(httplib::Client& client, const std::string& path) {
 
 TEST(CliConsoleCampaign, EveryRunMovesFromPendingToRunningToCompletedAndItsReportIsServed) {
     const TempDir dir("console-campaign");
-    dir.Write("sheet.yaml", CampaignSheet(0.5));
+    dir.Write("sheet.yaml", SheetExperimentYaml(0.5));
     const auto file = dir.Write("watched.yaml", kTwoRuns);
     const auto out = dir / "out";
     ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock",
@@ -167,7 +149,7 @@ TEST(CliConsoleCampaign, EveryRunMovesFromPendingToRunningToCompletedAndItsRepor
 void StopTheFirstOfThreeRuns(const std::string& control, const std::string& final_status,
                              int exit_status) {
     const TempDir dir("console-campaign-" + final_status);
-    dir.Write("sheet.yaml", CampaignSheet(10.0));
+    dir.Write("sheet.yaml", SheetExperimentYaml(10.0));
     const auto file = dir.Write("stopped.yaml", kThreeSeeds);
     const auto out = dir / "out";
     ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock",

@@ -51,6 +51,21 @@ std::filesystem::path ExamplePath(const std::string& name) {
     return std::filesystem::path(SISTR_SOURCE_DIR) / "experiments/examples" / name;
 }
 
+std::string SheetExperimentYaml(double hold_s) {
+    return std::string(R"(name: sheet
+kind: rig_sweep
+scene: )") +
+           SISTR_SOURCE_DIR + R"(/experiments/scenes/characterisation_sheet.json
+scans: 20
+sensor: {mount: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}}
+path:
+  start: {xyz: [1.5, 2.7, 1.0]}
+  hold_s: )" +
+           std::to_string(hold_s) + R"(
+  waypoints: []
+)";
+}
+
 std::string RunField(const std::filesystem::path& dir, const std::string& key) {
     std::ifstream in(dir / "recording.json");
     const auto json = nlohmann::json::parse(in);

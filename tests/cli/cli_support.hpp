@@ -53,6 +53,10 @@ std::string ReadText(const std::filesystem::path& file);
 // Width and height from a PNG's IHDR chunk; (0, 0) when the file is not a PNG.
 std::pair<int, int> PngSize(const std::filesystem::path& file);
 
+// An experiment file: the seed paper's characterisation sheet 3 m ahead, 20 scans, held
+// `hold_s` at the start (experiments/scenes/characterisation_sheet.json), named "sheet".
+std::string SheetExperimentYaml(double hold_s);
+
 // A TCP port on 127.0.0.1 with nothing listening (bound, then closed).
 int ClosedPort();
 
