@@ -16,6 +16,7 @@ sistr_add_library(console SOURCES
     src/status_json.cpp
     src/console_page.cpp
     src/report_files.cpp
+    src/uncompressed_content.cpp
     src/console_server.cpp)
 target_include_directories(sistr_console PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sistr_console

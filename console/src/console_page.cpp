@@ -3,6 +3,7 @@
 #include "console_page_css.hpp"
 #include "console_page_html.hpp"
 #include "console_page_js.hpp"
+#include "uncompressed_content.hpp"
 
 namespace sistr::console {
 namespace {
@@ -11,7 +12,7 @@ httplib::Server::Handler Serve(const char* text, const char* content_type) {
     return [text, content_type](const httplib::Request&, httplib::Response& res) {
         // The page comes with the binary: a browser must not keep a copy past an upgrade.
         res.set_header("Cache-Control", "no-store");
-        res.set_content(text, content_type);
+        SetUncompressedContent(res, text, content_type);
     };
 }
 

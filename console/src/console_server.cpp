@@ -17,6 +17,7 @@
 #include "report_files.hpp"
 #include "sistr/console/console_token.hpp"
 #include "sistr/core/error.hpp"
+#include "uncompressed_content.hpp"
 
 namespace sistr::console {
 namespace {
@@ -29,7 +30,7 @@ constexpr int kKeepAliveS = 1;
 void Reply(httplib::Response& res, int status, const nlohmann::json& body) {
     res.status = status;
     res.set_header("Cache-Control", "no-store");
-    res.set_content(body.dump(), "application/json");
+    SetUncompressedContent(res, body.dump(), "application/json");
 }
 
 }  // namespace
@@ -296,7 +297,7 @@ void ConsoleServer::RegisterRoutes() {
     AddPageRoutes(server);
     server.Get("/status", [this](const httplib::Request&, httplib::Response& res) {
         res.set_header("Cache-Control", "no-store");
-        res.set_content(StatusJson(Status()), "application/json");
+        SetUncompressedContent(res, StatusJson(Status()), "application/json");
     });
     server.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
         res.set_header("Cache-Control", "no-store");
@@ -361,8 +362,8 @@ void ConsoleServer::RegisterReportRoutes() {
             return;
         }
         res.set_header("Cache-Control", "no-store");
-        res.set_content(std::string(std::istreambuf_iterator<char>(in), {}),
-                        ReportContentType(*file));
+        SetUncompressedContent(res, std::string(std::istreambuf_iterator<char>(in), {}),
+                               ReportContentType(*file));
     };
     // httplib matches the decoded path, so "%2e%2e" arrives here as ".." and FileUnder refuses it.
     server.Get(R"(/runs/([^/]+)/report/(.+))",

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "sistr/console/console_server.hpp"
 #include "sistr/core/error.hpp"
@@ -63,6 +64,46 @@ TEST(ConsoleCampaign, ServesOnlyFilesInsideAListedRunsReportDirectory) {
         ASSERT_TRUE(res) << escape;
         EXPECT_EQ(res->status, 404) << escape;
         EXPECT_EQ(res->body.find("not for the console"), std::string::npos) << escape;
+    }
+}
+
+// A browser accepts brotli, which httplib would run at quality 11: seconds of a core for a
+// report, on the machine flying the next run (uncompressed_content.hpp). Every answer goes out as
+// it is: no Content-Encoding, the file's own length and bytes.
+TEST(ConsoleCampaign, AnswersABrowserThatAcceptsCompressionWithEveryFileAsItIs) {
+    const testing::TempDir dir("console-campaign-uncompressed");
+    std::string report = "<!DOCTYPE html><html>";
+    for (int i = 0; i < 4000; ++i) report += "<tr><td>" + std::to_string(i) + "</td></tr>\n";
+    report += "</html>";
+    WriteReportFile(dir / "c-001" / "report" / "report.html", report);
+    WriteReportFile(dir / "report" / "campaign.html", report + "<!-- campaign -->");
+    ConsoleConfig config;
+    config.reports_root = dir.Path();
+    ConsoleServer server(config);
+    server.SetCampaign(TwoListedRuns());
+    server.Start();
+    httplib::Client client("127.0.0.1", server.Port());
+    const httplib::Headers browser = {{"Accept-Encoding", "gzip, deflate, br"}};
+
+    for (const auto& [path, expected] :
+         {std::pair<std::string, std::string>{"/runs/c-001/report/report.html", report},
+          {"/campaign/report/campaign.html", report + "<!-- campaign -->"}}) {
+        const auto res = client.Get(path, browser);
+        ASSERT_TRUE(res) << path;
+        EXPECT_EQ(res->status, 200) << path;
+        EXPECT_FALSE(res->has_header("Content-Encoding"))
+            << path << ": " << res->get_header_value("Content-Encoding");
+        EXPECT_EQ(res->get_header_value("Content-Length"), std::to_string(expected.size())) << path;
+        EXPECT_EQ(res->body, expected) << path;
+    }
+    for (const char* path : {"/", "/console.js", "/console.css", "/status", "/stop",
+                             "/runs/c-001/report/missing.html"}) {
+        const auto res = client.Get(path, browser);
+        ASSERT_TRUE(res) << path;
+        EXPECT_FALSE(res->has_header("Content-Encoding"))
+            << path << ": " << res->get_header_value("Content-Encoding");
+        EXPECT_EQ(res->get_header_value("Content-Length"), std::to_string(res->body.size()))
+            << path;
     }
 }
 
