@@ -13,3 +13,14 @@ add_test(NAME ConsoleChromium.ABrowserSeesTheScanAndPoseChangeAndStopsTheRunThro
         --chromium /usr/bin/chromium)
 set_tests_properties(ConsoleChromium.ABrowserSeesTheScanAndPoseChangeAndStopsTheRunThroughThePage
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# A real browser watches a campaign (data/browsed_campaign.yaml, three runs of a few seconds on the
+# wall clock): every run listed and moving through its statuses, each finished run's report and,
+# at the end, the campaign's page followed from the page's links. Skipped where Chromium is absent.
+add_test(NAME ConsoleChromium.ABrowserSeesEveryRunOfACampaignFinishAndFollowsItsReportsAndPage
+    COMMAND ${SISTR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/chromium_campaign_test.py
+        --sistr $<TARGET_FILE:sistr>
+        --campaign ${CMAKE_CURRENT_SOURCE_DIR}/data/browsed_campaign.yaml
+        --chromium /usr/bin/chromium)
+set_tests_properties(ConsoleChromium.ABrowserSeesEveryRunOfACampaignFinishAndFollowsItsReportsAndPage
+    PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
