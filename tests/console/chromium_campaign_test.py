@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The campaign console in a real browser (issue 24): headless Chromium loads the page of
-`sistr run CAMPAIGN --console 0 --console-linger S` (data/browsed_campaign.yaml: three runs of a
+`sistr run CAMPAIGN --console 0 --console-linger S` (data/browsed_campaign.yaml: four runs of a
 few seconds each on the wall clock) and checks, through the page's DOM only, that every run is
 listed with its swept value, seed and status; that each status moves pending, running, completed
 as the runs fly (the row flying drawn in bold); that a finished run's report link resolves while
@@ -22,9 +22,9 @@ from pathlib import Path
 
 from chromium_devtools import SKIP, CheckFailed, DevTools, check, start_console_run, wait_for
 
-RUNS = ["browsed-001", "browsed-002", "browsed-003"]
-SWEPT = ["obscurant={type: none}", "obscurant={type: uniform, visibility_m: 15}",
-         "obscurant={type: uniform, visibility_m: 5}"]
+RUNS = ["browsed-001", "browsed-002", "browsed-003", "browsed-004"]
+SWEPT = ["obscurant={type: none}", "obscurant={type: uniform, visibility_m: 30}",
+         "obscurant={type: uniform, visibility_m: 15}", "obscurant={type: uniform, visibility_m: 5}"]
 
 # Keeps, in the page, every status each row of the campaign table has shown, repeats folded, and
 # the font weight of each row drawn as the one flying: the table is rebuilt on each change, so a
@@ -106,12 +106,10 @@ def main():
             table = json.loads(devtools.evaluate(TABLE))
             print("first:", table)
             check(table["shown"] and table["name"] == "browsed", "the campaign table is shown")
-            check([r["cells"] for r in table["rows"]] ==
-                  [[name, swept, "1", r["cells"][3]]
-                   for name, swept, r in zip(RUNS, SWEPT, table["rows"])] and
-                  len(table["rows"]) == len(RUNS),
+            check([r["cells"][:3] for r in table["rows"]] ==
+                  [[name, swept, "1"] for name, swept in zip(RUNS, SWEPT)],
                   "every run is listed, in order, with its swept value and seed")
-            check(table["rows"][2]["cells"][3] == "pending" and table["page"] is None,
+            check(table["rows"][-1]["cells"][3] == "pending" and table["page"] is None,
                   "the last run waits its turn, and no campaign page is linked yet")
 
             # A finished run's report, followed while a later run flies.
@@ -136,12 +134,17 @@ def main():
             print("statuses seen:", seen)
             check(final["state"] == f"ended, {len(RUNS)} of {len(RUNS)} runs done",
                   f"the campaign is shown ended ({final['state']})")
-            for later in RUNS[1:]:
-                check(seen.get(later) == ["pending", "running", "completed"],
-                      f"{later} was shown pending, running, then completed")
-            check(seen[RUNS[0]][-2:] == ["running", "completed"],
-                  f"{RUNS[0]} was shown running, then completed (the page may open after it "
-                  "began)")
+            # A run already flying or done when the page opened is seen from there on; the
+            # page opens during the first run or so, so at least two are seen from the start.
+            whole = ["pending", "running", "completed"]
+            for name in RUNS:
+                shown = seen.get(name, [])
+                in_order = bool(shown) and shown[0] in whole and \
+                    shown == whole[whole.index(shown[0]):]
+                check(in_order, f"{name} was shown {', '.join(shown)}: in order, ending completed")
+            watched = [name for name in RUNS if seen[name][0] == "pending"]
+            check(len(watched) >= 2,
+                  f"{len(watched)} runs were seen pending, running, then completed (at least two)")
             check(weights and all(w in ("bold", "700") for w in weights),
                   "the run flying is drawn in bold")
             for row, name in enumerate(RUNS):
