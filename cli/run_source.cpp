@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <iostream>
 
 #include "sistr/core/error.hpp"
 #include "sistr/store/interchange.hpp"
@@ -17,6 +18,10 @@ std::string StorePath(const std::string& option, const std::filesystem::path& de
     return default_dir == "." ? std::string("runs.sqlite") : (default_dir / "runs.sqlite").string();
 }
 
+void PrintStoreNotes(const store::RunStore& store) {
+    for (const std::string& note : store.Notes()) std::cerr << "note: " << note << '\n';
+}
+
 RunSource::RunSource(const std::string& run, const std::string& store_option) {
     if (std::filesystem::is_directory(run)) {
         dir_ = run;
@@ -28,6 +33,7 @@ RunSource::RunSource(const std::string& run, const std::string& store_option) {
                     store_file + " to look it up in (--store PATH or $SISTR_STORE)");
     }
     const store::RunStore store(store_file, store::OpenMode::kExistingOnly);
+    PrintStoreNotes(store);
     const auto id = store.FindRun(run);
     if (!id)
         throw Error("'" + run + "' is neither a recording directory nor a run of " + store_file);

@@ -4,10 +4,18 @@
 #include <filesystem>
 #include <string>
 
+namespace sistr::store {
+class RunStore;
+}
+
 namespace sistr::cli {
 
 // --store PATH, else $SISTR_STORE, else runs.sqlite in `default_dir`.
 std::string StorePath(const std::string& option, const std::filesystem::path& default_dir = ".");
+
+// Each of the store's notes (a read-only store, runs shown interrupted but not marked) on stderr,
+// "note: ...", so that stdout stays what the command prints.
+void PrintStoreNotes(const store::RunStore& store);
 
 class RunSource {
   public:

@@ -54,6 +54,7 @@ Command AddExportCommand(CLI::App& app) {
     command->add_option("--store", args->store, kStoreHelp);
     return {command, [args]() {
                 const store::RunStore runs(StorePath(args->store), store::OpenMode::kExistingOnly);
+                PrintStoreNotes(runs);
                 const auto run = runs.FindRun(args->run);
                 if (!run)
                     throw Error(runs.File().string() + ": no run '" + args->run +
@@ -70,6 +71,7 @@ Command AddRunsCommand(CLI::App& app) {
     return {command, [store_option]() {
                 const store::RunStore runs(StorePath(*store_option),
                                            store::OpenMode::kExistingOnly);
+                PrintStoreNotes(runs);
                 std::printf("%6s  %-36s  %-12s  %-20s  %9s  %8s  %6s\n", "id", "name", "status",
                             "started", "gantry", "scans", "events");
                 for (const store::RunSummary& r : runs.ListRuns()) {

@@ -3,6 +3,7 @@
 find_package(SQLite3 REQUIRED)
 sistr_add_library(store SOURCES
     src/sqlite_handle.cpp
+    src/store_file.cpp
     src/run_store.cpp
     src/run_writer.cpp
     src/interrupted_runs.cpp

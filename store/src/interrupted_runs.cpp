@@ -21,8 +21,42 @@ std::string UtcNowText() {
     return text;
 }
 
-// recording.json with run.status "interrupted" and a message saying why; every other key kept in
-// its place. A text that is no JSON object (it was validated when stored) is left as it is.
+bool AnyRunRecording(sqlite3* db, const std::filesystem::path& file) {
+    Statement any(db, file, "SELECT 1 FROM runs WHERE status = 'recording' LIMIT 1");
+    return any.Step();
+}
+
+bool StillRecording(sqlite3* db, const std::filesystem::path& file, std::int64_t run) {
+    Statement status(db, file, "SELECT 1 FROM runs WHERE id = ? AND status = 'recording'");
+    status.Bind(1, run);
+    return status.Step();
+}
+
+}  // namespace
+
+std::vector<RunWithoutWriter> RunsWithoutWriter(sqlite3* db, const std::filesystem::path& file) {
+    std::vector<RunWithoutWriter> orphans;
+    if (!AnyRunRecording(db, file)) return orphans;
+    const LivenessProbe locks(WriterLockFile(file));
+    {
+        Statement recording(db, file,
+                            "SELECT id, name, metadata_json FROM runs WHERE status = 'recording'");
+        while (recording.Step()) {
+            if (!locks.Held(recording.Int(0)))
+                orphans.push_back({recording.Int(0), recording.Text(1), recording.Text(2)});
+        }
+    }
+    std::erase_if(orphans,
+                  [&](const RunWithoutWriter& run) { return !StillRecording(db, file, run.id); });
+    return orphans;
+}
+
+std::string InterruptedMessage() {
+    return "the recorder ended without closing the run (killed, crashed or the power was cut): "
+           "no process held its writer lock when the store was opened at " +
+           UtcNowText() + "; the samples and scans committed before are kept";
+}
+
 std::string MarkedInterrupted(const std::string& metadata_json, const std::string& message) {
     nlohmann::ordered_json meta = nlohmann::ordered_json::parse(metadata_json, nullptr, false);
     if (!meta.is_object()) return metadata_json;
@@ -33,37 +67,18 @@ std::string MarkedInterrupted(const std::string& metadata_json, const std::strin
     return meta.dump(2) + "\n";
 }
 
-bool AnyRunRecording(sqlite3* db, const std::filesystem::path& file) {
-    Statement any(db, file, "SELECT 1 FROM runs WHERE status = 'recording' LIMIT 1");
-    return any.Step();
-}
-
-}  // namespace
-
 void MarkRunsWithoutWriter(sqlite3* db, const std::filesystem::path& file) {
     if (!AnyRunRecording(db, file)) return;
     Exec(db, file, "BEGIN IMMEDIATE");
     try {
-        const LivenessProbe locks(WriterLockFile(file));
-        std::vector<std::pair<std::int64_t, std::string>> orphans;
-        {
-            Statement recording(db, file,
-                                "SELECT id, metadata_json FROM runs WHERE status = 'recording'");
-            while (recording.Step()) {
-                if (!locks.Held(recording.Int(0)))
-                    orphans.emplace_back(recording.Int(0), recording.Text(1));
-            }
-        }
-        const std::string message =
-            "the recorder ended without closing the run (killed, crashed or the power was cut): "
-            "no process held its writer lock when the store was opened at " +
-            UtcNowText() + "; the samples and scans committed before are kept";
+        const std::vector<RunWithoutWriter> orphans = RunsWithoutWriter(db, file);
+        const std::string message = InterruptedMessage();
         {
             Statement mark(db, file, "UPDATE runs SET status = ?, metadata_json = ? WHERE id = ?");
-            for (const auto& [id, metadata_json] : orphans) {
+            for (const RunWithoutWriter& run : orphans) {
                 mark.Bind(1, std::string_view(kInterruptedStatus));
-                mark.Bind(2, std::string_view(MarkedInterrupted(metadata_json, message)));
-                mark.Bind(3, id);
+                mark.Bind(2, std::string_view(MarkedInterrupted(run.metadata_json, message)));
+                mark.Bind(3, run.id);
                 mark.Step();
                 mark.Reset();
             }

@@ -40,6 +40,7 @@ std::optional<std::int64_t> ExistingCopy(sqlite3* db, const std::filesystem::pat
 }  // namespace
 
 std::vector<MergedRun> RunStore::MergeFrom(const std::filesystem::path& other) {
+    RequireWritable("merge " + other.string() + " into it");
     if (std::filesystem::equivalent(std::filesystem::absolute(other),
                                     std::filesystem::absolute(file_))) {
         throw Error(other.string() + ": is the store being merged into");

@@ -3,12 +3,15 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <system_error>
+#include <utility>
 
 #include "interrupted_runs.hpp"
 #include "range_blob.hpp"
 #include "schema.hpp"
 #include "sistr/core/error.hpp"
 #include "sqlite_handle.hpp"
+#include "store_file.hpp"
 
 namespace sistr::store {
 namespace {
@@ -57,15 +60,51 @@ RunStore::RunStore(const std::filesystem::path& file, OpenMode mode) : file_(fil
         Open(mode);
         // Once Open's statements are finalized: a statement still open would hold a read
         // snapshot that cannot become the write transaction this takes.
-        MarkRunsWithoutWriter(db_, file_);
+        if (read_only_because_.empty()) {
+            MarkRunsWithoutWriter(db_, file_);
+        } else {
+            ShowRunsWithoutWriter();
+        }
     } catch (...) {
-        sqlite3_close(db_);
-        db_ = nullptr;
+        Close();
         throw;
     }
 }
 
-RunStore::~RunStore() { sqlite3_close(db_); }
+// A store that cannot be written keeps saying "recording": what it returns says "interrupted"
+// instead, as a writable one would have marked it, and the notes say the file was not changed.
+void RunStore::ShowRunsWithoutWriter() {
+    notes_.push_back(file_.string() + ": opened read-only (" + read_only_because_ +
+                     "): nothing is written to it");
+    std::vector<RunWithoutWriter> orphans;
+    try {
+        orphans = RunsWithoutWriter(db_, file_);
+    } catch (const Error& error) {
+        notes_.push_back(std::string("whether the recorders of its runs still \"recording\" live "
+                                     "cannot be told, so they are shown as recording: ") +
+                         error.what());
+        return;
+    }
+    const std::string message = InterruptedMessage() + "; the store is read-only (" +
+                                read_only_because_ +
+                                "), so it was not marked there and still says \"recording\"";
+    for (const RunWithoutWriter& run : orphans) {
+        shown_interrupted_.emplace(run.id, message);
+        notes_.push_back("run " + std::to_string(run.id) + " (" + run.name +
+                         ") lost its recorder (no process holds its writer lock): shown "
+                         "interrupted, but the read-only file still says recording");
+    }
+}
+
+RunStore::~RunStore() { Close(); }
+
+void RunStore::Close() {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    if (copy_dir_.empty()) return;
+    std::error_code ignored;  // a temporary copy left behind harms nothing
+    std::filesystem::remove_all(copy_dir_, ignored);
+}
 
 void RunStore::Open(OpenMode mode) {
     const bool exists = std::filesystem::exists(file_);
@@ -74,9 +113,10 @@ void RunStore::Open(OpenMode mode) {
                     ": no store here (sistr import creates one; --store or "
                     "SISTR_STORE name another)");
     }
-    const int flags = SQLITE_OPEN_READWRITE | (exists ? 0 : SQLITE_OPEN_CREATE);
-    const int rc = sqlite3_open_v2(file_.c_str(), &db_, flags, nullptr);
-    CheckSqlite(rc, db_, file_, "cannot open the store");
+    OpenedStoreFile opened = OpenStoreFile(file_, !exists);
+    db_ = opened.db;
+    read_only_because_ = std::move(opened.read_only_because);
+    copy_dir_ = std::move(opened.copy_dir);
     sqlite3_busy_timeout(db_, 5000);
     CheckIntegrity(db_, file_);
     const std::int64_t version = IntPragma(db_, file_, "user_version");
@@ -91,17 +131,28 @@ void RunStore::Open(OpenMode mode) {
                         ": an SQLite database but not a sistr store "
                         "(user_version 0 and tables present)");
         }
+        if (!read_only_because_.empty()) {
+            throw Error(file_.string() + ": an empty file, not a sistr store, and read-only (" +
+                        read_only_because_ + "), so none can be made in it");
+        }
         // A scan row (361 x 4 range bytes + a 732-byte telegram) is over half a 4 KiB page;
         // 16 KiB pages hold seven. The page size is fixed when the first table is created.
         Exec(db_, file_, "PRAGMA page_size = 16384");
         Exec(db_, file_, "PRAGMA journal_mode = WAL");
         Exec(db_, file_, std::string("BEGIN;") + kCreateSchema + "COMMIT;");
     }
+    if (!read_only_because_.empty()) return;  // read as it is: nothing to set for writing
     Statement journal(db_, file_, "PRAGMA journal_mode = WAL");
     if (!journal.Step() || journal.Text(0) != "wal") {
         throw Error(file_.string() + ": cannot switch the store to WAL journaling");
     }
     Exec(db_, file_, "PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
+}
+
+void RunStore::RequireWritable(const std::string& what) const {
+    if (read_only_because_.empty()) return;
+    throw Error(file_.string() + ": cannot " + what + ": the store is read-only (" +
+                read_only_because_ + ")");
 }
 
 std::vector<RunSummary> RunStore::ListRuns() const {
@@ -133,7 +184,8 @@ RunSummary RunStore::Summary(std::int64_t run) const {
     RunSummary summary;
     summary.id = run;
     summary.name = row.Text(0);
-    summary.status = row.Text(1);
+    const auto shown = shown_interrupted_.find(run);
+    summary.status = shown == shown_interrupted_.end() ? row.Text(1) : kInterruptedStatus;
     summary.started_utc = row.Text(2);
     summary.gantry_samples = CountRows(db_, file_, "gantry", run);
     summary.scans = CountRows(db_, file_, "scans", run);
@@ -146,7 +198,11 @@ RunDocuments RunStore::Documents(std::int64_t run) const {
                   "SELECT metadata_json, experiment_text, scene_json FROM runs WHERE id = ?");
     row.Bind(1, run);
     if (!row.Step()) throw Error(file_.string() + ": no run " + std::to_string(run));
-    return {row.Text(0), row.Text(1), row.Text(2)};
+    const auto shown = shown_interrupted_.find(run);
+    std::string metadata_json = row.Text(0);
+    if (shown != shown_interrupted_.end())
+        metadata_json = MarkedInterrupted(metadata_json, shown->second);
+    return {std::move(metadata_json), row.Text(1), row.Text(2)};
 }
 
 bool RunStore::HasScansFile(std::int64_t run) const {
@@ -214,7 +270,10 @@ std::vector<StoredEvent> RunStore::Events(std::int64_t run) const {
     return events;
 }
 
-void RunStore::BeginTransaction() { Exec(db_, file_, "BEGIN IMMEDIATE"); }
+void RunStore::BeginTransaction() {
+    RequireWritable("write to it");
+    Exec(db_, file_, "BEGIN IMMEDIATE");
+}
 void RunStore::CommitTransaction() { Exec(db_, file_, "COMMIT"); }
 void RunStore::RollbackTransaction() { Exec(db_, file_, "ROLLBACK"); }
 

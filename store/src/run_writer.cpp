@@ -38,6 +38,7 @@ std::string StartedUtc(const recording::RecordingMetadata& meta) {
 
 RunWriter::RunWriter(RunStore& store, const RunDocuments& documents, WriterConfig config)
     : store_(store), config_(config) {
+    store_.RequireWritable("record a run into it (--store another, or --no-store)");
     const std::filesystem::path origin =
         "recording.json (new run in " + store.File().string() + ")";
     const recording::RecordingMetadata meta =

@@ -17,8 +17,11 @@ target_compile_definitions(store_tests PRIVATE
     SISTR_STORE_KILL_WRITER="$<TARGET_FILE:store_kill_writer>")
 add_dependencies(store_tests store_kill_writer)
 
-# sistr import / export / runs, through the real binary.
-sistr_add_test(store_cli_tests SOURCES store_cli_test.cpp ../cli/cli_support.cpp
+# sistr import / export / runs, through the real binary; a read-only store among them.
+sistr_add_test(store_cli_tests SOURCES store_cli_test.cpp store_read_only_test.cpp
+        ../cli/cli_support.cpp
     LIBS sistr::store sistr_store_test_support sistr_test_support nlohmann_json::nlohmann_json)
 target_include_directories(store_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
-add_dependencies(store_cli_tests sistr)
+target_compile_definitions(store_cli_tests PRIVATE
+    SISTR_STORE_KILL_WRITER="$<TARGET_FILE:store_kill_writer>")
+add_dependencies(store_cli_tests sistr store_kill_writer)

@@ -6,9 +6,12 @@
 //
 // Schema version: `PRAGMA user_version` and the `meta` table's `schema_version`. A store written
 // by a newer build is refused; a corrupt or truncated file is refused (PRAGMA quick_check); in
-// both cases the file is not changed.
+// both cases the file is not changed. A store this process may not write (the file or its
+// directory not writable, a read-only mount) is opened for reading only (store_file.hpp): it is
+// listed, exported and reported, and any write is refused naming the file and why.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,6 +77,14 @@ class RunStore {
     RunStore& operator=(const RunStore&) = delete;
 
     const std::filesystem::path& File() const { return file_; }
+    // Empty when the store was opened for writing; else why it could only be read. A run still
+    // "recording" whose recorder is gone (interrupted_runs.hpp) is then returned as
+    // "interrupted", its recording.json's run.status and run.message too, as a writable store
+    // marks it, but the file is not changed.
+    const std::string& ReadOnlyBecause() const { return read_only_because_; }
+    // What a person should know of how the store was opened (read-only, runs shown interrupted
+    // but not marked, recorders whose liveness cannot be told), one sentence each; for stderr.
+    const std::vector<std::string>& Notes() const { return notes_; }
 
     std::vector<RunSummary> ListRuns() const;
     // A run by its id ("12") or its name; the newest of several with that name.
@@ -102,8 +113,16 @@ class RunStore {
   private:
     friend class RunWriter;
     void Open(OpenMode mode);
+    void Close();  // the connection, and the temporary copy read if any (store_file.hpp)
+    void ShowRunsWithoutWriter();
+    // Throws sistr::Error "FILE: cannot WHAT: the store is read-only (why)" when it is.
+    void RequireWritable(const std::string& what) const;
     std::filesystem::path file_;
     sqlite3* db_ = nullptr;
+    std::string read_only_because_;
+    std::filesystem::path copy_dir_;
+    std::map<std::int64_t, std::string> shown_interrupted_;  // run id -> run.message shown
+    std::vector<std::string> notes_;
 };
 
 }  // namespace sistr::store
