@@ -17,6 +17,7 @@ mapping::MappingOverrides MapOptions::Overrides() const {
     o.link_max_distance_m = link_max_distance_m;
     o.link_min_overlap = link_min_overlap;
     o.link_min_gap_s = link_min_gap_s;
+    o.patch_root_m = patch_size_m;
     if (no_prior) o.use_pose_prior = false;
     if (prior_sd_m || prior_sd_rad) o.use_pose_prior = !no_prior;
     o.prior_sd_m = prior_sd_m;
@@ -64,6 +65,11 @@ void AddMapOptions(CLI::App& command, MapOptions& o) {
         .add_option("--link-min-gap", o.link_min_gap_s,
                     "Consistent: a linked earlier scan is at least this long before, s (default 5)")
         ->check(CLI::PositiveNumber);
+    command
+        .add_option("--patch-size", o.patch_size_m,
+                    "Consistent, 6-DOF: the largest surface patch shared by the scans that see "
+                    "it, m (default 2; 0: no patches)")
+        ->check(CLI::NonNegativeNumber);
     command
         .add_option(
             "--add-pose-noise", o.noise_sigma_m,

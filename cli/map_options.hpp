@@ -17,6 +17,7 @@ struct MapOptions {
         point_sd_m, point_normal_sd_m, alpha, tolerance, pair_search_rad;
     std::optional<int> stride, max_iterations, link_every, links_per_scan;
     std::optional<double> link_max_distance_m, link_min_overlap, link_min_gap_s;
+    std::optional<double> patch_size_m;
     double noise_sigma_m = 0.0;
     double noise_tau_s = 0.0;
     std::uint64_t noise_seed = 1;

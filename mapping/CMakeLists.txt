@@ -19,7 +19,9 @@ sistr_add_library(mapping SOURCES
     src/point_information.cpp
     src/scan_association.cpp
     src/scan_links.cpp
-    src/scan_aligner.cpp)
+    src/scan_aligner.cpp
+    src/patch_terms.cpp
+    src/surface_patches.cpp)
 target_link_libraries(sistr_mapping
     PUBLIC sistr::core sistr::recording
     PRIVATE Ceres::ceres OpenCV::core OpenCV::imgcodecs)

@@ -46,6 +46,8 @@ AlignmentSummary SummariseAlignment(const MappedRecording& mapped) {
     a.iterations = r.iterations;
     a.pairs_reoriented = r.pairs_reoriented;
     a.consecutive_pairs = r.consecutive_pairs;
+    a.surface_patches = r.surface_patches;
+    a.patch_observations = r.patch_observations;
     const std::vector<double>& t = mapped.source.input.t;
     for (const ScanLink& link : r.links) {
         const Eigen::Vector3d pa = r.poses[link.a].Translation(),
@@ -58,6 +60,7 @@ AlignmentSummary SummariseAlignment(const MappedRecording& mapped) {
                 r.link_search_s,
                 mapped.total_s,
                 mapped.total_s > 0.0 ? static_cast<double>(a.scans) / mapped.total_s : 0.0};
+    a.timing.patch_search_s = r.patch_search_s;
     a.warnings = r.warnings;
     return a;
 }

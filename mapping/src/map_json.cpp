@@ -46,7 +46,15 @@ Json ConfigJson(const MappingConfig& c) {
             {"link_search_sd_rad", c.link_search_sd_rad},
             {"link_close_iterations", c.link_close_iterations},
             {"heading_span_scans", c.heading_span_scans},
-            {"link_nll_tolerance", c.link_nll_tolerance}};
+            {"link_nll_tolerance", c.link_nll_tolerance},
+            {"patch_root_m", c.patch_root_m},
+            {"patch_least_m", c.patch_least_m},
+            {"patch_planar_rms_m", c.patch_planar_rms_m},
+            {"patch_planar_max_m", c.patch_planar_max_m},
+            {"patch_min_span_s", c.patch_min_span_s},
+            {"patch_merge_angle_rad", c.patch_merge_angle_rad},
+            {"patch_point_sd_m", c.patch_point_sd_m},
+            {"patch_rounds", c.patch_rounds}};
 }
 
 Json LinksJson(const AlignmentSummary& a) {
@@ -66,6 +74,8 @@ Json LinksJson(const AlignmentSummary& a) {
                         {"rejected", l.link.rejected}});
     }
     return {{"consecutive_pairs", a.consecutive_pairs},
+            {"surface_patches", a.surface_patches},
+            {"patch_observations", a.patch_observations},
             {"found", a.links.size()},
             {"rejected", rejected},
             {"list", list}};
@@ -173,6 +183,17 @@ MappingConfig ReadConfig(const JsonFields& f) {
     c.link_close_iterations = f.Get<int>("/config/link_close_iterations");
     c.heading_span_scans = f.Get<int>("/config/heading_span_scans");
     c.link_nll_tolerance = f.Get<double>("/config/link_nll_tolerance");
+    // A map.json written before the surface patches has none of their keys: no patches.
+    c.patch_root_m = f.Has("/config/patch_root_m") ? f.Get<double>("/config/patch_root_m") : 0.0;
+    if (f.Has("/config/patch_root_m")) {
+        c.patch_least_m = f.Get<double>("/config/patch_least_m");
+        c.patch_planar_rms_m = f.Get<double>("/config/patch_planar_rms_m");
+        c.patch_planar_max_m = f.Get<double>("/config/patch_planar_max_m");
+        c.patch_min_span_s = f.Get<double>("/config/patch_min_span_s");
+        c.patch_merge_angle_rad = f.Get<double>("/config/patch_merge_angle_rad");
+        c.patch_point_sd_m = f.Get<double>("/config/patch_point_sd_m");
+        c.patch_rounds = f.Get<int>("/config/patch_rounds");
+    }
     return c;
 }
 
@@ -213,6 +234,7 @@ AlignmentSummary ReadAlignment(const JsonFields& f) {
         it.nll_prior = f.Get<double>(at + "nll_prior");
         it.nll_differential = f.Get<double>(at + "nll_differential");
         it.nll_scans = f.Get<double>(at + "nll_scans");
+        if (f.Has(at + "nll_patches")) it.nll_patches = f.Get<double>(at + "nll_patches");
         it.inliers = f.Get<std::size_t>(at + "inliers");
         it.outliers = f.Get<std::size_t>(at + "outliers");
         it.links = f.Get<std::size_t>(at + "links");
@@ -222,10 +244,15 @@ AlignmentSummary ReadAlignment(const JsonFields& f) {
     }
     a.pairs_reoriented = f.Get<std::size_t>("/pairs_reoriented");
     a.consecutive_pairs = f.Get<std::size_t>("/links/consecutive_pairs");
+    if (f.Has("/links/surface_patches")) {
+        a.surface_patches = f.Get<std::size_t>("/links/surface_patches");
+        a.patch_observations = f.Get<std::size_t>("/links/patch_observations");
+    }
     a.links = ReadLinks(f);
     MapTiming& t = a.timing;
     t.pair_search_s = f.Get<double>("/timing/pair_search_s");
     t.link_search_s = f.Get<double>("/timing/link_search_s");
+    if (f.Has("/timing/patch_search_s")) t.patch_search_s = f.Get<double>("/timing/patch_search_s");
     t.association_s = f.Get<double>("/timing/association_s");
     t.optimisation_s = f.Get<double>("/timing/optimisation_s");
     t.total_s = f.Get<double>("/timing/total_s");
@@ -271,6 +298,7 @@ Json AlignmentSummaryJson(const AlignmentSummary& a) {
                               {"nll_prior", it.nll_prior},
                               {"nll_differential", it.nll_differential},
                               {"nll_scans", it.nll_scans},
+                              {"nll_patches", it.nll_patches},
                               {"inliers", it.inliers},
                               {"outliers", it.outliers},
                               {"links", it.links},
@@ -287,6 +315,7 @@ Json AlignmentSummaryJson(const AlignmentSummary& a) {
             {"timing",
              {{"pair_search_s", t.pair_search_s},
               {"link_search_s", t.link_search_s},
+              {"patch_search_s", t.patch_search_s},
               {"association_s", t.association_s},
               {"optimisation_s", t.optimisation_s},
               {"total_s", t.total_s},

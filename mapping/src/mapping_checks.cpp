@@ -112,6 +112,23 @@ void CheckMappingInput(const MappingInput& input, const MappingConfig& config) {
                 "link_min_overlap in (0, 1] and link_min_inliers in [0, 1]");
         }
     }
+    if (!(config.patch_root_m >= 0.0)) {
+        throw Error("mapping configuration: patch_root_m is " +
+                    std::to_string(config.patch_root_m) +
+                    ", expected >= 0 (0: no surface patches)");
+    }
+    if (config.patch_root_m > 0.0) {
+        RequirePositive(config.patch_least_m, "patch_least_m");
+        RequirePositive(config.patch_planar_rms_m, "patch_planar_rms_m");
+        RequirePositive(config.patch_planar_max_m, "patch_planar_max_m");
+        RequirePositive(config.patch_point_sd_m, "patch_point_sd_m");
+        if (!(config.patch_min_span_s >= 0.0) || !(config.patch_merge_angle_rad >= 0.0) ||
+            config.patch_rounds < 1) {
+            throw Error(
+                "mapping configuration: patch_min_span_s and patch_merge_angle_rad must be >= 0, "
+                "patch_rounds >= 1");
+        }
+    }
     if (config.point_stride < 1 || config.max_iterations < 1 || config.solver_iterations < 1 ||
         config.min_points < 1) {
         throw Error(

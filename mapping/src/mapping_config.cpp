@@ -27,6 +27,13 @@ MappingConfig MappingConfig::Rotorcraft() {
     config.differential_sd_rad = 0.0005;
     // 10 cm cells in 3-D: a revisit a few centimetres off (the wander) shares fewer of them.
     config.link_min_overlap = 0.3;
+    // Surface patches shared by every scan that sees them (surface_patches.hpp), found three
+    // times on the poses they improve. On the tuning flights (docs/mapping.md), seed 1 / seed 2:
+    // without, y 7.1 / 22.0, z 10.7 / 11.7 mm, roll 5.9 / 5.3 mrad; 2 m voxels unmerged, 6.0 /
+    // -, 8.4 / -, 3.7 / -; merged where coplanar, one round 0.6 / -, 5.3 / -, 0.5 / -; three
+    // rounds 0.6 / 11.8, 5.0 / 8.0, 0.4 / 0.3 (two: 0.6 / 12.1, 5.2 / 7.6, 0.4 / 0.3).
+    config.patch_root_m = 2.0;
+    config.patch_rounds = 3;
     return config;
 }
 

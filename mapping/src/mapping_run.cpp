@@ -26,6 +26,7 @@ MappingConfig ConfigFor(MappingDof dof, const MappingOverrides& o) {
     c.point_stride = o.point_stride.value_or(c.point_stride);
     c.max_iterations = o.max_iterations.value_or(c.max_iterations);
     c.pair_search_rad = o.pair_search_rad.value_or(c.pair_search_rad);
+    c.patch_root_m = o.patch_root_m.value_or(c.patch_root_m);
     return c;
 }
 

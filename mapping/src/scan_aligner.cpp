@@ -17,6 +17,7 @@
 #include "mapping_checks.hpp"
 #include "odometry_heading.hpp"
 #include "pair_search.hpp"
+#include "patch_terms.hpp"
 #include "point_information.hpp"
 #include "pose_blocks.hpp"
 #include "pose_prior_cost.hpp"
@@ -158,6 +159,8 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             config.point_stride, guess);
     };
     std::vector<Link> links;
+    // The surface patches' plane terms once they are in the problem (patch_root_m).
+    PatchTerms patch_terms;
     // Eq. 5 alternated until it settles: association (eq. 3's min_j, and min[alpha, .] deciding
     // the inliers, for the consecutive pairs and the links), then the minimisation over all poses
     // with the association held. Returns whether it settled within max_iterations.
@@ -189,7 +192,9 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             const Terms terms = EvaluatePoseTerms(poses, measured, config);
             stats.nll_prior = 0.5 * terms.prior;
             stats.nll_differential = 0.5 * terms.differential;
-            stats.nll = stats.nll_prior + stats.nll_differential + stats.nll_scans;  // eq. 5
+            stats.nll_patches = patch_terms.Nll(problem);  // Ceres' cost: half the norm
+            stats.nll = stats.nll_prior + stats.nll_differential + stats.nll_scans +
+                        stats.nll_patches;  // eq. 5 and the surfaces' planes
             stats.association_s = Seconds(association_start);
             result.association_s += stats.association_s;
 
@@ -340,6 +345,21 @@ MappingResult AlignScans(const MappingInput& input, const MappingConfig& config)
             }
             if (rejected) result.converged = alternate();
         }
+    }
+    // Surfaces many scans see, as planes they share (surface_patches.hpp), found again on the
+    // poses each round improves.
+    if (config.links == MappingLinks::kConsistent && config.dof == MappingDof::kSixDof &&
+        config.patch_root_m > 0.0) {
+        for (int round = 0; round < config.patch_rounds; ++round) {
+            const auto patch_start = Clock::now();
+            const PatchTerms::Counts counts =
+                patch_terms.Replace(problem, poses, prepared.points_c, input.t, config);
+            result.surface_patches = counts.patches;
+            result.patch_observations = counts.observations;
+            result.patch_search_s += Seconds(patch_start);
+            result.converged = alternate();
+        }
+        patch_terms.RemoveFrom(problem);
     }
     for (const Link& link : links) result.links.push_back(link.result);
     for (std::size_t s = 1; s < n; ++s) result.consecutive_pairs += scan_costs[s] != nullptr;

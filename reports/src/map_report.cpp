@@ -106,6 +106,14 @@ PageSection Consistency(const MapResult& r) {
                            ? "consecutive scans and every pair found seeing the same surfaces"
                            : "consecutive scans only (the paper's form, --links consecutive)"});
     section.facts.push_back({"consecutive pairs", std::to_string(a.consecutive_pairs)});
+    if (a.config.patch_root_m > 0.0 && consistent && a.config.dof == mapping::MappingDof::kSixDof) {
+        section.facts.push_back(
+            {"surface patches",
+             std::to_string(a.surface_patches) + " planes shared by the scans that see them (" +
+                 std::to_string(a.patch_observations) + " scans' shares; voxels up to " +
+                 Fixed(a.config.patch_root_m, 2) + " m, merged where coplanar; found in " +
+                 Fixed(a.timing.patch_search_s, 2) + " s)"});
+    }
     std::vector<double> spans;
     std::size_t rejected = 0;
     for (const mapping::LinkSummary& l : a.links) {
@@ -153,15 +161,17 @@ PageSection Consistency(const MapResult& r) {
 PageSection Iterations(const MapResult& r) {
     PageSection section;
     section.heading = "Eq. 5 per iteration";
-    PageTable table{{"iteration", "eq. 5", "eq. 1 (prior)", "eq. 2 (differential)", "eq. 3 (scans)",
-                     "inliers", "outliers", "association (s)", "optimisation (s)"},
-                    {}};
+    PageTable table{
+        {"iteration", "eq. 5", "eq. 1 (prior)", "eq. 2 (differential)", "eq. 3 (scans)",
+         "surface patches", "inliers", "outliers", "association (s)", "optimisation (s)"},
+        {}};
     for (std::size_t k = 0; k < r.alignment.iterations.size(); ++k) {
         const mapping::MappingIteration& it = r.alignment.iterations[k];
         table.rows.push_back({std::to_string(k + 1), Fixed(it.nll, 1), Fixed(it.nll_prior, 1),
                               Fixed(it.nll_differential, 1), Fixed(it.nll_scans, 1),
-                              std::to_string(it.inliers), std::to_string(it.outliers),
-                              Fixed(it.association_s, 3), Fixed(it.optimisation_s, 3)});
+                              Fixed(it.nll_patches, 1), std::to_string(it.inliers),
+                              std::to_string(it.outliers), Fixed(it.association_s, 3),
+                              Fixed(it.optimisation_s, 3)});
     }
     section.tables.push_back(std::move(table));
     section.notes.push_back(

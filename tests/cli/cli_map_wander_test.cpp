@@ -53,21 +53,24 @@ TEST_P(CliMapWander, MapsNearerTheTruthThanTheEncodersAndTheCommandedPath) {
 
     // Issue 21's goals, printed met or not; asserted are the bounds the consistent map holds
     // on every flight today (docs/mapping.md has the table and says which goals are open):
-    // position within 0.7 x raw and 1.3 x the commanded path (the consecutive-only mapper gives
-    // 0.94-1.03 and 1.5-2.6), roll within 0.7 x raw, pitch no worse than 1.1 x raw.
+    // position within 0.4 x raw (the goal) and 0.75 x the commanded path (the goal is 0.6; the
+    // open floor of tuning seed 2 leaves y at 0.69: there only the walls see y, and a y error
+    // that grows along x turns them with it, which no scan sees), roll within 0.5 x raw (the
+    // goal), pitch no worse than 1.1 x raw. The consecutive-only mapper gives 0.94-1.03 x raw.
     for (Axis axis : {Axis::kY, Axis::kZ}) {
         ReportGoal(AxisName(axis), "0.4 x raw", score.mapped[axis] <= 0.4 * score.raw[axis]);
         ReportGoal(AxisName(axis), "0.6 x cmd", score.mapped[axis] <= 0.6 * score.commanded[axis]);
-        EXPECT_LE(score.mapped[axis], 0.7 * score.raw[axis]) << AxisName(axis) << " vs raw";
-        EXPECT_LE(score.mapped[axis], 1.3 * score.commanded[axis]) << AxisName(axis) << " vs cmd";
+        EXPECT_LE(score.mapped[axis], 0.4 * score.raw[axis]) << AxisName(axis) << " vs raw";
+        EXPECT_LE(score.mapped[axis], 0.75 * score.commanded[axis]) << AxisName(axis) << " vs cmd";
     }
     ReportGoal("roll", "0.5 x raw", score.mapped[Axis::kRoll] <= 0.5 * score.raw[Axis::kRoll]);
-    EXPECT_LE(score.mapped[Axis::kRoll], 0.7 * score.raw[Axis::kRoll]);
+    EXPECT_LE(score.mapped[Axis::kRoll], 0.5 * score.raw[Axis::kRoll]);
     // Pitch tilts the scan plane about its own in-plane y axis: over a floor and walls that are
     // flat along x, every return slides along its surface and its range changes by
-    // 1 - cos(pitch) (5e-5 at 10 mrad, 0.1 mm at 2 m). Eq. 3 compares in the scan plane, so only
-    // the boxes' edges could show it, and the map does not read them yet: the encoders' pitch is
-    // kept, not made worse.
+    // 1 - cos(pitch) (5e-5 at 10 mrad, 0.1 mm at 2 m). Only a surface facing x could show it,
+    // and the scan plane, parallel to those, meets them only at a box's edge, where a pitch
+    // error moves a return at height h by h x pitch against the floor's (5 mm at 0.5 m and 10
+    // mrad, a scan's spacing at 0.35 m/s): the encoders' pitch is kept, not made worse.
     if (named.spec.floor == FlightFloor::kBoxes)
         ReportGoal("pitch", "0.5 x raw",
                    score.mapped[Axis::kPitch] <= 0.5 * score.raw[Axis::kPitch]);

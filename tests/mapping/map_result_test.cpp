@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "file_text.hpp"
@@ -26,13 +28,17 @@ MapResult FullResult() {
     a.config.pair_search_rad = 0.8;
     a.config.prior_sd_m = 0.1 / 3.0;
     a.converged = true;
-    a.iterations = {{1234.5678901234567, 0.0, 12.25, 1222.3, 5000, 17, 0, 0.125, 0.25},
+    a.config.patch_root_m = 1.5;
+    a.config.patch_rounds = 2;
+    a.iterations = {{1234.5678901234567, 0.0, 12.25, 1222.3, 5000, 17, 0, 0.125, 0.25, 33.75},
                     {1200.0, 0.0, 11.0, 1189.0, 5010, 7, 2, 0.1, 0.0}};
     a.consecutive_pairs = 2600;
+    a.surface_patches = 14;
+    a.patch_observations = 116850;
     a.links = {{{10, 900, 180.5, 0.75, 40, 45, false}, 2.0, 182.5, 1.0, 2.0, 1.25, 2.5},
                {{15, 1200, 240.0, 0.5, 3, 45, true}, 3.0, 243.0, -1.0, 0.5, -1.5, 0.25}};
     a.pairs_reoriented = 3;
-    a.timing = {0.14, 0.15, 0.15, 0.02, 0.65, 4110.7692307692305};
+    a.timing = {0.14, 0.15, 0.15, 0.02, 0.65, 4110.7692307692305, 0.375};
     a.warnings = {"509 scans fall in gaps", "a second warning"};
     r.points = 481234;
     r.files.report = "page.html";
@@ -68,6 +74,12 @@ TEST(MapResult, ReadsBackWhatWasWrittenAndRewritesTheSameBytes) {
     EXPECT_EQ(read.alignment.timing.scans_per_s, 4110.7692307692305);
     EXPECT_EQ(read.alignment.config.links, MappingLinks::kConsistent);
     EXPECT_EQ(read.alignment.consecutive_pairs, 2600u);
+    EXPECT_EQ(read.alignment.surface_patches, 14u);
+    EXPECT_EQ(read.alignment.patch_observations, 116850u);
+    EXPECT_EQ(read.alignment.config.patch_root_m, 1.5);
+    EXPECT_EQ(read.alignment.config.patch_rounds, 2);
+    EXPECT_EQ(read.alignment.iterations[0].nll_patches, 33.75);
+    EXPECT_EQ(read.alignment.timing.patch_search_s, 0.375);
     ASSERT_EQ(read.alignment.links.size(), 2u);
     EXPECT_EQ(read.alignment.links[1].link.b, 1200u);
     EXPECT_TRUE(read.alignment.links[1].link.rejected);
@@ -101,6 +113,26 @@ TEST(MapResult, AnEvaluationOfNothingAndNoNoiseStayAbsent) {
     EXPECT_FALSE(read.evaluation.map_error_vs_scene.has_value());
     EXPECT_EQ(read.alignment.config.pair_search_rad, 0.0);
     EXPECT_NE(FileText(dir / "map.json").find("\"evaluation\": {}"), std::string::npos);
+}
+
+TEST(MapResult, AMapJsonFromBeforeTheSurfacePatchesReadsAsAMapWithout) {
+    TempDir dir("map-result-before-patches");
+    WriteMapJson(FullResult(), dir / "map.json");
+    nlohmann::json json = nlohmann::json::parse(FileText(dir / "map.json"));
+    for (const char* key :
+         {"patch_root_m", "patch_least_m", "patch_planar_rms_m", "patch_planar_max_m",
+          "patch_min_span_s", "patch_merge_angle_rad", "patch_point_sd_m", "patch_rounds"})
+        json["config"].erase(key);
+    json["links"].erase("surface_patches");
+    json["links"].erase("patch_observations");
+    json["timing"].erase("patch_search_s");
+    for (auto& it : json["iterations"]) it.erase("nll_patches");
+    std::ofstream(dir / "old.json") << json.dump(2);
+    const MapResult read = ReadMapJson(dir / "old.json");
+    EXPECT_EQ(read.alignment.config.patch_root_m, 0.0);
+    EXPECT_EQ(read.alignment.surface_patches, 0u);
+    EXPECT_EQ(read.alignment.iterations[0].nll_patches, 0.0);
+    EXPECT_EQ(read.alignment.consecutive_pairs, 2600u);
 }
 
 // The error ReadMapJson gives for map.json's text with `from` replaced by `to`.

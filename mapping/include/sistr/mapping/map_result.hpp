@@ -35,8 +35,9 @@ struct MapFiles {
 struct MapTiming {
     double pair_search_s = 0.0, association_s = 0.0, optimisation_s = 0.0;
     double link_search_s = 0.0;
-    double total_s = 0.0;      // wall time of the alignment
-    double scans_per_s = 0.0;  // scans / total_s (0 when total_s is 0)
+    double total_s = 0.0;         // wall time of the alignment
+    double scans_per_s = 0.0;     // scans / total_s (0 when total_s is 0)
+    double patch_search_s = 0.0;  // finding the surface patches, every round
 };
 
 // A link between non-consecutive scans as map.json lists it: the scans' times and their aligned
@@ -57,8 +58,10 @@ struct AlignmentSummary {
     bool converged = false;
     std::vector<MappingIteration> iterations;
     std::size_t pairs_reoriented = 0;
-    std::size_t consecutive_pairs = 0;  // (t-1, t) with an eq. 3 term
-    std::vector<LinkSummary> links;     // the non-consecutive ones, rejected included
+    std::size_t consecutive_pairs = 0;   // (t-1, t) with an eq. 3 term
+    std::size_t surface_patches = 0;     // planes shared by the scans that see them
+    std::size_t patch_observations = 0;  // scans' shares of them
+    std::vector<LinkSummary> links;      // the non-consecutive ones, rejected included
     MapTiming timing;
     std::vector<std::string> warnings;
 };

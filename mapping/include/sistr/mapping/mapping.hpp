@@ -104,6 +104,19 @@ struct MappingConfig {
     int link_close_iterations = 30;
     int heading_span_scans = 0;
     double link_nll_tolerance = 0.0;
+    // 6-DOF consistent maps: after the links, the surfaces many scans see become planes shared
+    // by all of them (surface_patches.hpp: voxels of patch_root_m edge kept whole where their
+    // returns are within patch_planar_rms_m of a plane, split down to patch_least_m where not;
+    // a patch seen over less than patch_min_span_s is left out), each scan's returns on one
+    // held to it with sd patch_point_sd_m, and eq. 5 alternated again. 0: no patches.
+    double patch_root_m = 0.0;
+    double patch_least_m = 0.25;
+    double patch_planar_rms_m = 0.02;
+    double patch_planar_max_m = 0.06;
+    double patch_min_span_s = 5.0;
+    double patch_point_sd_m = 0.02;
+    int patch_rounds = 1;
+    double patch_merge_angle_rad = 0.05;
 
     // Defaults for 6-DOF poses that drift slowly with precise increments: the rig's encoders (or
     // a rotorcraft's GPS/INS); docs/mapping.md's table and why.
@@ -131,6 +144,7 @@ struct MappingIteration {
     std::size_t links = 0;        // non-consecutive pairs in eq. 3 (MappingLinks::kConsistent)
     double association_s = 0.0;   // wall time of this step's association
     double optimisation_s = 0.0;  // and of its minimisation (0 for the last, converged one)
+    double nll_patches = 0.0;     // eq. 5's surface patches' plane terms (patch_root_m)
 };
 
 // A pair of non-consecutive scans tied by eq. 3 (MappingLinks::kConsistent), a < b.
@@ -156,6 +170,9 @@ struct MappingResult {
     std::size_t consecutive_pairs = 0;  // pairs (t-1, t) with an eq. 3 term
     std::vector<ScanLink> links;        // the non-consecutive ones, rejected included
     double link_search_s = 0.0;
+    double patch_search_s = 0.0;
+    std::size_t surface_patches = 0;     // planes shared by the scans (patch_root_m)
+    std::size_t patch_observations = 0;  // scans' shares of them
 };
 
 // Throws sistr::Error for empty input, mismatched sizes, non-finite poses or times, times that do

@@ -23,6 +23,7 @@ struct MappingOverrides {
     std::optional<MappingLinks> links;
     std::optional<int> link_every, links_per_scan;
     std::optional<double> link_max_distance_m, link_min_overlap, link_min_gap_s;
+    std::optional<double> patch_root_m;
     std::optional<bool> use_pose_prior;
     std::optional<double> prior_sd_m, prior_sd_rad;
     std::optional<double> differential_sd_m, differential_sd_rad;
