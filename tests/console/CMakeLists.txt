@@ -14,7 +14,7 @@ add_test(NAME ConsoleChromium.ABrowserSeesTheScanAndPoseChangeAndStopsTheRunThro
 set_tests_properties(ConsoleChromium.ABrowserSeesTheScanAndPoseChangeAndStopsTheRunThroughThePage
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 
-# A real browser watches a campaign (data/browsed_campaign.yaml, three runs of a few seconds on the
+# A real browser watches a campaign (data/browsed_campaign.yaml, four runs of a few seconds on the
 # wall clock): every run listed and moving through its statuses, each finished run's report and,
 # at the end, the campaign's page followed from the page's links. Skipped where Chromium is absent.
 add_test(NAME ConsoleChromium.ABrowserSeesEveryRunOfACampaignFinishAndFollowsItsReportsAndPage

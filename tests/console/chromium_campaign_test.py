@@ -11,16 +11,15 @@ resolves to DIR/report/campaign.html byte for byte.
 Chromium is driven as chromium_devtools.py says. Exits 77 (ctest: skipped, by name) when Chromium
 is absent, 1 on a failed check.
 """
-import argparse
 import json
-import os
 import signal
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from chromium_devtools import SKIP, CheckFailed, DevTools, check, start_console_run, wait_for
+from chromium_devtools import (SKIP, CheckFailed, DevTools, browser_test_arguments, check,
+                               start_console_run, wait_for)
 
 RUNS = ["browsed-001", "browsed-002", "browsed-003", "browsed-004"]
 SWEPT = ["obscurant={type: none}", "obscurant={type: uniform, visibility_m: 30}",
@@ -77,13 +76,8 @@ def check_report(devtools, row, name):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--sistr", required=True)
-    parser.add_argument("--campaign", required=True, type=Path)
-    parser.add_argument("--chromium", default="/usr/bin/chromium")
-    args = parser.parse_args()
-    if not os.access(args.chromium, os.X_OK):
-        print(f"SKIP: {args.chromium} is absent: scripts/setup.sh installs Debian's chromium")
+    args = browser_test_arguments("--campaign")
+    if args is None:
         return SKIP
 
     with tempfile.TemporaryDirectory(prefix="sistr-campaign-chromium-") as tmp:

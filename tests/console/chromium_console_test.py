@@ -7,9 +7,7 @@ accepted), and the recording ends stopped by the operator with its samples kept.
 Chromium is driven as chromium_devtools.py says. Exits 77 (ctest: skipped, by name) when Chromium
 is absent, 1 on a failed check.
 """
-import argparse
 import json
-import os
 import re
 import subprocess
 import sys
@@ -17,7 +15,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from chromium_devtools import SKIP, CheckFailed, DevTools, check, start_console_run, wait_for
+from chromium_devtools import (SKIP, CheckFailed, DevTools, browser_test_arguments, check,
+                               start_console_run, wait_for)
 
 
 # What the page shows of the run: the scan's summary, the run time and every pose cell.
@@ -41,13 +40,8 @@ def paced_experiment(example, out_dir):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--sistr", required=True)
-    parser.add_argument("--example", required=True, type=Path)
-    parser.add_argument("--chromium", default="/usr/bin/chromium")
-    args = parser.parse_args()
-    if not os.access(args.chromium, os.X_OK):
-        print(f"SKIP: {args.chromium} is absent: scripts/setup.sh installs Debian's chromium")
+    args = browser_test_arguments("--example")
+    if args is None:
         return SKIP
 
     with tempfile.TemporaryDirectory(prefix="sistr-console-chromium-") as tmp:

@@ -3,6 +3,7 @@ ended by NUL, commands on fd 3, answers and events on fd 4), with Python's stand
 what the browser tests of the operator's console (chromium_console_test.py for one experiment,
 chromium_campaign_test.py for a campaign) share.
 """
+import argparse
 import base64
 import fcntl
 import json
@@ -12,9 +13,24 @@ import select
 import subprocess
 import threading
 import time
+from pathlib import Path
 
 SKIP = 77  # ctest: skipped, by name (SKIP_RETURN_CODE), when Chromium is absent
 CONSOLE_LINE = re.compile(r"^console: (http://127\.0\.0\.1:\d+/\?token=[0-9a-f]{32})$")
+
+
+def browser_test_arguments(input_option):
+    """A browser test's command line: --sistr, the test's one input (`input_option`, a path) and
+    --chromium. None, after saying why, when Chromium is absent (the test then exits SKIP)."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--sistr", required=True)
+    parser.add_argument(input_option, required=True, type=Path)
+    parser.add_argument("--chromium", default="/usr/bin/chromium")
+    args = parser.parse_args()
+    if not os.access(args.chromium, os.X_OK):
+        print(f"SKIP: {args.chromium} is absent: scripts/setup.sh installs Debian's chromium")
+        return None
+    return args
 
 
 class CheckFailed(Exception):
