@@ -68,9 +68,9 @@ TEST_P(CliMapWander, MapsNearerTheTruthThanTheEncodersAndTheCommandedPath) {
     // Pitch tilts the scan plane about its own in-plane y axis: over a floor and walls that are
     // flat along x, every return slides along its surface and its range changes by
     // 1 - cos(pitch) (5e-5 at 10 mrad, 0.1 mm at 2 m). Only a surface facing x could show it,
-    // and the scan plane, parallel to those, meets them only at a box's edge, where a pitch
-    // error moves a return at height h by h x pitch against the floor's (5 mm at 0.5 m and 10
-    // mrad, a scan's spacing at 0.35 m/s): the encoders' pitch is kept, not made worse.
+    // and the scan plane, parallel to those, meets one only at a box's end edge, whose place in
+    // the map moves by (H - h) x pitch; the mapper has no edge term yet, so the encoders' pitch
+    // is kept, not made worse.
     if (named.spec.floor == FlightFloor::kBoxes)
         ReportGoal("pitch", "0.5 x raw",
                    score.mapped[Axis::kPitch] <= 0.5 * score.raw[Axis::kPitch]);
