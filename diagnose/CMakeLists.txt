@@ -29,6 +29,7 @@ sistr_add_library(diagnose SOURCES
     src/correlates.cpp
     src/empirical_fit.cpp
     src/encoder_motion.cpp
+    src/edge_displacement.cpp
     src/identifiability.cpp
     src/round_candidates.cpp
     src/residual_figures.cpp

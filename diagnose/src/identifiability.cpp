@@ -11,6 +11,7 @@
 #include "effect_fit_parts.hpp"
 #include "encoder_motion.hpp"
 #include "printf_text.hpp"
+#include "sistr/diagnose/edge_displacement.hpp"
 
 namespace sistr::diagnose {
 namespace {
@@ -137,6 +138,8 @@ std::string IdentifiabilityGates::WhyNot(const Candidate& c) {
             return MountConstrained(c);
         case Effect::kPoseLatency:
             return MotionAcrossEdges(c);
+        case Effect::kMixedPixels:
+            return EdgesMisreadAlike();
         case Effect::kObscurant:
             return SmokeSignature(c);
         case Effect::kStiction:
@@ -254,6 +257,49 @@ std::string IdentifiabilityGates::MotionAcrossEdges(const Candidate& c) {
         "no motion across depth edges shows it: the latency moves %zu predicted ranges of "
         "the fit subset by %.0f sd or more (needs %d)",
         changed, id.latency_moved_sigmas, id.latency_min_moved);
+}
+
+// A footprint pulls the two beams beside a depth edge toward each other, on either side of the
+// scan alike; a scale error of the beam angles moves every line of sight outward (or inward), so
+// edge beams misread toward the fan's end they are on (edge_displacement.hpp). Read from the
+// current model's residual (it has no footprint) over the fit subset, outside the fitted smoke.
+std::string IdentifiabilityGates::EdgesMisreadAlike() {
+    const NominalModel::Identify& id = s_.Nominal().identify;
+    const ScanObservations& obs = s_.Observations();
+    const auto beams = static_cast<std::size_t>(obs.beams);
+    const ScanPrediction p = s_.Predict(cur_.geometry, s_.FitScans());
+    const double middle_deg = 0.5 * (obs.beam_angle_deg.front() + obs.beam_angle_deg.back());
+    std::vector<double> offset_deg(beams);
+    for (std::size_t b = 0; b < beams; ++b) offset_deg[b] = obs.beam_angle_deg[b] - middle_deg;
+    EdgeDisplacementTally tally(id.edge_step_m,
+                                s_.Nominal().mixed_pixels.between_margin_sd * cur_.range.sd_m);
+    std::vector<float> model_m(beams), residual_m(beams);
+    for (std::size_t j = 0; j < p.scans.size(); ++j) {
+        const std::size_t scan = p.scans[j];
+        const double t = obs.t[scan], drift_m = cur_.range.Drift(t);
+        for (std::size_t b = 0; b < beams; ++b) {
+            const float r = p.true_m[j * beams + b];
+            const bool hit = std::isfinite(r) && r < obs.max_range_m;
+            const float m = obs.measured_m[scan * beams + b];
+            const auto beam = static_cast<int>(b);
+            const bool read =
+                hit && m > 0.0f && !cur_.range.InSmoke(t, beam, obs.beam_angle_deg[b]);
+            model_m[b] = hit ? r : NAN;
+            residual_m[b] = read ? static_cast<float>(m - cur_.range.MeanWithDrift(r, drift_m) -
+                                                      cur_.range.Offset(scan, beam))
+                                 : NAN;
+        }
+        tally.AddScan(model_m, residual_m, offset_deg);
+    }
+    const EdgeDisplacement d = tally.Result();
+    if (!d.OneWay(id.mixed_max_edge_asymmetry, id.mixed_edge_asymmetry_sigmas)) return {};
+    return PrintfText(
+        "the edges are not a footprint's: of %d beams misreading at depth edges, %.0f %% "
+        "(weighted by the beam's angle from the scan's middle) read toward the fan's %s end, "
+        "%.1f sd from the even split a footprint pulling both sides of an edge gives (named "
+        "under %.0f %%); a scale error of the beam angles, or of the ranges, moves them so",
+        d.misread, 50.0 * (1.0 + std::abs(d.asymmetry)), d.asymmetry > 0 ? "outer" : "inner",
+        std::abs(d.sigmas), 50.0 * (1.0 + id.mixed_max_edge_asymmetry));
 }
 
 // Smoke returns from its volume, near the sensor and far short of the target, and never long; a

@@ -1,7 +1,8 @@
 #pragma once
 // Issue 22 part 1: an effect is named only where the recording can show it. A candidate's gain in
 // likelihood is not evidence of its physics where the recording holds nothing that physics would
-// leave: a latency without motion across depth edges, a footprint without edges under the beams,
+// leave: a latency without motion across depth edges, a footprint without edges under the beams
+// or whose edge readings move with the beam's angle (a scale error of the angles moves them so),
 // a wider noise over residuals that are a function of some variable, a bias or scale whose form
 // does not fit the shape of the residual, a mount that imitates an incidence or range law, smoke
 // without smoke's short returns, stiction where the encoders did move. Each gate gives the reason
@@ -32,6 +33,7 @@ class IdentifiabilityGates {
     std::string ShapeFits(const Candidate& c);
     std::string MountConstrained(const Candidate& c);
     std::string MotionAcrossEdges(const Candidate& c);
+    std::string EdgesMisreadAlike();
     std::string SmokeSignature(const Candidate& c);
     std::string EncodersStuck(const Candidate& c);
 

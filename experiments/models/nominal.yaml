@@ -110,6 +110,15 @@ diagnose:
     # this many straddling beams of the fit subset must be on one (a slope is no edge).
     edge_step_m: 0.05
     mixed_min_edge_beams: 20
+    # ... and the edge beams that misread must do so alike on both sides of the scan: a
+    # footprint pulls an edge's two neighbours toward each other wherever the edge is, while a
+    # scale error of the beam angles moves every line of sight outward (or inward), so each
+    # misreads only toward the fan's end it is on. The asymmetry A = sum d w / sum |w| (d the
+    # side read toward, w the beam's angle from the fan's middle) is 0 for a footprint and +-1
+    # for an angle scale; a footprint is not named when |A| reaches this and is this many sd of
+    # the symmetric null from 0.
+    mixed_max_edge_asymmetry: 0.5
+    mixed_edge_asymmetry_sigmas: 4.0
     # obscurant: smoke's short returns sit at the volume return near the sensor, far short of
     # the target (the catalogue's: 0.6-0.9 of its range short); a geometric offset moves the
     # readings a few per cent. The median short reading must be short by this share at least.

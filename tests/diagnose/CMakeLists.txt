@@ -6,6 +6,7 @@
 # diagnosis file read back, as unit tests.
 sistr_add_test(diagnose_tests SOURCES nominal_model_test.cpp effect_test.cpp
     diagnosis_json_round_trip_test.cpp diagnosis_json_errors_test.cpp smooth_fit_test.cpp
+    edge_displacement_test.cpp
     LIBS sistr::diagnose sistr::core sistr_test_support nlohmann_json::nlohmann_json)
 # diagnose on the public LMS logs without a scene: latency and mount yaw against the odometry,
 # concealed and recovered, and each log's halves agreeing (the project's own test data).

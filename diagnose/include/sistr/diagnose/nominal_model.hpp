@@ -97,6 +97,8 @@ struct NominalModel {
         double latency_motion_sigmas = 0.0;         //   by this many sd over the latency's span
         double edge_step_m = 0.0;                   // mixed_pixels: a depth edge under a beam
         int mixed_min_edge_beams = 0;               //   under this many straddling beams
+        double mixed_max_edge_asymmetry = 0.0;      //   misread alike on both sides of the scan
+        double mixed_edge_asymmetry_sigmas = 0.0;   //   (a larger asymmetry this significant fails)
         double smoke_min_shortfall = 0.0;           // obscurant: short returns this share short
         double stiction_max_moved_fraction = 0.0;   // stiction: the encoders still there
         double stiction_min_sigmas = 0.0;           //   where the band's motion is this visible
