@@ -4,23 +4,24 @@
 # each, default 5; fuzz/run.sh). Prints how long each step took.
 # Two passes: the tests with ASan's stack-use-after-return check on (the preset's options), then
 # the end-to-end numerical runs (the downwash descent's diagnosis and the truth generator's
-# catalogue, 33 diagnoses, among them), the four public logs' mapping and a wandering-encoder
-# flight's (7000 scans, mapped twice) with it off (ASan's default), which it makes twice as slow
-# (15 s to 3 min each without it). Every test runs but the wandering-encoder flights' accuracy
-# goals (four flights of 6600-8400 scans, 15-30 s each in Release: numerical goals the Release
-# run checks, on code the bit-identity test runs here too), the
-# truth generator's three Python-only ones too (they run no code a sanitizer instruments, 45 s of
-# a core), and the diagnose held-out set with its recordings' check (34 diagnoses, about 80 s of
-# two cores in Release; the Release pass runs them, as it does not run the catalogue). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt says
-# why). docs/reliability.md has the times.
+# catalogue, 43 diagnoses, among them) and the four public logs' mapping with it off (ASan's
+# default), which it makes twice as slow (15 s to 3 min each without it). Every test runs but
+# the wandering-encoder flights' mapping tests (four flights of 6600-8400 scans for the accuracy
+# goals, one mapped twice for the blindness to cmd_* and the scene; 15-40 s each in Release, the
+# blindness test 200 s here: numerical goals and an identity the Release run checks, on code the
+# first pass runs here too, in CliLzWander's mapping of a wandering flight, surface patches and
+# all), the truth generator's three Python-only ones too (they run no code a sanitizer
+# instruments, 45 s of a core), and the diagnose held-out set with its recordings' check (34
+# diagnoses, about 80 s of two cores in Release; the Release pass runs them, as it does not run
+# the catalogue). UBSan does not instrument Eigen's and Ceres' headers (scripts/ubsan-ignore.txt
+# says why). docs/reliability.md has the times.
 # SANITIZE_EXCLUDE (a ctest regex) leaves tests out, e.g. for a quicker run by hand.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 heavy='^(CliDiagnose\.TheSmoke|CliLz\.FieldTest|Characterisation\.SmokeOf'
 heavy+='|CalibrationFig6\.(Rerunning|FitsFromDistant)|CliMap\.(Fig2|APlanarLog)|Logs/CliMapPublicLog\.'
-heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue'
-heavy+='|CliMapWander\.PosesAreBitIdentical)'
-release_only='^((Tuning|HeldOut)/CliMapWander\.|diagnose_held_out_)'
+heavy+='|CliDiagnose\.ADescentThroughSmoke|diagnose_concealed_effect_catalogue)'
+release_only='^((Tuning|HeldOut)/CliMapWander\.|CliMapWander\.PosesAreBitIdentical|diagnose_held_out_)'
 exclude="${SANITIZE_EXCLUDE:-^\$}|$release_only"
 jobs="${SANITIZE_JOBS:-2}"
 t0=$(date +%s)
