@@ -43,9 +43,10 @@ struct SurfacePatchSettings {
     double planar_outlier_share = 0.002;
     int min_scan_points = 5;  // a scan's share of a patch: fewer points are left out
     double min_span_s = 5.0;  // a patch seen over less time adds nothing eq. 3 lacks
-    // Patches whose union is still a plane by the tests above (normals within merge_angle_rad)
-    // become one: a floor is one floor on either side of a box, and a wall one wall along the
-    // whole room, where voxel-sized planes could each tilt with a wander that follows position.
+    // Patches whose union is still a plane (its rms within planar_rms_m, normals within
+    // merge_angle_rad, each centroid within planar_rms_m of the union's plane) become one: a floor
+    // is one floor on either side of a box, and a wall one wall along the whole room, where
+    // voxel-sized planes could each tilt with a wander that follows position.
     double merge_angle_rad = 0.05;
 };
 
