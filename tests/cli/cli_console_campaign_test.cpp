@@ -8,9 +8,9 @@
 #include <csignal>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,21 +36,17 @@ experiment: sheet.yaml
 seeds: [1, 2, 3]
 )";
 
-struct CampaignConsoleLine {
-    int port = 0;
-    std::string token;
-};
-
-std::optional<CampaignConsoleLine> ReadCampaignConsoleLine(ChildProcess& run) {
-    static const std::regex kLine(R"(^console: http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]{32})$)");
-    for (int i = 0; i < 20; ++i) {
-        const auto line = run.ReadLine(milliseconds(10000));
-        if (!line) return std::nullopt;
-        std::smatch match;
-        if (std::regex_match(*line, match, kLine))
-            return CampaignConsoleLine{std::stoi(match[1].str()), match[2].str()};
-    }
-    return std::nullopt;
+// `sistr run CAMPAIGN --out OUT` on the wall clock with its console on a free port, kept 20 s
+// after the campaign for the reports it links; the console's line, which must be loopback's.
+std::optional<ConsoleLine> StartWatchedCampaign(const std::filesystem::path& campaign,
+                                                const std::filesystem::path& out,
+                                                std::unique_ptr<ChildProcess>& run) {
+    run = std::make_unique<ChildProcess>(std::vector<std::string>{
+        SISTR_CLI_PATH, "run", campaign.string(), "--out", out.string(), "--clock", "wall",
+        "--no-store", "--console", "0", "--console-linger", "20"});
+    auto console = ReadConsoleLine(*run);
+    if (console && console->host != "127.0.0.1") return std::nullopt;
+    return console;
 }
 
 std::optional<nlohmann::json> CampaignStatus(httplib::Client& client) {
@@ -69,9 +65,9 @@ TEST(CliConsoleCampaign, EveryRunMovesFromPendingToRunningToCompletedAndItsRepor
     dir.Write("sheet.yaml", SheetExperimentYaml(0.5));
     const auto file = dir.Write("watched.yaml", kTwoRuns);
     const auto out = dir / "out";
-    ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock",
-                      "wall", "--no-store", "--console", "0", "--console-linger", "20"});
-    const auto console = ReadCampaignConsoleLine(run);
+    std::unique_ptr<ChildProcess> watched;
+    const auto console = StartWatchedCampaign(file, out, watched);
+    ChildProcess& run = *watched;
     ASSERT_TRUE(console.has_value()) << run.DrainStderr();
     httplib::Client client("127.0.0.1", console->port);
 
@@ -152,9 +148,9 @@ void StopTheFirstOfThreeRuns(const std::string& control, const std::string& fina
     dir.Write("sheet.yaml", SheetExperimentYaml(10.0));
     const auto file = dir.Write("stopped.yaml", kThreeSeeds);
     const auto out = dir / "out";
-    ChildProcess run({SISTR_CLI_PATH, "run", file.string(), "--out", out.string(), "--clock",
-                      "wall", "--no-store", "--console", "0", "--console-linger", "20"});
-    const auto console = ReadCampaignConsoleLine(run);
+    std::unique_ptr<ChildProcess> watched;
+    const auto console = StartWatchedCampaign(file, out, watched);
+    ChildProcess& run = *watched;
     ASSERT_TRUE(console.has_value()) << run.DrainStderr();
     httplib::Client client("127.0.0.1", console->port);
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,26 +19,6 @@ namespace {
 
 using std::chrono::milliseconds;
 using std::chrono::seconds;
-
-struct ConsoleLine {
-    int port = 0;
-    std::string token;
-    std::string host;
-};
-
-// The `console: http://HOST:PORT/?token=T` line among the run's first lines.
-std::optional<ConsoleLine> ReadConsoleLine(ChildProcess& run) {
-    static const std::regex kLine(
-        R"(^console: http://(\d+\.\d+\.\d+\.\d+):(\d+)/\?token=([0-9a-f]{32})$)");
-    for (int i = 0; i < 20; ++i) {
-        const auto line = run.ReadLine(milliseconds(10000));
-        if (!line) return std::nullopt;
-        std::smatch match;
-        if (std::regex_match(*line, match, kLine))
-            return ConsoleLine{std::stoi(match[2].str()), match[3].str(), match[1].str()};
-    }
-    return std::nullopt;
-}
 
 // The run time the console reports, polled until it reaches `t_s` (at most 20 s).
 double WaitForRunTime(httplib::Client& client, double t_s) {

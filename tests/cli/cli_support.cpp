@@ -4,9 +4,11 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "sistr/core/error.hpp"
 #include "sistr/recording/recording.hpp"
@@ -109,6 +111,19 @@ std::pair<int, int> PngSize(const std::filesystem::path& file) {
         return (head[i] << 24) | (head[i + 1] << 16) | (head[i + 2] << 8) | head[i + 3];
     };
     return {be(16), be(20)};
+}
+
+std::optional<ConsoleLine> ReadConsoleLine(ChildProcess& run) {
+    static const std::regex kLine(
+        R"(^console: http://(\d+\.\d+\.\d+\.\d+):(\d+)/\?token=([0-9a-f]{32})$)");
+    for (int i = 0; i < 20; ++i) {
+        const auto line = run.ReadLine(std::chrono::milliseconds(10000));
+        if (!line) return std::nullopt;
+        std::smatch match;
+        if (std::regex_match(*line, match, kLine))
+            return ConsoleLine{std::stoi(match[2].str()), match[3].str(), match[1].str()};
+    }
+    return std::nullopt;
 }
 
 }  // namespace sistr::testing

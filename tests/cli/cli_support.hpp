@@ -2,6 +2,7 @@
 // Running the real `sistr` binary from tests, and checking what it wrote: with the project's own
 // complete reader, and (conformance tests) with the independent recording checker of ../shared.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +57,15 @@ std::pair<int, int> PngSize(const std::filesystem::path& file);
 // An experiment file: the seed paper's characterisation sheet 3 m ahead, 20 scans, held
 // `hold_s` at the start (experiments/scenes/characterisation_sheet.json), named "sheet".
 std::string SheetExperimentYaml(double hold_s);
+
+// The console's `console: http://HOST:PORT/?token=T` line among a run's first 20 lines of
+// stdout (10 s each at most); nullopt when it does not come.
+struct ConsoleLine {
+    int port = 0;
+    std::string token;
+    std::string host;
+};
+std::optional<ConsoleLine> ReadConsoleLine(ChildProcess& run);
 
 // A TCP port on 127.0.0.1 with nothing listening (bound, then closed).
 int ClosedPort();
